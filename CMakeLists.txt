@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.20)
+# C is enabled because CMake's FindHDF5 needs it.
+project(stewartlab VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)  # Simbody 3.7's headers fail under C++20 with g++ 12
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(STEWARTLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(STEWARTLAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# Debian's Simbody is built without NDEBUG and the layout of some of its classes depends on it:
+# code compiled with NDEBUG crashes in realizeTopology. CMake's Release and RelWithDebInfo add
+# -DNDEBUG, so the default build here is "Optimized" (-O2, Eigen's checks off, asserts kept).
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Optimized CACHE STRING "Build type (Optimized, Debug)" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_OPTIMIZED "-O2 -DEIGEN_NO_DEBUG" CACHE STRING "" FORCE)
+set(CMAKE_C_FLAGS_OPTIMIZED "-O2" CACHE STRING "" FORCE)
+foreach(flags IN ITEMS CMAKE_CXX_FLAGS CMAKE_CXX_FLAGS_${CMAKE_BUILD_TYPE})
+  string(TOUPPER "${flags}" flags)
+  if("${${flags}}" MATCHES "-DNDEBUG")
+    message(FATAL_ERROR
+      "${flags} defines NDEBUG, which breaks Debian's Simbody (built without it). "
+      "Use CMAKE_BUILD_TYPE=Optimized (the default) or Debug.")
+  endif()
+endforeach()
+
+find_package(Simbody REQUIRED CONFIG)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED CONFIG)
+find_package(nlohmann_json 3 REQUIRED CONFIG)
+find_package(Boost REQUIRED COMPONENTS program_options)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(Threads REQUIRED)
+
+set(STEWARTLAB_WARNINGS -Wall -Wextra -Wpedantic)
+
+add_subdirectory(lib)
+add_subdirectory(apps)
+
+if(STEWARTLAB_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(STEWARTLAB_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,11 @@
+#pragma once
+// The subcommands of `stewartlab`; each takes its own arguments (after the subcommand name)
+// and returns the process exit code.
+#include <string>
+#include <vector>
+
+namespace stewartlab::cli {
+
+int model_command(const std::vector<std::string>& args);
+
+}  // namespace stewartlab::cli

@@ -1,0 +1,53 @@
+// `stewartlab`: one executable, one subcommand per job. Thin: options and output only.
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli_support.hpp"
+#include "commands.hpp"
+
+namespace {
+
+struct Subcommand {
+  const char* name;
+  const char* summary;
+  int (*run)(const std::vector<std::string>&);
+};
+
+const Subcommand kSubcommands[] = {
+    {"model", "inverse kinematics and the nominal terms M0, C0, G0, J at one state",
+     stewartlab::cli::model_command},
+};
+
+void print_usage(std::ostream& out) {
+  out << "usage: stewartlab <command> [options]   (stewartlab <command> --help for details)\n\n"
+         "stewartlab " STEWARTLAB_VERSION
+         ": robust control of 6-DOF Stewart platforms on a Simbody plant.\n\ncommands:\n";
+  for (const auto& sub : kSubcommands) out << "  " << sub.name << "\t" << sub.summary << "\n";
+  out << "\nexit codes: 0 success, 1 failure while running, 2 invalid input\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    print_usage(std::cerr);
+    return stewartlab::cli::kExitInvalidInput;
+  }
+  const std::string name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    print_usage(std::cout);
+    return stewartlab::cli::kExitOk;
+  }
+  if (name == "--version") {
+    std::cout << "stewartlab " STEWARTLAB_VERSION "\n";
+    return stewartlab::cli::kExitOk;
+  }
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  for (const auto& sub : kSubcommands) {
+    if (name == sub.name) return sub.run(args);
+  }
+  std::cerr << "stewartlab: unknown command '" << name << "'\n\n";
+  print_usage(std::cerr);
+  return stewartlab::cli::kExitInvalidInput;
+}

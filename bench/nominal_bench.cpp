@@ -1,0 +1,58 @@
+// Cost of the nominal model: one evaluation of M0, C0, G0 and J together (target <= 0.5 us, no
+// heap allocation), and one solve J^T x = b (as the controllers' J^-T does).
+#include <benchmark/benchmark.h>
+
+#include <Eigen/LU>
+
+#include "allocation_counter.hpp"
+#include "stewartlab/io/model_file.hpp"
+#include "stewartlab/nominal/nominal_terms.hpp"
+
+namespace {
+
+using namespace stewartlab;
+
+const PlatformModel& model() {
+  static const PlatformModel m =
+      load_platform_model(STEWARTLAB_SOURCE_DIR "/models/mathworks-stewart.toml");
+  return m;
+}
+
+Vec6 pose() { return (Vec6() << 0.1, -0.05, 2.1, 0.05, -0.1, 0.2).finished(); }
+Vec6 rate() { return (Vec6() << 0.3, 0.1, -0.2, 0.4, 0.1, -0.3).finished(); }
+
+// Reports allocations per iteration made inside the timed loop.
+template <class Body>
+void run_counting_allocations(benchmark::State& state, Body body) {
+  const auto before = bench::allocation_count();
+  for (auto _ : state) body();
+  state.counters["allocs_per_iter"] = benchmark::Counter(
+      static_cast<double>(bench::allocation_count() - before) / state.iterations());
+}
+
+void BM_NominalTerms(benchmark::State& state) {
+  const PlatformModel& m = model();
+  Vec6 q = pose(), q_dot = rate();
+  NominalTerms terms;
+  run_counting_allocations(state, [&] {
+    benchmark::DoNotOptimize(q);
+    nominal_terms(m, q, q_dot, terms);
+    benchmark::DoNotOptimize(terms);
+  });
+}
+BENCHMARK(BM_NominalTerms);
+
+void BM_SolveJTranspose(benchmark::State& state) {
+  const Mat6 J = jacobian(model(), pose());
+  Vec6 b = rate(), x;
+  run_counting_allocations(state, [&] {
+    benchmark::DoNotOptimize(b);
+    x = J.transpose().partialPivLu().solve(b);
+    benchmark::DoNotOptimize(x);
+  });
+}
+BENCHMARK(BM_SolveJTranspose);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,44 @@
+#include "stewartlab/geometry/leg_kinematics.hpp"
+
+#include <Eigen/SVD>
+#include <limits>
+
+#include "stewartlab/geometry/rotation.hpp"
+
+namespace stewartlab {
+
+void leg_kinematics(const PlatformModel& model, const Vec6& q, LegKinematics& out) {
+  const Vec3 p = q.head<3>();
+  out.R = rotation(q[3], q[4], q[5]);
+  const Mat3 Q = euler_rate_map(q[3], q[4]);
+  for (int i = 0; i < kLegCount; ++i) {
+    out.top_world[i] = out.R * model.top_points[i];
+    out.vector[i] = p + out.top_world[i] - model.base_points[i];
+    out.length[i] = out.vector[i].norm();
+    out.axis[i] = out.vector[i] / out.length[i];
+    // l_dot_i = n_i . (p_dot + w x R a_i) = n_i . p_dot + (R a_i x n_i) . (Q theta_dot)
+    out.J.block<1, 3>(i, 0) = out.axis[i].transpose();
+    out.J.block<1, 3>(i, 3) = out.top_world[i].cross(out.axis[i]).transpose() * Q;
+  }
+}
+
+Vec6 leg_lengths(const PlatformModel& model, const Vec6& q) {
+  LegKinematics kin;
+  leg_kinematics(model, q, kin);
+  return kin.length;
+}
+
+Mat6 jacobian(const PlatformModel& model, const Vec6& q) {
+  LegKinematics kin;
+  leg_kinematics(model, q, kin);
+  return kin.J;
+}
+
+double condition_number(const Mat6& J) {
+  const Eigen::JacobiSVD<Mat6> svd(J);
+  const double smallest = svd.singularValues()[kLegCount - 1];
+  if (!(smallest > 0.0)) return std::numeric_limits<double>::infinity();
+  return svd.singularValues()[0] / smallest;
+}
+
+}  // namespace stewartlab

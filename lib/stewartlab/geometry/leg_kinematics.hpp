@@ -1,0 +1,28 @@
+#pragma once
+// Inverse kinematics of the six legs and the Jacobian J with l_dot = J q_dot.
+#include "stewartlab/model/platform_model.hpp"
+#include "stewartlab/types.hpp"
+
+namespace stewartlab {
+
+// Everything inverse kinematics gives at one pose q.
+struct LegKinematics {
+  Mat3 R;               // plate rotation, body to world
+  LegPoints top_world;  // m, R a_i: top points relative to the plate centre, world axes
+  LegPoints vector;     // m, d_i = p + R a_i - b_i, from base point to top point
+  LegPoints axis;       // unit leg axes n_i = d_i / l_i
+  Vec6 length;          // m, l_i = |d_i|
+  Mat6 J;               // l_dot = J q_dot; row i = [n_i^T, (R a_i x n_i)^T Q]
+};
+
+// Fills `out` for pose q = [X, Y, Z, alpha, beta, gamma]. No allocation.
+void leg_kinematics(const PlatformModel& model, const Vec6& q, LegKinematics& out);
+
+// Convenience forms returning by value.
+Vec6 leg_lengths(const PlatformModel& model, const Vec6& q);
+Mat6 jacobian(const PlatformModel& model, const Vec6& q);
+
+// Singularity measure: the 2-norm condition number of J (infinity when J is singular).
+double condition_number(const Mat6& J);
+
+}  // namespace stewartlab

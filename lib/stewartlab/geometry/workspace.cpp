@@ -1,0 +1,33 @@
+#include "stewartlab/geometry/workspace.hpp"
+
+#include <sstream>
+
+namespace stewartlab {
+
+std::optional<std::string> stroke_violation(const PlatformModel& model, const Vec6& lengths) {
+  for (int i = 0; i < kLegCount; ++i) {
+    if (!(lengths[i] >= model.stroke_min && lengths[i] <= model.stroke_max)) {
+      std::ostringstream msg;
+      msg << "leg " << i + 1 << " length " << lengths[i] << " m is outside the stroke ["
+          << model.stroke_min << ", " << model.stroke_max << "] m";
+      return msg.str();
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> workspace_violation(const PlatformModel& model,
+                                               const LegKinematics& kin,
+                                               double max_condition_number) {
+  if (auto stroke = stroke_violation(model, kin.length)) return stroke;
+  const double cond = condition_number(kin.J);
+  if (!(cond <= max_condition_number)) {
+    std::ostringstream msg;
+    msg << "the pose is singular: condition number of J is " << cond << " (at most "
+        << max_condition_number << " allowed)";
+    return msg.str();
+  }
+  return std::nullopt;
+}
+
+}  // namespace stewartlab

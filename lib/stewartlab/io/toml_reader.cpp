@@ -1,0 +1,184 @@
+#include "stewartlab/io/toml_reader.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "stewartlab/error.hpp"
+
+namespace stewartlab {
+
+toml::table TomlReader::parse_file(const std::string& path) {
+  try {
+    return toml::parse_file(path);
+  } catch (const toml::parse_error& err) {
+    std::ostringstream msg;
+    const auto& where = err.source().begin;
+    msg << path;
+    if (where.line > 0) msg << ":" << where.line << ":" << where.column;
+    msg << ": " << err.description();
+    throw InputError(msg.str());
+  }
+}
+
+TomlReader::TomlReader(const toml::table& table, std::string source, std::string path)
+    : table_(&table), source_(std::move(source)), path_(std::move(path)) {}
+
+std::string TomlReader::key_path(std::string_view key) const {
+  return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+}
+
+std::string TomlReader::location(const toml::node* node) const {
+  std::string where = source_;
+  const auto line = node ? node->source().begin.line : table_->source().begin.line;
+  if (line > 0) where += ":" + std::to_string(line);
+  return where;
+}
+
+void TomlReader::fail(std::string_view key, const std::string& message) const {
+  const toml::node* node = table_->get(key);
+  throw InputError(location(node) + ": key '" + key_path(key) + "': " + message);
+}
+
+bool TomlReader::has(std::string_view key) const { return table_->contains(key); }
+
+const toml::node* TomlReader::find(std::string_view key) {
+  const toml::node* node = table_->get(key);
+  if (node && std::find(read_.begin(), read_.end(), key) == read_.end()) {
+    read_.emplace_back(key);
+  }
+  return node;
+}
+
+const toml::node& TomlReader::require(std::string_view key) {
+  const toml::node* node = find(key);
+  if (!node) throw InputError(location(nullptr) + ": missing key '" + key_path(key) + "'");
+  return *node;
+}
+
+namespace {
+std::optional<double> as_number(const toml::node& node) {
+  if (auto v = node.as_floating_point()) return v->get();
+  if (auto v = node.as_integer()) return static_cast<double>(v->get());
+  return std::nullopt;
+}
+
+const char* type_name(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::string: return "a string";
+    case toml::node_type::boolean: return "a boolean";
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a float";
+    default: return "a date or time";
+  }
+}
+}  // namespace
+
+double TomlReader::number(std::string_view key) {
+  const toml::node& node = require(key);
+  if (auto v = as_number(node)) return *v;
+  fail(key, std::string("must be a number, got ") + type_name(node));
+}
+
+std::optional<double> TomlReader::optional_number(std::string_view key) {
+  if (!has(key)) return std::nullopt;
+  return number(key);
+}
+
+double TomlReader::number_or(std::string_view key, double fallback) {
+  return optional_number(key).value_or(fallback);
+}
+
+std::vector<double> TomlReader::numbers(std::string_view key, std::size_t count) {
+  const toml::node& node = require(key);
+  const toml::array* array = node.as_array();
+  if (!array) fail(key, std::string("must be an array of ") + std::to_string(count) +
+                            " numbers, got " + type_name(node));
+  if (array->size() != count) {
+    fail(key, "must have " + std::to_string(count) + " numbers, got " +
+                  std::to_string(array->size()));
+  }
+  std::vector<double> values;
+  values.reserve(count);
+  for (const toml::node& element : *array) {
+    auto v = as_number(element);
+    if (!v) fail(key, std::string("must hold numbers only, found ") + type_name(element));
+    values.push_back(*v);
+  }
+  return values;
+}
+
+std::vector<std::vector<double>> TomlReader::number_rows(std::string_view key,
+                                                         std::size_t count,
+                                                         std::size_t inner) {
+  const toml::node& node = require(key);
+  const toml::array* array = node.as_array();
+  const std::string shape = std::to_string(count) + " arrays of " + std::to_string(inner) +
+                            " numbers";
+  if (!array || array->size() != count) fail(key, "must be " + shape);
+  std::vector<std::vector<double>> rows;
+  for (const toml::node& row_node : *array) {
+    const toml::array* row = row_node.as_array();
+    if (!row || row->size() != inner) fail(key, "must be " + shape);
+    std::vector<double>& values = rows.emplace_back();
+    for (const toml::node& element : *row) {
+      auto v = as_number(element);
+      if (!v) fail(key, "must be " + shape + ", found " + type_name(element));
+      values.push_back(*v);
+    }
+  }
+  return rows;
+}
+
+std::string TomlReader::string(std::string_view key) {
+  const toml::node& node = require(key);
+  if (auto v = node.as_string()) return v->get();
+  fail(key, std::string("must be a string, got ") + type_name(node));
+}
+
+std::string TomlReader::string_or(std::string_view key, std::string fallback) {
+  return has(key) ? string(key) : fallback;
+}
+
+bool TomlReader::boolean_or(std::string_view key, bool fallback) {
+  if (!has(key)) return fallback;
+  const toml::node& node = require(key);
+  if (auto v = node.as_boolean()) return v->get();
+  fail(key, std::string("must be true or false, got ") + type_name(node));
+}
+
+std::int64_t TomlReader::integer_or(std::string_view key, std::int64_t fallback) {
+  if (!has(key)) return fallback;
+  const toml::node& node = require(key);
+  if (auto v = node.as_integer()) return v->get();
+  fail(key, std::string("must be an integer, got ") + type_name(node));
+}
+
+TomlReader TomlReader::table(std::string_view key) {
+  const toml::node& node = require(key);
+  const toml::table* sub = node.as_table();
+  if (!sub) fail(key, std::string("must be a table, got ") + type_name(node));
+  return TomlReader(*sub, source_, key_path(key));
+}
+
+std::optional<TomlReader> TomlReader::optional_table(std::string_view key) {
+  if (!has(key)) return std::nullopt;
+  return table(key);
+}
+
+std::vector<std::string> TomlReader::keys() const {
+  std::vector<std::string> names;
+  for (const auto& [key, node] : *table_) names.emplace_back(key.str());
+  return names;
+}
+
+void TomlReader::reject_unknown_keys() const {
+  for (const auto& [key, node] : *table_) {
+    if (std::find(read_.begin(), read_.end(), key.str()) == read_.end()) {
+      throw InputError(location(&node) + ": unknown key '" + key_path(key.str()) + "'");
+    }
+  }
+}
+
+}  // namespace stewartlab

@@ -1,0 +1,63 @@
+#pragma once
+// Validated reading of TOML files (model and study files). A TomlReader wraps one table, knows
+// the file and key path it came from, and remembers which keys were read so that a misspelt or
+// unknown key is an error rather than silently ignored. Every error names file, line, key and
+// what is allowed.
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <toml++/toml.h>
+
+namespace stewartlab {
+
+class TomlReader {
+ public:
+  // Parses a whole file; a syntax error throws InputError with line and column.
+  static toml::table parse_file(const std::string& path);
+
+  TomlReader(const toml::table& table, std::string source, std::string path = "");
+
+  bool has(std::string_view key) const;
+
+  // A number (TOML integer or float), required.
+  double number(std::string_view key);
+  std::optional<double> optional_number(std::string_view key);
+  double number_or(std::string_view key, double fallback);
+  // An array of exactly `count` numbers.
+  std::vector<double> numbers(std::string_view key, std::size_t count);
+  // An array of `count` arrays of `inner` numbers each.
+  std::vector<std::vector<double>> number_rows(std::string_view key, std::size_t count,
+                                               std::size_t inner);
+  std::string string(std::string_view key);
+  std::string string_or(std::string_view key, std::string fallback);
+  bool boolean_or(std::string_view key, bool fallback);
+  std::int64_t integer_or(std::string_view key, std::int64_t fallback);
+  // A sub-table; `optional_table` gives nothing when absent.
+  TomlReader table(std::string_view key);
+  std::optional<TomlReader> optional_table(std::string_view key);
+  // Names of the keys of this table (for tables whose keys are names, e.g. controllers).
+  std::vector<std::string> keys() const;
+
+  // Throws if the table holds a key that was never read.
+  void reject_unknown_keys() const;
+
+  // Throws InputError "<file>:<line>: key '<path.key>': <message>".
+  [[noreturn]] void fail(std::string_view key, const std::string& message) const;
+
+  const std::string& source() const { return source_; }
+  std::string key_path(std::string_view key) const;
+
+ private:
+  const toml::node& require(std::string_view key);
+  const toml::node* find(std::string_view key);
+  std::string location(const toml::node* node) const;
+
+  const toml::table* table_;
+  std::string source_;
+  std::string path_;
+  std::vector<std::string> read_;
+};
+
+}  // namespace stewartlab

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs what stewartlab needs from Debian 12 packages (only what is missing), then configures
+# and builds the optimised build in build/. Idempotent: a second run only rebuilds what changed.
+#   scripts/setup.sh            install + build
+#   BUILD_DIR=dir scripts/setup.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  build-essential cmake pkg-config
+  libsimbody-dev libeigen3-dev libboost-program-options-dev libhdf5-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libtomlplusplus-dev nlohmann-json3-dev
+  python3-h5py python3-numpy python3-matplotlib
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing missing Debian packages: ${missing[*]}"
+  if [[ $(id -u) -ne 0 ]]; then
+    echo "setup: error: installing packages needs root; run as root or install them with:" >&2
+    echo "  sudo apt-get install ${missing[*]}" >&2
+    exit 1
+  fi
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+build_dir=${BUILD_DIR:-build}
+# The Optimized build type is -O2 without NDEBUG: see CMakeLists.txt for why.
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Optimized >/dev/null
+cmake --build "$build_dir" -j"$(nproc)"
+echo "setup: built $build_dir/apps/stewartlab"

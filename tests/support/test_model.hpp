@@ -1,0 +1,31 @@
+#pragma once
+// The default model file, loaded once per test program, and small helpers shared by tests.
+#include <random>
+
+#include "stewartlab/io/model_file.hpp"
+
+namespace stewartlab::testing {
+
+inline const PlatformModel& default_model() {
+  static const PlatformModel model =
+      load_platform_model(STEWARTLAB_SOURCE_DIR "/models/mathworks-stewart.toml");
+  return model;
+}
+
+// A pose near home: home + uniform(-1, 1) * half widths (m, rad).
+inline Vec6 random_pose(std::mt19937_64& rng, double position = 0.3, double angle = 0.2) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Vec6 q = default_model().home_pose;
+  for (int k = 0; k < 3; ++k) q[k] += position * u(rng);
+  for (int k = 3; k < 6; ++k) q[k] += angle * u(rng);
+  return q;
+}
+
+inline Vec6 random_vec6(std::mt19937_64& rng, double scale = 1.0) {
+  std::uniform_real_distribution<double> u(-scale, scale);
+  Vec6 v;
+  for (int k = 0; k < 6; ++k) v[k] = u(rng);
+  return v;
+}
+
+}  // namespace stewartlab::testing
