@@ -23,3 +23,8 @@ stewartlab_test(io_test io/model_file_test.cpp)
 stewartlab_test(cli_test cli/model_command_test.cpp)
 add_dependencies(cli_test stewartlab-cli)
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
+stewartlab_test(control_test
+  control/tsm_error_test.cpp
+  control/robust_term_test.cpp
+  control/tsmc_prototype_test.cpp
+  control/convergence_test.cpp)

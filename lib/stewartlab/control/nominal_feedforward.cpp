@@ -1,0 +1,23 @@
+#include "stewartlab/control/nominal_feedforward.hpp"
+
+namespace stewartlab {
+
+void NominalFeedforward::evaluate(const Measurement& m) {
+  nominal_terms(*model_, m.q, m.q_dot, terms_);
+  leg_rate_.noalias() = terms_.J * m.q_dot;
+  JT_lu_.compute(terms_.J.transpose());
+}
+
+Vec6 NominalFeedforward::leg_forces(const Vec6& r, const Vec6& r_dot, const Vec6& u,
+                                    const Vec6& friction_hat) {
+  Vec6 task = terms_.G0 + u;
+  task.noalias() += terms_.M0 * r_dot;
+  task.noalias() += terms_.C0 * r;
+  Vec6 f = JT_lu_.solve(task);
+  for (int i = 0; i < kLegCount; ++i) {
+    f[i] += friction_hat[i] * static_cast<double>((leg_rate_[i] > 0) - (leg_rate_[i] < 0));
+  }
+  return f;
+}
+
+}  // namespace stewartlab

@@ -1,0 +1,41 @@
+#pragma once
+// The Lyapunov-redesign robust term v of eq. (11) and (12), shared by the TSMC prototype and the
+// robust nonlinear law:
+//   v = -rho / (1 - k) s / ||s||      outside the boundary layer,
+//   v = -rho^2 / (1 - k) s / epsilon  inside it.
+// The paper prints the switch as ||s|| >= epsilon; then v jumps at the boundary unless rho = 1.
+// The default switches on rho ||s|| >= epsilon instead, where both branches agree (continuous
+// v); the literal form is kept as an option.
+#include <string>
+
+#include "stewartlab/types.hpp"
+
+namespace stewartlab {
+
+enum class RobustSwitch { continuous, literal };
+
+// rho(e, e_dot) = rho0 + rho1 ||e|| + rho2 ||e_dot||: a bound on the uncertainty (Assumption 6).
+struct RhoFunction {
+  double rho0 = 0.0;  // N (task-space force units)
+  double rho1 = 0.0;  // per unit ||e||
+  double rho2 = 0.0;  // per unit ||e_dot||
+
+  double operator()(const Vec6& e, const Vec6& e_dot) const {
+    return rho0 + rho1 * e.norm() + rho2 * e_dot.norm();
+  }
+};
+
+struct RobustTermParams {
+  RhoFunction rho;
+  double k = 0.0;          // Assumption 5: ||dJ^T Je^-T|| <= k < 1
+  double epsilon = 0.01;   // boundary layer
+  RobustSwitch switching = RobustSwitch::continuous;
+
+  // Throws InputError naming `where` when a value is outside what the law allows.
+  void validate(const std::string& where) const;
+};
+
+// v for generalized error s at errors (e, e_dot); in task-space force units.
+Vec6 robust_term(const RobustTermParams& p, const Vec6& s, const Vec6& e, const Vec6& e_dot);
+
+}  // namespace stewartlab

@@ -1,0 +1,39 @@
+#pragma once
+// The paper's TSMC prototype robust nonlinear law, eq. (11):
+//   f = f_eq + J^-T v
+//   f_eq = J^-T (M0 r_dot' + C0 r' + G0 + J^T f_hat_f - K1 s' - K2 sig(s')^beta)
+// with r', r_dot', s' of eq. (8), (9) (tsm_error.hpp) and v the Lyapunov-redesign term
+// (robust_term.hpp).
+#include <string>
+
+#include "stewartlab/control/controller.hpp"
+#include "stewartlab/control/nominal_feedforward.hpp"
+#include "stewartlab/control/robust_term.hpp"
+
+namespace stewartlab {
+
+struct TsmcPrototypeParams {
+  Vec6 Lambda = Vec6::Ones();               // diag of Lambda, eq. (6)
+  double alpha = 0.6;                       // p1 / p2, eq. (6)
+  double beta = 0.6;                        // exponent of the TSM feedback
+  double xi = 1e-3;                         // eq. (7) singularity guard (m, rad)
+  Vec6 K1 = Vec6::Constant(5000.0);         // diag of K1
+  Vec6 K2 = Vec6::Constant(5000.0);         // diag of K2
+  RobustTermParams robust;                  // v: rho(e, e_dot), k, epsilon
+  Vec6 friction_hat = Vec6::Constant(900.0);  // N, a_hat_f per leg
+
+  // The paper's conditions: alpha, beta in (0, 1), gains positive definite, k in [0, 1).
+  void validate(const std::string& where) const;
+};
+
+class TsmcPrototype final : public Controller {
+ public:
+  TsmcPrototype(const PlatformModel& model, const TsmcPrototypeParams& params);
+  ControlOutput compute(const Measurement& m, const Reference& ref, double dt) override;
+
+ private:
+  TsmcPrototypeParams p_;
+  NominalFeedforward feedforward_;
+};
+
+}  // namespace stewartlab

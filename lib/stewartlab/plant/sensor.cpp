@@ -1,0 +1,27 @@
+#include "stewartlab/plant/sensor.hpp"
+
+#include <cmath>
+
+namespace stewartlab {
+
+Sensor::Sensor(const VelocityNoiseSpec& spec, std::uint64_t seed)
+    : std_dev_((spec.power / spec.sample_time).cwiseSqrt()),
+      sample_time_(spec.sample_time),
+      rng_(seed) {}
+
+const Vec6& Sensor::noise_at(double t) {
+  // The small offset keeps a time on an interval boundary (t = k Ts in floating point) in
+  // interval k rather than k - 1.
+  const auto interval = static_cast<std::int64_t>(std::floor(t / sample_time_ + 1e-9));
+  while (interval_ < interval) {
+    for (int k = 0; k < 6; ++k) sample_[k] = std_dev_[k] * normal_(rng_);
+    ++interval_;
+  }
+  return sample_;
+}
+
+Measurement Sensor::measure(const PlantState& state) {
+  return {state.t, state.q, state.q_dot + noise_at(state.t)};
+}
+
+}  // namespace stewartlab
