@@ -6,3 +6,4 @@ function(stewartlab_benchmark name)
 endfunction()
 
 stewartlab_benchmark(nominal_bench nominal_bench.cpp allocation_counter.cpp)
+stewartlab_benchmark(plant_bench plant_bench.cpp)

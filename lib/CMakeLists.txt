@@ -14,7 +14,9 @@ add_library(stewartlab
   stewartlab/io/toml_reader.cpp
   stewartlab/nominal/inertia_bounds.cpp
   stewartlab/nominal/nominal_terms.cpp
+  stewartlab/plant/closed_chain.cpp
   stewartlab/plant/plate_plant.cpp
+  stewartlab/plant/simbody_plant.cpp
   stewartlab/plant/sensor.cpp
   stewartlab/sim/metrics.cpp
   stewartlab/sim/run_status.cpp

@@ -28,3 +28,7 @@ stewartlab_test(control_test
   control/robust_term_test.cpp
   control/tsmc_prototype_test.cpp
   control/convergence_test.cpp)
+stewartlab_test(plant_test
+  plant/sensor_test.cpp
+  plant/closed_chain_test.cpp
+  plant/simbody_plant_test.cpp)

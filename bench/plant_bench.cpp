@@ -1,0 +1,98 @@
+// Cost and accuracy of the Simbody plant per integrator setting: wall time per 5 s simulated
+// under a 1 kHz zero-order-hold PD loop (computed-torque PD, friction 1000 N in the plant), and
+// the largest deviation of the plate's pose from a tight-tolerance reference run.
+//   build/bench/plant_bench [repeats]      (median of `repeats` runs, default 3)
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "stewartlab/control/computed_torque.hpp"
+#include "stewartlab/io/model_file.hpp"
+#include "stewartlab/plant/simbody_plant.hpp"
+#include "stewartlab/sim/trial.hpp"
+
+using namespace stewartlab;
+
+namespace {
+
+struct Setting {
+  const char* label;
+  IntegratorSpec spec;
+};
+
+IntegratorSpec spec(IntegratorKind kind, double step, double accuracy, double ctol) {
+  IntegratorSpec s;
+  s.kind = kind;
+  s.fixed_step = step;
+  s.accuracy = accuracy;
+  s.constraint_tolerance = ctol;
+  return s;
+}
+
+TrialResult run(const PlatformModel& model, const IntegratorSpec& integrator) {
+  PlantConditions conditions;
+  conditions.friction.coulomb = Vec6::Constant(1000.0);
+  conditions.friction.smoothing_velocity = 1e-3;
+  SimbodyPlant plant(model, conditions, integrator);
+  Sensor sensor(VelocityNoiseSpec{}, 1);
+  ComputedTorqueParams params;
+  ComputedTorque controller(model, params);
+  SinusoidTrajectory trajectory;  // the demo's motion, centred at home, at reduced amplitude
+  trajectory.offset = model.home_pose;
+  trajectory.amplitude << 0.25, 0.125, 0.125, 0.15, 0.15, 0.15;
+  trajectory.frequency = Vec6::Constant(3.0);
+  trajectory.phase[1] = 1.5707963267948966;
+  TrialSpec spec;
+  spec.duration = 5.0;
+  spec.start_pose = trajectory.at(0.0).q;
+  spec.start_rate = trajectory.at(0.0).q_dot;
+  spec.metrics.duration = 5.0;
+  return run_trial(model, plant, sensor, controller, trajectory, spec);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int repeats = argc > 1 ? std::atoi(argv[1]) : 3;
+  const PlatformModel model =
+      load_platform_model(STEWARTLAB_SOURCE_DIR "/models/mathworks-stewart.toml");
+  const TrialResult reference =
+      run(model, spec(IntegratorKind::runge_kutta_merson, 0.0, 1e-10, 1e-12));
+  if (reference.status != RunStatus::ok) {
+    std::fprintf(stderr, "reference run failed: %s\n", reference.message.c_str());
+    return 1;
+  }
+  std::printf("reference: rk_merson adaptive, accuracy 1e-10, constraint tolerance 1e-12: "
+              "%.2f s\n\n", reference.wall_time);
+  const std::vector<Setting> settings = {
+      {"rk2, h = 1 ms, ctol 1e-8 (default)", IntegratorSpec{}},
+      {"rk3, h = 1 ms, ctol 1e-8", spec(IntegratorKind::runge_kutta_3, 1e-3, 1e-3, 1e-8)},
+      {"rk_merson, h = 1 ms, ctol 1e-8",
+       spec(IntegratorKind::runge_kutta_merson, 1e-3, 1e-3, 1e-8)},
+      {"rk_merson adaptive 1e-5", spec(IntegratorKind::runge_kutta_merson, 0.0, 1e-5, 1e-8)},
+      {"semi_explicit_euler2, h = 1 ms",
+       spec(IntegratorKind::semi_explicit_euler_2, 1e-3, 1e-3, 1e-8)},
+      {"verlet adaptive 1e-3", spec(IntegratorKind::verlet, 0.0, 1e-3, 1e-8)},
+  };
+  std::printf("%-38s %14s %16s %16s\n", "setting", "wall s / 5 s", "max |dp| m",
+              "max |dangle| rad");
+  for (const Setting& s : settings) {
+    std::vector<double> walls;
+    TrialResult result;
+    for (int r = 0; r < repeats; ++r) {
+      result = run(model, s.spec);
+      walls.push_back(result.wall_time);
+    }
+    std::sort(walls.begin(), walls.end());
+    double dp = 0.0, da = 0.0;
+    for (std::size_t k = 0; k < result.log.size() && k < reference.log.size(); ++k) {
+      const Vec6 d = result.log.q[k] - reference.log.q[k];
+      dp = std::max(dp, d.head<3>().norm());
+      da = std::max(da, d.tail<3>().cwiseAbs().maxCoeff());
+    }
+    std::printf("%-38s %14.3f %16.2e %16.2e%s\n", s.label, walls[walls.size() / 2], dp, da,
+                result.status == RunStatus::ok ? "" : "  (run failed)");
+  }
+  return 0;
+}

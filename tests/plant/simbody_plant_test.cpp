@@ -1,0 +1,114 @@
+// The Simbody plant in time: energy conservation and dissipation, agreement with the nominal
+// plate plant when the legs are massless, and one plant per thread.
+#include "stewartlab/plant/simbody_plant.hpp"
+
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "stewartlab/plant/plate_plant.hpp"
+#include "support/test_model.hpp"
+
+namespace stewartlab {
+namespace {
+
+using testing::default_model;
+
+IntegratorSpec tight() {
+  IntegratorSpec spec;
+  spec.kind = IntegratorKind::runge_kutta_merson;
+  spec.fixed_step = 0.0;
+  spec.accuracy = 1e-10;
+  spec.constraint_tolerance = 1e-12;
+  return spec;
+}
+
+// Thrown upwards and spinning slowly, so that it rises and falls back within the stroke in 1 s.
+Vec6 launch_rate() { return (Vec6() << 0.1, -0.05, 1.0, 0.1, -0.05, 0.1).finished(); }
+
+TEST(SimbodyPlant, EnergyIsConservedWithoutFrictionOrActuation) {
+  SimbodyPlant plant(default_model(), PlantConditions{}, tight());
+  plant.reset(default_model().home_pose, launch_rate());
+  const double E0 = plant.state().energy;
+  double drift = 0.0;
+  for (int k = 1; k <= 100; ++k) {
+    plant.advance_to(0.01 * k);
+    drift = std::max(drift, std::abs(plant.state().energy - E0));
+  }
+  std::cout << "energy drift over 1 s: " << drift << " J of " << E0 << " J\n";
+  EXPECT_LT(drift, 1e-6 * std::abs(E0));
+  // It moved: the test is not run at rest.
+  EXPECT_GT((plant.state().q - default_model().home_pose).norm(), 0.05);
+}
+
+TEST(SimbodyPlant, FrictionOnlyRemovesEnergy) {
+  PlantConditions c;
+  c.friction.coulomb = Vec6::Constant(1000.0);
+  c.friction.smoothing_velocity = 1e-3;
+  SimbodyPlant plant(default_model(), c, tight());
+  plant.reset(default_model().home_pose, launch_rate());
+  double previous = plant.state().energy;
+  const double E0 = previous;
+  for (int k = 1; k <= 100; ++k) {
+    plant.advance_to(0.01 * k);
+    EXPECT_LE(plant.state().energy, previous + 1e-9 * std::abs(E0)) << "t = " << 0.01 * k;
+    previous = plant.state().energy;
+  }
+  EXPECT_LT(previous, E0 - 100.0);  // and it did remove some
+}
+
+TEST(SimbodyPlant, MasslessLegsMatchTheNominalPlateModel) {
+  // Open loop under constant forces: the Simbody plate (legs massless) against integrating
+  // M0 q_ddot + C0 q_dot + G0 = J^T f with Dormand-Prince.
+  PlantConditions c;
+  c.leg_mass_scale = 0.0;
+  SimbodyPlant simbody(default_model(), c, tight());
+  PlatePlant nominal(default_model(), c);
+  const Vec6 q0 = default_model().home_pose;
+  const Vec6 rate = (Vec6() << 0.05, -0.02, 0.1, 0.05, 0.02, -0.05).finished();
+  Vec6 f;
+  f << 3300.0, 3000.0, 3200.0, 3100.0, 2950.0, 3250.0;
+  simbody.reset(q0, rate);
+  nominal.reset(q0, rate);
+  simbody.set_actuator_forces(f);
+  nominal.set_actuator_forces(f);
+  double worst = 0.0;
+  for (int k = 1; k <= 100; ++k) {
+    simbody.advance_to(0.01 * k);
+    nominal.advance_to(0.01 * k);
+    worst = std::max(worst, (simbody.state().q - nominal.state().q).cwiseAbs().maxCoeff());
+  }
+  std::cout << "max |q_simbody - q_nominal| over 1 s: " << worst << "\n";
+  EXPECT_LT(worst, 1e-8);
+  EXPECT_GT((simbody.state().q - q0).norm(), 0.05);
+}
+
+// A 0.3 s run with changing forces, returning the final pose.
+Vec6 short_run(const PlatformModel& model) {
+  PlantConditions c;
+  c.friction.coulomb = Vec6::Constant(1000.0);
+  c.friction.smoothing_velocity = 1e-3;
+  SimbodyPlant plant(model, c);
+  plant.reset(model.home_pose, Vec6::Zero());
+  for (int k = 0; k < 300; ++k) {
+    plant.set_actuator_forces(Vec6::Constant(4500.0 + 500.0 * std::sin(0.05 * k)));
+    plant.advance_to((k + 1) * 1e-3);
+  }
+  return plant.state().q;
+}
+
+TEST(SimbodyPlant, OnePlantPerThreadGivesTheSameNumbersAsOneAfterAnother) {
+  const Vec6 a = short_run(default_model());
+  const Vec6 b = short_run(default_model());
+  Vec6 ta, tb;
+  std::thread first([&] { ta = short_run(default_model()); });
+  std::thread second([&] { tb = short_run(default_model()); });
+  first.join();
+  second.join();
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(ta, a);
+  EXPECT_EQ(tb, a);
+}
+
+}  // namespace
+}  // namespace stewartlab
