@@ -9,6 +9,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(STEWARTLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(STEWARTLAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(STEWARTLAB_SIMBODY_NDEBUG
+  "The Simbody found was built with NDEBUG (a Release build from source, scripts/build-simbody.sh)"
+  OFF)
 
 # Debian's Simbody is built without NDEBUG and the layout of some of its classes depends on it:
 # code compiled with NDEBUG crashes in realizeTopology. CMake's Release and RelWithDebInfo add
@@ -18,16 +21,26 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_CXX_FLAGS_OPTIMIZED "-O2 -DEIGEN_NO_DEBUG" CACHE STRING "" FORCE)
 set(CMAKE_C_FLAGS_OPTIMIZED "-O2" CACHE STRING "" FORCE)
-foreach(flags IN ITEMS CMAKE_CXX_FLAGS CMAKE_CXX_FLAGS_${CMAKE_BUILD_TYPE})
-  string(TOUPPER "${flags}" flags)
-  if("${${flags}}" MATCHES "-DNDEBUG")
-    message(FATAL_ERROR
-      "${flags} defines NDEBUG, which breaks Debian's Simbody (built without it). "
-      "Use CMAKE_BUILD_TYPE=Optimized (the default) or Debug.")
-  endif()
-endforeach()
-
 find_package(Simbody REQUIRED CONFIG)
+# Code must agree with the Simbody library on NDEBUG. A Release Simbody built from source
+# (about 2x faster: the Debian build keeps its internal checks) needs NDEBUG defined here.
+if(STEWARTLAB_SIMBODY_NDEBUG)
+  if(Simbody_DIR MATCHES "^/usr/")
+    message(FATAL_ERROR "STEWARTLAB_SIMBODY_NDEBUG is ON but the Simbody found is the system's "
+      "(${Simbody_DIR}), which is built without NDEBUG")
+  endif()
+  add_compile_definitions(NDEBUG)
+else()
+  foreach(flags IN ITEMS CMAKE_CXX_FLAGS CMAKE_CXX_FLAGS_${CMAKE_BUILD_TYPE})
+    string(TOUPPER "${flags}" flags)
+    if("${${flags}}" MATCHES "-DNDEBUG")
+      message(FATAL_ERROR
+        "${flags} defines NDEBUG, which breaks a Simbody built without it (Debian's). "
+        "Use CMAKE_BUILD_TYPE=Optimized (the default) or Debug.")
+    endif()
+  endforeach()
+endif()
+message(STATUS "Simbody: ${Simbody_DIR} (NDEBUG: ${STEWARTLAB_SIMBODY_NDEBUG})")
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)

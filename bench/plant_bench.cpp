@@ -33,10 +33,11 @@ IntegratorSpec spec(IntegratorKind kind, double step, double accuracy, double ct
 TrialResult run(const PlatformModel& model, const IntegratorSpec& integrator) {
   PlantConditions conditions;
   conditions.friction.coulomb = Vec6::Constant(1000.0);
-  conditions.friction.smoothing_velocity = 1e-3;
+  conditions.friction.smoothing_velocity = 1e-2;
   SimbodyPlant plant(model, conditions, integrator);
   Sensor sensor(VelocityNoiseSpec{}, 1);
   ComputedTorqueParams params;
+  params.friction_hat.setZero();  // sign() compensation would make the loop discontinuous
   ComputedTorque controller(model, params);
   SinusoidTrajectory trajectory;  // the demo's motion, centred at home, at reduced amplitude
   trajectory.offset = model.home_pose;

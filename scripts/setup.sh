@@ -1,13 +1,17 @@
 #!/usr/bin/env bash
-# Installs what stewartlab needs from Debian 12 packages (only what is missing), then configures
-# and builds the optimised build in build/. Idempotent: a second run only rebuilds what changed.
-#   scripts/setup.sh            install + build
-#   BUILD_DIR=dir scripts/setup.sh
+# Installs what stewartlab needs from Debian 12 packages (only what is missing), builds Simbody
+# as a Release library from Debian's source package once (scripts/build-simbody.sh), then
+# configures and builds the optimised build in build/. Idempotent: a second run only rebuilds
+# what changed.
+#   scripts/setup.sh                         install + build
+#   BUILD_DIR=dir scripts/setup.sh           another build directory
+#   STEWARTLAB_SIMBODY=system scripts/setup.sh   use Debian's Simbody binaries (about 2x slower
+#                                            plant, no 7-13 minute Simbody build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config dpkg-dev liblapack-dev libblas-dev
   libsimbody-dev libeigen3-dev libboost-program-options-dev libhdf5-dev
   libgtest-dev libgmock-dev libbenchmark-dev libtomlplusplus-dev nlohmann-json3-dev
   python3-h5py python3-numpy python3-matplotlib
@@ -29,7 +33,19 @@ if ((${#missing[@]})); then
 fi
 
 build_dir=${BUILD_DIR:-build}
-# The Optimized build type is -O2 without NDEBUG: see CMakeLists.txt for why.
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Optimized >/dev/null
+case "${STEWARTLAB_SIMBODY:-release}" in
+  release)
+    prefix=${STEWARTLAB_SIMBODY_PREFIX:-/opt/stewartlab/simbody-3.7}
+    STEWARTLAB_SIMBODY_PREFIX=$prefix scripts/build-simbody.sh
+    simbody=(-DSimbody_DIR="$prefix/lib/cmake/simbody" -DSTEWARTLAB_SIMBODY_NDEBUG=ON) ;;
+  system)
+    simbody=(-DSimbody_DIR="$(dirname "$(dpkg -L libsimbody-dev | grep '/SimbodyConfig.cmake$')")"
+             -DSTEWARTLAB_SIMBODY_NDEBUG=OFF) ;;
+  *)
+    echo "setup: error: STEWARTLAB_SIMBODY must be 'release' or 'system'" >&2
+    exit 2 ;;
+esac
+# The Optimized build type is -O2 (NDEBUG only to match a Release Simbody): see CMakeLists.txt.
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Optimized "${simbody[@]}" >/dev/null
 cmake --build "$build_dir" -j"$(nproc)"
 echo "setup: built $build_dir/apps/stewartlab"

@@ -109,8 +109,9 @@ LegPart read_leg_part(TomlReader t, std::string_view com_key) {
 
 }  // namespace
 
-PlatformModel platform_model_from_toml(const toml::table& table, const std::string& source) {
-  TomlReader root(table, source);
+PlatformModel platform_model_from_toml(const toml::table& table, const std::string& source,
+                                       toml::table* resolved) {
+  TomlReader root(table, source, "", resolved);
   PlatformModel model;
   model.source = source;
   model.name = root.string("name");

@@ -11,7 +11,9 @@ namespace stewartlab {
 
 PlatformModel load_platform_model(const std::string& path);
 
-// From an already parsed table; `source` names it in messages.
-PlatformModel platform_model_from_toml(const toml::table& table, const std::string& source);
+// From an already parsed table; `source` names it in messages. With `resolved`, every value
+// read is also recorded there (see TomlReader).
+PlatformModel platform_model_from_toml(const toml::table& table, const std::string& source,
+                                       toml::table* resolved = nullptr);
 
 }  // namespace stewartlab

@@ -20,8 +20,22 @@ toml::table TomlReader::parse_file(const std::string& path) {
   }
 }
 
-TomlReader::TomlReader(const toml::table& table, std::string source, std::string path)
-    : table_(&table), source_(std::move(source)), path_(std::move(path)) {}
+TomlReader::TomlReader(const toml::table& table, std::string source, std::string path,
+                       toml::table* resolved)
+    : table_(&table), source_(std::move(source)), path_(std::move(path)), resolved_(resolved) {}
+
+template <class T>
+void TomlReader::record(std::string_view key, T&& value) {
+  if (resolved_) resolved_->insert_or_assign(key, std::forward<T>(value));
+}
+
+namespace {
+toml::array to_array(const std::vector<double>& values) {
+  toml::array array;
+  for (double v : values) array.push_back(v);
+  return array;
+}
+}  // namespace
 
 std::string TomlReader::key_path(std::string_view key) const {
   return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
@@ -77,8 +91,10 @@ const char* type_name(const toml::node& node) {
 
 double TomlReader::number(std::string_view key) {
   const toml::node& node = require(key);
-  if (auto v = as_number(node)) return *v;
-  fail(key, std::string("must be a number, got ") + type_name(node));
+  auto v = as_number(node);
+  if (!v) fail(key, std::string("must be a number, got ") + type_name(node));
+  record(key, *v);
+  return *v;
 }
 
 std::optional<double> TomlReader::optional_number(std::string_view key) {
@@ -87,7 +103,9 @@ std::optional<double> TomlReader::optional_number(std::string_view key) {
 }
 
 double TomlReader::number_or(std::string_view key, double fallback) {
-  return optional_number(key).value_or(fallback);
+  if (has(key)) return number(key);
+  record(key, fallback);
+  return fallback;
 }
 
 std::vector<double> TomlReader::numbers(std::string_view key, std::size_t count) {
@@ -106,6 +124,25 @@ std::vector<double> TomlReader::numbers(std::string_view key, std::size_t count)
     if (!v) fail(key, std::string("must hold numbers only, found ") + type_name(element));
     values.push_back(*v);
   }
+  record(key, to_array(values));
+  return values;
+}
+
+std::vector<double> TomlReader::numbers_or_scalar(std::string_view key, std::size_t count,
+                                                  const std::vector<double>& fallback) {
+  std::vector<double> values = fallback;
+  if (has(key)) {
+    const toml::node& node = require(key);
+    if (auto v = as_number(node)) {
+      values.assign(count, *v);
+    } else if (node.is_array()) {
+      return numbers(key, count);
+    } else {
+      fail(key, "must be a number or an array of " + std::to_string(count) + " numbers, got " +
+                    type_name(node));
+    }
+  }
+  record(key, to_array(values));
   return values;
 }
 
@@ -128,43 +165,73 @@ std::vector<std::vector<double>> TomlReader::number_rows(std::string_view key,
       values.push_back(*v);
     }
   }
+  if (resolved_) {
+    toml::array array;
+    for (const auto& row : rows) array.push_back(to_array(row));
+    record(key, std::move(array));
+  }
   return rows;
 }
 
 std::string TomlReader::string(std::string_view key) {
   const toml::node& node = require(key);
-  if (auto v = node.as_string()) return v->get();
-  fail(key, std::string("must be a string, got ") + type_name(node));
+  auto v = node.as_string();
+  if (!v) fail(key, std::string("must be a string, got ") + type_name(node));
+  record(key, v->get());
+  return v->get();
 }
 
 std::string TomlReader::string_or(std::string_view key, std::string fallback) {
-  return has(key) ? string(key) : fallback;
+  if (has(key)) return string(key);
+  record(key, fallback);
+  return fallback;
 }
 
 bool TomlReader::boolean_or(std::string_view key, bool fallback) {
-  if (!has(key)) return fallback;
-  const toml::node& node = require(key);
-  if (auto v = node.as_boolean()) return v->get();
-  fail(key, std::string("must be true or false, got ") + type_name(node));
+  bool value = fallback;
+  if (has(key)) {
+    const toml::node& node = require(key);
+    auto v = node.as_boolean();
+    if (!v) fail(key, std::string("must be true or false, got ") + type_name(node));
+    value = v->get();
+  }
+  record(key, value);
+  return value;
 }
 
 std::int64_t TomlReader::integer_or(std::string_view key, std::int64_t fallback) {
-  if (!has(key)) return fallback;
-  const toml::node& node = require(key);
-  if (auto v = node.as_integer()) return v->get();
-  fail(key, std::string("must be an integer, got ") + type_name(node));
+  std::int64_t value = fallback;
+  if (has(key)) {
+    const toml::node& node = require(key);
+    auto v = node.as_integer();
+    if (!v) fail(key, std::string("must be an integer, got ") + type_name(node));
+    value = v->get();
+  }
+  record(key, value);
+  return value;
 }
 
 TomlReader TomlReader::table(std::string_view key) {
   const toml::node& node = require(key);
   const toml::table* sub = node.as_table();
   if (!sub) fail(key, std::string("must be a table, got ") + type_name(node));
-  return TomlReader(*sub, source_, key_path(key));
+  toml::table* resolved_sub = nullptr;
+  if (resolved_) {
+    auto [it, inserted] = resolved_->insert(key, toml::table{});
+    resolved_sub = it->second.as_table();
+  }
+  return TomlReader(*sub, source_, key_path(key), resolved_sub);
 }
 
-std::optional<TomlReader> TomlReader::optional_table(std::string_view key) {
-  if (!has(key)) return std::nullopt;
-  return table(key);
+TomlReader TomlReader::section(std::string_view key) {
+  if (has(key)) return table(key);
+  static const toml::table empty;
+  toml::table* resolved_sub = nullptr;
+  if (resolved_) {
+    auto [it, inserted] = resolved_->insert(key, toml::table{});
+    resolved_sub = it->second.as_table();
+  }
+  return TomlReader(empty, source_, key_path(key), resolved_sub);
 }
 
 std::vector<std::string> TomlReader::keys() const {

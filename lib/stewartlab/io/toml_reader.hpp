@@ -2,7 +2,8 @@
 // Validated reading of TOML files (model and study files). A TomlReader wraps one table, knows
 // the file and key path it came from, and remembers which keys were read so that a misspelt or
 // unknown key is an error rather than silently ignored. Every error names file, line, key and
-// what is allowed.
+// what is allowed. Optionally it records every value it hands out, given or defaulted, into a
+// "resolved" table: the fully resolved configuration that results files keep.
 #include <optional>
 #include <string>
 #include <string_view>
@@ -17,7 +18,8 @@ class TomlReader {
   // Parses a whole file; a syntax error throws InputError with line and column.
   static toml::table parse_file(const std::string& path);
 
-  TomlReader(const toml::table& table, std::string source, std::string path = "");
+  TomlReader(const toml::table& table, std::string source, std::string path = "",
+             toml::table* resolved = nullptr);
 
   bool has(std::string_view key) const;
 
@@ -27,6 +29,9 @@ class TomlReader {
   double number_or(std::string_view key, double fallback);
   // An array of exactly `count` numbers.
   std::vector<double> numbers(std::string_view key, std::size_t count);
+  // `count` numbers given as an array or as one number for all; `fallback` when absent.
+  std::vector<double> numbers_or_scalar(std::string_view key, std::size_t count,
+                                        const std::vector<double>& fallback);
   // An array of `count` arrays of `inner` numbers each.
   std::vector<std::vector<double>> number_rows(std::string_view key, std::size_t count,
                                                std::size_t inner);
@@ -34,9 +39,10 @@ class TomlReader {
   std::string string_or(std::string_view key, std::string fallback);
   bool boolean_or(std::string_view key, bool fallback);
   std::int64_t integer_or(std::string_view key, std::int64_t fallback);
-  // A sub-table; `optional_table` gives nothing when absent.
+  // A sub-table (required), or `section`: the sub-table if present, else an empty one, so that
+  // every key of an optional section falls back to its default (and is recorded as such).
   TomlReader table(std::string_view key);
-  std::optional<TomlReader> optional_table(std::string_view key);
+  TomlReader section(std::string_view key);
   // Names of the keys of this table (for tables whose keys are names, e.g. controllers).
   std::vector<std::string> keys() const;
 
@@ -53,11 +59,14 @@ class TomlReader {
   const toml::node& require(std::string_view key);
   const toml::node* find(std::string_view key);
   std::string location(const toml::node* node) const;
+  template <class T>
+  void record(std::string_view key, T&& value);
 
   const toml::table* table_;
   std::string source_;
   std::string path_;
   std::vector<std::string> read_;
+  toml::table* resolved_;
 };
 
 }  // namespace stewartlab
