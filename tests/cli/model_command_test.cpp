@@ -2,6 +2,7 @@
 // message on stderr and exit code 2.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -21,7 +22,9 @@ struct Result {
 };
 
 Result run_cli(const std::string& args) {
-  const std::string err_path = ::testing::TempDir() + "stewartlab-cli-stderr.txt";
+  // One file per process: ctest runs the cases of this program in parallel.
+  const std::string err_path =
+      ::testing::TempDir() + "stewartlab-cli-stderr-" + std::to_string(getpid()) + ".txt";
   const std::string command = std::string(STEWARTLAB_CLI) + " " + args + " 2>" + err_path;
   Result r{};
   FILE* pipe = popen(command.c_str(), "r");
