@@ -2,11 +2,16 @@ add_executable(stewartlab-cli
   stewartlab/main.cpp
   stewartlab/cli_support.cpp
   stewartlab/model_command.cpp
+  stewartlab/simulate_command.cpp
+  stewartlab/study_command.cpp
+  stewartlab/study_output.cpp
 )
 set_target_properties(stewartlab-cli PROPERTIES OUTPUT_NAME stewartlab)
 target_compile_options(stewartlab-cli PRIVATE ${STEWARTLAB_WARNINGS})
 target_compile_definitions(stewartlab-cli PRIVATE
   STEWARTLAB_VERSION="${PROJECT_VERSION}"
-  STEWARTLAB_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/mathworks-stewart.toml")
+  STEWARTLAB_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/mathworks-stewart.toml"
+  STEWARTLAB_DEFAULT_STUDY="${PROJECT_SOURCE_DIR}/studies/paper.toml"
+  STEWARTLAB_PAPER_TABLE="${PROJECT_SOURCE_DIR}/data/paper-table1.csv")
 target_link_libraries(stewartlab-cli PRIVATE
   stewartlab::stewartlab Boost::program_options nlohmann_json::nlohmann_json)

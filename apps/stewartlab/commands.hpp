@@ -7,5 +7,7 @@
 namespace stewartlab::cli {
 
 int model_command(const std::vector<std::string>& args);
+int simulate_command(const std::vector<std::string>& args);
+int study_command(const std::vector<std::string>& args);
 
 }  // namespace stewartlab::cli

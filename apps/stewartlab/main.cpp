@@ -17,6 +17,10 @@ struct Subcommand {
 const Subcommand kSubcommands[] = {
     {"model", "inverse kinematics and the nominal terms M0, C0, G0, J at one state",
      stewartlab::cli::model_command},
+    {"simulate", "one closed-loop run of one control law, written to HDF5",
+     stewartlab::cli::simulate_command},
+    {"study", "a study (the paper's comparison, Monte Carlo robustness) on all cores, to HDF5",
+     stewartlab::cli::study_command},
 };
 
 void print_usage(std::ostream& out) {

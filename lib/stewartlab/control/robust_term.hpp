@@ -15,10 +15,11 @@ namespace stewartlab {
 enum class RobustSwitch { continuous, literal };
 
 // rho(e, e_dot) = rho0 + rho1 ||e|| + rho2 ||e_dot||: a bound on the uncertainty (Assumption 6).
+// The paper prints no rho; the defaults are the paper study's choice (studies/paper.toml).
 struct RhoFunction {
-  double rho0 = 0.0;  // N (task-space force units)
-  double rho1 = 0.0;  // per unit ||e||
-  double rho2 = 0.0;  // per unit ||e_dot||
+  double rho0 = 10000.0;  // N (task-space force units)
+  double rho1 = 50000.0;  // N per unit ||e||
+  double rho2 = 10000.0;  // N per unit ||e_dot||
 
   double operator()(const Vec6& e, const Vec6& e_dot) const {
     return rho0 + rho1 * e.norm() + rho2 * e_dot.norm();
@@ -27,7 +28,7 @@ struct RhoFunction {
 
 struct RobustTermParams {
   RhoFunction rho;
-  double k = 0.0;          // Assumption 5: ||dJ^T Je^-T|| <= k < 1
+  double k = 0.1;          // Assumption 5: ||dJ^T Je^-T|| <= k < 1 (not printed: a choice)
   double epsilon = 0.01;   // boundary layer
   RobustSwitch switching = RobustSwitch::continuous;
 

@@ -15,6 +15,7 @@ void MetricsAccumulator::add(double t, const Vec6& e, const Vec6& e_meas,
     squared_force_integral_ += 0.5 * dt * (force.cwiseAbs2() + previous_force_.cwiseAbs2());
     m_.chattering += (force - previous_force_).cwiseAbs();
   }
+  if (first_) m_.s_initial = s.norm();
   for (int i = 0; i < 6; ++i) {
     if (std::abs(e[i]) > spec_.settling_band[i]) last_unsettled_[i] = t;
   }

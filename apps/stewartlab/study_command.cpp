@@ -1,0 +1,63 @@
+// `stewartlab study STUDY.toml --out F.h5`: a study on this machine's cores.
+#include <iostream>
+
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "stewartlab/error.hpp"
+#include "study_output.hpp"
+
+namespace po = boost::program_options;
+
+namespace stewartlab::cli {
+
+int study_command(const std::vector<std::string>& args) {
+  return run_guarded("study", [&] {
+    po::options_description options("options");
+    options.add_options()
+        ("study", po::value<std::string>()->required(), "study file (TOML), e.g. studies/paper.toml")
+        ("out", po::value<std::string>()->required(), "results file to write (HDF5)")
+        ("model", po::value<std::string>(), "model file, replacing the study's 'model'")
+        ("trials", po::value<std::int64_t>(), "number of trials, replacing the study's")
+        ("seed", po::value<std::int64_t>(), "study seed, replacing the study's")
+        ("timeseries", po::value<std::int64_t>(),
+         "keep the signals of the first K trials (-1: all), replacing the study's")
+        ("threads", po::value<int>()->default_value(0), "worker threads (0: one per core)")
+        ("resume", "add the missing trials to an existing results file of the same study")
+        ("overwrite", "replace an existing results file");
+    po::positional_options_description positional;
+    positional.add("study", 1);
+    po::variables_map vm;
+    if (parse_options("study STUDY.toml --out F.h5 [options]",
+                      "Runs every controller of the study on each trial (an uncertainty "
+                      "realization) and writes the results file;\nprints a summary, and the ITSE "
+                      "table beside the paper's Table 1 when the study has its three laws.\n"
+                      "Ctrl-C stops after the running trials; --resume continues.",
+                      options, args, vm, &positional)) {
+      return kExitOk;
+    }
+    if (vm.count("resume") && vm.count("overwrite")) {
+      throw InputError("--resume and --overwrite exclude each other");
+    }
+    StudyOverrides overrides;
+    if (vm.count("model")) overrides.model = vm["model"].as<std::string>();
+    if (vm.count("trials")) overrides.trials = vm["trials"].as<std::int64_t>();
+    if (vm.count("seed")) overrides.seed = vm["seed"].as<std::int64_t>();
+    if (vm.count("timeseries")) overrides.timeseries = vm["timeseries"].as<std::int64_t>();
+    const int threads = vm["threads"].as<int>();
+    if (threads < 0) throw InputError("--threads must be >= 0");
+    const LoadedStudy study = load_study(vm["study"].as<std::string>(), overrides);
+
+    StudyOptions run;
+    run.out = vm["out"].as<std::string>();
+    run.threads = threads;
+    run.resume = vm.count("resume") > 0;
+    run.overwrite = vm.count("overwrite") > 0;
+    run.stop = &install_stop_handler();
+    const StudyReport report = run_study_with_progress(study, run);
+    print_summary(std::cout, study, report);
+    print_paper_comparison(std::cout, study, report, STEWARTLAB_PAPER_TABLE);
+    return finish_study(report, run.out);
+  });
+}
+
+}  // namespace stewartlab::cli

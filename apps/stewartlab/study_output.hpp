@@ -1,0 +1,30 @@
+#pragma once
+// Running a study from the command line and printing what it gives: progress on stderr, the
+// per-controller summary, and the ITSE table beside the paper's Table 1.
+#include <atomic>
+#include <string>
+
+#include "stewartlab/io/study_file.hpp"
+#include "stewartlab/study/study_runner.hpp"
+
+namespace stewartlab::cli {
+
+// Installs a SIGINT/SIGTERM handler that sets the returned flag (a second signal kills).
+const std::atomic<bool>& install_stop_handler();
+
+// Runs the study with progress lines on stderr; returns the report.
+StudyReport run_study_with_progress(const LoadedStudy& study, StudyOptions options);
+
+// Per controller: status counts, and the median over trials of ITSE, max final error and
+// peak force, with units.
+void print_summary(std::ostream& out, const LoadedStudy& study, const StudyReport& report);
+
+// The ITSE of trial 0 per axis beside data/paper-table1.csv, with the ratios between laws,
+// when the study has the paper's three laws; otherwise prints nothing.
+void print_paper_comparison(std::ostream& out, const LoadedStudy& study,
+                            const StudyReport& report, const std::string& table_path);
+
+// The exit code and closing message for a study that ended as `report` says.
+int finish_study(const StudyReport& report, const std::string& out_path);
+
+}  // namespace stewartlab::cli

@@ -1,0 +1,33 @@
+#pragma once
+// Loading a StudySpec from a study file (see studies/paper.toml, documented key by key). The
+// model file it names is loaded too (`model`, relative to the study file). Every problem is an
+// InputError naming file, key and rule; the fully resolved study and model (defaults filled in)
+// are kept as TOML text in StudySpec::resolved_config.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "stewartlab/model/platform_model.hpp"
+#include "stewartlab/study/study_spec.hpp"
+
+namespace stewartlab {
+
+struct LoadedStudy {
+  PlatformModel model;
+  StudySpec spec;
+};
+
+// Command-line values that replace the study file's (and are recorded as such in the resolved
+// configuration).
+struct StudyOverrides {
+  std::string model;                  // --model: replaces the `model` key
+  std::optional<std::int64_t> trials;  // --trials
+  std::optional<std::int64_t> seed;    // --seed
+  std::optional<std::int64_t> timeseries;  // --timeseries
+  std::optional<double> duration;     // --duration: replaces run.duration
+  std::vector<std::string> controllers;  // --controller: keep only these (in this order)
+};
+
+LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides = {});
+
+}  // namespace stewartlab

@@ -1,0 +1,59 @@
+#pragma once
+// Runs a study on one machine: trials spread over threads (each worker builds its own plants,
+// so no Simbody System is shared), results written to the HDF5 file in trial order as they
+// finish, so that the file holds the same numbers whatever the thread count, and a stop or a
+// kill never loses a finished trial.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "stewartlab/io/study_file.hpp"
+#include "stewartlab/sim/theorem1.hpp"
+#include "stewartlab/sim/trial.hpp"
+
+namespace stewartlab {
+
+// Everything one trial produced: every controller on the same realization.
+struct TrialOutcome {
+  std::int64_t id = 0;
+  std::uint64_t seed = 0;
+  TrialParams params;
+  std::vector<TrialResult> runs;    // one per controller, in the study's order
+  std::vector<TheoryBounds> bounds;  // likewise
+  bool keep_timeseries = false;
+};
+
+// Property 1 bounds used for the theory columns, computed once per study.
+struct StudyContext {
+  double m_low = 0.0;
+  double m_high = 0.0;
+};
+
+StudyContext study_context(const PlatformModel& model);
+
+// Runs trial `id` of the study.
+TrialOutcome run_study_trial(const LoadedStudy& study, const StudyContext& context,
+                             std::int64_t id);
+
+struct StudyOptions {
+  std::string out;
+  int threads = 0;  // 0: one per core
+  bool resume = false;
+  bool overwrite = false;
+  const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to stop after running trials
+  // Called in trial order after each trial is written (for progress output).
+  std::function<void(const TrialOutcome&, int done, int total)> on_trial;
+};
+
+struct StudyReport {
+  int trials_total = 0;
+  int trials_in_file = 0;
+  bool interrupted = false;
+  std::vector<TrialOutcome> outcomes;  // the trials run now, in id order
+};
+
+StudyReport run_study(const LoadedStudy& study, const StudyOptions& options);
+
+}  // namespace stewartlab
