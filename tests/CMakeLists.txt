@@ -32,3 +32,34 @@ stewartlab_test(plant_test
   plant/sensor_test.cpp
   plant/closed_chain_test.cpp
   plant/simbody_plant_test.cpp)
+stewartlab_test(sim_test sim/metrics_test.cpp sim/theorem1_test.cpp)
+stewartlab_test(study_test
+  study/study_file_test.cpp
+  study/trial_sampler_test.cpp
+  study/paper_study_test.cpp)
+
+# Python tests of the results files, with an interpreter that has h5py and NumPy (Debian's
+# python3-h5py lives in /usr/bin/python3, which a pyenv python3 earlier in PATH lacks).
+set(STEWARTLAB_PYTHON "" CACHE FILEPATH "Python interpreter with h5py and numpy")
+if(NOT STEWARTLAB_PYTHON)
+  foreach(candidate /usr/bin/python3 python3)
+    execute_process(COMMAND ${candidate} -c "import h5py, numpy" RESULT_VARIABLE missing
+      OUTPUT_QUIET ERROR_QUIET)
+    if(missing EQUAL 0)
+      set(STEWARTLAB_PYTHON ${candidate} CACHE FILEPATH "" FORCE)
+      break()
+    endif()
+  endforeach()
+endif()
+if(STEWARTLAB_PYTHON)
+  add_test(NAME python.results_file
+    COMMAND ${STEWARTLAB_PYTHON} -m unittest -v test_results_file
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.results_file PROPERTIES ENVIRONMENT
+    "STEWARTLAB_CLI=$<TARGET_FILE:stewartlab-cli>;STEWARTLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    TIMEOUT 900)
+else()
+  # Fails loudly rather than skipping: the results-file contract would go untested.
+  add_test(NAME python.results_file COMMAND sh -c
+    "echo 'no Python interpreter with h5py and numpy (install python3-h5py python3-numpy)' >&2; exit 1")
+endif()

@@ -295,7 +295,10 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
   }
   {
     TomlReader controllers = root.table("controllers");
-    for (const std::string& name : controllers.keys()) {
+    // The file's tables come sorted by name; --controller gives its own order.
+    const std::vector<std::string> names =
+        overrides.controllers.empty() ? controllers.keys() : overrides.controllers;
+    for (const std::string& name : names) {
       TomlReader c = controllers.table(name);
       const std::string law = c.string_or("law", name);
       ControllerSpec controller{name, read_law(c, law, model)};

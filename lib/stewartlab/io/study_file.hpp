@@ -25,7 +25,7 @@ struct StudyOverrides {
   std::optional<std::int64_t> seed;    // --seed
   std::optional<std::int64_t> timeseries;  // --timeseries
   std::optional<double> duration;     // --duration: replaces run.duration
-  std::vector<std::string> controllers;  // --controller: keep only these (in this order)
+  std::vector<std::string> controllers;  // --controller: keep only these, in this order
 };
 
 LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides = {});

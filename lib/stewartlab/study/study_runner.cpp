@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <condition_variable>
-#include <map>
 #include <mutex>
 #include <set>
 #include <thread>
+#include <tuple>
 
 #include "stewartlab/io/results_file.hpp"
 #include "stewartlab/nominal/inertia_bounds.hpp"
@@ -30,28 +30,40 @@ std::unique_ptr<Plant> make_plant(const PlatformModel& model, const StudySpec& s
 
 }  // namespace
 
-TrialOutcome run_study_trial(const LoadedStudy& study, const StudyContext& context,
-                             std::int64_t id) {
-  const StudySpec& spec = study.spec;
+TrialOutcome prepare_trial(const StudySpec& spec, std::int64_t id) {
   TrialOutcome out;
   out.id = id;
   out.seed = trial_seed(spec.seed, id);
   out.params = sample_trial(spec.uncertainty, out.seed);
   out.keep_timeseries = spec.timeseries < 0 || id < spec.timeseries;
-  const PlantConditions conditions = trial_conditions(spec, out.params);
-  const VelocityNoiseSpec noise = trial_noise(spec, out.params);
-  TrialSpec trial = spec.trial;
-  trial.log_every = out.keep_timeseries ? spec.trial.log_every : 0;
-  if (conditions.disturbance.magnitude.any() && conditions.disturbance.end > conditions.disturbance.start) {
-    trial.metrics.disturbance_start = conditions.disturbance.start;
-  }
-  for (const ControllerSpec& c : spec.controllers) {
-    auto plant = make_plant(study.model, spec, conditions);
-    Sensor sensor(noise, out.seed);  // the same noise for every controller
-    auto controller = make_controller(study.model, c);
-    out.runs.push_back(run_trial(study.model, *plant, sensor, *controller, *spec.trajectory, trial));
-    out.bounds.push_back(
-        theory_bounds(c.params, context.m_low, context.m_high, out.runs.back().metrics.s_initial));
+  out.runs.resize(spec.controllers.size());
+  out.bounds.resize(spec.controllers.size());
+  return out;
+}
+
+std::pair<TrialResult, TheoryBounds> run_controller(const LoadedStudy& study,
+                                                    const StudyContext& context,
+                                                    const TrialOutcome& trial, std::size_t c) {
+  const StudySpec& spec = study.spec;
+  const PlantConditions conditions = trial_conditions(spec, trial.params);
+  TrialSpec run = spec.trial;
+  run.log_every = trial.keep_timeseries ? spec.trial.log_every : 0;
+  const ForcePulse& pulse = conditions.disturbance;
+  if (pulse.magnitude.any() && pulse.end > pulse.start) run.metrics.disturbance_start = pulse.start;
+  auto plant = make_plant(study.model, spec, conditions);
+  Sensor sensor(trial_noise(spec, trial.params), trial.seed);  // the same for every controller
+  auto controller = make_controller(study.model, spec.controllers[c]);
+  TrialResult result = run_trial(study.model, *plant, sensor, *controller, *spec.trajectory, run);
+  const TheoryBounds bounds = theory_bounds(spec.controllers[c].params, context.m_low,
+                                            context.m_high, result.metrics.s_initial);
+  return {std::move(result), bounds};
+}
+
+TrialOutcome run_study_trial(const LoadedStudy& study, const StudyContext& context,
+                             std::int64_t id) {
+  TrialOutcome out = prepare_trial(study.spec, id);
+  for (std::size_t c = 0; c < out.runs.size(); ++c) {
+    std::tie(out.runs[c], out.bounds[c]) = run_controller(study, context, out, c);
   }
   return out;
 }
@@ -78,78 +90,87 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
   report.trials_in_file = static_cast<int>(done.size());
 
   const StudyContext context = study_context(study.model);
-  const int threads = std::max(1, std::min<int>(
-      options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency()),
-      static_cast<int>(todo.size())));
+  // The work: every (trial, controller) run; a trial is written once all its runs are done, in
+  // trial order.
+  const std::size_t controllers = spec.controllers.size();
+  const std::size_t runs_total = todo.size() * controllers;
+  const int threads = static_cast<int>(std::max<std::size_t>(1, std::min<std::size_t>(
+      options.threads > 0 ? options.threads : std::thread::hardware_concurrency(), runs_total)));
 
-  // Workers take trials in order; the writer (this thread) writes them in order.
   std::mutex mutex;
   std::condition_variable finished;
-  std::map<std::size_t, TrialOutcome> ready;  // by position in todo
-  std::size_t next_to_start = 0;
+  std::vector<TrialOutcome> trials;  // by position in todo
+  std::vector<std::size_t> runs_done(todo.size(), 0);
+  for (std::int64_t id : todo) trials.push_back(prepare_trial(spec, id));
+  std::size_t next_run = 0;
   std::string failure;
   auto stopping = [&] { return options.stop && options.stop->load(); };
   auto worker = [&] {
     while (true) {
-      std::size_t index;
+      std::size_t run;
       {
         std::lock_guard<std::mutex> lock(mutex);
-        if (next_to_start >= todo.size() || stopping() || !failure.empty()) return;
-        index = next_to_start++;
+        // A stop lets the started trials finish, so that none is lost.
+        const bool trial_started = next_run % controllers != 0;
+        if (next_run >= runs_total || !failure.empty() || (stopping() && !trial_started)) return;
+        run = next_run++;
       }
-      TrialOutcome outcome;
+      const std::size_t index = run / controllers, c = run % controllers;
       try {
-        outcome = run_study_trial(study, context, todo[index]);
+        auto [result, bounds] = run_controller(study, context, trials[index], c);
+        std::lock_guard<std::mutex> lock(mutex);
+        trials[index].runs[c] = std::move(result);
+        trials[index].bounds[c] = bounds;
+        ++runs_done[index];
       } catch (const std::exception& err) {
         std::lock_guard<std::mutex> lock(mutex);
-        failure = "trial " + std::to_string(todo[index]) + ": " + err.what();
-        finished.notify_all();
-        return;
+        failure = "trial " + std::to_string(todo[index]) + ", controller " +
+                  spec.controllers[c].name + ": " + err.what();
       }
-      std::lock_guard<std::mutex> lock(mutex);
-      ready.emplace(index, std::move(outcome));
       finished.notify_all();
     }
   };
   std::vector<std::thread> pool;
   for (int k = 0; k < threads; ++k) pool.emplace_back(worker);
 
-  std::size_t next_to_write = 0;
-  std::string write_failure;
-  while (next_to_write < todo.size()) {
-    TrialOutcome outcome;
+  for (std::size_t index = 0; index < todo.size(); ++index) {
     {
       std::unique_lock<std::mutex> lock(mutex);
       finished.wait(lock, [&] {
-        return ready.count(next_to_write) || !failure.empty() ||
-               (stopping() && next_to_write >= next_to_start);
+        const bool started = index * controllers < next_run;
+        return runs_done[index] == controllers || !failure.empty() ||
+               (stopping() && !started);
       });
-      if (!ready.count(next_to_write)) break;  // stopped or failed, nothing more in order
-      outcome = std::move(ready.at(next_to_write));
-      ready.erase(next_to_write);
+      if (runs_done[index] != controllers) break;  // stopped or failed before this trial
     }
+    TrialOutcome& outcome = trials[index];
     TrialRecord record;
     record.id = outcome.id;
     record.seed = outcome.seed;
     record.params = outcome.params;
     record.keep_timeseries = outcome.keep_timeseries;
-    for (std::size_t c = 0; c < outcome.runs.size(); ++c) {
+    for (std::size_t c = 0; c < controllers; ++c) {
       record.runs.push_back({&outcome.runs[c], outcome.bounds[c]});
     }
     try {
       file.append(record);
     } catch (const std::exception& err) {
-      write_failure = err.what();
       std::lock_guard<std::mutex> lock(mutex);
-      failure = write_failure;
+      failure = err.what();
       break;
     }
-    ++next_to_write;
     ++report.trials_in_file;
     if (options.on_trial) options.on_trial(outcome, report.trials_in_file, report.trials_total);
     // Signals are in the file now; keep only the metrics in memory.
     for (auto& run : outcome.runs) run.log = SignalLog{};
     report.outcomes.push_back(std::move(outcome));
+  }
+  {
+    // Workers must not start new runs once the writer has given up.
+    std::lock_guard<std::mutex> lock(mutex);
+    if (failure.empty() && report.trials_in_file < static_cast<int>(done.size() + todo.size())) {
+      next_run = runs_total;
+    }
   }
   for (auto& t : pool) t.join();
   if (!failure.empty()) throw std::runtime_error(failure);

@@ -1,5 +1,6 @@
 #pragma once
-// Runs a study on one machine: trials spread over threads (each worker builds its own plants,
+// Runs a study on one machine: runs (a trial's controllers) spread over threads (each run builds
+// its own plant,
 // so no Simbody System is shared), results written to the HDF5 file in trial order as they
 // finish, so that the file holds the same numbers whatever the thread count, and a stop or a
 // kill never loses a finished trial.
@@ -33,7 +34,15 @@ struct StudyContext {
 
 StudyContext study_context(const PlatformModel& model);
 
-// Runs trial `id` of the study.
+// Trial `id`'s realization: its seed, parameters and whether its signals are kept (no runs).
+TrialOutcome prepare_trial(const StudySpec& spec, std::int64_t id);
+
+// Runs controller `c` of the study on the prepared trial; returns its result and bounds.
+std::pair<TrialResult, TheoryBounds> run_controller(const LoadedStudy& study,
+                                                    const StudyContext& context,
+                                                    const TrialOutcome& trial, std::size_t c);
+
+// Runs trial `id` of the study: every controller on the same realization.
 TrialOutcome run_study_trial(const LoadedStudy& study, const StudyContext& context,
                              std::int64_t id);
 

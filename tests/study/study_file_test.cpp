@@ -1,0 +1,129 @@
+// Study files: the paper study loads with the paper's values, the resolved configuration holds
+// the defaults, and bad files give errors naming the key.
+#include "stewartlab/io/study_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "stewartlab/error.hpp"
+
+namespace stewartlab {
+namespace {
+
+const std::string kPaper = STEWARTLAB_SOURCE_DIR "/studies/paper.toml";
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(StudyFile, PaperStudyHasThePapersSetUp) {
+  const LoadedStudy s = load_study(kPaper);
+  EXPECT_EQ(s.spec.name, "paper");
+  EXPECT_DOUBLE_EQ(s.spec.trial.duration, 5.0);
+  EXPECT_DOUBLE_EQ(s.spec.conditions.friction.coulomb[3], 1000.0);
+  EXPECT_DOUBLE_EQ(s.spec.conditions.disturbance.magnitude[0], 15000.0);
+  EXPECT_DOUBLE_EQ(s.spec.conditions.disturbance.start, 2.0);
+  EXPECT_DOUBLE_EQ(s.spec.conditions.disturbance.end, 2.1);
+  bool found = false;
+  for (const auto& c : s.spec.controllers) {
+    if (const auto* p = std::get_if<TsmcPrototypeParams>(&c.params)) {
+      found = true;
+      EXPECT_DOUBLE_EQ(p->alpha, 0.6);
+      EXPECT_DOUBLE_EQ(p->beta, 0.6);
+      EXPECT_DOUBLE_EQ(p->K1[0], 5000.0);
+      EXPECT_DOUBLE_EQ(p->K2[5], 5000.0);
+      EXPECT_DOUBLE_EQ(p->robust.epsilon, 0.01);
+      EXPECT_DOUBLE_EQ(p->friction_hat[2], 900.0);
+    }
+    if (const auto* p = std::get_if<RobustNonlinearParams>(&c.params)) {
+      EXPECT_DOUBLE_EQ(p->K[0], 10000.0);
+    }
+  }
+  EXPECT_TRUE(found);
+  // The resolved configuration carries values the file left to defaults.
+  EXPECT_NE(s.spec.resolved_config.find("constraint_tolerance"), std::string::npos);
+  EXPECT_NE(s.spec.resolved_config.find("[platform_model"), std::string::npos);
+}
+
+TEST(StudyFile, OverridesReplaceTheFilesValues) {
+  StudyOverrides o;
+  o.trials = 3;
+  o.seed = 99;
+  o.duration = 1.5;
+  o.controllers = {"ctsmc"};
+  const LoadedStudy s = load_study(kPaper, o);
+  EXPECT_EQ(s.spec.trials, 3);
+  EXPECT_EQ(s.spec.seed, 99u);
+  EXPECT_DOUBLE_EQ(s.spec.trial.duration, 1.5);
+  ASSERT_EQ(s.spec.controllers.size(), 1u);
+  EXPECT_STREQ(s.spec.controllers[0].law(), "ctsmc");
+}
+
+struct BadStudy {
+  const char* name;
+  const char* from;
+  const char* to;
+  const char* message;
+};
+
+void PrintTo(const BadStudy& c, std::ostream* os) { *os << c.name; }
+
+class BadStudyFile : public ::testing::TestWithParam<BadStudy> {};
+
+TEST_P(BadStudyFile, ErrorNamesTheKey) {
+  std::string text = read(kPaper);
+  const auto at = text.find(GetParam().from);
+  ASSERT_NE(at, std::string::npos) << GetParam().from;
+  text.replace(at, std::string(GetParam().from).size(), GetParam().to);
+  // Written beside the original, so that its relative model path still resolves.
+  const std::string path = STEWARTLAB_SOURCE_DIR "/studies/.test-" +
+                           std::string(GetParam().name) + "-" + std::to_string(getpid()) + ".toml";
+  std::ofstream(path) << text;
+  std::string message;
+  try {
+    load_study(path);
+  } catch (const InputError& err) {
+    message = err.what();
+  }
+  std::filesystem::remove(path);
+  ASSERT_FALSE(message.empty()) << "loaded without error";
+  EXPECT_NE(message.find(GetParam().message), std::string::npos) << message;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    StudyFile, BadStudyFile,
+    ::testing::Values(
+        BadStudy{"UnknownKey", "duration = 5.0", "duration = 5.0\ndurration = 5.0",
+                 "unknown key 'run.durration'"},
+        BadStudy{"WrongType", "duration = 5.0", "duration = \"long\"",
+                 "'run.duration': must be a number"},
+        BadStudy{"NegativeDuration", "duration = 5.0", "duration = -1.0",
+                 "'run.duration': must be a positive number"},
+        BadStudy{"AlphaOutOfRange", "alpha = 0.6", "alpha = 1.2",
+                 "[controllers.tsmc_prototype]: parameter 'alpha' = 1.2 must be in (0, 1)"},
+        BadStudy{"KOutOfRange", "k = 0.1", "k = 1.0", "parameter 'k' = 1 must be in [0, 1)"},
+        BadStudy{"NegativeGain", "k_gain = 10000.0", "k_gain = -5.0",
+                 "parameter 'k_gain[1]' = -5 must be > 0"},
+        BadStudy{"UnknownLaw", "[controllers.ctsmc]", "[controllers.ctsmc]\nlaw = \"magic\"",
+                 "unknown control law \"magic\""},
+        BadStudy{"LogRate", "log_rate = 1000.0", "log_rate = 300.0",
+                 "'run.log_rate': must divide control_rate"},
+        BadStudy{"Integrator", "integrator = \"rk2\"", "integrator = \"rk9\"",
+                 "'plant.integrator': unknown integrator 'rk9'"},
+        BadStudy{"Switching", "k = 0.1\nfriction_hat", "k = 0.1\nswitching = \"sometimes\"\nfriction_hat",
+                 "'controllers.tsmc_prototype.switching'"},
+        BadStudy{"MissingModel", "model = \"../models/mathworks-stewart.toml\"",
+                 "model = \"../models/none.toml\"", "none.toml"},
+        BadStudy{"TrajectoryType", "type = \"sinusoid\"", "type = \"spiral\"",
+                 "'trajectory.type'"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace stewartlab
