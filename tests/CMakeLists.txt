@@ -32,7 +32,11 @@ stewartlab_test(plant_test
   plant/sensor_test.cpp
   plant/closed_chain_test.cpp
   plant/simbody_plant_test.cpp)
-stewartlab_test(sim_test sim/metrics_test.cpp sim/theorem1_test.cpp)
+stewartlab_test(sim_test
+  sim/metrics_test.cpp
+  sim/theorem1_test.cpp
+  sim/trajectory_test.cpp
+  sim/trial_test.cpp)
 stewartlab_test(study_test
   study/study_file_test.cpp
   study/trial_sampler_test.cpp

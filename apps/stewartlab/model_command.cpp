@@ -8,6 +8,7 @@
 #include "stewartlab/geometry/workspace.hpp"
 #include "stewartlab/io/model_file.hpp"
 #include "stewartlab/nominal/nominal_terms.hpp"
+#include "stewartlab/plant/simbody_plant.hpp"
 
 namespace po = boost::program_options;
 
@@ -21,6 +22,9 @@ struct ModelReport {
   NominalTerms terms;
   Vec6 leg_rates;
   double condition;
+  bool statics;      // whether the full plant's statics were asked for
+  Vec6 static_forces;  // N, holding the full plant at rest (legs included)
+  Mat6 task_inertia;   // the closed chain's inertia in task coordinates
 };
 
 nlohmann::json report_json(const ModelReport& r) {
@@ -41,12 +45,16 @@ nlohmann::json report_json(const ModelReport& r) {
   out["M0"] = matrix_json(r.terms.M0);
   out["C0"] = matrix_json(r.terms.C0);
   out["G0"] = vector_json(r.terms.G0);
+  out["task_inertia"] = matrix_json(r.task_inertia);
+  if (r.statics) out["static_forces"] = vector_json(r.static_forces);
   out["units"] = {{"pose", "m (X,Y,Z), rad (alpha,beta,gamma: R = Rx Ry Rz)"},
                   {"rate", "m/s, rad/s (Euler-angle rates)"},
                   {"leg_lengths", "m"},
                   {"leg_rates", "m/s"},
                   {"M0", "kg, kg m^2 blocks"},
-                  {"G0", "N, N m"}};
+                  {"G0", "N, N m"},
+                  {"task_inertia", "kg, kg m^2 blocks (plate and legs, Simbody closed chain)"},
+                  {"static_forces", "N per leg, positive extends"}};
   return out;
 }
 
@@ -75,6 +83,12 @@ void print_table(std::ostream& out, const ModelReport& r) {
   print_matrix(out, "M0 (kg, kg m^2):", r.terms.M0);
   print_matrix(out, "C0:", r.terms.C0);
   print_matrix(out, "G0 (N, N m):", r.terms.G0.transpose());
+  print_matrix(out, "task inertia of the closed chain, legs included (kg, kg m^2):",
+               r.task_inertia);
+  if (r.statics) {
+    out << "\nstatic forces holding the full plant at rest (N, legs 1..6):\n  "
+        << r.static_forces.transpose() << "\n";
+  }
 }
 
 }  // namespace
@@ -89,6 +103,8 @@ int model_command(const std::vector<std::string>& args) {
          "task pose x,y,z,alpha,beta,gamma (m, rad; plate mass centre, X-Y-Z Euler angles)")
         ("rate", po::value<std::string>()->default_value("0,0,0,0,0,0"),
          "task rates (m/s, rad/s; Euler-angle rates)")
+        ("statics", "also the actuator forces holding the full plant (legs included) at rest "
+                    "at the pose under gravity")
         ("json", "print one JSON object instead of the table");
     po::variables_map vm;
     if (parse_options("model --pose x,y,z,alpha,beta,gamma [options]",
@@ -100,13 +116,16 @@ int model_command(const std::vector<std::string>& args) {
     ModelReport r{load_platform_model(vm["model"].as<std::string>()),
                   parse_vec6("pose", vm["pose"].as<std::string>()),
                   parse_vec6("rate", vm["rate"].as<std::string>()),
-                  {}, {}, {}, 0.0};
+                  {}, {}, {}, 0.0, vm.count("statics") > 0, Vec6::Zero(), Mat6::Zero()};
     nominal_terms(r.model, r.q, r.q_dot, r.terms, r.kin);
     if (auto violation = workspace_violation(r.model, r.kin)) {
       throw KinematicsError("--pose: " + *violation);
     }
     r.leg_rates = r.terms.J * r.q_dot;
     r.condition = condition_number(r.terms.J);
+    const SimbodyPlant plant(r.model, PlantConditions{});
+    r.task_inertia = plant.task_inertia(r.q);
+    if (r.statics) r.static_forces = plant.static_forces(r.q);
     if (vm.count("json")) {
       std::cout << report_json(r).dump(2) << "\n";
     } else {

@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include <Eigen/LU>
+
 #include "stewartlab/nominal/nominal_terms.hpp"
 #include "support/test_model.hpp"
 
@@ -69,6 +71,28 @@ TEST(ModelCommand, JsonHasTheContractFieldsAndValues) {
     }
     EXPECT_NEAR(j["leg_lengths"][i].get<double>(), (q.head<3>() + R * a - b).norm(), 1e-12);
   }
+}
+
+TEST(ModelCommand, StaticsAndTaskInertiaOfTheFullPlant) {
+  const Result r = run_cli("model --pose 0.1,0,2.1,0,0.05,0 --statics --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["static_forces"].size(), 6u);
+  ASSERT_EQ(j["task_inertia"].size(), 6u);
+  // The legs add weight and inertia to the plate's: each static force exceeds the plate-only
+  // J^-T G0 (the legs push up too), and the Z inertia exceeds the plate's mass.
+  Mat6 J;
+  Vec6 G0;
+  for (int i = 0; i < 6; ++i) {
+    G0[i] = j["G0"][i].get<double>();
+    for (int k = 0; k < 6; ++k) J(i, k) = j["J"][i][k].get<double>();
+  }
+  const Vec6 plate_only = J.transpose().partialPivLu().solve(G0);
+  for (int i = 0; i < 6; ++i) EXPECT_GT(j["static_forces"][i].get<double>(), plate_only[i]);
+  EXPECT_GT(j["task_inertia"][2][2].get<double>(), j["M0"][2][2].get<double>());
+  // Without --statics the field is absent (it costs a Simbody solve).
+  const Result plain = run_cli("model --pose 0,0,2,0,0,0 --json");
+  EXPECT_FALSE(nlohmann::json::parse(plain.out).contains("static_forces"));
 }
 
 TEST(ModelCommand, TableWithoutJson) {

@@ -1,0 +1,90 @@
+// The trial runner ends a run that goes wrong with a status and the metrics so far, never with a
+// crash: a plate left without forces falls out of the stroke; a controller giving NaN forces is
+// caught; a too-tight constraint bound is reported as divergence.
+#include "stewartlab/sim/trial.hpp"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "stewartlab/plant/plate_plant.hpp"
+#include "stewartlab/plant/simbody_plant.hpp"
+#include "support/test_model.hpp"
+
+namespace stewartlab {
+namespace {
+
+using testing::default_model;
+
+struct ConstantForce final : Controller {
+  Vec6 force;
+  explicit ConstantForce(const Vec6& f) : force(f) {}
+  ControlOutput compute(const Measurement&, const Reference&, double) override {
+    return {force, Vec6::Zero()};
+  }
+};
+
+TrialSpec two_seconds() {
+  TrialSpec spec;
+  spec.duration = 2.0;
+  spec.metrics.duration = 2.0;
+  spec.start_pose = default_model().home_pose;
+  return spec;
+}
+
+SinusoidTrajectory at_home() {
+  SinusoidTrajectory t;
+  t.offset = default_model().home_pose;
+  return t;
+}
+
+TEST(Trial, FallingPlateEndsAtTheStrokeLimitWithMetricsSoFar) {
+  PlatePlant plant(default_model(), PlantConditions{});
+  Sensor sensor(VelocityNoiseSpec{}, 1);
+  ConstantForce none(Vec6::Zero());
+  const TrialResult r = run_trial(default_model(), plant, sensor, none, at_home(), two_seconds());
+  EXPECT_EQ(r.status, RunStatus::stroke_limit);
+  EXPECT_NE(r.message.find("outside the stroke"), std::string::npos) << r.message;
+  // Free fall: z = 2 - g t^2 / 2 reaches the base plane at 0.64 s; a leg leaves its stroke around
+  // then (the legs' horizontal reach, 2.44 m, is close to the shortest stroke, 2.37 m).
+  EXPECT_GT(r.metrics.duration, 0.4);
+  EXPECT_LT(r.metrics.duration, 2.0);
+  EXPECT_GT(r.metrics.itse[2], 0.0);
+  EXPECT_EQ(r.log.size(), r.log.t.size());
+  EXPECT_NEAR(r.log.t.back(), r.metrics.duration, 1e-12);
+}
+
+TEST(Trial, NonFiniteForceIsReportedAsDivergence) {
+  PlatePlant plant(default_model(), PlantConditions{});
+  Sensor sensor(VelocityNoiseSpec{}, 1);
+  ConstantForce nan(Vec6::Constant(std::numeric_limits<double>::quiet_NaN()));
+  const TrialResult r = run_trial(default_model(), plant, sensor, nan, at_home(), two_seconds());
+  EXPECT_EQ(r.status, RunStatus::diverged);
+  EXPECT_NE(r.message.find("not finite"), std::string::npos) << r.message;
+}
+
+TEST(Trial, ConstraintErrorAboveItsBoundIsReportedAsDivergence) {
+  SimbodyPlant plant(default_model(), PlantConditions{});
+  Sensor sensor(VelocityNoiseSpec{}, 1);
+  ConstantForce hold(Vec6::Constant(4078.79));
+  TrialSpec spec = two_seconds();
+  spec.limits.max_constraint_error = 1e-300;  // any error at all
+  spec.start_rate[0] = 0.3;
+  const TrialResult r = run_trial(default_model(), plant, sensor, hold, at_home(), spec);
+  EXPECT_EQ(r.status, RunStatus::diverged);
+  EXPECT_NE(r.message.find("constraint error"), std::string::npos) << r.message;
+}
+
+TEST(Trial, StartOutsideTheWorkspaceIsAnErrorStatus) {
+  PlatePlant plant(default_model(), PlantConditions{});
+  Sensor sensor(VelocityNoiseSpec{}, 1);
+  ConstantForce none(Vec6::Zero());
+  TrialSpec spec = two_seconds();
+  spec.start_pose[2] = 5.0;
+  const TrialResult r = run_trial(default_model(), plant, sensor, none, at_home(), spec);
+  EXPECT_EQ(r.status, RunStatus::error);
+  EXPECT_NE(r.message.find("outside the stroke"), std::string::npos) << r.message;
+}
+
+}  // namespace
+}  // namespace stewartlab
