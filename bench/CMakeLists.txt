@@ -7,3 +7,4 @@ endfunction()
 
 stewartlab_benchmark(nominal_bench nominal_bench.cpp allocation_counter.cpp)
 stewartlab_benchmark(plant_bench plant_bench.cpp)
+stewartlab_benchmark(controller_bench controller_bench.cpp allocation_counter.cpp)

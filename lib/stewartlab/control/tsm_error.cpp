@@ -10,17 +10,23 @@ Vec6 sig(const Vec6& y, double gamma) {
   return out;
 }
 
-Vec6 singularity_free_rate(const Vec6& e, const Vec6& e_dot, double alpha, double xi) {
-  Vec6 e_r;
+void tsm_terms(const Vec6& e, const Vec6& e_dot, double alpha, double xi, Vec6& sig_e,
+               Vec6& e_r) {
+  // Below xi the gain |e|^(alpha-1), which grows without bound as e -> 0, is frozen at its
+  // value at xi.
+  const double gain_below_xi = alpha * std::pow(xi, alpha - 1.0);
   for (int i = 0; i < 6; ++i) {
-    if (e_dot[i] == 0.0) {
-      e_r[i] = 0.0;
-    } else {
-      // Below xi the gain |e|^(alpha-1), which grows without bound as e -> 0, is frozen.
-      const double magnitude = std::max(std::abs(e[i]), xi);
-      e_r[i] = alpha * std::pow(magnitude, alpha - 1.0) * e_dot[i];
-    }
+    const double magnitude = std::abs(e[i]);
+    const double power = std::pow(magnitude, alpha);
+    sig_e[i] = std::copysign(power, e[i]);
+    const double gain = magnitude >= xi ? alpha * power / magnitude : gain_below_xi;
+    e_r[i] = e_dot[i] == 0.0 ? 0.0 : gain * e_dot[i];
   }
+}
+
+Vec6 singularity_free_rate(const Vec6& e, const Vec6& e_dot, double alpha, double xi) {
+  Vec6 sig_e, e_r;
+  tsm_terms(e, e_dot, alpha, xi, sig_e, e_r);
   return e_r;
 }
 
@@ -29,8 +35,10 @@ TsmError tsm_error(const Measurement& m, const Reference& ref, const Vec6& Lambd
   TsmError out;
   out.e = m.q - ref.q;
   out.e_dot = m.q_dot - ref.q_dot;
-  out.r = ref.q_dot - Lambda.cwiseProduct(sig(out.e, alpha));
-  out.r_dot = ref.q_ddot - Lambda.cwiseProduct(singularity_free_rate(out.e, out.e_dot, alpha, xi));
+  Vec6 sig_e, e_r;
+  tsm_terms(out.e, out.e_dot, alpha, xi, sig_e, e_r);
+  out.r = ref.q_dot - Lambda.cwiseProduct(sig_e);
+  out.r_dot = ref.q_ddot - Lambda.cwiseProduct(e_r);
   out.s = m.q_dot - out.r;
   return out;
 }

@@ -17,6 +17,11 @@ Vec6 sig(const Vec6& y, double gamma);
 //                  0                                 if e_dot_i = 0
 Vec6 singularity_free_rate(const Vec6& e, const Vec6& e_dot, double alpha, double xi);
 
+// sig(e)^alpha and e_r of eq. (7) together: they share |e|^alpha, since
+// |e|^(alpha-1) = |e|^alpha / |e| for |e| >= xi > 0 (pow is most of a law's cost).
+void tsm_terms(const Vec6& e, const Vec6& e_dot, double alpha, double xi, Vec6& sig_e,
+               Vec6& e_r);
+
 struct TsmError {
   Vec6 e;      // q' - q^d
   Vec6 e_dot;  // q_dot' - q_dot^d
