@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
-# Sets up (scripts/setup.sh) and runs the main job: the first quick-start command.
-# For now: the model at its home pose, and a short demo of the nominal terms at a moving state.
+# The main job, the first quick-start command: sets up (scripts/setup.sh), runs the paper study
+# (studies/paper.toml: the TSMC prototype, robust nonlinear and CTSMC laws plus two baselines on
+# the Simbody plant) into results/paper.h5, prints its ITSE table beside the paper's Table 1,
+# and writes the report (report/paper/index.html: Fig. 2, Fig. 3 and Table 1 reproduced).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
-cli=${BUILD_DIR:-build}/apps/stewartlab
+mkdir -p results
+build=${BUILD_DIR:-build}
 echo
-echo "== stewartlab model at the home pose =="
-"$cli" model --pose 0,0,2,0,0,0
+echo "== the paper study: stewartlab study studies/paper.toml --out results/paper.h5 =="
+"$build/apps/stewartlab" study studies/paper.toml --out results/paper.h5 --overwrite
 echo
-echo "== moving through x = 0.2 m, alpha = 0.1 rad with rates 0.5 m/s, 0.3 rad/s (JSON, leg rates) =="
-"$cli" model --pose 0.2,0,2,0.1,0,0 --rate 0.5,0,0,0.3,0,0 --json | grep -A7 '"leg_rates"'
+echo "== its report =="
+apps/report/stewartlab-report results/paper.h5 --out report/paper

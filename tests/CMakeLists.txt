@@ -55,15 +55,17 @@ if(NOT STEWARTLAB_PYTHON)
     endif()
   endforeach()
 endif()
-if(STEWARTLAB_PYTHON)
-  add_test(NAME python.results_file
-    COMMAND ${STEWARTLAB_PYTHON} -m unittest -v test_results_file
-    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(python.results_file PROPERTIES ENVIRONMENT
-    "STEWARTLAB_CLI=$<TARGET_FILE:stewartlab-cli>;STEWARTLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
-    TIMEOUT 900)
-else()
-  # Fails loudly rather than skipping: the results-file contract would go untested.
-  add_test(NAME python.results_file COMMAND sh -c
-    "echo 'no Python interpreter with h5py and numpy (install python3-h5py python3-numpy)' >&2; exit 1")
-endif()
+foreach(module IN ITEMS results_file report)
+  if(STEWARTLAB_PYTHON)
+    add_test(NAME python.${module}
+      COMMAND ${STEWARTLAB_PYTHON} -m unittest -v test_${module}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python.${module} PROPERTIES ENVIRONMENT
+      "STEWARTLAB_CLI=$<TARGET_FILE:stewartlab-cli>;STEWARTLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+      TIMEOUT 900)
+  else()
+    # Fails loudly rather than skipping: the results-file contract would go untested.
+    add_test(NAME python.${module} COMMAND sh -c
+      "echo 'no Python interpreter with h5py and numpy (install python3-h5py python3-numpy)' >&2; exit 1")
+  endif()
+endforeach()

@@ -1,0 +1,317 @@
+"""stewartlab-report: a results file (HDF5) turned into a report a researcher reads at a glance.
+
+    stewartlab-report results/paper.h5 --out report/paper
+
+Writes DIR/index.html with PNG figures beside it:
+  errors.png      position/orientation errors of every controller, one panel per axis (the
+                  paper's Fig. 2) for one trial;
+  forces.png      actuator forces, one panel per leg (the paper's Fig. 3);
+  itse.png        ITSE per axis and controller (with the paper's Table 1 for the paper study);
+  robustness.png  with several trials: ITSE spread per controller and against each sampled
+                  parameter.
+Exit codes: 0 written, 2 invalid input (not a stewartlab results file, unknown trial).
+"""
+import argparse
+import csv
+import html
+import os
+import sys
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+AXES = ["X", "Y", "Z", "alpha", "beta", "gamma"]
+AXIS_UNITS = ["m", "m", "m", "rad", "rad", "rad"]
+ITSE_UNITS = ["m² s"] * 3 + ["rad² s"] * 3
+PAPER_LAWS = {"tsmc_prototype": "TSMC prototype", "robust_nonlinear": "Robust nonlinear",
+              "ctsmc": "CTSMC"}
+DEFAULT_PAPER_TABLE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                   "data", "paper-table1.csv")
+
+
+class InputError(Exception):
+    pass
+
+
+def open_results(path):
+    if not os.path.exists(path):
+        raise InputError(f"{path}: no such file")
+    try:
+        f = h5py.File(path, "r")
+    except OSError as err:
+        raise InputError(f"{path}: not a readable HDF5 file ({err})") from err
+    if f.attrs.get("format") != "stewartlab-results":
+        f.close()
+        raise InputError(f"{path}: not a stewartlab results file (no format attribute "
+                         "'stewartlab-results')")
+    return f
+
+
+def read_paper_table(path):
+    """data/paper-table1.csv: axis -> {law: ITSE}."""
+    table = {}
+    with open(path, newline="") as stream:
+        rows = [row for row in csv.reader(stream) if row and not row[0].startswith("#")]
+    header = rows[0]
+    for row in rows[1:]:
+        table[row[0]] = {law: float(value) for law, value in zip(header[1:], row[1:])}
+    return table
+
+
+def disturbance_window(f):
+    """(start, end) of the force pulse from the resolved config, or None."""
+    config = f.attrs.get("config", "")
+    section, values = None, {}
+    for line in config.splitlines():
+        line = line.strip()
+        if line.startswith("["):
+            section = line.strip("[]").strip()
+        elif section == "study.plant.disturbance" and "=" in line:
+            key, value = (part.strip() for part in line.split("=", 1))
+            values[key] = value
+    try:
+        start, end = float(values["start"]), float(values["end"])
+        magnitude = values.get("magnitude", "0").strip("[] ")
+        if end > start and any(float(v) != 0 for v in magnitude.split(",") if v.strip()):
+            return start, end
+    except (KeyError, ValueError):
+        pass
+    return None
+
+
+def label(controller):
+    return PAPER_LAWS.get(controller, controller)
+
+
+def plot_signals(f, trial, signal, title, panel_names, ylabel_units, out_path, window):
+    group = f["timeseries"][f"trial_{trial}"]
+    fig, axes = plt.subplots(3, 2, figsize=(11, 8.5), sharex=True)
+    for controller in group:
+        g = group[controller]
+        t, values = g["t"][:], g[signal][:]
+        for k, ax in enumerate(axes.T.flat):
+            ax.plot(t, values[:, k], label=label(controller), linewidth=1.0)
+    for k, ax in enumerate(axes.T.flat):
+        ax.set_title(panel_names[k])
+        ax.set_ylabel(ylabel_units[k])
+        ax.grid(True, alpha=0.3)
+        if window:
+            ax.axvspan(*window, color="0.85", zorder=0)
+    for ax in axes[-1]:
+        ax.set_xlabel("t (s)")
+    axes[0, 0].legend(fontsize=8)
+    note = " (grey: force pulse)" if window else ""
+    fig.suptitle(f"{title}, trial {trial}{note}")
+    fig.tight_layout()
+    fig.savefig(out_path, dpi=110)
+    plt.close(fig)
+
+
+def run_table(f):
+    """controller -> dict of arrays over trials."""
+    runs = {}
+    for controller, g in f["runs"].items():
+        runs[controller] = {name: g[name][:] for name in g}
+    return runs
+
+
+def plot_itse(runs, paper, out_path):
+    controllers = list(runs)
+    fig, axes = plt.subplots(1, 6, figsize=(14, 4))
+    width = 0.8 / (len(controllers) + (1 if paper else 0))
+    for k, ax in enumerate(axes):
+        for c, controller in enumerate(controllers):
+            ok = runs[controller]["status"] == 0
+            values = runs[controller]["itse"][ok, k]
+            median = np.median(values) if values.size else np.nan
+            ax.bar(c * width, median, width, label=label(controller))
+        if paper:
+            for c, law in enumerate(PAPER_LAWS):
+                if law in runs:
+                    ax.plot(controllers.index(law) * width, paper[AXES[k]][law], "k_",
+                            markersize=14, markeredgewidth=2,
+                            label="paper, Table 1" if c == 0 else None)
+        ax.set_yscale("log")
+        ax.set_title(AXES[k])
+        ax.set_ylabel(f"ITSE ({ITSE_UNITS[k]})")
+        ax.set_xticks([])
+        ax.grid(True, axis="y", alpha=0.3)
+    axes[0].legend(fontsize=7)
+    fig.suptitle("ITSE over the run (median over ok trials; black: the paper's Table 1)"
+                 if paper else "ITSE over the run (median over ok trials)")
+    fig.tight_layout()
+    fig.savefig(out_path, dpi=110)
+    plt.close(fig)
+
+
+def plot_robustness(f, runs, out_path):
+    params = {name: f["trials/params"][name][:] for name in f["trials/params"]}
+    varying = {n: v for n, v in params.items() if np.ptp(v) > 0}
+    units = {n: f["trials/params"][n].attrs.get("units", "") for n in params}
+    columns = 1 + len(varying)
+    fig, axes = plt.subplots(1, columns, figsize=(4.2 * columns, 4), squeeze=False)
+    controllers = list(runs)
+    position_itse = {c: runs[c]["itse"][:, :3].sum(axis=1) for c in controllers}
+    ax = axes[0, 0]
+    ax.boxplot([position_itse[c][runs[c]["status"] == 0] for c in controllers],
+               labels=[label(c) for c in controllers])
+    ax.set_yscale("log")
+    ax.set_ylabel("ITSE X+Y+Z (m² s)")
+    ax.set_title("spread over trials (ok runs)")
+    ax.tick_params(axis="x", labelrotation=30, labelsize=7)
+    for j, (name, values) in enumerate(varying.items(), start=1):
+        ax = axes[0, j]
+        for c in controllers:
+            ok = runs[c]["status"] == 0
+            ax.scatter(values[ok], position_itse[c][ok], s=10, label=label(c))
+            failed = ~ok
+            if failed.any():
+                ax.scatter(values[failed], np.full(failed.sum(), np.nanmax(position_itse[c])),
+                           marker="x", color="red")
+        ax.set_yscale("log")
+        ax.set_xlabel(f"{name} ({units[name]})")
+        ax.set_title(f"against {name} (x: failed)")
+    axes[0, -1].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out_path, dpi=110)
+    plt.close(fig)
+
+
+def fmt(value):
+    return "–" if value is None or not np.isfinite(value) else f"{value:.3g}"
+
+
+def summary_rows(runs, mapping):
+    rows = []
+    for controller, r in runs.items():
+        status = r["status"]
+        ok = status == 0
+        counts = ", ".join(f"{mapping.get(int(s), s)}: {int((status == s).sum())}"
+                           for s in np.unique(status))
+
+        def med(values):
+            return float(np.median(values)) if values.size else np.nan
+
+        rows.append([label(controller), counts]
+                    + [fmt(med(r["itse"][ok, k])) for k in range(6)]
+                    + [fmt(med(r["max_abs_error_final"][ok].max(axis=1)) if ok.any() else np.nan),
+                       fmt(med(r["peak_force"][ok].max(axis=1)) if ok.any() else np.nan),
+                       fmt(med(r["s_bound_final"][ok])), fmt(med(r["theory_delta"][ok])),
+                       fmt(med(r["theory_t1"][ok])), fmt(med(r["wall_time"]))])
+    return rows
+
+
+def html_table(header, rows):
+    head = "".join(f"<th>{html.escape(h)}</th>" for h in header)
+    body = "".join("<tr>" + "".join(f"<td>{html.escape(str(c))}</td>" for c in row) + "</tr>"
+                   for row in rows)
+    return f"<table><tr>{head}</tr>{body}</table>"
+
+
+def write_report(path, out_dir, trial, paper_table_path):
+    with open_results(path) as f:
+        os.makedirs(out_dir, exist_ok=True)
+        ids = list(f["trials/id"][:])
+        if not ids:
+            raise InputError(f"{path}: holds no finished trial yet")
+        if trial is None:
+            trial = next((i for i in ids if f"trial_{i}" in f["timeseries"]), None)
+        elif trial not in ids or f"trial_{trial}" not in f["timeseries"]:
+            raise InputError(f"{path}: no signals of trial {trial} (trials with signals: "
+                             f"{sorted(int(k.split('_')[1]) for k in f['timeseries'])})")
+        runs = run_table(f)
+        study = f.attrs.get("study", "")
+        paper = read_paper_table(paper_table_path) if (
+            study == "paper" and paper_table_path and os.path.exists(paper_table_path)) else None
+        window = disturbance_window(f)
+        figures = []
+        if trial is not None:
+            plot_signals(f, trial, "e", "Tracking errors e = q - q_d", AXES, AXIS_UNITS,
+                         os.path.join(out_dir, "errors.png"), window)
+            plot_signals(f, trial, "force", "Actuator forces",
+                         [f"leg {i}" for i in range(1, 7)], ["N"] * 6,
+                         os.path.join(out_dir, "forces.png"), window)
+            figures += [("errors.png", "Tracking errors per axis (the paper's Fig. 2)"),
+                        ("forces.png", "Actuator forces per leg (the paper's Fig. 3)")]
+        plot_itse(runs, paper, os.path.join(out_dir, "itse.png"))
+        figures.append(("itse.png", "ITSE per axis"))
+        if len(ids) > 1:
+            plot_robustness(f, runs, os.path.join(out_dir, "robustness.png"))
+            figures.append(("robustness.png", "Robustness over the trials"))
+
+        mapping = {}
+        first = next(iter(f["runs"].values()))
+        for item in first.attrs.get("status_mapping", "").split(","):
+            if "=" in item:
+                code, name = item.split("=")
+                mapping[int(code)] = name
+        header = (["controller", "runs"] + [f"ITSE {a} ({u})" for a, u in zip(AXES, ITSE_UNITS)]
+                  + ["final max |e| (m, rad)", "peak force (N)", "measured max ||s||, final",
+                     "Δ (Thm. 1)", "t1 (s, Thm. 1)", "wall time (s)"])
+        sections = [f"<h2>Summary over {len(ids)} trial(s) (medians of ok runs)</h2>",
+                    html_table(header, summary_rows(runs, mapping))]
+        if paper and trial is not None:
+            rows = []
+            for k, axis in enumerate(AXES):
+                here = {law: runs[law]["itse"][ids.index(trial), k] for law in PAPER_LAWS
+                        if law in runs}
+                row = [axis] + [fmt(here.get(law)) for law in PAPER_LAWS]
+                row += [f"{paper[axis][law]:.4f}" for law in PAPER_LAWS]
+                if "tsmc_prototype" in here and "robust_nonlinear" in here:
+                    row.append(f"{here['robust_nonlinear'] / here['tsmc_prototype']:.1f} "
+                               f"({paper[axis]['robust_nonlinear'] / paper[axis]['tsmc_prototype']:.1f})")
+                rows.append(row)
+            sections += [f"<h2>ITSE of trial {trial} beside the paper's Table 1</h2>",
+                         html_table(["axis"] + [f"{n} (here)" for n in PAPER_LAWS.values()]
+                                    + [f"{n} (paper)" for n in PAPER_LAWS.values()]
+                                    + ["RN/TSMC here (paper)"], rows)]
+        complete = int(f.attrs.get("complete", 0)) == 1
+        planned = int(f.attrs.get("trials_planned", len(ids)))
+        banner = "" if complete else (
+            f"<p class='warn'>Incomplete: {len(ids)} of {planned} trials are in the file "
+            "(the study was stopped or is still running).</p>")
+        images = "".join(f"<h2>{html.escape(t)}</h2><img src='{name}' alt='{html.escape(t)}'>"
+                         for name, t in figures)
+        page = f"""<!DOCTYPE html>
+<html><head><meta charset="utf-8"><title>stewartlab report: {html.escape(study)}</title>
+<style>body{{font-family:sans-serif;max-width:1200px;margin:2em auto}}
+table{{border-collapse:collapse;font-size:0.85em}}td,th{{border:1px solid #ccc;padding:3px 6px}}
+img{{max-width:100%}}.warn{{background:#fdd;padding:0.5em}}</style></head><body>
+<h1>stewartlab report: study “{html.escape(study)}”</h1>
+<p>From {html.escape(os.path.abspath(path))}: stewartlab {html.escape(str(f.attrs.get('stewartlab_version', '')))},
+revision {html.escape(str(f.attrs.get('git_revision', '')))}, created {html.escape(str(f.attrs.get('created_utc', '')))},
+seed {int(f.attrs.get('seed', 0))}.</p>
+{banner}{''.join(sections)}{images}
+</body></html>
+"""
+        with open(os.path.join(out_dir, "index.html"), "w", encoding="utf-8") as stream:
+            stream.write(page)
+    return os.path.join(out_dir, "index.html")
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(
+        prog="stewartlab-report",
+        description="The report (HTML + PNG) of a stewartlab results file.")
+    parser.add_argument("results", help="results file (HDF5) written by stewartlab")
+    parser.add_argument("--out", required=True, help="report folder (created if missing)")
+    parser.add_argument("--trial", type=int, default=None,
+                        help="trial whose signals are plotted (default: the first kept)")
+    parser.add_argument("--paper-table", default=DEFAULT_PAPER_TABLE,
+                        help="the paper's Table 1 (CSV), shown for the paper study")
+    args = parser.parse_args(argv)
+    try:
+        index = write_report(args.results, args.out, args.trial, args.paper_table)
+    except InputError as err:
+        print(f"stewartlab-report: error: {err}", file=sys.stderr)
+        return 2
+    print(f"wrote {index}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
