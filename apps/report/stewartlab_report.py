@@ -225,8 +225,11 @@ def write_report(path, out_dir, trial, paper_table_path):
                              f"{sorted(int(k.split('_')[1]) for k in f['timeseries'])})")
         runs = run_table(f)
         study = f.attrs.get("study", "")
+        # Beside the paper's Table 1 like the paper: one simulation with its three laws.
+        has_laws = all(law in runs for law in PAPER_LAWS)
         paper = read_paper_table(paper_table_path) if (
-            study == "paper" and paper_table_path and os.path.exists(paper_table_path)) else None
+            has_laws and len(ids) == 1 and paper_table_path
+            and os.path.exists(paper_table_path)) else None
         window = disturbance_window(f)
         figures = []
         if trial is not None:
@@ -302,7 +305,8 @@ def main(argv=None):
     parser.add_argument("--trial", type=int, default=None,
                         help="trial whose signals are plotted (default: the first kept)")
     parser.add_argument("--paper-table", default=DEFAULT_PAPER_TABLE,
-                        help="the paper's Table 1 (CSV), shown for the paper study")
+                        help="the paper's Table 1 (CSV), shown for a one-trial study with the "
+                             "paper's three laws")
     args = parser.parse_args(argv)
     try:
         index = write_report(args.results, args.out, args.trial, args.paper_table)

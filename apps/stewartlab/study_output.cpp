@@ -138,7 +138,8 @@ void print_paper_comparison(std::ostream& out, const LoadedStudy& study,
   const int tsmc = controller_of_law(spec, "tsmc_prototype");
   const int rn = controller_of_law(spec, "robust_nonlinear");
   const int ctsmc = controller_of_law(spec, "ctsmc");
-  if (tsmc < 0 || rn < 0 || ctsmc < 0 || report.outcomes.empty()) return;
+  // Like the paper: one simulation (a Monte Carlo study's trial 0 is just one random draw).
+  if (tsmc < 0 || rn < 0 || ctsmc < 0 || spec.trials != 1 || report.outcomes.empty()) return;
   const auto paper = read_paper_table(table_path);
   const TrialOutcome& t = report.outcomes.front();
   out << "\nITSE over 0.." << spec.trial.duration << " s, trial " << t.id

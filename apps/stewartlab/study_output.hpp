@@ -19,8 +19,8 @@ StudyReport run_study_with_progress(const LoadedStudy& study, StudyOptions optio
 // peak force, with units.
 void print_summary(std::ostream& out, const LoadedStudy& study, const StudyReport& report);
 
-// The ITSE of trial 0 per axis beside data/paper-table1.csv, with the ratios between laws,
-// when the study has the paper's three laws; otherwise prints nothing.
+// The ITSE per axis beside data/paper-table1.csv, with the ratios between laws, for a study of
+// one trial with one controller of each of the paper's three laws; otherwise prints nothing.
 void print_paper_comparison(std::ostream& out, const LoadedStudy& study,
                             const StudyReport& report, const std::string& table_path);
 

@@ -66,6 +66,29 @@ TEST(StudyFile, OverridesReplaceTheFilesValues) {
   EXPECT_STREQ(s.spec.controllers[0].law(), "ctsmc");
 }
 
+TEST(StudyFile, ExtendsMergesTablesAndReplacesControllers) {
+  const LoadedStudy paper = load_study(kPaper);
+  const LoadedStudy robust = load_study(STEWARTLAB_SOURCE_DIR "/studies/robustness.toml");
+  EXPECT_EQ(robust.spec.name, "robustness");
+  EXPECT_EQ(robust.spec.trials, 200);
+  // Inherited: the paper's disturbance, trajectory start and all its controllers.
+  EXPECT_DOUBLE_EQ(robust.spec.conditions.disturbance.magnitude[4], 15000.0);
+  EXPECT_EQ(robust.spec.controllers.size(), paper.spec.controllers.size());
+  // Its own: the ranges, merged into the plant's payload table key by key.
+  EXPECT_DOUBLE_EQ(robust.spec.uncertainty.friction_coeff.low, 500.0);
+  EXPECT_DOUBLE_EQ(robust.spec.uncertainty.leg_mass_scale.high, 1.3);
+  EXPECT_DOUBLE_EQ(robust.spec.conditions.payload.com_offset.z(), 0.1);
+  EXPECT_DOUBLE_EQ(robust.spec.conditions.friction.coulomb[0], 1000.0);
+
+  const LoadedStudy rho = load_study(STEWARTLAB_SOURCE_DIR "/studies/paper-rho.toml");
+  ASSERT_EQ(rho.spec.controllers.size(), 8u);  // its own laws only
+  for (const auto& c : rho.spec.controllers) {
+    EXPECT_TRUE(std::holds_alternative<TsmcPrototypeParams>(c.params) ||
+                std::holds_alternative<RobustNonlinearParams>(c.params))
+        << c.name;
+  }
+}
+
 struct BadStudy {
   const char* name;
   const char* from;

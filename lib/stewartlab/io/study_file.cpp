@@ -213,10 +213,45 @@ void read_run(TomlReader t, StudySpec& spec, const PlatformModel& model) {
   t.reject_unknown_keys();
 }
 
+// Merges `child` into `base`: tables merge key by key, anything else (and the whole
+// [controllers] table, so that a variant names exactly its own laws) replaces.
+void merge_into(toml::table& base, const toml::table& child, bool top_level) {
+  for (const auto& [key, node] : child) {
+    toml::node* existing = base.get(key.str());
+    const bool replace_whole = top_level && key.str() == "controllers";
+    if (existing && existing->is_table() && node.is_table() && !replace_whole) {
+      merge_into(*existing->as_table(), *node.as_table(), false);
+    } else {
+      base.insert_or_assign(key, node);
+    }
+  }
+}
+
+// Parses a study file, following `extends = "other.toml"` (relative to the file). `model` is
+// made relative to the working directory here, while the file it was written in is known.
+toml::table parse_study_table(const std::string& path, int depth) {
+  if (depth > 8) throw InputError(path + ": 'extends' chain longer than 8 files (a cycle?)");
+  toml::table table = TomlReader::parse_file(path);
+  const auto dir = std::filesystem::path(path).parent_path();
+  if (auto model = table["model"].value<std::string>()) {
+    table.insert_or_assign("model", (dir / *model).lexically_normal().string());
+  }
+  const toml::node* extends = table.get("extends");
+  if (!extends) return table;
+  const auto base_name = extends->value<std::string>();
+  if (!base_name) {
+    throw InputError(path + ": key 'extends': must be the name of another study file");
+  }
+  toml::table merged = parse_study_table((dir / *base_name).lexically_normal().string(), depth + 1);
+  table.erase("extends");
+  merge_into(merged, table, true);
+  return merged;
+}
+
 }  // namespace
 
 LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides) {
-  toml::table table = TomlReader::parse_file(path);
+  toml::table table = parse_study_table(path, 0);
   // Overrides go into the table itself, so that they are validated and recorded like the rest.
   if (overrides.trials) table.insert_or_assign("trials", *overrides.trials);
   if (overrides.seed) table.insert_or_assign("seed", *overrides.seed);
@@ -248,12 +283,9 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
   spec.name = root.string("name");
   spec.description = root.string_or("description", "");
 
-  // The model: relative to the study file's folder.
-  std::string model_key = root.string("model");
-  const auto study_dir = std::filesystem::path(path).parent_path();
-  spec.model_path = overrides.model.empty()
-                        ? (study_dir / model_key).lexically_normal().string()
-                        : overrides.model;
+  // The model (already relative to the working directory: parse_study_table).
+  const std::string model_key = root.string("model");
+  spec.model_path = overrides.model.empty() ? model_key : overrides.model;
   toml::table resolved_model;
   PlatformModel model = platform_model_from_toml(TomlReader::parse_file(spec.model_path),
                                                  spec.model_path, &resolved_model);

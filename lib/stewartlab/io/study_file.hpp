@@ -1,6 +1,8 @@
 #pragma once
 // Loading a StudySpec from a study file (see studies/paper.toml, documented key by key). The
-// model file it names is loaded too (`model`, relative to the study file). Every problem is an
+// model file it names is loaded too (`model`, relative to the study file). A study file may
+// start from another, `extends = "paper.toml"`: its tables are merged into the other's key by
+// key, except [controllers], which replaces the other's whole. Every problem is an
 // InputError naming file, key and rule; the fully resolved study and model (defaults filled in)
 // are kept as TOML text in StudySpec::resolved_config.
 #include <optional>

@@ -42,7 +42,9 @@ std::string TomlReader::key_path(std::string_view key) const {
 }
 
 std::string TomlReader::location(const toml::node* node) const {
-  std::string where = source_;
+  // A node knows its own file: in a study that extends another, it may be the base's.
+  const auto& origin = node ? node->source().path : table_->source().path;
+  std::string where = origin && !origin->empty() ? *origin : source_;
   const auto line = node ? node->source().begin.line : table_->source().begin.line;
   if (line > 0) where += ":" + std::to_string(line);
   return where;
