@@ -1,4 +1,5 @@
 // `stewartlab`: one executable, one subcommand per job. Thin: options and output only.
+#include <iomanip>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -27,8 +28,12 @@ void print_usage(std::ostream& out) {
   out << "usage: stewartlab <command> [options]   (stewartlab <command> --help for details)\n\n"
          "stewartlab " STEWARTLAB_VERSION
          ": robust control of 6-DOF Stewart platforms on a Simbody plant.\n\ncommands:\n";
-  for (const auto& sub : kSubcommands) out << "  " << sub.name << "\t" << sub.summary << "\n";
-  out << "\nexit codes: 0 success, 1 failure while running, 2 invalid input\n";
+  for (const auto& sub : kSubcommands) {
+    out << "  " << std::left << std::setw(10) << sub.name << sub.summary << "\n";
+  }
+  out << "\nreport: apps/report/stewartlab-report F.h5 --out DIR (HTML + PNG)\n"
+         "exit codes: 0 success, 1 failure while running, 2 invalid input, 130 stopped by a "
+         "signal\n";
 }
 
 }  // namespace
