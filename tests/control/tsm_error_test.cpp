@@ -56,11 +56,15 @@ TEST(TsmError, RdotIsTheDerivativeOfROutsideXi) {
   e0 << 0.2, -0.1, 0.05, -0.3, 0.01, 0.4;
   e_dot << 0.3, 0.2, -0.1, 0.05, -0.2, 0.1;
   Reference ref;
+  TsmGains gains;
+  gains.Lambda = Lambda;
+  gains.alpha = alpha;
+  gains.xi = xi;
   auto r_at = [&](double t) {
     Measurement m;
     m.q = e0 + t * e_dot;
     m.q_dot = e_dot;
-    return tsm_error(m, ref, Lambda, alpha, xi);
+    return tsm_error(m, ref, gains);
   };
   const Vec6 fd = (r_at(h).r - r_at(-h).r) / (2 * h);
   EXPECT_LT((r_at(0).r_dot - fd).cwiseAbs().maxCoeff(), 1e-7);

@@ -18,18 +18,18 @@ TEST(TsmcPrototype, Remark9EqualsRobustNonlinearWithLinearExponents) {
   std::uniform_real_distribution<double> gain(0.5, 2.0);
   for (int n = 0; n < 200; ++n) {
     TsmcPrototypeParams tsmc;
-    tsmc.alpha = 1.0;
-    tsmc.beta = 1.0;
+    tsmc.tsm.alpha = 1.0;
+    tsmc.tsm.beta = 1.0;
     for (int i = 0; i < 6; ++i) {
-      tsmc.Lambda[i] = gain(rng);
-      tsmc.K1[i] = 5000.0 * gain(rng);
-      tsmc.K2[i] = 5000.0 * gain(rng);
+      tsmc.tsm.Lambda[i] = gain(rng);
+      tsmc.tsm.K1[i] = 5000.0 * gain(rng);
+      tsmc.tsm.K2[i] = 5000.0 * gain(rng);
     }
     tsmc.robust.rho = {200.0 * gain(rng), 1000.0, 100.0};
     tsmc.robust.k = 0.3;
     RobustNonlinearParams rn;
-    rn.Lambda = tsmc.Lambda;
-    rn.K = tsmc.K1 + tsmc.K2;
+    rn.Lambda = tsmc.tsm.Lambda;
+    rn.K = tsmc.tsm.K1 + tsmc.tsm.K2;
     rn.robust = tsmc.robust;
     TsmcPrototype law11(default_model(), tsmc);
     RobustNonlinear law12(default_model(), rn);
@@ -62,15 +62,15 @@ TEST(TsmcPrototype, ValidationRejectsValuesOutsideThePapersConditions) {
     return std::string();
   };
   EXPECT_EQ(message([](auto&) {}), "");
-  EXPECT_NE(message([](auto& p) { p.alpha = 1.2; }).find("'alpha' = 1.2 must be in (0, 1)"),
+  EXPECT_NE(message([](auto& p) { p.tsm.alpha = 1.2; }).find("'alpha' = 1.2 must be in (0, 1)"),
             std::string::npos);
-  EXPECT_NE(message([](auto& p) { p.beta = 0.0; }).find("'beta'"), std::string::npos);
-  EXPECT_NE(message([](auto& p) { p.K1[2] = -1.0; }).find("'k1[3]' = -1 must be > 0"),
+  EXPECT_NE(message([](auto& p) { p.tsm.beta = 0.0; }).find("'beta'"), std::string::npos);
+  EXPECT_NE(message([](auto& p) { p.tsm.K1[2] = -1.0; }).find("'k1[3]' = -1 must be > 0"),
             std::string::npos);
   EXPECT_NE(message([](auto& p) { p.robust.k = 1.5; }).find("'k'"), std::string::npos);
   EXPECT_NE(message([](auto& p) { p.robust.epsilon = 0.0; }).find("'epsilon'"),
             std::string::npos);
-  EXPECT_NE(message([](auto& p) { p.xi = -1e-3; }).find("'xi'"), std::string::npos);
+  EXPECT_NE(message([](auto& p) { p.tsm.xi = -1e-3; }).find("'xi'"), std::string::npos);
 }
 
 }  // namespace

@@ -14,7 +14,7 @@ TEST(Theorem1, DeltaSolvesEq27) {
   const double m_low = 242.65, m_high = 1216.93;
   const TheoryBounds b = theory_bounds(p, m_low, m_high, 0.3);
   ASSERT_TRUE(b.available);
-  const double N = std::pow(b.delta, p.beta - 1.0);
+  const double N = std::pow(b.delta, p.tsm.beta - 1.0);
   const double k_min = 5000.0;
   EXPECT_NEAR(b.delta, std::sqrt(m_high * p.robust.epsilon / (2 * m_low * k_min * (1 + N))),
               1e-12);
@@ -25,7 +25,7 @@ TEST(Theorem1, DeltaSolvesEq27) {
 
 TEST(Theorem1, LinearExponentsGiveRemark10) {
   TsmcPrototypeParams p;
-  p.beta = 1.0;
+  p.tsm.beta = 1.0;
   RobustNonlinearParams rn;
   rn.K = Vec6::Constant(5000.0);  // k_min equal to the TSMC's
   const TheoryBounds a = theory_bounds(p, 242.65, 1216.93, 0.3);

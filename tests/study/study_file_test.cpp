@@ -35,10 +35,10 @@ TEST(StudyFile, PaperStudyHasThePapersSetUp) {
   for (const auto& c : s.spec.controllers) {
     if (const auto* p = std::get_if<TsmcPrototypeParams>(&c.params)) {
       found = true;
-      EXPECT_DOUBLE_EQ(p->alpha, 0.6);
-      EXPECT_DOUBLE_EQ(p->beta, 0.6);
-      EXPECT_DOUBLE_EQ(p->K1[0], 5000.0);
-      EXPECT_DOUBLE_EQ(p->K2[5], 5000.0);
+      EXPECT_DOUBLE_EQ(p->tsm.alpha, 0.6);
+      EXPECT_DOUBLE_EQ(p->tsm.beta, 0.6);
+      EXPECT_DOUBLE_EQ(p->tsm.K1[0], 5000.0);
+      EXPECT_DOUBLE_EQ(p->tsm.K2[5], 5000.0);
       EXPECT_DOUBLE_EQ(p->robust.epsilon, 0.01);
       EXPECT_DOUBLE_EQ(p->friction_hat[2], 900.0);
     }

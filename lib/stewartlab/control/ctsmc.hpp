@@ -9,16 +9,12 @@
 
 #include "stewartlab/control/controller.hpp"
 #include "stewartlab/control/nominal_feedforward.hpp"
+#include "stewartlab/control/tsm_error.hpp"
 
 namespace stewartlab {
 
 struct CtsmcParams {
-  Vec6 Lambda = Vec6::Ones();
-  double alpha = 0.6;
-  double beta = 0.6;
-  double xi = 1e-3;
-  Vec6 K1 = Vec6::Constant(5000.0);  // diag of K_CTSMC1
-  Vec6 K2 = Vec6::Constant(5000.0);  // diag of K_CTSMC2
+  TsmGains tsm;  // K1, K2 are K_CTSMC1, K_CTSMC2
   Vec6 friction_hat = Vec6::Constant(900.0);
 
   void validate(const std::string& where) const;

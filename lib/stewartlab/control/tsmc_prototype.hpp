@@ -9,20 +9,15 @@
 #include "stewartlab/control/controller.hpp"
 #include "stewartlab/control/nominal_feedforward.hpp"
 #include "stewartlab/control/robust_term.hpp"
+#include "stewartlab/control/tsm_error.hpp"
 
 namespace stewartlab {
 
 struct TsmcPrototypeParams {
-  Vec6 Lambda = Vec6::Ones();               // diag of Lambda, eq. (6)
-  double alpha = 0.6;                       // p1 / p2, eq. (6)
-  double beta = 0.6;                        // exponent of the TSM feedback
-  double xi = 1e-3;                         // eq. (7) singularity guard (m, rad)
-  Vec6 K1 = Vec6::Constant(5000.0);         // diag of K1
-  Vec6 K2 = Vec6::Constant(5000.0);         // diag of K2
-  RobustTermParams robust;                  // v: rho(e, e_dot), k, epsilon
+  TsmGains tsm;                               // Lambda, alpha, beta, xi, K1, K2
+  RobustTermParams robust;                    // v: rho(e, e_dot), k, epsilon
   Vec6 friction_hat = Vec6::Constant(900.0);  // N, a_hat_f per leg
 
-  // The paper's conditions: alpha, beta in (0, 1), gains positive definite, k in [0, 1).
   void validate(const std::string& where) const;
 };
 

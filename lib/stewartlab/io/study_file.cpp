@@ -57,15 +57,21 @@ RobustTermParams read_robust(TomlReader& t) {
   return p;
 }
 
+TsmGains read_tsm(TomlReader& t) {
+  TsmGains g;
+  g.Lambda = vec6_or_scalar(t, "lambda", g.Lambda);
+  g.alpha = t.number_or("alpha", g.alpha);
+  g.beta = t.number_or("beta", g.beta);
+  g.xi = t.number_or("xi", g.xi);
+  g.K1 = vec6_or_scalar(t, "k1", g.K1);
+  g.K2 = vec6_or_scalar(t, "k2", g.K2);
+  return g;
+}
+
 LawParams read_law(TomlReader& t, const std::string& law, const PlatformModel& model) {
   if (law == "tsmc_prototype") {
     TsmcPrototypeParams p;
-    p.Lambda = vec6_or_scalar(t, "lambda", p.Lambda);
-    p.alpha = t.number_or("alpha", p.alpha);
-    p.beta = t.number_or("beta", p.beta);
-    p.xi = t.number_or("xi", p.xi);
-    p.K1 = vec6_or_scalar(t, "k1", p.K1);
-    p.K2 = vec6_or_scalar(t, "k2", p.K2);
+    p.tsm = read_tsm(t);
     p.robust = read_robust(t);
     p.friction_hat = vec6_or_scalar(t, "friction_hat", p.friction_hat);
     return p;
@@ -80,12 +86,7 @@ LawParams read_law(TomlReader& t, const std::string& law, const PlatformModel& m
   }
   if (law == "ctsmc") {
     CtsmcParams p;
-    p.Lambda = vec6_or_scalar(t, "lambda", p.Lambda);
-    p.alpha = t.number_or("alpha", p.alpha);
-    p.beta = t.number_or("beta", p.beta);
-    p.xi = t.number_or("xi", p.xi);
-    p.K1 = vec6_or_scalar(t, "k1", p.K1);
-    p.K2 = vec6_or_scalar(t, "k2", p.K2);
+    p.tsm = read_tsm(t);
     p.friction_hat = vec6_or_scalar(t, "friction_hat", p.friction_hat);
     return p;
   }

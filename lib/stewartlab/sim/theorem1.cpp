@@ -23,10 +23,11 @@ TheoryBounds theory_bounds(const LawParams& law, double m_low, double m_high,
   TheoryBounds b;
   if (const auto* p = std::get_if<TsmcPrototypeParams>(&law)) {
     const double eps = p->robust.epsilon;
-    const double k_min = std::min(p->K1.minCoeff(), p->K2.minCoeff());
-    b.delta = tsm_delta(m_high * eps / (2.0 * m_low * k_min), p->beta);
-    const double N = std::pow(b.delta, p->beta - 1.0);
-    for (int i = 0; i < 6; ++i) b.e_bound[i] = std::pow(b.delta / p->Lambda[i], 1.0 / p->alpha);
+    const TsmGains& g = p->tsm;
+    const double k_min = std::min(g.K1.minCoeff(), g.K2.minCoeff());
+    b.delta = tsm_delta(m_high * eps / (2.0 * m_low * k_min), g.beta);
+    const double N = std::pow(b.delta, g.beta - 1.0);
+    for (int i = 0; i < 6; ++i) b.e_bound[i] = std::pow(b.delta / g.Lambda[i], 1.0 / g.alpha);
     b.e_dot_bound = 2.0 * b.delta;
     b.t1 = (2.0 / eps) *
            (m_high * s_initial_norm * s_initial_norm - m_low * eps / (2.0 * k_min * (1.0 + N)));
