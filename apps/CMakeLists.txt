@@ -1,6 +1,7 @@
 add_executable(stewartlab-cli
   stewartlab/main.cpp
   stewartlab/cli_support.cpp
+  stewartlab/info_command.cpp
   stewartlab/model_command.cpp
   stewartlab/simulate_command.cpp
   stewartlab/study_command.cpp

@@ -22,6 +22,7 @@ const Subcommand kSubcommands[] = {
      stewartlab::cli::simulate_command},
     {"study", "a study (the paper's comparison, Monte Carlo robustness) on all cores, to HDF5",
      stewartlab::cli::study_command},
+    {"info", "what a results file holds, and its summary table", stewartlab::cli::info_command},
 };
 
 void print_usage(std::ostream& out) {

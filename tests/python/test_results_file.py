@@ -136,6 +136,18 @@ class ResultsFileTest(unittest.TestCase):
             for c in CONTROLLERS:
                 np.testing.assert_array_equal(a["runs"][c]["itse"][:], b["runs"][c]["itse"][:])
 
+    def test_info_summarizes_the_file(self):
+        info = subprocess.run([CLI, "info", self.two_threads], capture_output=True, text=True)
+        self.assertEqual(info.returncode, 0, info.stderr)
+        self.assertIn('study "short"', info.stdout)
+        self.assertIn("trials: 4 of 4 (complete)", info.stdout)
+        self.assertIn("signals kept for 2 trial(s)", info.stdout)
+        for c in CONTROLLERS:
+            self.assertRegex(info.stdout, c + r"\s+ok 4")
+        bad = subprocess.run([CLI, "info", STUDY], capture_output=True, text=True)
+        self.assertEqual(bad.returncode, 2)
+        self.assertIn("not a readable HDF5 file", bad.stderr)
+
     def test_refuses_to_replace_or_resume_a_different_study(self):
         again = run_study(self.two_threads)
         self.assertEqual(again.returncode, 2)

@@ -254,6 +254,86 @@ double param_value(const TrialParams& p, int k) {
 
 }  // namespace
 
+namespace {
+
+// The names of the links in a group, in HDF5's name order.
+std::vector<std::string> link_names(hid_t group) {
+  H5G_info_t info;
+  check(H5Gget_info(group, &info), "listing a group");
+  std::vector<std::string> names;
+  for (hsize_t i = 0; i < info.nlinks; ++i) {
+    const ssize_t size = H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr,
+                                            0, H5P_DEFAULT);
+    std::string name(static_cast<std::size_t>(size), '\0');
+    H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size() + 1,
+                       H5P_DEFAULT);
+    names.push_back(name);
+  }
+  return names;
+}
+
+template <class T>
+std::vector<T> read_all(hid_t group, const char* name, hid_t memtype, std::size_t per_row) {
+  const Handle ds(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose, std::string("dataset ") + name);
+  std::vector<T> values(row_count(group, name) * per_row);
+  if (!values.empty()) {
+    check(H5Dread(ds.get(), memtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+          std::string("reading ") + name);
+  }
+  return values;
+}
+
+template <class T>
+T get_scalar(hid_t obj, const char* name, hid_t memtype) {
+  T value{};
+  if (H5Aexists(obj, name) <= 0) return value;
+  const Handle attr(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose, std::string("attribute ") + name);
+  check(H5Aread(attr.get(), memtype, &value), std::string("reading attribute ") + name);
+  return value;
+}
+
+}  // namespace
+
+ResultsSummary read_results_summary(const std::string& path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  if (!std::filesystem::exists(path)) throw InputError(path + ": no such file");
+  const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (id < 0) throw InputError(path + ": not a readable HDF5 file");
+  const Handle file(id, H5Fclose, "opening " + path);
+  if (get_string(id, "format") != "stewartlab-results") {
+    throw InputError(path + ": not a stewartlab results file (no format attribute "
+                            "'stewartlab-results')");
+  }
+  ResultsSummary s;
+  s.study = get_string(id, "study");
+  s.stewartlab_version = get_string(id, "stewartlab_version");
+  s.git_revision = get_string(id, "git_revision");
+  s.created_utc = get_string(id, "created_utc");
+  s.format_version = get_scalar<int>(id, "format_version", H5T_NATIVE_INT);
+  s.seed = get_scalar<std::uint64_t>(id, "seed", H5T_NATIVE_UINT64);
+  s.trials_planned = get_scalar<std::int64_t>(id, "trials_planned", H5T_NATIVE_INT64);
+  s.complete = get_scalar<int>(id, "complete", H5T_NATIVE_INT) == 1;
+  const Handle trials = open_group(id, "trials");
+  s.trial_ids = read_all<std::int64_t>(trials.get(), "id", H5T_NATIVE_INT64, 1);
+  const Handle timeseries = open_group(id, "timeseries");
+  for (const std::string& name : link_names(timeseries.get())) {
+    s.timeseries_trials.push_back(std::stoll(name.substr(name.find('_') + 1)));
+  }
+  std::sort(s.timeseries_trials.begin(), s.timeseries_trials.end());
+  const Handle runs = open_group(id, "runs");
+  for (const std::string& name : link_names(runs.get())) {
+    const Handle g = open_group(runs.get(), name);
+    ResultsSummary::Controller c;
+    c.name = name;
+    c.status = read_all<std::int8_t>(g.get(), "status", H5T_NATIVE_INT8, 1);
+    const auto itse = read_all<double>(g.get(), "itse", H5T_NATIVE_DOUBLE, 6);
+    for (std::size_t k = 0; k + 6 <= itse.size(); k += 6) c.itse.emplace_back(&itse[k]);
+    c.wall_time = read_all<double>(g.get(), "wall_time", H5T_NATIVE_DOUBLE, 1);
+    s.controllers.push_back(std::move(c));
+  }
+  return s;
+}
+
 struct ResultsFile::Impl {
   Handle file;
   std::string path;

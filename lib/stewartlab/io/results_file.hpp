@@ -37,6 +37,27 @@ struct TrialRecord {
   bool keep_timeseries = false;
 };
 
+// What a results file holds, read back (for `stewartlab info`).
+struct ResultsSummary {
+  std::string study, stewartlab_version, git_revision, created_utc;
+  int format_version = 0;
+  std::uint64_t seed = 0;
+  std::int64_t trials_planned = 0;
+  bool complete = false;
+  std::vector<std::int64_t> trial_ids;
+  std::vector<std::int64_t> timeseries_trials;  // trials whose signals are kept
+  struct Controller {
+    std::string name;
+    std::vector<std::int8_t> status;  // per trial
+    std::vector<Vec6> itse;           // per trial
+    std::vector<double> wall_time;    // s, per trial
+  };
+  std::vector<Controller> controllers;
+};
+
+// Throws InputError when `path` is not a readable stewartlab results file.
+ResultsSummary read_results_summary(const std::string& path);
+
 class ResultsFile {
  public:
   // Creates a new file; refuses to replace an existing one unless `overwrite`.

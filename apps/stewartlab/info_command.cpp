@@ -1,0 +1,74 @@
+// `stewartlab info F.h5`: what a results file holds, and its summary table.
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <map>
+
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "stewartlab/io/results_file.hpp"
+#include "stewartlab/sim/run_status.hpp"
+
+namespace po = boost::program_options;
+
+namespace stewartlab::cli {
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+int info_command(const std::vector<std::string>& args) {
+  return run_guarded("info", [&] {
+    po::options_description options("options");
+    options.add_options()("file", po::value<std::string>()->required(), "results file (HDF5)");
+    po::positional_options_description positional;
+    positional.add("file", 1);
+    po::variables_map vm;
+    if (parse_options("info F.h5", "What a results file holds, and its summary table.", options,
+                      args, vm, &positional)) {
+      return kExitOk;
+    }
+    const std::string path = vm["file"].as<std::string>();
+    const ResultsSummary s = read_results_summary(path);
+    std::cout << path << ": study \"" << s.study << "\", format version " << s.format_version
+              << ", stewartlab " << s.stewartlab_version << " (revision " << s.git_revision
+              << "), created " << s.created_utc << ", seed " << s.seed << "\n";
+    std::cout << "trials: " << s.trial_ids.size() << " of " << s.trials_planned
+              << (s.complete ? " (complete)" : " (incomplete: stopped or still running)")
+              << "; signals kept for " << s.timeseries_trials.size() << " trial(s)\n\n";
+    std::cout << "medians over ok runs; ITSE in m^2 s (X, Y, Z) and rad^2 s (alpha, beta, "
+                 "gamma)\n";
+    std::cout << std::left << std::setw(20) << "controller" << std::setw(28) << "runs";
+    for (const char* axis : {"X", "Y", "Z", "alpha", "beta", "gamma"}) {
+      std::cout << std::setw(11) << axis;
+    }
+    std::cout << "wall s\n";
+    for (const auto& c : s.controllers) {
+      std::map<int, int> counts;
+      std::vector<std::vector<double>> itse(6);
+      for (std::size_t k = 0; k < c.status.size(); ++k) {
+        ++counts[c.status[k]];
+        if (c.status[k] != 0) continue;
+        for (int i = 0; i < 6; ++i) itse[i].push_back(c.itse[k][i]);
+      }
+      std::string runs;
+      for (const auto& [code, n] : counts) {
+        runs += (runs.empty() ? "" : ", ") + std::string(run_status_name(static_cast<RunStatus>(code))) +
+                " " + std::to_string(n);
+      }
+      std::cout << std::setw(20) << c.name << std::setw(28) << runs << std::setprecision(3);
+      for (int i = 0; i < 6; ++i) std::cout << std::setw(11) << median(itse[i]);
+      std::cout << median(c.wall_time) << "\n";
+    }
+    return kExitOk;
+  });
+}
+
+}  // namespace stewartlab::cli
