@@ -53,7 +53,10 @@ void BM_PaperStudyThreeLaws(benchmark::State& state) {
     benchmark::DoNotOptimize(t);
   }
 }
-BENCHMARK(BM_PaperStudyThreeLaws)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3)
+BENCHMARK(BM_PaperStudyThreeLaws)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->Repetitions(3)
     ->ReportAggregatesOnly(true);
 
 }  // namespace

@@ -64,8 +64,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "reference run failed: %s\n", reference.message.c_str());
     return 1;
   }
-  std::printf("reference: rk_merson adaptive, accuracy 1e-10, constraint tolerance 1e-12: "
-              "%.2f s\n\n", reference.wall_time);
+  std::printf(
+      "reference: rk_merson adaptive, accuracy 1e-10, constraint tolerance 1e-12: "
+      "%.2f s\n\n",
+      reference.wall_time);
   const std::vector<Setting> settings = {
       {"rk2, h = 1 ms, ctol 1e-8 (default)", IntegratorSpec{}},
       {"rk3, h = 1 ms, ctol 1e-8", spec(IntegratorKind::runge_kutta_3, 1e-3, 1e-3, 1e-8)},

@@ -25,12 +25,11 @@ nlohmann::json matrix_json(const Eigen::MatrixXd& m);
 
 // Parses `args` with `options` (positional ones optional); prints help and returns true when
 // --help was given. Throws InputError on unknown options or bad values.
-bool parse_options(const std::string& command, const std::string& summary,
-                   const boost::program_options::options_description& options,
-                   const std::vector<std::string>& args,
-                   boost::program_options::variables_map& vm,
-                   const boost::program_options::positional_options_description* positional =
-                       nullptr);
+bool parse_options(
+    const std::string& command, const std::string& summary,
+    const boost::program_options::options_description& options,
+    const std::vector<std::string>& args, boost::program_options::variables_map& vm,
+    const boost::program_options::positional_options_description* positional = nullptr);
 
 // Runs `body`, turning exceptions into a message on stderr and an exit code.
 int run_guarded(const std::string& command, const std::function<int()>& body);

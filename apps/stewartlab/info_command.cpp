@@ -27,7 +27,10 @@ double median(std::vector<double> v) {
 int info_command(const std::vector<std::string>& args) {
   return run_guarded("info", [&] {
     po::options_description options("options");
+    // One option per line, as Boost.Program_options reads best.
+    // clang-format off
     options.add_options()("file", po::value<std::string>()->required(), "results file (HDF5)");
+    // clang-format on
     po::positional_options_description positional;
     positional.add("file", 1);
     po::variables_map vm;
@@ -60,8 +63,9 @@ int info_command(const std::vector<std::string>& args) {
       }
       std::string runs;
       for (const auto& [code, n] : counts) {
-        runs += (runs.empty() ? "" : ", ") + std::string(run_status_name(static_cast<RunStatus>(code))) +
-                " " + std::to_string(n);
+        runs += (runs.empty() ? "" : ", ") +
+                std::string(run_status_name(static_cast<RunStatus>(code))) + " " +
+                std::to_string(n);
       }
       std::cout << std::setw(20) << c.name << std::setw(28) << runs << std::setprecision(3);
       for (int i = 0; i < 6; ++i) std::cout << std::setw(11) << median(itse[i]);

@@ -22,7 +22,7 @@ struct ModelReport {
   NominalTerms terms;
   Vec6 leg_rates;
   double condition;
-  bool statics;      // whether the full plant's statics were asked for
+  bool statics;        // whether the full plant's statics were asked for
   Vec6 static_forces;  // N, holding the full plant at rest (legs included)
   Mat6 task_inertia;   // the closed chain's inertia in task coordinates
 };
@@ -83,8 +83,8 @@ void print_table(std::ostream& out, const ModelReport& r) {
   print_matrix(out, "M0 (kg, kg m^2):", r.terms.M0);
   print_matrix(out, "C0:", r.terms.C0);
   print_matrix(out, "G0 (N, N m):", r.terms.G0.transpose());
-  print_matrix(out, "task inertia of the closed chain, legs included (kg, kg m^2):",
-               r.task_inertia);
+  print_matrix(out,
+               "task inertia of the closed chain, legs included (kg, kg m^2):", r.task_inertia);
   if (r.statics) {
     out << "\nstatic forces holding the full plant at rest (N, legs 1..6):\n  "
         << r.static_forces.transpose() << "\n";
@@ -96,6 +96,8 @@ void print_table(std::ostream& out, const ModelReport& r) {
 int model_command(const std::vector<std::string>& args) {
   return run_guarded("model", [&] {
     po::options_description options("options");
+    // One option per line, as Boost.Program_options reads best.
+    // clang-format off
     options.add_options()
         ("model", po::value<std::string>()->default_value(STEWARTLAB_DEFAULT_MODEL),
          "platform model file (TOML)")
@@ -106,6 +108,7 @@ int model_command(const std::vector<std::string>& args) {
         ("statics", "also the actuator forces holding the full plant (legs included) at rest "
                     "at the pose under gravity")
         ("json", "print one JSON object instead of the table");
+    // clang-format on
     po::variables_map vm;
     if (parse_options("model --pose x,y,z,alpha,beta,gamma [options]",
                       "Inverse kinematics and the nominal task-space terms (the top plate alone)"
@@ -116,7 +119,13 @@ int model_command(const std::vector<std::string>& args) {
     ModelReport r{load_platform_model(vm["model"].as<std::string>()),
                   parse_vec6("pose", vm["pose"].as<std::string>()),
                   parse_vec6("rate", vm["rate"].as<std::string>()),
-                  {}, {}, {}, 0.0, vm.count("statics") > 0, Vec6::Zero(), Mat6::Zero()};
+                  {},
+                  {},
+                  {},
+                  0.0,
+                  vm.count("statics") > 0,
+                  Vec6::Zero(),
+                  Mat6::Zero()};
     nominal_terms(r.model, r.q, r.q_dot, r.terms, r.kin);
     if (auto violation = workspace_violation(r.model, r.kin)) {
       throw KinematicsError("--pose: " + *violation);

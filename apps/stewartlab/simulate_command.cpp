@@ -13,6 +13,8 @@ namespace stewartlab::cli {
 int simulate_command(const std::vector<std::string>& args) {
   return run_guarded("simulate", [&] {
     po::options_description options("options");
+    // One option per line, as Boost.Program_options reads best.
+    // clang-format off
     options.add_options()
         ("controller", po::value<std::string>()->required(),
          "a controller of the study's [controllers] (the paper study: tsmc_prototype, "
@@ -24,6 +26,7 @@ int simulate_command(const std::vector<std::string>& args) {
         ("duration", po::value<double>(), "simulated time (s), replacing the study's")
         ("seed", po::value<std::int64_t>(), "seed of the run's noise, replacing the study's")
         ("overwrite", "replace an existing results file");
+    // clang-format on
     po::variables_map vm;
     if (parse_options("simulate --controller NAME --out F.h5 [options]",
                       "One run of one control law (trial 0 of the study: its nominal plant), "

@@ -13,6 +13,8 @@ namespace stewartlab::cli {
 int study_command(const std::vector<std::string>& args) {
   return run_guarded("study", [&] {
     po::options_description options("options");
+    // One option per line, as Boost.Program_options reads best.
+    // clang-format off
     options.add_options()
         ("study", po::value<std::string>()->required(), "study file (TOML), e.g. studies/paper.toml")
         ("out", po::value<std::string>()->required(), "results file to write (HDF5)")
@@ -24,6 +26,7 @@ int study_command(const std::vector<std::string>& args) {
         ("threads", po::value<int>()->default_value(0), "worker threads (0: one per core)")
         ("resume", "add the missing trials to an existing results file of the same study")
         ("overwrite", "replace an existing results file");
+    // clang-format on
     po::positional_options_description positional;
     positional.add("study", 1);
     po::variables_map vm;

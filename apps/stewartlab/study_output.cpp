@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <csignal>
 #include <cmath>
+#include <csignal>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -102,7 +102,8 @@ void print_summary(std::ostream& out, const LoadedStudy& study, const StudyRepor
          "final error: max |e| over the last second, m and rad; force in N)\n";
   out << std::left << std::setw(20) << "controller" << std::setw(10) << "ok/runs";
   for (const char* axis : kAxes) out << std::setw(12) << (std::string("itse ") + axis);
-  out << std::setw(14) << "final |e|max" << std::setw(12) << "peak force" << "\n";
+  out << std::setw(14) << "final |e|max" << std::setw(12) << "peak force"
+      << "\n";
   for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
     int ok = 0;
     std::vector<std::vector<double>> itse(6);
@@ -132,8 +133,8 @@ void print_summary(std::ostream& out, const LoadedStudy& study, const StudyRepor
   }
 }
 
-void print_paper_comparison(std::ostream& out, const LoadedStudy& study,
-                            const StudyReport& report, const std::string& table_path) {
+void print_paper_comparison(std::ostream& out, const LoadedStudy& study, const StudyReport& report,
+                            const std::string& table_path) {
   const StudySpec& spec = study.spec;
   const int tsmc = controller_of_law(spec, "tsmc_prototype");
   const int rn = controller_of_law(spec, "robust_nonlinear");
@@ -144,13 +145,16 @@ void print_paper_comparison(std::ostream& out, const LoadedStudy& study,
   const TrialOutcome& t = report.outcomes.front();
   out << "\nITSE over 0.." << spec.trial.duration << " s, trial " << t.id
       << ", beside the paper's Table 1 (m^2 s for X, Y, Z; rad^2 s for alpha, beta, gamma)\n";
-  out << std::setw(6) << "axis" << " |" << std::setw(11) << "TSMC" << std::setw(11) << "RN"
-      << std::setw(11) << "CTSMC" << " |" << std::setw(9) << "paper" << std::setw(9) << "paper"
-      << std::setw(9) << "paper" << " |" << std::setw(15) << "RN/TSMC" << std::setw(15)
-      << "CTSMC/TSMC" << "\n";
-  out << std::setw(6) << "" << " |" << std::setw(33) << "stewartlab" << " |" << std::setw(9)
-      << "TSMC" << std::setw(9) << "RN" << std::setw(9) << "CTSMC" << " |" << std::setw(15)
-      << "here (paper)" << std::setw(15) << "here (paper)" << "\n";
+  out << std::setw(6) << "axis"
+      << " |" << std::setw(11) << "TSMC" << std::setw(11) << "RN" << std::setw(11) << "CTSMC"
+      << " |" << std::setw(9) << "paper" << std::setw(9) << "paper" << std::setw(9) << "paper"
+      << " |" << std::setw(15) << "RN/TSMC" << std::setw(15) << "CTSMC/TSMC"
+      << "\n";
+  out << std::setw(6) << ""
+      << " |" << std::setw(33) << "stewartlab"
+      << " |" << std::setw(9) << "TSMC" << std::setw(9) << "RN" << std::setw(9) << "CTSMC"
+      << " |" << std::setw(15) << "here (paper)" << std::setw(15) << "here (paper)"
+      << "\n";
   for (int i = 0; i < 6; ++i) {
     const double a = t.runs[tsmc].metrics.itse[i], b = t.runs[rn].metrics.itse[i],
                  c = t.runs[ctsmc].metrics.itse[i];
@@ -159,10 +163,9 @@ void print_paper_comparison(std::ostream& out, const LoadedStudy& study,
     r1 << std::fixed << std::setprecision(1) << b / a << " (" << row[1] / row[0] << ")";
     r2 << std::fixed << std::setprecision(1) << c / a << " (" << row[2] / row[0] << ")";
     out << std::setw(6) << kAxes[i] << " |" << std::scientific << std::setprecision(3)
-        << std::setw(11) << a << std::setw(11) << b << std::setw(11) << c << " |"
-        << std::fixed << std::setprecision(4) << std::setw(9) << row[0] << std::setw(9)
-        << row[1] << std::setw(9) << row[2] << " |" << std::setw(15) << r1.str()
-        << std::setw(15) << r2.str() << "\n"
+        << std::setw(11) << a << std::setw(11) << b << std::setw(11) << c << " |" << std::fixed
+        << std::setprecision(4) << std::setw(9) << row[0] << std::setw(9) << row[1] << std::setw(9)
+        << row[2] << " |" << std::setw(15) << r1.str() << std::setw(15) << r2.str() << "\n"
         << std::defaultfloat;
   }
 }
@@ -170,7 +173,8 @@ void print_paper_comparison(std::ostream& out, const LoadedStudy& study,
 int finish_study(const StudyReport& report, const std::string& out_path) {
   if (report.interrupted) {
     std::cerr << "stopped: " << report.trials_in_file << " of " << report.trials_total
-              << " trials are in " << out_path << " (complete = 0); run again with --resume to "
+              << " trials are in " << out_path
+              << " (complete = 0); run again with --resume to "
                  "add the rest\n";
     return 130;
   }

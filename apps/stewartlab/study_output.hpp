@@ -21,8 +21,8 @@ void print_summary(std::ostream& out, const LoadedStudy& study, const StudyRepor
 
 // The ITSE per axis beside data/paper-table1.csv, with the ratios between laws, for a study of
 // one trial with one controller of each of the paper's three laws; otherwise prints nothing.
-void print_paper_comparison(std::ostream& out, const LoadedStudy& study,
-                            const StudyReport& report, const std::string& table_path);
+void print_paper_comparison(std::ostream& out, const LoadedStudy& study, const StudyReport& report,
+                            const std::string& table_path);
 
 // The exit code and closing message for a study that ended as `report` says.
 int finish_study(const StudyReport& report, const std::string& out_path);

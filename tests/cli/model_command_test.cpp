@@ -4,13 +4,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <Eigen/LU>
 #include <array>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-
-#include <Eigen/LU>
 
 #include "stewartlab/nominal/nominal_terms.hpp"
 #include "support/test_model.hpp"
@@ -31,7 +30,8 @@ Result run_cli(const std::string& args) {
   Result r{};
   FILE* pipe = popen(command.c_str(), "r");
   std::array<char, 4096> buffer;
-  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) r.out.append(buffer.data(), n);
+  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe))
+    r.out.append(buffer.data(), n);
   const int status = pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   std::ifstream in(err_path);
@@ -42,7 +42,8 @@ Result run_cli(const std::string& args) {
 }
 
 TEST(ModelCommand, JsonHasTheContractFieldsAndValues) {
-  const Result r = run_cli("model --pose 0.1,-0.05,2.1,0.05,-0.02,0.1 --rate 0.1,0,0,0,0.2,0 --json");
+  const Result r =
+      run_cli("model --pose 0.1,-0.05,2.1,0.05,-0.02,0.1 --rate 0.1,0,0,0,0.2,0 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   for (const char* key : {"platform", "base_points", "top_points", "rotation", "leg_lengths",
@@ -127,17 +128,18 @@ TEST_P(ModelCommandBadInput, ClearErrorAndExitCode2) {
 
 INSTANTIATE_TEST_SUITE_P(
     ModelCommand, ModelCommandBadInput,
-    ::testing::Values(
-        BadInput{"WrongCount", "model --pose 0,0,2,0,0", "expected 6 comma-separated numbers, got 5"},
-        BadInput{"NotANumber", "model --pose 0,0,two,0,0,0", "item 3 'two' is not a finite number"},
-        BadInput{"BadRate", "model --pose 0,0,2,0,0,0 --rate 1,2,3", "--rate"},
-        BadInput{"OutsideStroke", "model --pose 0,0,4.6,0,0,0", "outside the stroke"},
-        BadInput{"Singular", "model --pose 0,0,2,0,0,1.5707963267948966", "singular"},
-        BadInput{"MissingPose", "model --json", "pose"},
-        BadInput{"UnknownOption", "model --pose 0,0,2,0,0,0 --colour red", "colour"},
-        BadInput{"MissingModel", "model --model /nonexistent.toml --pose 0,0,2,0,0,0",
-                 "/nonexistent.toml"},
-        BadInput{"UnknownCommand", "frobnicate", "unknown command 'frobnicate'"}),
+    ::testing::Values(BadInput{"WrongCount", "model --pose 0,0,2,0,0",
+                               "expected 6 comma-separated numbers, got 5"},
+                      BadInput{"NotANumber", "model --pose 0,0,two,0,0,0",
+                               "item 3 'two' is not a finite number"},
+                      BadInput{"BadRate", "model --pose 0,0,2,0,0,0 --rate 1,2,3", "--rate"},
+                      BadInput{"OutsideStroke", "model --pose 0,0,4.6,0,0,0", "outside the stroke"},
+                      BadInput{"Singular", "model --pose 0,0,2,0,0,1.5707963267948966", "singular"},
+                      BadInput{"MissingPose", "model --json", "pose"},
+                      BadInput{"UnknownOption", "model --pose 0,0,2,0,0,0 --colour red", "colour"},
+                      BadInput{"MissingModel", "model --model /nonexistent.toml --pose 0,0,2,0,0,0",
+                               "/nonexistent.toml"},
+                      BadInput{"UnknownCommand", "frobnicate", "unknown command 'frobnicate'"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

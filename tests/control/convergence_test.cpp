@@ -31,8 +31,6 @@ struct LawCase {
   std::function<double(double)> bound;  // on max_i |e_i(t)|, for t in [2, 3] s
 };
 
-
-
 void PrintTo(const LawCase& c, std::ostream* os) { *os << c.name; }
 
 RobustTermParams exact_robust() {
@@ -74,47 +72,46 @@ TEST_P(ConvergenceOnNominalPlant, ErrorEntersASmallSet) {
   EXPECT_GT(result.log.e.front().cwiseAbs().maxCoeff(), 0.2);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Laws, ConvergenceOnNominalPlant,
-    ::testing::Values(
-        LawCase{"tsmc_prototype",
-                [](const PlatformModel& m) {
-                  TsmcPrototypeParams p;
-                  p.robust = exact_robust();
-                  p.friction_hat.setZero();
-                  return std::make_unique<TsmcPrototype>(m, p);
-                },
-                [](double) { return 1e-4; }},
-        LawCase{"robust_nonlinear",
-                [](const PlatformModel& m) {
-                  RobustNonlinearParams p;
-                  p.robust = exact_robust();
-                  p.friction_hat.setZero();
-                  return std::make_unique<RobustNonlinear>(m, p);
-                },
-                [](double t) { return 0.3 * std::exp(-(t - 0.2)); }},
-        LawCase{"ctsmc",
-                [](const PlatformModel& m) {
-                  CtsmcParams p;
-                  p.friction_hat.setZero();
-                  return std::make_unique<Ctsmc>(m, p);
-                },
-                [](double) { return 1e-4; }},
-        LawCase{"computed_torque",
-                [](const PlatformModel& m) {
-                  ComputedTorqueParams p;
-                  p.friction_hat.setZero();
-                  return std::make_unique<ComputedTorque>(m, p);
-                },
-                [](double) { return 1e-4; }},
-        LawCase{"leg_pid",
-                [](const PlatformModel& m) {
-                  LegPidParams p;
-                  p.preload = LegPidParams::demo_preload(m);
-                  return std::make_unique<LegPid>(m, p);
-                },
-                [](double) { return 5e-3; }}),
-    [](const auto& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(Laws, ConvergenceOnNominalPlant,
+                         ::testing::Values(LawCase{"tsmc_prototype",
+                                                   [](const PlatformModel& m) {
+                                                     TsmcPrototypeParams p;
+                                                     p.robust = exact_robust();
+                                                     p.friction_hat.setZero();
+                                                     return std::make_unique<TsmcPrototype>(m, p);
+                                                   },
+                                                   [](double) { return 1e-4; }},
+                                           LawCase{
+                                               "robust_nonlinear",
+                                               [](const PlatformModel& m) {
+                                                 RobustNonlinearParams p;
+                                                 p.robust = exact_robust();
+                                                 p.friction_hat.setZero();
+                                                 return std::make_unique<RobustNonlinear>(m, p);
+                                               },
+                                               [](double t) { return 0.3 * std::exp(-(t - 0.2)); }},
+                                           LawCase{"ctsmc",
+                                                   [](const PlatformModel& m) {
+                                                     CtsmcParams p;
+                                                     p.friction_hat.setZero();
+                                                     return std::make_unique<Ctsmc>(m, p);
+                                                   },
+                                                   [](double) { return 1e-4; }},
+                                           LawCase{"computed_torque",
+                                                   [](const PlatformModel& m) {
+                                                     ComputedTorqueParams p;
+                                                     p.friction_hat.setZero();
+                                                     return std::make_unique<ComputedTorque>(m, p);
+                                                   },
+                                                   [](double) { return 1e-4; }},
+                                           LawCase{"leg_pid",
+                                                   [](const PlatformModel& m) {
+                                                     LegPidParams p;
+                                                     p.preload = LegPidParams::demo_preload(m);
+                                                     return std::make_unique<LegPid>(m, p);
+                                                   },
+                                                   [](double) { return 5e-3; }}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace stewartlab

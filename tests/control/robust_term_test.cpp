@@ -63,7 +63,8 @@ TEST(RobustTerm, ValidationNamesTheParameter) {
     p.validate("controllers.tsmc_prototype");
     FAIL();
   } catch (const InputError& err) {
-    EXPECT_NE(std::string(err.what()).find("controllers.tsmc_prototype: parameter 'k' = 1 must be in [0, 1)"),
+    EXPECT_NE(std::string(err.what())
+                  .find("controllers.tsmc_prototype: parameter 'k' = 1 must be in [0, 1)"),
               std::string::npos)
         << err.what();
   }

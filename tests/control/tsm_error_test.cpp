@@ -26,12 +26,12 @@ TEST(SingularityFreeRate, EachBranchOfEq7) {
   e << 0.5, -0.2, 0.005, -0.001, 0.3, 0.0;
   e_dot << 0.1, 0.4, -0.3, 0.2, 0.0, 0.0;
   const Vec6 e_r = singularity_free_rate(e, e_dot, alpha, xi);
-  EXPECT_DOUBLE_EQ(e_r[0], alpha * std::pow(0.5, alpha - 1) * 0.1);   // |e| >= xi
+  EXPECT_DOUBLE_EQ(e_r[0], alpha * std::pow(0.5, alpha - 1) * 0.1);  // |e| >= xi
   EXPECT_DOUBLE_EQ(e_r[1], alpha * std::pow(0.2, alpha - 1) * 0.4);
-  EXPECT_DOUBLE_EQ(e_r[2], alpha * std::pow(xi, alpha - 1) * -0.3);   // |e| < xi
+  EXPECT_DOUBLE_EQ(e_r[2], alpha * std::pow(xi, alpha - 1) * -0.3);  // |e| < xi
   EXPECT_DOUBLE_EQ(e_r[3], alpha * std::pow(xi, alpha - 1) * 0.2);
-  EXPECT_EQ(e_r[4], 0.0);                                             // e_dot = 0
-  EXPECT_EQ(e_r[5], 0.0);                                             // e = e_dot = 0
+  EXPECT_EQ(e_r[4], 0.0);  // e_dot = 0
+  EXPECT_EQ(e_r[5], 0.0);  // e = e_dot = 0
 }
 
 TEST(SingularityFreeRate, ContinuousAtTheXiBoundaryAndAtZeroRate) {

@@ -38,7 +38,7 @@ TEST(TsmcPrototype, Remark9EqualsRobustNonlinearWithLinearExponents) {
     m.q = testing::random_pose(rng);
     m.q_dot = testing::random_vec6(rng, 0.5);
     Reference ref;
-    ref.q = testing::random_pose(rng, 0.05, 0.05) + (m.q - default_model().home_pose) ;
+    ref.q = testing::random_pose(rng, 0.05, 0.05) + (m.q - default_model().home_pose);
     ref.q_dot = testing::random_vec6(rng, 0.5);
     ref.q_ddot = testing::random_vec6(rng, 2.0);
     const ControlOutput a = law11.compute(m, ref, 1e-3);
@@ -68,8 +68,7 @@ TEST(TsmcPrototype, ValidationRejectsValuesOutsideThePapersConditions) {
   EXPECT_NE(message([](auto& p) { p.tsm.K1[2] = -1.0; }).find("'k1[3]' = -1 must be > 0"),
             std::string::npos);
   EXPECT_NE(message([](auto& p) { p.robust.k = 1.5; }).find("'k'"), std::string::npos);
-  EXPECT_NE(message([](auto& p) { p.robust.epsilon = 0.0; }).find("'epsilon'"),
-            std::string::npos);
+  EXPECT_NE(message([](auto& p) { p.robust.epsilon = 0.0; }).find("'epsilon'"), std::string::npos);
   EXPECT_NE(message([](auto& p) { p.tsm.xi = -1e-3; }).find("'xi'"), std::string::npos);
 }
 

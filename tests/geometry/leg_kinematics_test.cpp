@@ -27,8 +27,8 @@ TEST(LegKinematics, JacobianMatchesCentralDifferencesOfLegLengths) {
     for (int k = 0; k < 6; ++k) {
       Vec6 dq = Vec6::Zero();
       dq[k] = h;
-      fd.col(k) = (leg_lengths(default_model(), q + dq) - leg_lengths(default_model(), q - dq)) /
-                  (2 * h);
+      fd.col(k) =
+          (leg_lengths(default_model(), q + dq) - leg_lengths(default_model(), q - dq)) / (2 * h);
     }
     EXPECT_LT((jacobian(default_model(), q) - fd).cwiseAbs().maxCoeff(), 1e-8);
   }

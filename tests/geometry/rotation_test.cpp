@@ -52,8 +52,7 @@ TEST(EulerRateMap, DerivativeMatchesFiniteDifference) {
   for (int n = 0; n < 100; ++n) {
     const double a = u(rng), b = u(rng), ad = u(rng), bd = u(rng);
     const Mat3 fd =
-        (euler_rate_map(a + h * ad, b + h * bd) - euler_rate_map(a - h * ad, b - h * bd)) /
-        (2 * h);
+        (euler_rate_map(a + h * ad, b + h * bd) - euler_rate_map(a - h * ad, b - h * bd)) / (2 * h);
     EXPECT_LT((euler_rate_map_derivative(a, b, ad, bd) - fd).norm(), 1e-8);
   }
 }

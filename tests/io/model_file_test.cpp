@@ -30,9 +30,9 @@ std::string variant(const std::string& from, const std::string& to) {
   const auto at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   if (at != std::string::npos) text.replace(at, from.size(), to);
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("stewartlab-model-" + std::to_string(std::hash<std::string>{}(text)) +
-                     ".toml");
+  const auto path =
+      std::filesystem::temp_directory_path() /
+      ("stewartlab-model-" + std::to_string(std::hash<std::string>{}(text)) + ".toml");
   std::ofstream(path) << text;
   return path.string();
 }
@@ -89,28 +89,45 @@ TEST_P(BadModelFile, GivesAClearError) {
 INSTANTIATE_TEST_SUITE_P(
     ModelFile, BadModelFile,
     ::testing::Values(
-        BadModelCase{"UnknownKey", "mass = 1216.93", "mass = 1216.93\ncolour = 3",
+        BadModelCase{"UnknownKey",
+                     "mass = 1216.93",
+                     "mass = 1216.93\ncolour = 3",
                      {"unknown key 'plate.colour'"}},
         BadModelCase{"MissingKey", "mass = 92.111", "", {"missing key 'leg.lower.mass'"}},
-        BadModelCase{"WrongType", "mass = 1216.93", "mass = \"heavy\"",
+        BadModelCase{"WrongType",
+                     "mass = 1216.93",
+                     "mass = \"heavy\"",
                      {"'plate.mass'", "must be a number", "string"}},
-        BadModelCase{"NegativeMass", "mass = 1216.93", "mass = -1.0",
-                     {"'plate.mass'", "positive", "-1"}},
-        BadModelCase{"NegativeMoment", "[304.485, 304.485, 608.463]",
-                     "[304.485, -304.485, 608.463]", {"'plate.inertia'", "positive"}},
-        BadModelCase{"NonPhysicalInertia", "[304.485, 304.485, 608.463]",
-                     "[304.485, 304.485, 900.0]", {"'plate.inertia'", "not a physical"}},
-        BadModelCase{"CoincidentPoints", "[-2.5, 2.5, 117.5", "[-2.5, -2.5, 117.5",
+        BadModelCase{
+            "NegativeMass", "mass = 1216.93", "mass = -1.0", {"'plate.mass'", "positive", "-1"}},
+        BadModelCase{"NegativeMoment",
+                     "[304.485, 304.485, 608.463]",
+                     "[304.485, -304.485, 608.463]",
+                     {"'plate.inertia'", "positive"}},
+        BadModelCase{"NonPhysicalInertia",
+                     "[304.485, 304.485, 608.463]",
+                     "[304.485, 304.485, 900.0]",
+                     {"'plate.inertia'", "not a physical"}},
+        BadModelCase{"CoincidentPoints",
+                     "[-2.5, 2.5, 117.5",
+                     "[-2.5, -2.5, 117.5",
                      {"'base.angles_deg'", "legs 1 and 2 coincide"}},
-        BadModelCase{"WrongCount", "[-2.5, 2.5, 117.5, 122.5, -122.5, -117.5]",
+        BadModelCase{"WrongCount",
+                     "[-2.5, 2.5, 117.5, 122.5, -122.5, -117.5]",
                      "[-2.5, 2.5, 117.5, 122.5, -122.5]",
                      {"'base.angles_deg'", "must have 6 numbers, got 5"}},
-        BadModelCase{"StrokeInverted", "max_length = 4.7307", "max_length = 2.0",
+        BadModelCase{"StrokeInverted",
+                     "max_length = 4.7307",
+                     "max_length = 2.0",
                      {"'leg.stroke.max_length'", "greater than min_length"}},
-        BadModelCase{"HomeUnreachable", "home_height = 2.0", "home_height = 5.0",
+        BadModelCase{"HomeUnreachable",
+                     "home_height = 2.0",
+                     "home_height = 5.0",
                      {"home pose", "outside the stroke"}},
-        BadModelCase{"CentreOffPart", "com_from_top_joint = 1.182675",
-                     "com_from_top_joint = 3.0", {"'leg.upper.com_from_top_joint'", "length"}}),
+        BadModelCase{"CentreOffPart",
+                     "com_from_top_joint = 1.182675",
+                     "com_from_top_joint = 3.0",
+                     {"'leg.upper.com_from_top_joint'", "length"}}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(ModelFile, SyntaxErrorNamesLineAndColumn) {

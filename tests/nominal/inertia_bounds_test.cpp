@@ -29,9 +29,8 @@ TEST(InertiaBounds, Property1BoundsOverTheWorkspace) {
   const PlatformModel& model = default_model();
   const WorkspaceBox box;
   const InertiaBounds b = inertia_bounds(model, box, 20000, 7);
-  std::cout << "Property 1 over home +- " << box.half_width.transpose() << ": m_low = "
-            << b.m_low << ", m_high = " << b.m_high << " (" << b.poses
-            << " reachable poses)\n";
+  std::cout << "Property 1 over home +- " << box.half_width.transpose() << ": m_low = " << b.m_low
+            << ", m_high = " << b.m_high << " (" << b.poses << " reachable poses)\n";
   ::testing::Test::RecordProperty("m_low", std::to_string(b.m_low));
   ::testing::Test::RecordProperty("m_high", std::to_string(b.m_high));
   ASSERT_GT(b.poses, 1000);

@@ -22,7 +22,9 @@ double kinetic_energy(const Vec6& q, const Vec6& q_dot) {
   const Mat3 Rx = AngleAxisd(q[3], Vec3::UnitX()).toRotationMatrix();
   const Mat3 Ry = AngleAxisd(q[4], Vec3::UnitY()).toRotationMatrix();
   const Mat3 Rz = AngleAxisd(q[5], Vec3::UnitZ()).toRotationMatrix();
-  auto hat = [](const Vec3& a) { return (Mat3() << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0).finished(); };
+  auto hat = [](const Vec3& a) {
+    return (Mat3() << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0).finished();
+  };
   const Mat3 R = Rx * Ry * Rz;
   const Mat3 R_dot = Rx * hat(Vec3::UnitX()) * Ry * Rz * q_dot[3] +
                      Rx * Ry * hat(Vec3::UnitY()) * Rz * q_dot[4] +
@@ -58,7 +60,8 @@ TEST(NominalTerms, M0GivesTheKineticEnergy) {
 }
 
 TEST(NominalTerms, C0QdotIsLagrangesVelocityTerm) {
-  // d/dt dT/dq_dot - dT/dq = M0 q_ddot + (M0_dot q_dot - dT/dq): so C0 q_dot = M0_dot q_dot - dT/dq.
+  // d/dt dT/dq_dot - dT/dq = M0 q_ddot + (M0_dot q_dot - dT/dq): so C0 q_dot = M0_dot q_dot -
+  // dT/dq.
   std::mt19937_64 rng(31);
   const double h = 1e-5;
   for (int n = 0; n < 100; ++n) {

@@ -16,8 +16,7 @@ TEST(Theorem1, DeltaSolvesEq27) {
   ASSERT_TRUE(b.available);
   const double N = std::pow(b.delta, p.tsm.beta - 1.0);
   const double k_min = 5000.0;
-  EXPECT_NEAR(b.delta, std::sqrt(m_high * p.robust.epsilon / (2 * m_low * k_min * (1 + N))),
-              1e-12);
+  EXPECT_NEAR(b.delta, std::sqrt(m_high * p.robust.epsilon / (2 * m_low * k_min * (1 + N))), 1e-12);
   EXPECT_NEAR(b.e_bound[0], std::pow(b.delta, 1.0 / 0.6), 1e-15);
   EXPECT_DOUBLE_EQ(b.e_dot_bound, 2 * b.delta);
   EXPECT_NEAR(b.t1, (2 / 0.01) * (m_high * 0.09 - m_low * 0.01 / (2 * k_min * (1 + N))), 1e-9);

@@ -3,11 +3,11 @@
 #include "stewartlab/io/study_file.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "stewartlab/error.hpp"
 
@@ -106,8 +106,8 @@ TEST_P(BadStudyFile, ErrorNamesTheKey) {
   ASSERT_NE(at, std::string::npos) << GetParam().from;
   text.replace(at, std::string(GetParam().from).size(), GetParam().to);
   // Written beside the original, so that its relative model path still resolves.
-  const std::string path = STEWARTLAB_SOURCE_DIR "/studies/.test-" +
-                           std::string(GetParam().name) + "-" + std::to_string(getpid()) + ".toml";
+  const std::string path = STEWARTLAB_SOURCE_DIR "/studies/.test-" + std::string(GetParam().name) +
+                           "-" + std::to_string(getpid()) + ".toml";
   std::ofstream(path) << text;
   std::string message;
   try {
@@ -140,7 +140,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "'run.log_rate': must divide control_rate"},
         BadStudy{"Integrator", "integrator = \"rk2\"", "integrator = \"rk9\"",
                  "'plant.integrator': unknown integrator 'rk9'"},
-        BadStudy{"Switching", "k = 0.1\nfriction_hat", "k = 0.1\nswitching = \"sometimes\"\nfriction_hat",
+        BadStudy{"Switching", "k = 0.1\nfriction_hat",
+                 "k = 0.1\nswitching = \"sometimes\"\nfriction_hat",
                  "'controllers.tsmc_prototype.switching'"},
         BadStudy{"MissingModel", "model = \"../models/mathworks-stewart.toml\"",
                  "model = \"../models/none.toml\"", "none.toml"},

@@ -18,8 +18,7 @@ void LegPidParams::validate(const std::string& where) const {
   if (!std::isfinite(preload)) fail_parameter(where, "preload", preload, "must be finite");
 }
 
-LegPid::LegPid(const PlatformModel& model, const LegPidParams& params)
-    : model_(model), p_(params) {
+LegPid::LegPid(const PlatformModel& model, const LegPidParams& params) : model_(model), p_(params) {
   reset(0.0);
 }
 

@@ -34,8 +34,7 @@ inline void require_positive(const std::string& where, const std::string& name, 
   }
 }
 
-inline void require_non_negative(const std::string& where, const std::string& name,
-                                 const Vec6& v) {
+inline void require_non_negative(const std::string& where, const std::string& name, const Vec6& v) {
   for (int i = 0; i < 6; ++i) {
     if (!(v[i] >= 0.0 && std::isfinite(v[i]))) {
       fail_parameter(where, name + "[" + std::to_string(i + 1) + "]", v[i], "must be >= 0");

@@ -12,9 +12,9 @@
 namespace stewartlab {
 
 struct RobustNonlinearParams {
-  Vec6 Lambda = Vec6::Ones();                // diag of Lambda~
-  Vec6 K = Vec6::Constant(10000.0);          // diag of K~
-  RobustTermParams robust;                   // v~: rho(e, e_dot), k, epsilon
+  Vec6 Lambda = Vec6::Ones();                 // diag of Lambda~
+  Vec6 K = Vec6::Constant(10000.0);           // diag of K~
+  RobustTermParams robust;                    // v~: rho(e, e_dot), k, epsilon
   Vec6 friction_hat = Vec6::Constant(900.0);  // N, a_hat_f per leg
 
   void validate(const std::string& where) const;

@@ -28,8 +28,8 @@ struct RhoFunction {
 
 struct RobustTermParams {
   RhoFunction rho;
-  double k = 0.1;          // Assumption 5: ||dJ^T Je^-T|| <= k < 1 (not printed: a choice)
-  double epsilon = 0.01;   // boundary layer
+  double k = 0.1;         // Assumption 5: ||dJ^T Je^-T|| <= k < 1 (not printed: a choice)
+  double epsilon = 0.01;  // boundary layer
   RobustSwitch switching = RobustSwitch::continuous;
 
   // Throws InputError naming `where` when a value is outside what the law allows.

@@ -21,8 +21,7 @@ Vec6 sig(const Vec6& y, double gamma) {
   return out;
 }
 
-void tsm_terms(const Vec6& e, const Vec6& e_dot, double alpha, double xi, Vec6& sig_e,
-               Vec6& e_r) {
+void tsm_terms(const Vec6& e, const Vec6& e_dot, double alpha, double xi, Vec6& sig_e, Vec6& e_r) {
   // Below xi the gain |e|^(alpha-1), which grows without bound as e -> 0, is frozen at its
   // value at xi.
   const double gain_below_xi = alpha * std::pow(xi, alpha - 1.0);

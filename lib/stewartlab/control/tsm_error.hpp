@@ -35,15 +35,14 @@ Vec6 singularity_free_rate(const Vec6& e, const Vec6& e_dot, double alpha, doubl
 
 // sig(e)^alpha and e_r of eq. (7) together: they share |e|^alpha, since
 // |e|^(alpha-1) = |e|^alpha / |e| for |e| >= xi > 0 (pow is most of a law's cost).
-void tsm_terms(const Vec6& e, const Vec6& e_dot, double alpha, double xi, Vec6& sig_e,
-               Vec6& e_r);
+void tsm_terms(const Vec6& e, const Vec6& e_dot, double alpha, double xi, Vec6& sig_e, Vec6& e_r);
 
 struct TsmError {
   Vec6 e;      // q' - q^d
   Vec6 e_dot;  // q_dot' - q_dot^d
   Vec6 r;      // command vector
   Vec6 r_dot;
-  Vec6 s;      // generalized error
+  Vec6 s;  // generalized error
 };
 
 TsmError tsm_error(const Measurement& m, const Reference& ref, const TsmGains& gains);

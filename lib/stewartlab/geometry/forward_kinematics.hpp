@@ -11,9 +11,9 @@ struct ForwardKinematicsOptions {
 };
 
 struct ForwardKinematicsResult {
-  Vec6 q;            // the pose found
-  int iterations;    // Newton iterations taken
-  double residual;   // m, max_i |l_i(q) - lengths_i| at q
+  Vec6 q;           // the pose found
+  int iterations;   // Newton iterations taken
+  double residual;  // m, max_i |l_i(q) - lengths_i| at q
 };
 
 // Newton iteration from `guess` (the home pose is a good one). Throws KinematicsError when a

@@ -13,7 +13,7 @@ inline Mat3 rotation(double alpha, double beta, double gamma) {
   const double cb = std::cos(beta), sb = std::sin(beta);
   const double cg = std::cos(gamma), sg = std::sin(gamma);
   Mat3 R;
-  R << cb * cg, -cb * sg, sb,                              //
+  R << cb * cg, -cb * sg, sb,                                    //
       ca * sg + sa * sb * cg, ca * cg - sa * sb * sg, -sa * cb,  //
       sa * sg - ca * sb * cg, sa * cg + ca * sb * sg, ca * cb;
   return R;
@@ -24,7 +24,7 @@ inline Mat3 euler_rate_map(double alpha, double beta) {
   const double ca = std::cos(alpha), sa = std::sin(alpha);
   const double cb = std::cos(beta), sb = std::sin(beta);
   Mat3 Q;
-  Q << 1.0, 0.0, sb,  //
+  Q << 1.0, 0.0, sb,      //
       0.0, ca, -sa * cb,  //
       0.0, sa, ca * cb;
   return Q;
@@ -36,7 +36,7 @@ inline Mat3 euler_rate_map_derivative(double alpha, double beta, double alpha_do
   const double ca = std::cos(alpha), sa = std::sin(alpha);
   const double cb = std::cos(beta), sb = std::sin(beta);
   Mat3 Qdot;
-  Qdot << 0.0, 0.0, cb * beta_dot,  //
+  Qdot << 0.0, 0.0, cb * beta_dot,                                      //
       0.0, -sa * alpha_dot, -ca * cb * alpha_dot + sa * sb * beta_dot,  //
       0.0, ca * alpha_dot, -sa * cb * alpha_dot - ca * sb * beta_dot;
   return Qdot;
@@ -46,7 +46,7 @@ inline Mat3 euler_rate_map_derivative(double alpha, double beta, double alpha_do
 inline Mat3 skew(const Vec3& a) {
   Mat3 S;
   S << 0.0, -a.z(), a.y(),  //
-      a.z(), 0.0, -a.x(),  //
+      a.z(), 0.0, -a.x(),   //
       -a.y(), a.x(), 0.0;
   return S;
 }

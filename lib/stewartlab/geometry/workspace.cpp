@@ -16,8 +16,7 @@ std::optional<std::string> stroke_violation(const PlatformModel& model, const Ve
   return std::nullopt;
 }
 
-std::optional<std::string> workspace_violation(const PlatformModel& model,
-                                               const LegKinematics& kin,
+std::optional<std::string> workspace_violation(const PlatformModel& model, const LegKinematics& kin,
                                                double max_condition_number) {
   if (auto stroke = stroke_violation(model, kin.length)) return stroke;
   const double cond = condition_number(kin.J);

@@ -53,7 +53,8 @@ LegPoints read_points(TomlReader& t) {
     }
   }
   for (int i = 0; i < kLegCount; ++i) {
-    if (!points[i].allFinite()) t.fail("points", "point " + std::to_string(i + 1) + " is not finite");
+    if (!points[i].allFinite())
+      t.fail("points", "point " + std::to_string(i + 1) + " is not finite");
     for (int j = 0; j < i; ++j) {
       if ((points[i] - points[j]).norm() < kMinPointSeparation) {
         t.fail(t.has("points") ? "points" : "angles_deg",
@@ -77,8 +78,9 @@ RigidBody read_plate(TomlReader t) {
   // A real body's principal moments satisfy the triangle inequality (Ixx + Iyy >= Izz, ...).
   for (int i = 0; i < 3; ++i) {
     if (inertia[i] > inertia[(i + 1) % 3] + inertia[(i + 2) % 3]) {
-      t.fail("inertia", "is not a physical inertia: each principal moment must be at most the "
-                        "sum of the other two");
+      t.fail("inertia",
+             "is not a physical inertia: each principal moment must be at most the "
+             "sum of the other two");
     }
   }
   plate.inertia = Vec3(inertia[0], inertia[1], inertia[2]).asDiagonal();
@@ -94,8 +96,9 @@ LegPart read_leg_part(TomlReader t, std::string_view com_key) {
   part.length = positive(t, "length");
   part.com_from_joint = non_negative(t, com_key);
   if (part.inertia_axial > 2.0 * part.inertia_transverse) {
-    t.fail("inertia_axial", "is not a physical inertia: must be at most twice "
-                            "inertia_transverse");
+    t.fail("inertia_axial",
+           "is not a physical inertia: must be at most twice "
+           "inertia_transverse");
   }
   if (part.mass > 0.0 && part.inertia_transverse <= 0.0) {
     t.fail("inertia_transverse", "must be positive for a part with mass");
@@ -139,8 +142,8 @@ PlatformModel platform_model_from_toml(const toml::table& table, const std::stri
     model.stroke_min = positive(stroke, "min_length");
     model.stroke_max = positive(stroke, "max_length");
     if (model.stroke_max <= model.stroke_min) {
-      stroke.fail("max_length", "must be greater than min_length (" + str(model.stroke_min) +
-                                    " m)");
+      stroke.fail("max_length",
+                  "must be greater than min_length (" + str(model.stroke_min) + " m)");
     }
     stroke.reject_unknown_keys();
     leg.reject_unknown_keys();
@@ -150,8 +153,7 @@ PlatformModel platform_model_from_toml(const toml::table& table, const std::stri
   LegKinematics home;
   leg_kinematics(model, model.home_pose, home);
   if (auto violation = workspace_violation(model, home)) {
-    throw InputError(source + ": the home pose (top.home_height) is not reachable: " +
-                     *violation);
+    throw InputError(source + ": the home pose (top.home_height) is not reachable: " + *violation);
   }
   return model;
 }

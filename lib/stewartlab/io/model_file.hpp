@@ -1,9 +1,9 @@
 #pragma once
 // Loading a PlatformModel from a TOML model file (see models/mathworks-stewart.toml for the
 // format, documented key by key). Every problem is an InputError naming file, key and rule.
-#include <string>
-
 #include <toml++/toml.h>
+
+#include <string>
 
 #include "stewartlab/model/platform_model.hpp"
 

@@ -49,7 +49,9 @@ Handle create_group(hid_t loc, const std::string& name) {
                 "creating group " + name);
 }
 
-bool exists(hid_t loc, const std::string& name) { return H5Lexists(loc, name.c_str(), H5P_DEFAULT) > 0; }
+bool exists(hid_t loc, const std::string& name) {
+  return H5Lexists(loc, name.c_str(), H5P_DEFAULT) > 0;
+}
 
 Handle utf8_string_type() {
   Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
@@ -166,9 +168,9 @@ void write_matrix(hid_t group, const char* name, const double* data, hsize_t n, 
   const Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
   check(H5Pset_chunk(dcpl.get(), rank, chunk), "chunking");
   check(H5Pset_deflate(dcpl.get(), 4), "compression");
-  const Handle ds(H5Dcreate2(group, name, H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT,
-                             dcpl.get(), H5P_DEFAULT),
-                  H5Dclose, std::string("creating dataset ") + name);
+  const Handle ds(
+      H5Dcreate2(group, name, H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+      H5Dclose, std::string("creating dataset ") + name);
   if (n > 0) {
     check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
           std::string("writing ") + name);
@@ -204,8 +206,7 @@ const RunDataset kRunDatasets[] = {
      kTaskColumns},
     {"rms_force", 6, "N", "root mean square actuator force", kLegColumns},
     {"peak_force", 6, "N", "max |actuator force|", kLegColumns},
-    {"chattering", 6, "N", "total variation of the actuator force, sum |f_k - f_k-1|",
-     kLegColumns},
+    {"chattering", 6, "N", "total variation of the actuator force, sum |f_k - f_k-1|", kLegColumns},
     {"e_bound_final", 6, kTaskUnits, "measured max |e'_i| over the final window (Theorem 1)",
      kTaskColumns},
     {"e_dot_bound_final", 6, "m/s (X,Y,Z), rad/s (alpha,beta,gamma)",
@@ -224,8 +225,7 @@ const RunDataset kRunScalars[] = {
      nullptr},
     {"theory_e_dot_bound", 0, "m/s, rad/s", "paper's bound 2 Delta on |e_dot_i|: eq. (31)",
      nullptr},
-    {"theory_t1", 0, "s", "paper's settling-time estimate t1: eq. (26), or (32) for [10]",
-     nullptr},
+    {"theory_t1", 0, "s", "paper's settling-time estimate t1: eq. (26), or (32) for [10]", nullptr},
 };
 
 std::string utc_now() {
@@ -245,10 +245,14 @@ constexpr const char* kParamDescriptions[] = {
 
 double param_value(const TrialParams& p, int k) {
   switch (k) {
-    case 0: return p.friction_coeff;
-    case 1: return p.payload_mass;
-    case 2: return p.noise_std_scale;
-    default: return p.leg_mass_scale;
+    case 0:
+      return p.friction_coeff;
+    case 1:
+      return p.payload_mass;
+    case 2:
+      return p.noise_std_scale;
+    default:
+      return p.leg_mass_scale;
   }
 }
 
@@ -262,8 +266,8 @@ std::vector<std::string> link_names(hid_t group) {
   check(H5Gget_info(group, &info), "listing a group");
   std::vector<std::string> names;
   for (hsize_t i = 0; i < info.nlinks; ++i) {
-    const ssize_t size = H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr,
-                                            0, H5P_DEFAULT);
+    const ssize_t size =
+        H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
     std::string name(static_cast<std::size_t>(size), '\0');
     H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size() + 1,
                        H5P_DEFAULT);
@@ -301,8 +305,9 @@ ResultsSummary read_results_summary(const std::string& path) {
   if (id < 0) throw InputError(path + ": not a readable HDF5 file");
   const Handle file(id, H5Fclose, "opening " + path);
   if (get_string(id, "format") != "stewartlab-results") {
-    throw InputError(path + ": not a stewartlab results file (no format attribute "
-                            "'stewartlab-results')");
+    throw InputError(path +
+                     ": not a stewartlab results file (no format attribute "
+                     "'stewartlab-results')");
   }
   ResultsSummary s;
   s.study = get_string(id, "study");
@@ -349,8 +354,9 @@ ResultsFile ResultsFile::create(const std::string& path, const ResultsHeader& he
                                 bool overwrite) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported as exceptions
   if (std::filesystem::exists(path) && !overwrite) {
-    throw InputError(path + " exists: pass --overwrite to replace it or --resume to add the "
-                            "missing trials");
+    throw InputError(path +
+                     " exists: pass --overwrite to replace it or --resume to add the "
+                     "missing trials");
   }
   auto impl = std::make_unique<Impl>();
   impl->path = path;
@@ -413,9 +419,10 @@ ResultsFile ResultsFile::resume(const std::string& path, const ResultsHeader& he
     throw InputError(path + ": not a stewartlab results file");
   }
   if (get_string(file, "config") != header.config) {
-    throw InputError(path + " was written by a different study configuration (its 'config' "
-                            "attribute differs): --resume needs the same study, model and "
-                            "options; use --overwrite to start again");
+    throw InputError(path +
+                     " was written by a different study configuration (its 'config' "
+                     "attribute differs): --resume needs the same study, model and "
+                     "options; use --overwrite to start again");
   }
   const Handle trials = open_group(file, "trials");
   const Handle params = open_group(trials.get(), "params");
@@ -448,8 +455,7 @@ ResultsFile ResultsFile::resume(const std::string& path, const ResultsHeader& he
   const Handle timeseries = open_group(file, "timeseries");
   for (std::int64_t id = 0; id < header.trials; ++id) {
     const std::string name = "trial_" + std::to_string(id);
-    if (exists(timeseries.get(), name) &&
-        std::find(kept.begin(), kept.end(), id) == kept.end()) {
+    if (exists(timeseries.get(), name) && std::find(kept.begin(), kept.end(), id) == kept.end()) {
       check(H5Ldelete(timeseries.get(), name.c_str(), H5P_DEFAULT), "dropping " + name);
     }
   }
@@ -484,14 +490,14 @@ void ResultsFile::append(const TrialRecord& record) {
     const Handle text = utf8_string_type();
     const char* message = r.message.c_str();
     append_row(group.get(), "message", text.get(), &message, 0);
-    const Vec6* rows[] = {&m.itse,          &m.iae,          &m.rms_error,
-                          &m.max_abs_error_final, &m.settling_time, &m.recovery_time,
-                          &m.rms_force,     &m.peak_force,   &m.chattering,
-                          &m.e_bound_final, &m.e_dot_bound_final, &b.e_bound};
+    const Vec6* rows[] = {
+        &m.itse,          &m.iae,           &m.rms_error,         &m.max_abs_error_final,
+        &m.settling_time, &m.recovery_time, &m.rms_force,         &m.peak_force,
+        &m.chattering,    &m.e_bound_final, &m.e_dot_bound_final, &b.e_bound};
     for (std::size_t k = 0; k < std::size(kRunDatasets); ++k) {
       append_row(group.get(), kRunDatasets[k].name, H5T_NATIVE_DOUBLE, rows[k]->data(), 6);
     }
-    const double scalars[] = {r.wall_time, m.duration,     m.s_initial, m.s_bound_final,
+    const double scalars[] = {r.wall_time, m.duration,    m.s_initial, m.s_bound_final,
                               b.delta,     b.e_dot_bound, b.t1};
     for (std::size_t k = 0; k < std::size(kRunScalars); ++k) {
       append_row(group.get(), kRunScalars[k].name, H5T_NATIVE_DOUBLE, &scalars[k], 0);
@@ -513,8 +519,7 @@ void ResultsFile::append(const TrialRecord& record) {
                    kTaskColumns);
       write_matrix(g.get(), "q_des", flat(log.q_des), n, 6, kTaskUnits, "reference pose q^d",
                    kTaskColumns);
-      write_matrix(g.get(), "e", flat(log.e), n, 6, kTaskUnits, "true error q - q^d",
-                   kTaskColumns);
+      write_matrix(g.get(), "e", flat(log.e), n, 6, kTaskUnits, "true error q - q^d", kTaskColumns);
       write_matrix(g.get(), "qdot_meas", flat(log.qdot_meas), n, 6,
                    "m/s (X,Y,Z), rad/s (alpha,beta,gamma: Euler-angle rates)",
                    "measured task rates (with velocity noise)", kTaskColumns);

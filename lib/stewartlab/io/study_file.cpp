@@ -51,8 +51,10 @@ RobustTermParams read_robust(TomlReader& t) {
   } else if (switching == "literal") {
     p.switching = RobustSwitch::literal;
   } else {
-    t.fail("switching", "must be \"continuous\" (rho ||s|| >= epsilon) or \"literal\" "
-                        "(||s|| >= epsilon), got \"" + switching + "\"");
+    t.fail("switching",
+           "must be \"continuous\" (rho ||s|| >= epsilon) or \"literal\" "
+           "(||s|| >= epsilon), got \"" +
+               switching + "\"");
   }
   return p;
 }
@@ -151,8 +153,10 @@ void read_plant(TomlReader t, StudySpec& spec) {
   } else if (type == "plate") {
     spec.plant = PlantKind::plate;
   } else {
-    t.fail("type", "must be \"simbody\" (the closed chain) or \"plate\" (the nominal plate "
-                   "alone), got \"" + type + "\"");
+    t.fail("type",
+           "must be \"simbody\" (the closed chain) or \"plate\" (the nominal plate "
+           "alone), got \"" +
+               type + "\"");
   }
   IntegratorSpec& integ = spec.integrator;
   const std::string name = t.string_or("integrator", integrator_kind_name(integ.kind));
@@ -268,10 +272,11 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
       if (!all || !all->contains(name)) {
         std::string known;
         if (all) {
-          for (const auto& [key, node] : *all) known += (known.empty() ? "" : ", ") + std::string(key.str());
+          for (const auto& [key, node] : *all)
+            known += (known.empty() ? "" : ", ") + std::string(key.str());
         }
-        throw InputError(path + ": no controller '" + name + "' in [controllers] (the study has: " +
-                         known + ")");
+        throw InputError(path + ": no controller '" + name +
+                         "' in [controllers] (the study has: " + known + ")");
       }
       kept.insert(name, *all->get(name));
     }

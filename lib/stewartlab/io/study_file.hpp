@@ -22,12 +22,12 @@ struct LoadedStudy {
 // Command-line values that replace the study file's (and are recorded as such in the resolved
 // configuration).
 struct StudyOverrides {
-  std::string model;                  // --model: replaces the `model` key
-  std::optional<std::int64_t> trials;  // --trials
-  std::optional<std::int64_t> seed;    // --seed
+  std::string model;                       // --model: replaces the `model` key
+  std::optional<std::int64_t> trials;      // --trials
+  std::optional<std::int64_t> seed;        // --seed
   std::optional<std::int64_t> timeseries;  // --timeseries
-  std::optional<double> duration;     // --duration: replaces run.duration
-  std::vector<std::string> controllers;  // --controller: keep only these, in this order
+  std::optional<double> duration;          // --duration: replaces run.duration
+  std::vector<std::string> controllers;    // --controller: keep only these, in this order
 };
 
 LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides = {});

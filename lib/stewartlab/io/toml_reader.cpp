@@ -80,13 +80,20 @@ std::optional<double> as_number(const toml::node& node) {
 
 const char* type_name(const toml::node& node) {
   switch (node.type()) {
-    case toml::node_type::string: return "a string";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a float";
-    default: return "a date or time";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a float";
+    default:
+      return "a date or time";
   }
 }
 }  // namespace
@@ -113,11 +120,12 @@ double TomlReader::number_or(std::string_view key, double fallback) {
 std::vector<double> TomlReader::numbers(std::string_view key, std::size_t count) {
   const toml::node& node = require(key);
   const toml::array* array = node.as_array();
-  if (!array) fail(key, std::string("must be an array of ") + std::to_string(count) +
-                            " numbers, got " + type_name(node));
+  if (!array)
+    fail(key, std::string("must be an array of ") + std::to_string(count) + " numbers, got " +
+                  type_name(node));
   if (array->size() != count) {
-    fail(key, "must have " + std::to_string(count) + " numbers, got " +
-                  std::to_string(array->size()));
+    fail(key,
+         "must have " + std::to_string(count) + " numbers, got " + std::to_string(array->size()));
   }
   std::vector<double> values;
   values.reserve(count);
@@ -148,13 +156,12 @@ std::vector<double> TomlReader::numbers_or_scalar(std::string_view key, std::siz
   return values;
 }
 
-std::vector<std::vector<double>> TomlReader::number_rows(std::string_view key,
-                                                         std::size_t count,
+std::vector<std::vector<double>> TomlReader::number_rows(std::string_view key, std::size_t count,
                                                          std::size_t inner) {
   const toml::node& node = require(key);
   const toml::array* array = node.as_array();
-  const std::string shape = std::to_string(count) + " arrays of " + std::to_string(inner) +
-                            " numbers";
+  const std::string shape =
+      std::to_string(count) + " arrays of " + std::to_string(inner) + " numbers";
   if (!array || array->size() != count) fail(key, "must be " + shape);
   std::vector<std::vector<double>> rows;
   for (const toml::node& row_node : *array) {

@@ -4,12 +4,12 @@
 // unknown key is an error rather than silently ignored. Every error names file, line, key and
 // what is allowed. Optionally it records every value it hands out, given or defaulted, into a
 // "resolved" table: the fully resolved configuration that results files keep.
+#include <toml++/toml.h>
+
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <toml++/toml.h>
 
 namespace stewartlab {
 

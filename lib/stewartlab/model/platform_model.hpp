@@ -10,7 +10,7 @@ namespace stewartlab {
 
 // Mass properties of a rigid body about its own mass centre, in its own axes.
 struct RigidBody {
-  double mass = 0.0;  // kg
+  double mass = 0.0;            // kg
   Mat3 inertia = Mat3::Zero();  // kg m^2, about the mass centre
 };
 
@@ -28,14 +28,14 @@ struct LegPart {
 
 struct PlatformModel {
   std::string name;
-  std::string source;  // the file it was loaded from, for messages
+  std::string source;             // the file it was loaded from, for messages
   Vec3 gravity{0.0, 0.0, -9.81};  // m/s^2, base frame
 
-  LegPoints base_points;  // m, b_i in the base frame
-  LegPoints top_points;   // m, a_i in the plate frame (origin at the plate's mass centre)
+  LegPoints base_points;          // m, b_i in the base frame
+  LegPoints top_points;           // m, a_i in the plate frame (origin at the plate's mass centre)
   Vec6 home_pose = Vec6::Zero();  // task pose q at home
 
-  RigidBody plate;  // the top plate: the nominal model's only body
+  RigidBody plate;    // the top plate: the nominal model's only body
   LegPart lower_leg;  // on the universal joint at the base
   LegPart upper_leg;  // on the prismatic joint, jointed to the plate at its top
 

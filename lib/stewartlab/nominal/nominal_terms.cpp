@@ -12,8 +12,8 @@ namespace stewartlab {
 // M0_dot - 2 C0 = (Q_dot^T Iw Q - Q^T Iw Q_dot) - Q^T (skew(w) Iw + Iw skew(w)) Q: both terms
 // are skew-symmetric, so Property 2 holds. The translational block is m I with no C0 term, and
 // G0 = dV/dq with V = -m g . p.
-void nominal_terms(const PlatformModel& model, const Vec6& q, const Vec6& q_dot,
-                   NominalTerms& out, LegKinematics& kin) {
+void nominal_terms(const PlatformModel& model, const Vec6& q, const Vec6& q_dot, NominalTerms& out,
+                   LegKinematics& kin) {
   leg_kinematics(model, q, kin);
   out.J = kin.J;
 
@@ -29,8 +29,7 @@ void nominal_terms(const PlatformModel& model, const Vec6& q, const Vec6& q_dot,
   out.M0.bottomRightCorner<3, 3>().noalias() = Q.transpose() * IwQ;
 
   out.C0.setZero();
-  out.C0.bottomRightCorner<3, 3>().noalias() =
-      Q.transpose() * (Iw * Q_dot + skew(w) * IwQ);
+  out.C0.bottomRightCorner<3, 3>().noalias() = Q.transpose() * (Iw * Q_dot + skew(w) * IwQ);
 
   out.G0.head<3>() = Vec3::Zero() - mass * model.gravity;  // (0 - x: no "-0" in outputs)
   out.G0.tail<3>().setZero();

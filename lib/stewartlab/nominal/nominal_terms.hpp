@@ -17,12 +17,11 @@ struct NominalTerms {
 };
 
 // Evaluates M0, C0, G0 and J at (q, q_dot) into `out`; no heap allocation.
-void nominal_terms(const PlatformModel& model, const Vec6& q, const Vec6& q_dot,
-                   NominalTerms& out);
+void nominal_terms(const PlatformModel& model, const Vec6& q, const Vec6& q_dot, NominalTerms& out);
 
 // The same with the leg kinematics at q also returned (lengths, axes), for callers that
 // need both; `kin.J` and `out.J` are equal.
-void nominal_terms(const PlatformModel& model, const Vec6& q, const Vec6& q_dot,
-                   NominalTerms& out, LegKinematics& kin);
+void nominal_terms(const PlatformModel& model, const Vec6& q, const Vec6& q_dot, NominalTerms& out,
+                   LegKinematics& kin);
 
 }  // namespace stewartlab

@@ -1,8 +1,8 @@
 #include "stewartlab/plant/closed_chain.hpp"
 
 #include <Eigen/LU>
-#include <algorithm>
 #include <Eigen/QR>
+#include <algorithm>
 #include <sstream>
 
 #include "stewartlab/error.hpp"
@@ -65,8 +65,8 @@ class LegForceElement final : public SimTK::Force::Custom::Implementation {
   explicit LegForceElement(const ClosedChain& chain) : chain_(chain) {}
 
   void realizeTopology(SimTK::State& state) const override {
-    actuator_index_ = chain_.forces_.allocateDiscreteVariable(
-        state, SimTK::Stage::Dynamics, new SimTK::Value<Vec6>(Vec6::Zero()));
+    actuator_index_ = chain_.forces_.allocateDiscreteVariable(state, SimTK::Stage::Dynamics,
+                                                              new SimTK::Value<Vec6>(Vec6::Zero()));
   }
 
   const Vec6& actuator(const SimTK::State& state) const {
@@ -120,7 +120,8 @@ ClosedChain::ClosedChain(const PlatformModel& model, const PlantConditions& cond
   const bool lower_massive = scale * model.lower_leg.mass > 0.0;
   const bool upper_massive = scale * model.upper_leg.mass > 0.0;
   if (lower_massive != upper_massive) {
-    throw InputError(model.source + ": the Simbody plant needs both leg parts with mass, or "
+    throw InputError(model.source +
+                     ": the Simbody plant needs both leg parts with mass, or "
                      "both massless (a massless terminal body makes the mass matrix singular)");
   }
   has_leg_bodies_ = lower_massive;
@@ -131,8 +132,8 @@ ClosedChain::ClosedChain(const PlatformModel& model, const PlantConditions& cond
   leg_kinematics(model, model.home_pose, home);
   home_length_ = home.length;
   if (!has_leg_bodies_) {
-    plate_ = SimTK::MobilizedBody::Free(matter_.Ground(), SimTK::Transform(), plate,
-                                        SimTK::Transform());
+    plate_ =
+        SimTK::MobilizedBody::Free(matter_.Ground(), SimTK::Transform(), plate, SimTK::Transform());
   } else {
     // The slider's x axis is turned onto the leg axis (body z) on both sides.
     const SimTK::Rotation slider_frame(-SimTK::Pi / 2, SimTK::YAxis);
@@ -154,8 +155,8 @@ ClosedChain::ClosedChain(const PlatformModel& model, const PlantConditions& cond
     // The Ball's frame on leg 1 is aligned with Ground at home, so that its rotation is the
     // plate's orientation relative to the leg.
     plate_ = SimTK::MobilizedBody::Ball(
-        upper_[0], SimTK::Transform(~universal_frame_[0], SimTK::Vec3(0, 0, home.length[0])),
-        plate, SimTK::Transform(to_simtk(model.top_points[0])));
+        upper_[0], SimTK::Transform(~universal_frame_[0], SimTK::Vec3(0, 0, home.length[0])), plate,
+        SimTK::Transform(to_simtk(model.top_points[0])));
     for (int i = 1; i < kLegCount; ++i) {
       balls_.emplace_back(upper_[i], SimTK::Vec3(0, 0, home.length[i]), plate_,
                           to_simtk(model.top_points[i]));
@@ -308,9 +309,8 @@ Vec6 ClosedChain::task_acceleration(const SimTK::State& state) const {
   const Mat3 Q_dot = euler_rate_map_derivative(alpha, beta, now.q_dot[3], now.q_dot[4]);
   Vec6 q_ddot;
   q_ddot.head<3>() = to_eigen(plate_.getBodyOriginAcceleration(state));
-  q_ddot.tail<3>() = euler_rate_map(alpha, beta)
-                         .partialPivLu()
-                         .solve(w_dot - Q_dot * now.q_dot.tail<3>());
+  q_ddot.tail<3>() =
+      euler_rate_map(alpha, beta).partialPivLu().solve(w_dot - Q_dot * now.q_dot.tail<3>());
   return q_ddot;
 }
 

@@ -77,8 +77,8 @@ class ClosedChain {
   std::array<SimTK::MobilizedBody::Universal, kLegCount> lower_;
   std::array<SimTK::MobilizedBody::Slider, kLegCount> upper_;
   std::array<SimTK::Rotation, kLegCount> universal_frame_;  // in Ground
-  std::vector<SimTK::Constraint::Ball> balls_;  // legs 2..6
-  const LegForceElement* leg_forces_ = nullptr;  // owned by the force subsystem
+  std::vector<SimTK::Constraint::Ball> balls_;              // legs 2..6
+  const LegForceElement* leg_forces_ = nullptr;             // owned by the force subsystem
 
   friend class LegForceElement;
 };

@@ -9,16 +9,16 @@ namespace stewartlab {
 
 // The plant's true state at its current time.
 struct PlantState {
-  double t = 0.0;                          // s
-  Vec6 q = Vec6::Zero();                   // task pose (m, rad)
-  Vec6 q_dot = Vec6::Zero();               // task rates (m/s, rad/s)
-  Vec6 leg_length = Vec6::Zero();          // m
-  Vec6 leg_rate = Vec6::Zero();            // m/s
-  Vec6 actuator_force = Vec6::Zero();      // N, the held command
-  Vec6 friction_force = Vec6::Zero();      // N, on the legs now (opposes leg_rate)
-  Vec6 disturbance_force = Vec6::Zero();   // N, on the legs now
-  double constraint_error = 0.0;           // m, largest loop-closure position error
-  double energy = 0.0;                     // J, kinetic + gravitational potential
+  double t = 0.0;                         // s
+  Vec6 q = Vec6::Zero();                  // task pose (m, rad)
+  Vec6 q_dot = Vec6::Zero();              // task rates (m/s, rad/s)
+  Vec6 leg_length = Vec6::Zero();         // m
+  Vec6 leg_rate = Vec6::Zero();           // m/s
+  Vec6 actuator_force = Vec6::Zero();     // N, the held command
+  Vec6 friction_force = Vec6::Zero();     // N, on the legs now (opposes leg_rate)
+  Vec6 disturbance_force = Vec6::Zero();  // N, on the legs now
+  double constraint_error = 0.0;          // m, largest loop-closure position error
+  double energy = 0.0;                    // J, kinetic + gravitational potential
 };
 
 class Plant {

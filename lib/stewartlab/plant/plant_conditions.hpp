@@ -11,7 +11,7 @@ namespace stewartlab {
 // With smoothing_velocity v_s > 0, sign(v) is replaced by tanh(v / v_s), which keeps the
 // plant's right-hand side smooth for the integrator; v_s = 0 is the paper's literal sign().
 struct ActuatorFriction {
-  Vec6 coulomb = Vec6::Zero();     // N, a_f,i per leg
+  Vec6 coulomb = Vec6::Zero();      // N, a_f,i per leg
   double smoothing_velocity = 0.0;  // m/s
 
   // The friction force on each leg (positive extends) at leg rates `leg_rate`: -f_f,i.
@@ -34,16 +34,14 @@ struct ForcePulse {
   double start = 0.0;             // s
   double end = 0.0;               // s
 
-  Vec6 force(double t) const {
-    return (t >= start && t < end) ? magnitude : Vec6::Zero();
-  }
+  Vec6 force(double t) const { return (t >= start && t < end) ? magnitude : Vec6::Zero(); }
 };
 
 // A rigid payload fixed to the plate.
 struct Payload {
-  double mass = 0.0;                // kg
-  Vec3 com_offset = Vec3::Zero();   // m, its mass centre in the plate frame
-  Mat3 inertia = Mat3::Zero();      // kg m^2, about its own mass centre, plate axes
+  double mass = 0.0;               // kg
+  Vec3 com_offset = Vec3::Zero();  // m, its mass centre in the plate frame
+  Mat3 inertia = Mat3::Zero();     // kg m^2, about its own mass centre, plate axes
 };
 
 struct PlantConditions {

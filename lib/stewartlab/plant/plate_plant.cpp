@@ -58,8 +58,7 @@ void PlatePlant::advance_to(double t) {
       dxdt[6 + k] = q_ddot[k];
     }
   };
-  auto stepper = odeint::make_controlled(options_.absolute_tolerance,
-                                         options_.relative_tolerance,
+  auto stepper = odeint::make_controlled(options_.absolute_tolerance, options_.relative_tolerance,
                                          odeint::runge_kutta_dopri5<OdeState>());
   odeint::integrate_adaptive(stepper, rhs, x_, state_.t, t, (t - state_.t) / 10.0);
   update_state(t, x_);

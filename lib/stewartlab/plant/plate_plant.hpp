@@ -1,8 +1,8 @@
 #pragma once
 // The nominal plant: the top plate alone, M0 q_ddot + C0 q_dot + G0 = J^T (f + friction + f_d),
 // integrated with an adaptive Dormand-Prince 5(4) method (Boost.Odeint). Used to check the
-// Simbody plant and to test controllers on a plant they know exactly. It has no legs and no
-// payload: conditions asking for either are rejected.
+// Simbody plant and to test controllers on a plant they know exactly. It has no legs (the leg
+// mass scale does not apply) and takes no payload (rejected: it would change the model).
 #include <array>
 
 #include "stewartlab/model/platform_model.hpp"

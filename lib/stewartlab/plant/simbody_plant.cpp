@@ -17,11 +17,16 @@ IntegratorKind parse_integrator_kind(const std::string& name) {
 
 const char* integrator_kind_name(IntegratorKind kind) {
   switch (kind) {
-    case IntegratorKind::runge_kutta_2: return "rk2";
-    case IntegratorKind::runge_kutta_3: return "rk3";
-    case IntegratorKind::runge_kutta_merson: return "rk_merson";
-    case IntegratorKind::semi_explicit_euler_2: return "semi_explicit_euler2";
-    case IntegratorKind::verlet: return "verlet";
+    case IntegratorKind::runge_kutta_2:
+      return "rk2";
+    case IntegratorKind::runge_kutta_3:
+      return "rk3";
+    case IntegratorKind::runge_kutta_merson:
+      return "rk_merson";
+    case IntegratorKind::semi_explicit_euler_2:
+      return "semi_explicit_euler2";
+    case IntegratorKind::verlet:
+      return "verlet";
   }
   return "?";
 }
@@ -94,10 +99,9 @@ void SimbodyPlant::advance_to(double t) {
   while (integ.getTime() < t - 1e-12) {
     const auto status = integ.stepTo(t);
     if (status == SimTK::Integrator::EndOfSimulation || integ.isSimulationOver()) {
-      throw std::runtime_error("the Simbody integrator stopped at t = " +
-                               std::to_string(integ.getTime()) + " s: " +
-                               SimTK::Integrator::getTerminationReasonString(
-                                   integ.getTerminationReason()));
+      throw std::runtime_error(
+          "the Simbody integrator stopped at t = " + std::to_string(integ.getTime()) +
+          " s: " + SimTK::Integrator::getTerminationReasonString(integ.getTerminationReason()));
     }
   }
   impl_->chain.read(integ.getState(), impl_->state);

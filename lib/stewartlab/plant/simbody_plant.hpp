@@ -10,7 +10,13 @@
 
 namespace stewartlab {
 
-enum class IntegratorKind { runge_kutta_2, runge_kutta_3, runge_kutta_merson, semi_explicit_euler_2, verlet };
+enum class IntegratorKind {
+  runge_kutta_2,
+  runge_kutta_3,
+  runge_kutta_merson,
+  semi_explicit_euler_2,
+  verlet
+};
 
 // Parses "rk2", "rk3", "rk_merson", "semi_explicit_euler2", "verlet"; throws InputError.
 IntegratorKind parse_integrator_kind(const std::string& name);

@@ -4,8 +4,8 @@
 
 namespace stewartlab {
 
-void MetricsAccumulator::add(double t, const Vec6& e, const Vec6& e_meas,
-                             const Vec6& e_dot_meas, const Vec6& force, const Vec6& s) {
+void MetricsAccumulator::add(double t, const Vec6& e, const Vec6& e_meas, const Vec6& e_dot_meas,
+                             const Vec6& force, const Vec6& s) {
   if (!first_) {
     const double dt = t - previous_t_;
     const Vec6 e2 = e.cwiseAbs2(), pe2 = previous_e_.cwiseAbs2();

@@ -26,11 +26,11 @@ struct Metrics {
   Vec6 peak_force = Vec6::Zero();           // N, per leg, max |f|
   Vec6 chattering = Vec6::Zero();           // N, total variation sum |f_k - f_k-1| per leg
   // Theorem 1 diagnostics, measured over the final window (measured errors e', as the theorem).
-  double s_initial = 0.0;                   // ||s(0)||, for the settling-time estimate
-  double s_bound_final = 0.0;               // max ||s||
-  Vec6 e_bound_final = Vec6::Zero();        // max |e'_i|
-  Vec6 e_dot_bound_final = Vec6::Zero();    // max |e_dot'_i|
-  double duration = 0.0;                    // s actually simulated
+  double s_initial = 0.0;                 // ||s(0)||, for the settling-time estimate
+  double s_bound_final = 0.0;             // max ||s||
+  Vec6 e_bound_final = Vec6::Zero();      // max |e'_i|
+  Vec6 e_dot_bound_final = Vec6::Zero();  // max |e_dot'_i|
+  double duration = 0.0;                  // s actually simulated
 };
 
 class MetricsAccumulator {
@@ -38,8 +38,8 @@ class MetricsAccumulator {
   explicit MetricsAccumulator(const MetricsSpec& spec) : spec_(spec) {}
 
   // One control-grid sample: time, true error, measured error and rate error, force, s.
-  void add(double t, const Vec6& e, const Vec6& e_meas, const Vec6& e_dot_meas,
-           const Vec6& force, const Vec6& s);
+  void add(double t, const Vec6& e, const Vec6& e_meas, const Vec6& e_dot_meas, const Vec6& force,
+           const Vec6& s);
 
   // The metrics over the samples so far.
   Metrics finish() const;

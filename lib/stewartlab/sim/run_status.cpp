@@ -9,11 +9,16 @@ namespace stewartlab {
 
 const char* run_status_name(RunStatus status) {
   switch (status) {
-    case RunStatus::ok: return "ok";
-    case RunStatus::diverged: return "diverged";
-    case RunStatus::singular: return "singular";
-    case RunStatus::stroke_limit: return "stroke_limit";
-    case RunStatus::error: return "error";
+    case RunStatus::ok:
+      return "ok";
+    case RunStatus::diverged:
+      return "diverged";
+    case RunStatus::singular:
+      return "singular";
+    case RunStatus::stroke_limit:
+      return "stroke_limit";
+    case RunStatus::error:
+      return "error";
   }
   return "unknown";
 }

@@ -8,17 +8,17 @@
 namespace stewartlab {
 
 struct SignalLog {
-  std::vector<double> t;           // s
-  std::vector<Vec6> q;             // true pose (m, rad)
-  std::vector<Vec6> q_des;         // reference pose
-  std::vector<Vec6> e;             // true error q - q_des
-  std::vector<Vec6> qdot_meas;     // measured task rates (with noise)
-  std::vector<Vec6> force;         // N, actuator forces (held command)
-  std::vector<Vec6> s;             // the law's generalized error
-  std::vector<Vec6> leg_length;    // m
-  std::vector<Vec6> friction;      // N, friction force on the legs
+  std::vector<double> t;                 // s
+  std::vector<Vec6> q;                   // true pose (m, rad)
+  std::vector<Vec6> q_des;               // reference pose
+  std::vector<Vec6> e;                   // true error q - q_des
+  std::vector<Vec6> qdot_meas;           // measured task rates (with noise)
+  std::vector<Vec6> force;               // N, actuator forces (held command)
+  std::vector<Vec6> s;                   // the law's generalized error
+  std::vector<Vec6> leg_length;          // m
+  std::vector<Vec6> friction;            // N, friction force on the legs
   std::vector<double> constraint_error;  // m
-  std::vector<double> energy;      // J
+  std::vector<double> energy;            // J
 
   void reserve(std::size_t n);
   std::size_t size() const { return t.size(); }

@@ -14,10 +14,10 @@ namespace stewartlab {
 
 struct TheoryBounds {
   bool available = false;
-  double delta = std::numeric_limits<double>::quiet_NaN();        // bound on ||s||
+  double delta = std::numeric_limits<double>::quiet_NaN();                  // bound on ||s||
   Vec6 e_bound = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());  // |e_i| (m, rad)
-  double e_dot_bound = std::numeric_limits<double>::quiet_NaN();  // |e_dot_i|
-  double t1 = std::numeric_limits<double>::quiet_NaN();           // s, settling time estimate
+  double e_dot_bound = std::numeric_limits<double>::quiet_NaN();            // |e_dot_i|
+  double t1 = std::numeric_limits<double>::quiet_NaN();  // s, settling time estimate
 };
 
 // Bounds for a law, given ||s(t0)|| at t0 = 0.

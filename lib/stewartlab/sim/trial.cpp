@@ -6,8 +6,7 @@
 namespace stewartlab {
 
 TrialResult run_trial(const PlatformModel& model, Plant& plant, Sensor& sensor,
-                      Controller& controller, const Trajectory& trajectory,
-                      const TrialSpec& spec) {
+                      Controller& controller, const Trajectory& trajectory, const TrialSpec& spec) {
   const auto wall_start = std::chrono::steady_clock::now();
   TrialResult result;
   const double dt = 1.0 / spec.control_rate;

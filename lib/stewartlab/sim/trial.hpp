@@ -15,10 +15,10 @@
 namespace stewartlab {
 
 struct TrialSpec {
-  double duration = 5.0;        // s
-  double control_rate = 1000.0; // Hz: forces are held for 1 / control_rate
-  int log_every = 1;            // log one sample every this many control periods (0: no log)
-  Vec6 start_pose;              // true pose at t = 0
+  double duration = 5.0;         // s
+  double control_rate = 1000.0;  // Hz: forces are held for 1 / control_rate
+  int log_every = 1;             // log one sample every this many control periods (0: no log)
+  Vec6 start_pose;               // true pose at t = 0
   Vec6 start_rate = Vec6::Zero();
   MetricsSpec metrics;
   FaultLimits limits;
@@ -33,7 +33,6 @@ struct TrialResult {
 };
 
 TrialResult run_trial(const PlatformModel& model, Plant& plant, Sensor& sensor,
-                      Controller& controller, const Trajectory& trajectory,
-                      const TrialSpec& spec);
+                      Controller& controller, const Trajectory& trajectory, const TrialSpec& spec);
 
 }  // namespace stewartlab

@@ -94,8 +94,10 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
   // trial order.
   const std::size_t controllers = spec.controllers.size();
   const std::size_t runs_total = todo.size() * controllers;
-  const int threads = static_cast<int>(std::max<std::size_t>(1, std::min<std::size_t>(
-      options.threads > 0 ? options.threads : std::thread::hardware_concurrency(), runs_total)));
+  const int threads = static_cast<int>(std::max<std::size_t>(
+      1, std::min<std::size_t>(
+             options.threads > 0 ? options.threads : std::thread::hardware_concurrency(),
+             runs_total)));
 
   std::mutex mutex;
   std::condition_variable finished;
@@ -138,8 +140,7 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
       std::unique_lock<std::mutex> lock(mutex);
       finished.wait(lock, [&] {
         const bool started = index * controllers < next_run;
-        return runs_done[index] == controllers || !failure.empty() ||
-               (stopping() && !started);
+        return runs_done[index] == controllers || !failure.empty() || (stopping() && !started);
       });
       if (runs_done[index] != controllers) break;  // stopped or failed before this trial
     }

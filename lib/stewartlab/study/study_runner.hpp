@@ -21,7 +21,7 @@ struct TrialOutcome {
   std::int64_t id = 0;
   std::uint64_t seed = 0;
   TrialParams params;
-  std::vector<TrialResult> runs;    // one per controller, in the study's order
+  std::vector<TrialResult> runs;     // one per controller, in the study's order
   std::vector<TheoryBounds> bounds;  // likewise
   bool keep_timeseries = false;
 };

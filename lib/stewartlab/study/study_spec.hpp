@@ -36,8 +36,7 @@ struct ControllerSpec {
   const char* law() const { return kLawNames[params.index()]; }
 };
 
-std::unique_ptr<Controller> make_controller(const PlatformModel& model,
-                                            const ControllerSpec& spec);
+std::unique_ptr<Controller> make_controller(const PlatformModel& model, const ControllerSpec& spec);
 
 enum class PlantKind { simbody, plate };
 
@@ -67,11 +66,11 @@ struct TrialParams {
 struct StudySpec {
   std::string name;
   std::string description;
-  std::string source;        // the study file
-  std::string model_path;    // resolved path of the model file
+  std::string source;      // the study file
+  std::string model_path;  // resolved path of the model file
   std::uint64_t seed = 1;
   int trials = 1;
-  int timeseries = -1;       // trials whose signals are kept: the first K (-1: all)
+  int timeseries = -1;  // trials whose signals are kept: the first K (-1: all)
 
   PlantKind plant = PlantKind::simbody;
   IntegratorSpec integrator;
@@ -79,8 +78,8 @@ struct StudySpec {
   VelocityNoiseSpec noise;
   UncertaintySpec uncertainty;
 
-  TrialSpec trial;             // duration, control rate, start, metrics, limits
-  double log_rate = 1000.0;    // Hz
+  TrialSpec trial;           // duration, control rate, start, metrics, limits
+  double log_rate = 1000.0;  // Hz
   std::shared_ptr<const Trajectory> trajectory;
   std::vector<ControllerSpec> controllers;
 
