@@ -106,11 +106,6 @@ double TomlReader::number(std::string_view key) {
   return *v;
 }
 
-std::optional<double> TomlReader::optional_number(std::string_view key) {
-  if (!has(key)) return std::nullopt;
-  return number(key);
-}
-
 double TomlReader::number_or(std::string_view key, double fallback) {
   if (has(key)) return number(key);
   record(key, fallback);
@@ -194,18 +189,6 @@ std::string TomlReader::string_or(std::string_view key, std::string fallback) {
   if (has(key)) return string(key);
   record(key, fallback);
   return fallback;
-}
-
-bool TomlReader::boolean_or(std::string_view key, bool fallback) {
-  bool value = fallback;
-  if (has(key)) {
-    const toml::node& node = require(key);
-    auto v = node.as_boolean();
-    if (!v) fail(key, std::string("must be true or false, got ") + type_name(node));
-    value = v->get();
-  }
-  record(key, value);
-  return value;
 }
 
 std::int64_t TomlReader::integer_or(std::string_view key, std::int64_t fallback) {

@@ -6,7 +6,6 @@
 // "resolved" table: the fully resolved configuration that results files keep.
 #include <toml++/toml.h>
 
-#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -25,7 +24,6 @@ class TomlReader {
 
   // A number (TOML integer or float), required.
   double number(std::string_view key);
-  std::optional<double> optional_number(std::string_view key);
   double number_or(std::string_view key, double fallback);
   // An array of exactly `count` numbers.
   std::vector<double> numbers(std::string_view key, std::size_t count);
@@ -37,7 +35,6 @@ class TomlReader {
                                                std::size_t inner);
   std::string string(std::string_view key);
   std::string string_or(std::string_view key, std::string fallback);
-  bool boolean_or(std::string_view key, bool fallback);
   std::int64_t integer_or(std::string_view key, std::int64_t fallback);
   // A sub-table (required), or `section`: the sub-table if present, else an empty one, so that
   // every key of an optional section falls back to its default (and is recorded as such).
@@ -52,10 +49,9 @@ class TomlReader {
   // Throws InputError "<file>:<line>: key '<path.key>': <message>".
   [[noreturn]] void fail(std::string_view key, const std::string& message) const;
 
-  const std::string& source() const { return source_; }
-  std::string key_path(std::string_view key) const;
 
  private:
+  std::string key_path(std::string_view key) const;
   const toml::node& require(std::string_view key);
   const toml::node* find(std::string_view key);
   std::string location(const toml::node* node) const;
