@@ -1,12 +1,22 @@
 #!/usr/bin/env bash
 # Builds Simbody 3.7 from Debian's own source package as an optimised Release library (with
-# NDEBUG) into $STEWARTLAB_SIMBODY_PREFIX (default /opt/stewartlab/simbody-3.7), once: a later
-# run finds it and returns at once. The Debian binary package keeps Simbody's internal checks on
+# NDEBUG) into $STEWARTLAB_SIMBODY_PREFIX (default /opt/stewartlab/simbody-3.7 as root,
+# ~/.cache/stewartlab/simbody-3.7 otherwise), once: a later run finds it and returns at once.
+#   scripts/build-simbody.sh                 build (if not built yet)
+#   scripts/build-simbody.sh --print-prefix  print where it is (or goes) The Debian binary package keeps Simbody's internal checks on
 # and runs the closed-chain plant about 2x slower (README, performance).
-# Needs root for apt-get (the source download uses a private apt configuration that turns this
-# machine's own Debian entries into deb-src entries; the system's configuration is untouched).
+# The source download uses a private apt configuration that turns this machine's own Debian
+# entries into deb-src entries; the system's configuration is untouched.
 set -euo pipefail
-prefix=${STEWARTLAB_SIMBODY_PREFIX:-/opt/stewartlab/simbody-3.7}
+if [[ $(id -u) -eq 0 ]]; then
+  prefix=${STEWARTLAB_SIMBODY_PREFIX:-/opt/stewartlab/simbody-3.7}
+else
+  prefix=${STEWARTLAB_SIMBODY_PREFIX:-$HOME/.cache/stewartlab/simbody-3.7}
+fi
+if [[ ${1:-} == --print-prefix ]]; then
+  echo "$prefix"
+  exit 0
+fi
 marker="$prefix/.stewartlab-build-complete"
 if [[ -f "$marker" ]]; then
   exit 0

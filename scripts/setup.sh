@@ -35,8 +35,8 @@ fi
 build_dir=${BUILD_DIR:-build}
 case "${STEWARTLAB_SIMBODY:-release}" in
   release)
-    prefix=${STEWARTLAB_SIMBODY_PREFIX:-/opt/stewartlab/simbody-3.7}
-    STEWARTLAB_SIMBODY_PREFIX=$prefix scripts/build-simbody.sh
+    scripts/build-simbody.sh
+    prefix=$(scripts/build-simbody.sh --print-prefix)
     simbody=(-DSimbody_DIR="$prefix/lib/cmake/simbody" -DSTEWARTLAB_SIMBODY_NDEBUG=ON) ;;
   system)
     simbody=(-DSimbody_DIR="$(dirname "$(dpkg -L libsimbody-dev | grep '/SimbodyConfig.cmake$')")"
