@@ -136,6 +136,24 @@ class ResultsFileTest(unittest.TestCase):
             for c in CONTROLLERS:
                 np.testing.assert_array_equal(a["runs"][c]["itse"][:], b["runs"][c]["itse"][:])
 
+    def test_resume_drops_a_trial_cut_short_by_a_kill(self):
+        # A kill between a trial's run rows and its own row leaves runs one row longer.
+        out = os.path.join(self.tmp.name, "cut.h5")
+        self.assertEqual(run_study(out, "--trials", "2").returncode, 0)
+        with h5py.File(out, "r+") as f:
+            f.attrs["complete"] = 0
+            for c in CONTROLLERS[:1]:
+                ds = f["runs"][c]["itse"]
+                ds.resize(3, axis=0)
+                ds[2] = 99.0
+        resumed = run_study(out, "--trials", "2", "--resume")
+        self.assertEqual(resumed.returncode, 0, resumed.stderr)
+        with h5py.File(out, "r") as f:
+            self.assertEqual(int(f.attrs["complete"]), 1)
+            for c in CONTROLLERS:
+                self.assertEqual(f["runs"][c]["itse"].shape, (2, 6))
+            self.assertFalse(np.any(f["runs"][CONTROLLERS[0]]["itse"][:] == 99.0))
+
     def test_info_summarizes_the_file(self):
         info = subprocess.run([CLI, "info", self.two_threads], capture_output=True, text=True)
         self.assertEqual(info.returncode, 0, info.stderr)
