@@ -20,20 +20,6 @@ std::string str(double value) {
   return out.str();
 }
 
-double positive(TomlReader& t, std::string_view key) {
-  const double v = t.number(key);
-  if (!(v > 0.0 && std::isfinite(v))) t.fail(key, "must be a positive number, got " + str(v));
-  return v;
-}
-
-double non_negative(TomlReader& t, std::string_view key) {
-  const double v = t.number(key);
-  if (!(v >= 0.0 && std::isfinite(v))) {
-    t.fail(key, "must be a number >= 0, got " + str(v));
-  }
-  return v;
-}
-
 // Attachment points: either `radius` with `angles_deg` (points on a circle at z = 0), or
 // `points` as six [x, y, z].
 LegPoints read_points(TomlReader& t) {
@@ -45,7 +31,7 @@ LegPoints read_points(TomlReader& t) {
     const auto rows = t.number_rows("points", kLegCount, 3);
     for (int i = 0; i < kLegCount; ++i) points[i] = Vec3(rows[i][0], rows[i][1], rows[i][2]);
   } else {
-    const double radius = positive(t, "radius");
+    const double radius = t.positive("radius");
     const auto angles = t.numbers("angles_deg", kLegCount);
     for (int i = 0; i < kLegCount; ++i) {
       const double a = angles[i] * kPi / 180.0;
@@ -68,7 +54,7 @@ LegPoints read_points(TomlReader& t) {
 
 RigidBody read_plate(TomlReader t) {
   RigidBody plate;
-  plate.mass = positive(t, "mass");
+  plate.mass = t.positive("mass");
   const auto inertia = t.numbers("inertia", 3);
   for (double v : inertia) {
     if (!(v > 0.0 && std::isfinite(v))) {
@@ -90,11 +76,11 @@ RigidBody read_plate(TomlReader t) {
 
 LegPart read_leg_part(TomlReader t, std::string_view com_key) {
   LegPart part;
-  part.mass = non_negative(t, "mass");
-  part.inertia_transverse = non_negative(t, "inertia_transverse");
-  part.inertia_axial = non_negative(t, "inertia_axial");
-  part.length = positive(t, "length");
-  part.com_from_joint = non_negative(t, com_key);
+  part.mass = t.non_negative("mass");
+  part.inertia_transverse = t.non_negative("inertia_transverse");
+  part.inertia_axial = t.non_negative("inertia_axial");
+  part.length = t.positive("length");
+  part.com_from_joint = t.non_negative(com_key);
   if (part.inertia_axial > 2.0 * part.inertia_transverse) {
     t.fail("inertia_axial",
            "is not a physical inertia: must be at most twice "
@@ -130,7 +116,7 @@ PlatformModel platform_model_from_toml(const toml::table& table, const std::stri
   {
     TomlReader top = root.table("top");
     model.top_points = read_points(top);
-    model.home_pose[2] = positive(top, "home_height");
+    model.home_pose[2] = top.positive("home_height");
     top.reject_unknown_keys();
   }
   model.plate = read_plate(root.table("plate"));
@@ -139,8 +125,8 @@ PlatformModel platform_model_from_toml(const toml::table& table, const std::stri
     model.lower_leg = read_leg_part(leg.table("lower"), "com_from_base_joint");
     model.upper_leg = read_leg_part(leg.table("upper"), "com_from_top_joint");
     TomlReader stroke = leg.table("stroke");
-    model.stroke_min = positive(stroke, "min_length");
-    model.stroke_max = positive(stroke, "max_length");
+    model.stroke_min = stroke.positive("min_length");
+    model.stroke_max = stroke.positive("max_length");
     if (model.stroke_max <= model.stroke_min) {
       stroke.fail("max_length",
                   "must be greater than min_length (" + str(model.stroke_min) + " m)");

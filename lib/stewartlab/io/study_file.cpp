@@ -19,26 +19,6 @@ Vec6 vec6_or_scalar(TomlReader& t, std::string_view key, const Vec6& fallback) {
 
 std::vector<double> doubles(std::initializer_list<double> values) { return values; }
 
-double positive(TomlReader& t, std::string_view key, double fallback) {
-  const double v = t.number_or(key, fallback);
-  if (!(v > 0.0 && std::isfinite(v))) {
-    std::ostringstream msg;
-    msg << "must be a positive number, got " << v;
-    t.fail(key, msg.str());
-  }
-  return v;
-}
-
-double non_negative(TomlReader& t, std::string_view key, double fallback) {
-  const double v = t.number_or(key, fallback);
-  if (!(v >= 0.0 && std::isfinite(v))) {
-    std::ostringstream msg;
-    msg << "must be a number >= 0, got " << v;
-    t.fail(key, msg.str());
-  }
-  return v;
-}
-
 RobustTermParams read_robust(TomlReader& t) {
   RobustTermParams p;
   const auto rho = t.numbers_or_scalar("rho", 3, doubles({p.rho.rho0, p.rho.rho1, p.rho.rho2}));
@@ -137,7 +117,7 @@ std::shared_ptr<const Trajectory> read_trajectory(TomlReader t, const PlatformMo
     auto p = std::make_shared<PointToPointTrajectory>();
     p->start = vec6_or_scalar(t, "start", model.home_pose);
     p->goal = vec6_or_scalar(t, "goal", model.home_pose);
-    p->t0 = non_negative(t, "t0", 0.0);
+    p->t0 = t.non_negative_or("t0", 0.0);
     p->t1 = t.number_or("t1", 1.0);
     if (!(p->t1 > p->t0)) t.fail("t1", "must be later than t0");
     t.reject_unknown_keys();
@@ -165,25 +145,25 @@ void read_plant(TomlReader t, StudySpec& spec) {
   } catch (const InputError& err) {
     t.fail("integrator", err.what());
   }
-  integ.fixed_step = non_negative(t, "fixed_step", integ.fixed_step);
-  integ.accuracy = positive(t, "accuracy", integ.accuracy);
-  integ.constraint_tolerance = positive(t, "constraint_tolerance", integ.constraint_tolerance);
+  integ.fixed_step = t.non_negative_or("fixed_step", integ.fixed_step);
+  integ.accuracy = t.positive_or("accuracy", integ.accuracy);
+  integ.constraint_tolerance = t.positive_or("constraint_tolerance", integ.constraint_tolerance);
 
   PlantConditions& c = spec.conditions;
-  c.friction.coulomb.setConstant(non_negative(t, "friction", 0.0));
-  c.friction.smoothing_velocity = non_negative(t, "friction_smoothing_velocity", 0.01);
-  c.leg_mass_scale = non_negative(t, "leg_mass_scale", 1.0);
+  c.friction.coulomb.setConstant(t.non_negative_or("friction", 0.0));
+  c.friction.smoothing_velocity = t.non_negative_or("friction_smoothing_velocity", 0.01);
+  c.leg_mass_scale = t.non_negative_or("leg_mass_scale", 1.0);
   {
     TomlReader d = t.section("disturbance");
     c.disturbance.magnitude = vec6_or_scalar(d, "magnitude", Vec6::Zero());
-    c.disturbance.start = non_negative(d, "start", 0.0);
-    c.disturbance.end = non_negative(d, "end", 0.0);
+    c.disturbance.start = d.non_negative_or("start", 0.0);
+    c.disturbance.end = d.non_negative_or("end", 0.0);
     if (c.disturbance.end < c.disturbance.start) d.fail("end", "must not be before start");
     d.reject_unknown_keys();
   }
   {
     TomlReader p = t.section("payload");
-    c.payload.mass = non_negative(p, "mass", 0.0);
+    c.payload.mass = p.non_negative_or("mass", 0.0);
     const auto offset = p.numbers_or_scalar("com_offset", 3, doubles({0.0, 0.0, 0.0}));
     c.payload.com_offset = Vec3(offset[0], offset[1], offset[2]);
     const auto moments = p.numbers_or_scalar("inertia", 3, doubles({0.0, 0.0, 0.0}));
@@ -198,9 +178,9 @@ void read_plant(TomlReader t, StudySpec& spec) {
 
 void read_run(TomlReader t, StudySpec& spec, const PlatformModel& model) {
   TrialSpec& trial = spec.trial;
-  trial.duration = positive(t, "duration", 5.0);
-  trial.control_rate = positive(t, "control_rate", 1000.0);
-  spec.log_rate = positive(t, "log_rate", trial.control_rate);
+  trial.duration = t.positive_or("duration", 5.0);
+  trial.control_rate = t.positive_or("control_rate", 1000.0);
+  spec.log_rate = t.positive_or("log_rate", trial.control_rate);
   const double ratio = trial.control_rate / spec.log_rate;
   if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1.0) {
     t.fail("log_rate", "must divide control_rate (log every k-th control period)");
@@ -210,11 +190,11 @@ void read_run(TomlReader t, StudySpec& spec, const PlatformModel& model) {
   trial.start_rate = vec6_or_scalar(t, "start_rate", Vec6::Zero());
   trial.metrics.duration = trial.duration;
   trial.metrics.settling_band = vec6_or_scalar(t, "settling_band", trial.metrics.settling_band);
-  trial.metrics.final_window = positive(t, "final_window", 1.0);
+  trial.metrics.final_window = t.positive_or("final_window", 1.0);
   trial.limits.max_constraint_error =
-      positive(t, "max_constraint_error", trial.limits.max_constraint_error);
+      t.positive_or("max_constraint_error", trial.limits.max_constraint_error);
   trial.limits.max_condition_number =
-      positive(t, "max_condition_number", trial.limits.max_condition_number);
+      t.positive_or("max_condition_number", trial.limits.max_condition_number);
   t.reject_unknown_keys();
 }
 
@@ -314,7 +294,7 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
     for (int i = 0; i < 6; ++i) {
       if (!(spec.noise.power[i] >= 0.0)) s.fail("velocity_noise_power", "must be >= 0");
     }
-    spec.noise.sample_time = positive(s, "velocity_noise_sample_time", 1e-3);
+    spec.noise.sample_time = s.positive_or("velocity_noise_sample_time", 1e-3);
     s.reject_unknown_keys();
   }
   spec.trajectory = read_trajectory(root.section("trajectory"), model);

@@ -1,6 +1,7 @@
 #include "stewartlab/io/toml_reader.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "stewartlab/error.hpp"
@@ -110,6 +111,31 @@ double TomlReader::number_or(std::string_view key, double fallback) {
   if (has(key)) return number(key);
   record(key, fallback);
   return fallback;
+}
+
+double TomlReader::require_sign(std::string_view key, double value, bool zero_allowed) const {
+  const bool ok = std::isfinite(value) && (zero_allowed ? value >= 0.0 : value > 0.0);
+  if (!ok) {
+    std::ostringstream msg;
+    msg << (zero_allowed ? "must be a number >= 0" : "must be a positive number") << ", got "
+        << value;
+    fail(key, msg.str());
+  }
+  return value;
+}
+
+double TomlReader::positive(std::string_view key) { return require_sign(key, number(key), false); }
+
+double TomlReader::positive_or(std::string_view key, double fallback) {
+  return require_sign(key, number_or(key, fallback), false);
+}
+
+double TomlReader::non_negative(std::string_view key) {
+  return require_sign(key, number(key), true);
+}
+
+double TomlReader::non_negative_or(std::string_view key, double fallback) {
+  return require_sign(key, number_or(key, fallback), true);
 }
 
 std::vector<double> TomlReader::numbers(std::string_view key, std::size_t count) {

@@ -25,6 +25,11 @@ class TomlReader {
   // A number (TOML integer or float), required.
   double number(std::string_view key);
   double number_or(std::string_view key, double fallback);
+  // Numbers with a sign rule (finite, and > 0 or >= 0), required or with a fallback.
+  double positive(std::string_view key);
+  double positive_or(std::string_view key, double fallback);
+  double non_negative(std::string_view key);
+  double non_negative_or(std::string_view key, double fallback);
   // An array of exactly `count` numbers.
   std::vector<double> numbers(std::string_view key, std::size_t count);
   // `count` numbers given as an array or as one number for all; `fallback` when absent.
@@ -49,7 +54,6 @@ class TomlReader {
   // Throws InputError "<file>:<line>: key '<path.key>': <message>".
   [[noreturn]] void fail(std::string_view key, const std::string& message) const;
 
-
  private:
   std::string key_path(std::string_view key) const;
   const toml::node& require(std::string_view key);
@@ -57,6 +61,7 @@ class TomlReader {
   std::string location(const toml::node* node) const;
   template <class T>
   void record(std::string_view key, T&& value);
+  double require_sign(std::string_view key, double value, bool zero_allowed) const;
 
   const toml::table* table_;
   std::string source_;
