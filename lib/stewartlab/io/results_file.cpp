@@ -182,51 +182,68 @@ const double* flat(const std::vector<Vec6>& rows) {
   return rows.empty() ? nullptr : rows.front().data();
 }
 
-// The per-run datasets of /runs/<controller>/ (name, units, description, columns or null).
+// The numeric per-run datasets of /runs/<controller>/: one row per trial, cols values (0: one),
+// and where each row's values come from.
 struct RunDataset {
   const char* name;
   int cols;
   const char* units;
   const char* description;
   const char* columns;
+  const double* (*value)(const TrialResult&, const TheoryBounds&);
 };
+
+#define METRIC(field) [](const TrialResult& r, const TheoryBounds&) { return &r.metrics.field[0]; }
+#define METRIC_SCALAR(field) \
+  [](const TrialResult& r, const TheoryBounds&) { return &r.metrics.field; }
+#define BOUND(field) [](const TrialResult&, const TheoryBounds& b) { return &b.field[0]; }
+#define BOUND_SCALAR(field) [](const TrialResult&, const TheoryBounds& b) { return &b.field; }
 
 const RunDataset kRunDatasets[] = {
     {"itse", 6, "m^2 s (X,Y,Z), rad^2 s (alpha,beta,gamma)",
-     "integral of t e(t)^2 over the run, true error, trapezoid on the control grid", kTaskColumns},
-    {"iae", 6, "m s (X,Y,Z), rad s (alpha,beta,gamma)", "integral of |e(t)|", kTaskColumns},
-    {"rms_error", 6, kTaskUnits, "root mean square of e(t)", kTaskColumns},
+     "integral of t e(t)^2 over the run, true error, trapezoid on the control grid", kTaskColumns,
+     METRIC(itse)},
+    {"iae", 6, "m s (X,Y,Z), rad s (alpha,beta,gamma)", "integral of |e(t)|", kTaskColumns,
+     METRIC(iae)},
+    {"rms_error", 6, kTaskUnits, "root mean square of e(t)", kTaskColumns, METRIC(rms_error)},
     {"max_abs_error_final", 6, kTaskUnits, "max |e| over the final window (the last second)",
-     kTaskColumns},
+     kTaskColumns, METRIC(max_abs_error_final)},
     {"settling_time", 6, "s", "from then on |e_i| stays within the settling band (NaN: never)",
-     kTaskColumns},
+     kTaskColumns, METRIC(settling_time)},
     {"recovery_time", 6, "s",
      "after the disturbance starts, until |e_i| is back in the settling band for good (NaN: "
      "never, or no disturbance)",
-     kTaskColumns},
-    {"rms_force", 6, "N", "root mean square actuator force", kLegColumns},
-    {"peak_force", 6, "N", "max |actuator force|", kLegColumns},
-    {"chattering", 6, "N", "total variation of the actuator force, sum |f_k - f_k-1|", kLegColumns},
+     kTaskColumns, METRIC(recovery_time)},
+    {"rms_force", 6, "N", "root mean square actuator force", kLegColumns, METRIC(rms_force)},
+    {"peak_force", 6, "N", "max |actuator force|", kLegColumns, METRIC(peak_force)},
+    {"chattering", 6, "N", "total variation of the actuator force, sum |f_k - f_k-1|", kLegColumns,
+     METRIC(chattering)},
     {"e_bound_final", 6, kTaskUnits, "measured max |e'_i| over the final window (Theorem 1)",
-     kTaskColumns},
+     kTaskColumns, METRIC(e_bound_final)},
     {"e_dot_bound_final", 6, "m/s (X,Y,Z), rad/s (alpha,beta,gamma)",
-     "measured max |e_dot'_i| over the final window (Theorem 1)", kTaskColumns},
+     "measured max |e_dot'_i| over the final window (Theorem 1)", kTaskColumns,
+     METRIC(e_dot_bound_final)},
     {"theory_e_bound", 6, kTaskUnits, "paper's bound on |e_i|: eq. (30), or (34) for [10]",
-     kTaskColumns},
+     kTaskColumns, BOUND(e_bound)},
+    {"wall_time", 0, "s", "wall-clock time of the run", nullptr,
+     [](const TrialResult& r, const TheoryBounds&) { return &r.wall_time; }},
+    {"duration", 0, "s", "simulated time reached (less than planned if the run ended early)",
+     nullptr, METRIC_SCALAR(duration)},
+    {"s_initial", 0, "m/s, rad/s", "||s(0)||", nullptr, METRIC_SCALAR(s_initial)},
+    {"s_bound_final", 0, "m/s, rad/s", "measured max ||s|| over the final window", nullptr,
+     METRIC_SCALAR(s_bound_final)},
+    {"theory_delta", 0, "m/s, rad/s", "paper's bound Delta on ||s||: eq. (27), or (33) for [10]",
+     nullptr, BOUND_SCALAR(delta)},
+    {"theory_e_dot_bound", 0, "m/s, rad/s", "paper's bound 2 Delta on |e_dot_i|: eq. (31)", nullptr,
+     BOUND_SCALAR(e_dot_bound)},
+    {"theory_t1", 0, "s", "paper's settling-time estimate t1: eq. (26), or (32) for [10]", nullptr,
+     BOUND_SCALAR(t1)},
 };
 
-const RunDataset kRunScalars[] = {
-    {"wall_time", 0, "s", "wall-clock time of the run", nullptr},
-    {"duration", 0, "s", "simulated time reached (less than planned if the run ended early)",
-     nullptr},
-    {"s_initial", 0, "m/s, rad/s", "||s(0)||", nullptr},
-    {"s_bound_final", 0, "m/s, rad/s", "measured max ||s|| over the final window", nullptr},
-    {"theory_delta", 0, "m/s, rad/s", "paper's bound Delta on ||s||: eq. (27), or (33) for [10]",
-     nullptr},
-    {"theory_e_dot_bound", 0, "m/s, rad/s", "paper's bound 2 Delta on |e_dot_i|: eq. (31)",
-     nullptr},
-    {"theory_t1", 0, "s", "paper's settling-time estimate t1: eq. (26), or (32) for [10]", nullptr},
-};
+#undef METRIC
+#undef METRIC_SCALAR
+#undef BOUND
+#undef BOUND_SCALAR
 
 std::string utc_now() {
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
@@ -395,9 +412,6 @@ ResultsFile ResultsFile::create(const std::string& path, const ResultsHeader& he
       create_rows(group.get(), d.name, H5T_NATIVE_DOUBLE, d.cols, d.units, d.description,
                   d.columns);
     }
-    for (const auto& d : kRunScalars) {
-      create_rows(group.get(), d.name, H5T_NATIVE_DOUBLE, 0, d.units, d.description);
-    }
   }
   create_group(root, "timeseries");
   check(H5Fflush(root, H5F_SCOPE_GLOBAL), "flush");
@@ -429,26 +443,20 @@ ResultsFile ResultsFile::resume(const std::string& path, const ResultsHeader& he
   const Handle runs = open_group(file, "runs");
   // Whole trials only: cut every row dataset to the shortest (a kill between the trial's row
   // and its runs' rows leaves them unequal).
-  hsize_t rows = std::min(row_count(trials.get(), "id"), row_count(trials.get(), "seed"));
-  for (const char* name : kParamNames) rows = std::min(rows, row_count(params.get(), name));
+  std::vector<Handle> groups;
+  std::vector<std::pair<hid_t, const char*>> row_datasets = {{trials.get(), "id"},
+                                                             {trials.get(), "seed"}};
+  for (const char* name : kParamNames) row_datasets.emplace_back(params.get(), name);
   for (const std::string& c : header.controllers) {
     if (!exists(runs.get(), c)) throw InputError(path + ": has no runs of controller " + c);
-    const Handle group = open_group(runs.get(), c);
-    rows = std::min(rows, row_count(group.get(), "status"));
-    rows = std::min(rows, row_count(group.get(), "message"));
-    for (const auto& d : kRunDatasets) rows = std::min(rows, row_count(group.get(), d.name));
-    for (const auto& d : kRunScalars) rows = std::min(rows, row_count(group.get(), d.name));
+    const hid_t group = groups.emplace_back(open_group(runs.get(), c)).get();
+    row_datasets.emplace_back(group, "status");
+    row_datasets.emplace_back(group, "message");
+    for (const auto& d : kRunDatasets) row_datasets.emplace_back(group, d.name);
   }
-  set_row_count(trials.get(), "id", rows);
-  set_row_count(trials.get(), "seed", rows);
-  for (const char* name : kParamNames) set_row_count(params.get(), name, rows);
-  for (const std::string& c : header.controllers) {
-    const Handle group = open_group(runs.get(), c);
-    set_row_count(group.get(), "status", rows);
-    set_row_count(group.get(), "message", rows);
-    for (const auto& d : kRunDatasets) set_row_count(group.get(), d.name, rows);
-    for (const auto& d : kRunScalars) set_row_count(group.get(), d.name, rows);
-  }
+  hsize_t rows = row_count(trials.get(), "id");
+  for (const auto& [group, name] : row_datasets) rows = std::min(rows, row_count(group, name));
+  for (const auto& [group, name] : row_datasets) set_row_count(group, name, rows);
   ResultsFile results(std::move(impl));
   // Signals of trials whose rows were dropped are dropped too.
   const auto kept = results.trial_ids();
@@ -484,23 +492,13 @@ void ResultsFile::append(const TrialRecord& record) {
     const Handle group = open_group(runs.get(), impl_->controllers[c]);
     const TrialResult& r = *record.runs[c].result;
     const TheoryBounds& b = record.runs[c].bounds;
-    const Metrics& m = r.metrics;
     const auto status = static_cast<std::int8_t>(r.status);
     append_row(group.get(), "status", H5T_NATIVE_INT8, &status, 0);
     const Handle text = utf8_string_type();
     const char* message = r.message.c_str();
     append_row(group.get(), "message", text.get(), &message, 0);
-    const Vec6* rows[] = {
-        &m.itse,          &m.iae,           &m.rms_error,         &m.max_abs_error_final,
-        &m.settling_time, &m.recovery_time, &m.rms_force,         &m.peak_force,
-        &m.chattering,    &m.e_bound_final, &m.e_dot_bound_final, &b.e_bound};
-    for (std::size_t k = 0; k < std::size(kRunDatasets); ++k) {
-      append_row(group.get(), kRunDatasets[k].name, H5T_NATIVE_DOUBLE, rows[k]->data(), 6);
-    }
-    const double scalars[] = {r.wall_time, m.duration,    m.s_initial, m.s_bound_final,
-                              b.delta,     b.e_dot_bound, b.t1};
-    for (std::size_t k = 0; k < std::size(kRunScalars); ++k) {
-      append_row(group.get(), kRunScalars[k].name, H5T_NATIVE_DOUBLE, &scalars[k], 0);
+    for (const auto& d : kRunDatasets) {
+      append_row(group.get(), d.name, H5T_NATIVE_DOUBLE, d.value(r, b), d.cols);
     }
   }
   if (record.keep_timeseries) {
