@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "stewartlab/error.hpp"
+
 namespace stewartlab {
 
 std::optional<std::string> stroke_violation(const PlatformModel& model, const Vec6& lengths) {
@@ -27,6 +29,16 @@ std::optional<std::string> workspace_violation(const PlatformModel& model, const
     return msg.str();
   }
   return std::nullopt;
+}
+
+LegKinematics reachable_leg_kinematics(const PlatformModel& model, const Vec6& q,
+                                       const std::string& context) {
+  LegKinematics kin;
+  leg_kinematics(model, q, kin);
+  if (auto violation = workspace_violation(model, kin)) {
+    throw KinematicsError(context + ": " + *violation);
+  }
+  return kin;
 }
 
 }  // namespace stewartlab

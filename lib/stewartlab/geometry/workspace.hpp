@@ -16,6 +16,10 @@ std::optional<std::string> workspace_violation(
     const PlatformModel& model, const LegKinematics& kin,
     double max_condition_number = kDefaultMaxConditionNumber);
 
+// Leg kinematics at q; throws KinematicsError "<context>: <violation>" when q is not reachable.
+LegKinematics reachable_leg_kinematics(const PlatformModel& model, const Vec6& q,
+                                       const std::string& context);
+
 // The same for six leg lengths alone (the stroke check).
 std::optional<std::string> stroke_violation(const PlatformModel& model, const Vec6& lengths);
 

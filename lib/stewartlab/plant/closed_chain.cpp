@@ -191,11 +191,7 @@ double ClosedChain::constraint_error(const SimTK::State& state) const {
 }
 
 SimTK::State ClosedChain::assemble(const Vec6& q, const Vec6& q_dot, double tolerance) const {
-  LegKinematics kin;
-  leg_kinematics(model_, q, kin);
-  if (auto violation = workspace_violation(model_, kin)) {
-    throw KinematicsError("cannot assemble the plant: " + *violation);
-  }
+  const LegKinematics kin = reachable_leg_kinematics(model_, q, "cannot assemble the plant");
   SimTK::State state = system_.getDefaultState();
   system_.realizeModel(state);
   const SimTK::Rotation R(to_simtk(kin.R), true);

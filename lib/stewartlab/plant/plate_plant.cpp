@@ -28,11 +28,7 @@ Vec6 PlatePlant::acceleration(double t, const Vec6& q, const Vec6& q_dot) const 
 }
 
 void PlatePlant::reset(const Vec6& q, const Vec6& q_dot) {
-  LegKinematics kin;
-  leg_kinematics(model_, q, kin);
-  if (auto violation = workspace_violation(model_, kin)) {
-    throw KinematicsError("plate plant reset: " + *violation);
-  }
+  reachable_leg_kinematics(model_, q, "plate plant reset");
   force_.setZero();
   for (int k = 0; k < 6; ++k) {
     x_[k] = q[k];
