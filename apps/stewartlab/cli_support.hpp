@@ -15,6 +15,12 @@ constexpr int kExitOk = 0;
 constexpr int kExitFailure = 1;
 constexpr int kExitInvalidInput = 2;
 
+// Task axis names, in the order of q.
+constexpr const char* kTaskAxes[] = {"X", "Y", "Z", "alpha", "beta", "gamma"};
+
+// The median of the values that are not NaN (NaN if there are none).
+double median(std::vector<double> values);
+
 // Parses "v1,v2,...,v6" given to `option`; throws InputError naming the option and the item.
 Vec6 parse_vec6(const std::string& option, const std::string& text);
 

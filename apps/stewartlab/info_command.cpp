@@ -13,17 +13,6 @@
 namespace po = boost::program_options;
 
 namespace stewartlab::cli {
-namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-}  // namespace
-
 int info_command(const std::vector<std::string>& args) {
   return run_guarded("info", [&] {
     po::options_description options("options");
@@ -49,7 +38,7 @@ int info_command(const std::vector<std::string>& args) {
     std::cout << "medians over ok runs; ITSE in m^2 s (X, Y, Z) and rad^2 s (alpha, beta, "
                  "gamma)\n";
     std::cout << std::left << std::setw(20) << "controller" << std::setw(28) << "runs";
-    for (const char* axis : {"X", "Y", "Z", "alpha", "beta", "gamma"}) {
+    for (const char* axis : kTaskAxes) {
       std::cout << std::setw(11) << axis;
     }
     std::cout << "wall s\n";

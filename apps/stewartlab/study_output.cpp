@@ -23,16 +23,6 @@ extern "C" void on_stop_signal(int signal) {
   std::signal(signal, SIG_DFL);  // a second one ends the process at once
 }
 
-constexpr const char* kAxes[] = {"X", "Y", "Z", "alpha", "beta", "gamma"};
-
-double median(std::vector<double> v) {
-  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 // The study's controller of a given law, if it has exactly one.
 int controller_of_law(const StudySpec& spec, const char* law) {
   int found = -1;
@@ -101,7 +91,7 @@ void print_summary(std::ostream& out, const LoadedStudy& study, const StudyRepor
   out << "medians over the trials run now (ITSE in m^2 s for X,Y,Z and rad^2 s for angles; "
          "final error: max |e| over the last second, m and rad; force in N)\n";
   out << std::left << std::setw(20) << "controller" << std::setw(10) << "ok/runs";
-  for (const char* axis : kAxes) out << std::setw(12) << (std::string("itse ") + axis);
+  for (const char* axis : kTaskAxes) out << std::setw(12) << (std::string("itse ") + axis);
   out << std::setw(14) << "final |e|max" << std::setw(12) << "peak force"
       << "\n";
   for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
@@ -158,11 +148,12 @@ void print_paper_comparison(std::ostream& out, const LoadedStudy& study, const S
   for (int i = 0; i < 6; ++i) {
     const double a = t.runs[tsmc].metrics.itse[i], b = t.runs[rn].metrics.itse[i],
                  c = t.runs[ctsmc].metrics.itse[i];
-    const auto row = paper.count(kAxes[i]) ? paper.at(kAxes[i]) : std::vector<double>(3, NAN);
+    const auto row =
+        paper.count(kTaskAxes[i]) ? paper.at(kTaskAxes[i]) : std::vector<double>(3, NAN);
     std::ostringstream r1, r2;
     r1 << std::fixed << std::setprecision(1) << b / a << " (" << row[1] / row[0] << ")";
     r2 << std::fixed << std::setprecision(1) << c / a << " (" << row[2] / row[0] << ")";
-    out << std::setw(6) << kAxes[i] << " |" << std::scientific << std::setprecision(3)
+    out << std::setw(6) << kTaskAxes[i] << " |" << std::scientific << std::setprecision(3)
         << std::setw(11) << a << std::setw(11) << b << std::setw(11) << c << " |" << std::fixed
         << std::setprecision(4) << std::setw(9) << row[0] << std::setw(9) << row[1] << std::setw(9)
         << row[2] << " |" << std::setw(15) << r1.str() << std::setw(15) << r2.str() << "\n"
