@@ -16,6 +16,19 @@ namespace {
 SimTK::Vec3 to_simtk(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 Vec3 to_eigen(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
 
+Eigen::MatrixXd to_eigen(const SimTK::Matrix& m) {
+  Eigen::MatrixXd out(m.nrow(), m.ncol());
+  for (int i = 0; i < m.nrow(); ++i)
+    for (int j = 0; j < m.ncol(); ++j) out(i, j) = m(i, j);
+  return out;
+}
+
+Eigen::VectorXd to_eigen(const SimTK::Vector& v) {
+  Eigen::VectorXd out(v.size());
+  for (int i = 0; i < v.size(); ++i) out[i] = v[i];
+  return out;
+}
+
 SimTK::Mat33 to_simtk(const Mat3& m) {
   SimTK::Mat33 out;
   for (int i = 0; i < 3; ++i)
@@ -27,8 +40,9 @@ SimTK::Mat33 to_simtk(const Mat3& m) {
 // -unit(rev1 x n) (the demo's axes), z = x cross y = n, the leg axis at home.
 SimTK::Rotation universal_frame(const Vec3& n) {
   if (n.cross(Vec3::UnitZ()).norm() < 1e-9) {
-    throw InputError("a leg is vertical at the home pose: its universal joint's axes "
-                     "(unit(n x z)) are undefined");
+    throw InputError(
+        "a leg is vertical at the home pose: its universal joint's axes "
+        "(unit(n x z)) are undefined");
   }
   const Vec3 rev1 = n.cross(Vec3::UnitZ()).normalized();
   const Vec3 rev2 = -rev1.cross(n).normalized();
@@ -256,19 +270,17 @@ void ClosedChain::set_task_rates(SimTK::State& state, const Vec6& q_dot) const {
   auto is_slider = [&](int j) {
     return std::find(slider_u.begin(), slider_u.end(), j) != slider_u.end();
   };
-  SimTK::Matrix G;
-  matter_.calcG(state, G);
-  const int nu = state.getNU(), m = G.nrow();
-  Eigen::MatrixXd G_other(m, nu - kLegCount);
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(m);
-  for (int r = 0; r < m; ++r) {
-    int c = 0;
-    for (int j = 0; j < nu; ++j) {
-      if (is_slider(j)) {
-        rhs[r] -= G(r, j) * state.getU()[j];
-      } else {
-        G_other(r, c++) = G(r, j);
-      }
+  SimTK::Matrix G_simtk;
+  matter_.calcG(state, G_simtk);
+  const Eigen::MatrixXd G = to_eigen(G_simtk);
+  const int nu = state.getNU();
+  Eigen::MatrixXd G_other(G.rows(), nu - kLegCount);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(G.rows());
+  for (int j = 0, c = 0; j < nu; ++j) {
+    if (is_slider(j)) {
+      rhs -= G.col(j) * state.getU()[j];
+    } else {
+      G_other.col(c++) = G.col(j);
     }
   }
   const Eigen::VectorXd u_other = G_other.partialPivLu().solve(rhs);
@@ -331,9 +343,7 @@ Vec6 ClosedChain::static_forces(const Vec6& q) const {
     chain.matter_.calcResidualForceIgnoringConstraints(
         state, chain.system_.getMobilityForces(state, SimTK::Stage::Dynamics),
         chain.system_.getRigidBodyForces(state, SimTK::Stage::Dynamics), no_udot, residual);
-    Eigen::VectorXd out(nu);
-    for (int j = 0; j < nu; ++j) out[j] = -residual[j];
-    return out;
+    return Eigen::VectorXd(-to_eigen(residual));
   };
   const Eigen::VectorXd gravity = applied(Vec6::Zero());
   SimTK::Matrix G;
@@ -343,8 +353,7 @@ Vec6 ClosedChain::static_forces(const Vec6& q) const {
   // force on each leg. Unknowns: the six forces and the m multipliers (nu = 6 + m).
   Eigen::MatrixXd A(nu, 6 + m);
   for (int i = 0; i < kLegCount; ++i) A.col(i) = applied(Vec6::Unit(i)) - gravity;
-  for (int r = 0; r < m; ++r)
-    for (int j = 0; j < nu; ++j) A(j, 6 + r) = -G(r, j);
+  A.rightCols(m) = -to_eigen(G).transpose();
   const Eigen::VectorXd x = A.colPivHouseholderQr().solve(-gravity);
   return x.head<6>();
 }
@@ -355,14 +364,11 @@ Mat6 ClosedChain::task_inertia(const Vec6& q) const {
   Eigen::MatrixXd T(nu, 6);
   for (int k = 0; k < 6; ++k) {
     set_task_rates(state, Vec6::Unit(k));
-    for (int j = 0; j < nu; ++j) T(j, k) = state.getU()[j];
+    T.col(k) = to_eigen(state.getU());
   }
   SimTK::Matrix M;
   matter_.calcM(state, M);
-  Eigen::MatrixXd M_eigen(nu, nu);
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nu; ++j) M_eigen(i, j) = M(i, j);
-  return T.transpose() * M_eigen * T;
+  return T.transpose() * to_eigen(M) * T;
 }
 
 }  // namespace stewartlab
