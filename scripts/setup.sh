@@ -14,7 +14,7 @@ packages=(
   build-essential cmake pkg-config dpkg-dev liblapack-dev libblas-dev
   libsimbody-dev libeigen3-dev libboost-program-options-dev libhdf5-dev
   libgtest-dev libgmock-dev libbenchmark-dev libtomlplusplus-dev nlohmann-json3-dev
-  python3-h5py python3-numpy python3-matplotlib
+  python3-h5py python3-numpy python3-matplotlib python3-scipy python3-pandas
 )
 
 missing=()
@@ -49,3 +49,14 @@ esac
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Optimized "${simbody[@]}" >/dev/null
 cmake --build "$build_dir" -j"$(nproc)"
 echo "setup: built $build_dir/apps/stewartlab"
+
+# The Python package (python/stewartlab) importable by Debian's python3 without pip: a .pth file
+# in its site directory (the user's when not root) naming this checkout's python/ folder.
+if [[ $(id -u) -eq 0 ]]; then
+  site=$(/usr/bin/python3 -c 'import site; print(site.getsitepackages()[0])')
+else
+  site=$(/usr/bin/python3 -m site --user-site)
+fi
+mkdir -p "$site"
+echo "$PWD/python" > "$site/stewartlab.pth"
+echo "setup: python3 -c 'import stewartlab' works ($site/stewartlab.pth -> $PWD/python)"

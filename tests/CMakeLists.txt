@@ -44,10 +44,10 @@ stewartlab_test(study_test
 
 # Python tests of the results files, with an interpreter that has h5py and NumPy (Debian's
 # python3-h5py lives in /usr/bin/python3, which a pyenv python3 earlier in PATH lacks).
-set(STEWARTLAB_PYTHON "" CACHE FILEPATH "Python interpreter with h5py and numpy")
+set(STEWARTLAB_PYTHON "" CACHE FILEPATH "Python interpreter with h5py, NumPy, SciPy and pandas")
 if(NOT STEWARTLAB_PYTHON)
   foreach(candidate /usr/bin/python3 python3)
-    execute_process(COMMAND ${candidate} -c "import h5py, numpy" RESULT_VARIABLE missing
+    execute_process(COMMAND ${candidate} -c "import h5py, numpy, scipy, pandas" RESULT_VARIABLE missing
       OUTPUT_QUIET ERROR_QUIET)
     if(missing EQUAL 0)
       set(STEWARTLAB_PYTHON ${candidate} CACHE FILEPATH "" FORCE)
@@ -55,7 +55,7 @@ if(NOT STEWARTLAB_PYTHON)
     endif()
   endforeach()
 endif()
-foreach(module IN ITEMS results_file report)
+foreach(module IN ITEMS results_file report stats)
   if(STEWARTLAB_PYTHON)
     add_test(NAME python.${module}
       COMMAND ${STEWARTLAB_PYTHON} -m unittest -v test_${module}
@@ -66,6 +66,6 @@ foreach(module IN ITEMS results_file report)
   else()
     # Fails loudly rather than skipping: the results-file contract would go untested.
     add_test(NAME python.${module} COMMAND sh -c
-      "echo 'no Python interpreter with h5py and numpy (install python3-h5py python3-numpy)' >&2; exit 1")
+      "echo 'no Python interpreter with h5py, numpy, scipy and pandas (install python3-h5py python3-numpy python3-scipy python3-pandas)' >&2; exit 1")
   endif()
 endforeach()
