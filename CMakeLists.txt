@@ -29,7 +29,7 @@ if(STEWARTLAB_SIMBODY_NDEBUG)
     message(FATAL_ERROR "STEWARTLAB_SIMBODY_NDEBUG is ON but the Simbody found is the system's "
       "(${Simbody_DIR}), which is built without NDEBUG")
   endif()
-  add_compile_definitions(NDEBUG)
+  # NDEBUG is carried by the library target (lib/CMakeLists.txt), to everything linking it.
 else()
   foreach(flags IN ITEMS CMAKE_CXX_FLAGS CMAKE_CXX_FLAGS_${CMAKE_BUILD_TYPE})
     string(TOUPPER "${flags}" flags)
@@ -49,6 +49,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Threads REQUIRED)
 
 set(STEWARTLAB_WARNINGS -Wall -Wextra -Wpedantic)
+include(GNUInstallDirs)
 
 add_subdirectory(lib)
 add_subdirectory(apps)

@@ -2,6 +2,7 @@ add_executable(stewartlab-cli
   stewartlab/main.cpp
   stewartlab/cli_support.cpp
   stewartlab/info_command.cpp
+  stewartlab/laws_command.cpp
   stewartlab/model_command.cpp
   stewartlab/simulate_command.cpp
   stewartlab/study_command.cpp
@@ -16,3 +17,4 @@ target_compile_definitions(stewartlab-cli PRIVATE
   STEWARTLAB_PAPER_TABLE="${PROJECT_SOURCE_DIR}/data/paper-table1.csv")
 target_link_libraries(stewartlab-cli PRIVATE
   stewartlab::stewartlab Boost::program_options nlohmann_json::nlohmann_json)
+install(TARGETS stewartlab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

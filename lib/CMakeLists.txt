@@ -14,6 +14,13 @@ add_library(stewartlab
   stewartlab/io/results_file.cpp
   stewartlab/io/study_file.cpp
   stewartlab/io/toml_reader.cpp
+  stewartlab/laws/computed_torque_law.cpp
+  stewartlab/laws/ctsmc_law.cpp
+  stewartlab/laws/law_registry.cpp
+  stewartlab/laws/leg_pid_law.cpp
+  stewartlab/laws/robust_nonlinear_law.cpp
+  stewartlab/laws/shared_law_tables.cpp
+  stewartlab/laws/tsmc_prototype_law.cpp
   stewartlab/nominal/inertia_bounds.cpp
   stewartlab/nominal/nominal_terms.cpp
   stewartlab/plant/closed_chain.cpp
@@ -23,19 +30,26 @@ add_library(stewartlab
   stewartlab/sim/metrics.cpp
   stewartlab/sim/run_status.cpp
   stewartlab/sim/signal_log.cpp
-  stewartlab/sim/theorem1.cpp
   stewartlab/sim/trajectory.cpp
   stewartlab/sim/trial.cpp
-  stewartlab/study/controller_factory.cpp
   stewartlab/study/study_runner.cpp
   stewartlab/study/trial_sampler.cpp
 )
 add_library(stewartlab::stewartlab ALIAS stewartlab)
-target_include_directories(stewartlab PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(stewartlab PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Code including Simbody's headers must agree with the library on NDEBUG (the top-level
+# CMakeLists.txt): carried by the target, so that programs linking it, in the tree or installed
+# (cmake/stewartlabConfig.cmake.in), get it without asking.
+if(STEWARTLAB_SIMBODY_NDEBUG)
+  target_compile_definitions(stewartlab PUBLIC NDEBUG)
+endif()
 target_compile_options(stewartlab PRIVATE ${STEWARTLAB_WARNINGS})
 target_link_libraries(stewartlab
   PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus SimTKsimbody Threads::Threads
-  PRIVATE hdf5::hdf5
+  # Installed, HDF5 is named by its library files, so that a project using the package need not
+  # run FindHDF5 (which wants the C language enabled).
+  PRIVATE $<BUILD_INTERFACE:hdf5::hdf5> "$<INSTALL_INTERFACE:${HDF5_C_LIBRARIES}>"
 )
 # Recorded in results files (git_revision): the revision at configure time.
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
@@ -45,3 +59,17 @@ if(NOT STEWARTLAB_GIT_REVISION)
 endif()
 set_source_files_properties(stewartlab/io/results_file.cpp PROPERTIES COMPILE_DEFINITIONS
   "STEWARTLAB_VERSION=\"${PROJECT_VERSION}\";STEWARTLAB_GIT_REVISION=\"${STEWARTLAB_GIT_REVISION}\"")
+
+# `cmake --install`: the library, its headers and a CMake package, so that another project needs
+# only find_package(stewartlab) and target_link_libraries(x stewartlab::stewartlab).
+include(CMakePackageConfigHelpers)
+set(STEWARTLAB_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/stewartlab)
+install(TARGETS stewartlab EXPORT stewartlabTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY stewartlab DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT stewartlabTargets NAMESPACE stewartlab:: DESTINATION ${STEWARTLAB_CMAKE_DIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/stewartlabConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/stewartlabConfig.cmake INSTALL_DESTINATION ${STEWARTLAB_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/stewartlabConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)  # 0.x: a minor version may change the interface
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/stewartlabConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/stewartlabConfigVersion.cmake DESTINATION ${STEWARTLAB_CMAKE_DIR})

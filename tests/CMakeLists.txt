@@ -20,7 +20,7 @@ stewartlab_test(nominal_test
   nominal/nominal_terms_test.cpp
   nominal/inertia_bounds_test.cpp)
 stewartlab_test(io_test io/model_file_test.cpp)
-stewartlab_test(cli_test cli/model_command_test.cpp)
+stewartlab_test(cli_test cli/model_command_test.cpp cli/laws_command_test.cpp)
 add_dependencies(cli_test stewartlab-cli)
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
 stewartlab_test(control_test
@@ -34,9 +34,11 @@ stewartlab_test(plant_test
   plant/simbody_plant_test.cpp)
 stewartlab_test(sim_test
   sim/metrics_test.cpp
-  sim/theorem1_test.cpp
   sim/trajectory_test.cpp
   sim/trial_test.cpp)
+stewartlab_test(laws_test
+  laws/law_registry_test.cpp
+  laws/theory_bounds_test.cpp)
 stewartlab_test(study_test
   study/study_file_test.cpp
   study/trial_sampler_test.cpp
@@ -69,3 +71,12 @@ foreach(module IN ITEMS results_file report)
       "echo 'no Python interpreter with h5py and numpy (install python3-h5py python3-numpy)' >&2; exit 1")
   endif()
 endforeach()
+
+# The out-of-tree example against the installed package (tests/install/custom_law_test.cmake);
+# it builds with this build's compiler and launcher (ccache), in a prefix under the build tree.
+add_test(NAME install.custom_law COMMAND ${CMAKE_COMMAND}
+  -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/custom_law_install -DCLI=$<TARGET_FILE:stewartlab-cli>
+  -DCXX=${CMAKE_CXX_COMPILER} -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/custom_law_test.cmake)
+set_tests_properties(install.custom_law PROPERTIES TIMEOUT 600)

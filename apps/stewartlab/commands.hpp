@@ -7,6 +7,7 @@
 namespace stewartlab::cli {
 
 int info_command(const std::vector<std::string>& args);
+int laws_command(const std::vector<std::string>& args);
 int model_command(const std::vector<std::string>& args);
 int simulate_command(const std::vector<std::string>& args);
 int study_command(const std::vector<std::string>& args);

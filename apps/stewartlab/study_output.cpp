@@ -27,7 +27,7 @@ extern "C" void on_stop_signal(int signal) {
 int controller_of_law(const StudySpec& spec, const char* law) {
   int found = -1;
   for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
-    if (std::string(spec.controllers[c].law()) == law) {
+    if (spec.controllers[c].law == law) {
       if (found >= 0) return -1;
       found = static_cast<int>(c);
     }

@@ -1,45 +1,19 @@
 // `stewartlab model` end to end: JSON fields and values, and each kind of bad input gives its
 // message on stderr and exit code 2.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <Eigen/LU>
-#include <array>
-#include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "stewartlab/nominal/nominal_terms.hpp"
+#include "support/run_cli.hpp"
 #include "support/test_model.hpp"
 
 namespace stewartlab {
 namespace {
 
-struct Result {
-  int exit_code;
-  std::string out, err;
-};
-
-Result run_cli(const std::string& args) {
-  // One file per process: ctest runs the cases of this program in parallel.
-  const std::string err_path =
-      ::testing::TempDir() + "stewartlab-cli-stderr-" + std::to_string(getpid()) + ".txt";
-  const std::string command = std::string(STEWARTLAB_CLI) + " " + args + " 2>" + err_path;
-  Result r{};
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buffer;
-  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe))
-    r.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_path);
-  std::stringstream err;
-  err << in.rdbuf();
-  r.err = err.str();
-  return r;
-}
+using testing::Result;
+using testing::run_cli;
 
 TEST(ModelCommand, JsonHasTheContractFieldsAndValues) {
   const Result r =

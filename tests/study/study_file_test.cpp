@@ -9,10 +9,19 @@
 #include <fstream>
 #include <sstream>
 
+#include "stewartlab/control/robust_nonlinear.hpp"
+#include "stewartlab/control/tsmc_prototype.hpp"
 #include "stewartlab/error.hpp"
 
 namespace stewartlab {
 namespace {
+
+// The parameters a controller's law was read with, if it is a law with parameters `P`.
+template <class P>
+const P* params_of(const ControllerSpec& c) {
+  const auto* setup = dynamic_cast<const LawSetupOf<P>*>(c.setup.get());
+  return setup ? &setup->params : nullptr;
+}
 
 const std::string kPaper = STEWARTLAB_SOURCE_DIR "/studies/paper.toml";
 
@@ -33,7 +42,7 @@ TEST(StudyFile, PaperStudyHasThePapersSetUp) {
   EXPECT_DOUBLE_EQ(s.spec.conditions.disturbance.end, 2.1);
   bool found = false;
   for (const auto& c : s.spec.controllers) {
-    if (const auto* p = std::get_if<TsmcPrototypeParams>(&c.params)) {
+    if (const auto* p = params_of<TsmcPrototypeParams>(c)) {
       found = true;
       EXPECT_DOUBLE_EQ(p->tsm.alpha, 0.6);
       EXPECT_DOUBLE_EQ(p->tsm.beta, 0.6);
@@ -42,7 +51,7 @@ TEST(StudyFile, PaperStudyHasThePapersSetUp) {
       EXPECT_DOUBLE_EQ(p->robust.epsilon, 0.01);
       EXPECT_DOUBLE_EQ(p->friction_hat[2], 900.0);
     }
-    if (const auto* p = std::get_if<RobustNonlinearParams>(&c.params)) {
+    if (const auto* p = params_of<RobustNonlinearParams>(c)) {
       EXPECT_DOUBLE_EQ(p->K[0], 10000.0);
     }
   }
@@ -63,7 +72,7 @@ TEST(StudyFile, OverridesReplaceTheFilesValues) {
   EXPECT_EQ(s.spec.seed, 99u);
   EXPECT_DOUBLE_EQ(s.spec.trial.duration, 1.5);
   ASSERT_EQ(s.spec.controllers.size(), 1u);
-  EXPECT_STREQ(s.spec.controllers[0].law(), "ctsmc");
+  EXPECT_EQ(s.spec.controllers[0].law, "ctsmc");
 }
 
 TEST(StudyFile, ExtendsMergesTablesAndReplacesControllers) {
@@ -83,9 +92,8 @@ TEST(StudyFile, ExtendsMergesTablesAndReplacesControllers) {
   const LoadedStudy rho = load_study(STEWARTLAB_SOURCE_DIR "/studies/paper-rho.toml");
   ASSERT_EQ(rho.spec.controllers.size(), 8u);  // its own laws only
   for (const auto& c : rho.spec.controllers) {
-    EXPECT_TRUE(std::holds_alternative<TsmcPrototypeParams>(c.params) ||
-                std::holds_alternative<RobustNonlinearParams>(c.params))
-        << c.name;
+    EXPECT_TRUE(c.law == "tsmc_prototype" || c.law == "robust_nonlinear") << c.name;
+    EXPECT_TRUE(params_of<TsmcPrototypeParams>(c) || params_of<RobustNonlinearParams>(c)) << c.name;
   }
 }
 
@@ -135,7 +143,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadStudy{"NegativeGain", "k_gain = 10000.0", "k_gain = -5.0",
                  "parameter 'k_gain[1]' = -5 must be > 0"},
         BadStudy{"UnknownLaw", "[controllers.ctsmc]", "[controllers.ctsmc]\nlaw = \"magic\"",
-                 "unknown control law \"magic\""},
+                 "'controllers.ctsmc.law': unknown control law \"magic\" (registered: "
+                 "computed_torque, ctsmc, leg_pid, robust_nonlinear, tsmc_prototype)"},
         BadStudy{"LogRate", "log_rate = 1000.0", "log_rate = 300.0",
                  "'run.log_rate': must divide control_rate"},
         BadStudy{"Integrator", "integrator = \"rk2\"", "integrator = \"rk9\"",

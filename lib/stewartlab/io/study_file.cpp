@@ -6,95 +6,12 @@
 #include "stewartlab/error.hpp"
 #include "stewartlab/io/model_file.hpp"
 #include "stewartlab/io/toml_reader.hpp"
+#include "stewartlab/io/toml_vec6.hpp"
 
 namespace stewartlab {
 namespace {
 
-Vec6 vec6(const std::vector<double>& v) { return Eigen::Map<const Vec6>(v.data()); }
-std::vector<double> list(const Vec6& v) { return {v.data(), v.data() + 6}; }
-
-Vec6 vec6_or_scalar(TomlReader& t, std::string_view key, const Vec6& fallback) {
-  return vec6(t.numbers_or_scalar(key, 6, list(fallback)));
-}
-
 std::vector<double> doubles(std::initializer_list<double> values) { return values; }
-
-RobustTermParams read_robust(TomlReader& t) {
-  RobustTermParams p;
-  const auto rho = t.numbers_or_scalar("rho", 3, doubles({p.rho.rho0, p.rho.rho1, p.rho.rho2}));
-  p.rho = {rho[0], rho[1], rho[2]};
-  p.k = t.number_or("k", p.k);
-  p.epsilon = t.number_or("epsilon", p.epsilon);
-  const std::string switching = t.string_or("switching", "continuous");
-  if (switching == "continuous") {
-    p.switching = RobustSwitch::continuous;
-  } else if (switching == "literal") {
-    p.switching = RobustSwitch::literal;
-  } else {
-    t.fail("switching",
-           "must be \"continuous\" (rho ||s|| >= epsilon) or \"literal\" "
-           "(||s|| >= epsilon), got \"" +
-               switching + "\"");
-  }
-  return p;
-}
-
-TsmGains read_tsm(TomlReader& t) {
-  TsmGains g;
-  g.Lambda = vec6_or_scalar(t, "lambda", g.Lambda);
-  g.alpha = t.number_or("alpha", g.alpha);
-  g.beta = t.number_or("beta", g.beta);
-  g.xi = t.number_or("xi", g.xi);
-  g.K1 = vec6_or_scalar(t, "k1", g.K1);
-  g.K2 = vec6_or_scalar(t, "k2", g.K2);
-  return g;
-}
-
-LawParams read_law(TomlReader& t, const std::string& law, const PlatformModel& model) {
-  if (law == "tsmc_prototype") {
-    TsmcPrototypeParams p;
-    p.tsm = read_tsm(t);
-    p.robust = read_robust(t);
-    p.friction_hat = vec6_or_scalar(t, "friction_hat", p.friction_hat);
-    return p;
-  }
-  if (law == "robust_nonlinear") {
-    RobustNonlinearParams p;
-    p.Lambda = vec6_or_scalar(t, "lambda", p.Lambda);
-    p.K = vec6_or_scalar(t, "k_gain", p.K);
-    p.robust = read_robust(t);
-    p.friction_hat = vec6_or_scalar(t, "friction_hat", p.friction_hat);
-    return p;
-  }
-  if (law == "ctsmc") {
-    CtsmcParams p;
-    p.tsm = read_tsm(t);
-    p.friction_hat = vec6_or_scalar(t, "friction_hat", p.friction_hat);
-    return p;
-  }
-  if (law == "leg_pid") {
-    LegPidParams p;
-    p.kp = t.number_or("kp", p.kp);
-    p.ki = t.number_or("ki", p.ki);
-    p.kd = t.number_or("kd", p.kd);
-    p.preload = t.number_or("preload", LegPidParams::demo_preload(model));
-    return p;
-  }
-  if (law == "computed_torque") {
-    ComputedTorqueParams p;
-    p.kp = vec6_or_scalar(t, "kp", p.kp);
-    p.kd = vec6_or_scalar(t, "kd", p.kd);
-    p.friction_hat = vec6_or_scalar(t, "friction_hat", p.friction_hat);
-    return p;
-  }
-  std::string allowed;
-  for (const char* name : kLawNames) allowed += std::string(allowed.empty() ? "" : ", ") + name;
-  t.fail("law", "unknown control law \"" + law + "\" (allowed: " + allowed + ")");
-}
-
-void validate_law(const LawParams& params, const std::string& where) {
-  std::visit([&](const auto& p) { p.validate(where); }, params);
-}
 
 Range read_range(TomlReader& t, std::string_view key, double nominal) {
   const auto v = t.numbers_or_scalar(key, 2, doubles({nominal, nominal}));
@@ -319,10 +236,15 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
     for (const std::string& name : names) {
       TomlReader c = controllers.table(name);
       const std::string law = c.string_or("law", name);
-      ControllerSpec controller{name, read_law(c, law, model)};
+      const LawEntry* entry = nullptr;
+      try {
+        entry = &law_registry().find(law);
+      } catch (const InputError& err) {
+        c.fail("law", err.what());
+      }
+      auto setup = entry->read(c, model, path + ": [controllers." + name + "]");
       c.reject_unknown_keys();
-      validate_law(controller.params, path + ": [controllers." + name + "]");
-      spec.controllers.push_back(std::move(controller));
+      spec.controllers.push_back({name, law, std::move(setup)});
     }
     if (spec.controllers.empty()) controllers.fail("controllers", "names no controller");
   }

@@ -1,14 +1,12 @@
 #pragma once
-// The paper's theoretical bounds, to set beside what a run measured:
-//   Theorem 1 (TSMC prototype): Delta of eq. (27), with N = ||s||^(beta-1) taken at ||s|| = Delta
-//     (the residual set's edge), the error bounds of eq. (30), (31) and the settling time t1 of
-//     eq. (26);
-//   Remark 10 (robust nonlinear): eq. (32)-(34).
-// m_low and m_high are Property 1's bounds (nominal/inertia_bounds.hpp). For the CTSMC the bound
-// depends on the unknown uncertainty (Remark 11) and is not available.
+// The paper's theoretical bounds, to set beside what a run measured. Each law that has them
+// computes its own (LawSetup::bounds, laws/law_registry.hpp): Theorem 1 for the TSMC prototype
+// (laws/tsmc_prototype_law.cpp), Remark 10 for the robust nonlinear law
+// (laws/robust_nonlinear_law.cpp). m_low and m_high are Property 1's bounds
+// (nominal/inertia_bounds.hpp).
 #include <limits>
 
-#include "stewartlab/study/study_spec.hpp"
+#include "stewartlab/types.hpp"
 
 namespace stewartlab {
 
@@ -19,9 +17,5 @@ struct TheoryBounds {
   double e_dot_bound = std::numeric_limits<double>::quiet_NaN();            // |e_dot_i|
   double t1 = std::numeric_limits<double>::quiet_NaN();  // s, settling time estimate
 };
-
-// Bounds for a law, given ||s(t0)|| at t0 = 0.
-TheoryBounds theory_bounds(const LawParams& law, double m_low, double m_high,
-                           double s_initial_norm);
 
 }  // namespace stewartlab

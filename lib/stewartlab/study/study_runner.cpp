@@ -52,10 +52,10 @@ std::pair<TrialResult, TheoryBounds> run_controller(const LoadedStudy& study,
   if (pulse.magnitude.any() && pulse.end > pulse.start) run.metrics.disturbance_start = pulse.start;
   auto plant = make_plant(study.model, spec, conditions);
   Sensor sensor(trial_noise(spec, trial.params), trial.seed);  // the same for every controller
-  auto controller = make_controller(study.model, spec.controllers[c]);
+  const LawSetup& law = *spec.controllers[c].setup;
+  auto controller = law.make(study.model);
   TrialResult result = run_trial(study.model, *plant, sensor, *controller, *spec.trajectory, run);
-  const TheoryBounds bounds = theory_bounds(spec.controllers[c].params, context.m_low,
-                                            context.m_high, result.metrics.s_initial);
+  const TheoryBounds bounds = law.bounds(context.m_low, context.m_high, result.metrics.s_initial);
   return {std::move(result), bounds};
 }
 

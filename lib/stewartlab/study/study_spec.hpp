@@ -5,14 +5,9 @@
 #include <cstdint>
 #include <memory>
 #include <string>
-#include <variant>
 #include <vector>
 
-#include "stewartlab/control/computed_torque.hpp"
-#include "stewartlab/control/ctsmc.hpp"
-#include "stewartlab/control/leg_pid.hpp"
-#include "stewartlab/control/robust_nonlinear.hpp"
-#include "stewartlab/control/tsmc_prototype.hpp"
+#include "stewartlab/laws/law_registry.hpp"
 #include "stewartlab/model/platform_model.hpp"
 #include "stewartlab/plant/plant_conditions.hpp"
 #include "stewartlab/plant/sensor.hpp"
@@ -22,21 +17,11 @@
 
 namespace stewartlab {
 
-using LawParams = std::variant<TsmcPrototypeParams, RobustNonlinearParams, CtsmcParams,
-                               LegPidParams, ComputedTorqueParams>;
-
-// The law names of study files, in LawParams' order.
-constexpr const char* kLawNames[] = {"tsmc_prototype", "robust_nonlinear", "ctsmc", "leg_pid",
-                                     "computed_torque"};
-
 struct ControllerSpec {
-  std::string name;  // the study's name for it (a section name; HDF5 group name)
-  LawParams params;
-
-  const char* law() const { return kLawNames[params.index()]; }
+  std::string name;                       // the study's name for it (a section name; HDF5 group)
+  std::string law;                        // its law's name in the registry (laws/law_registry.hpp)
+  std::shared_ptr<const LawSetup> setup;  // the law with its parameters, read and validated
 };
-
-std::unique_ptr<Controller> make_controller(const PlatformModel& model, const ControllerSpec& spec);
 
 enum class PlantKind { simbody, plate };
 

@@ -1,0 +1,93 @@
+#pragma once
+// The control laws a study can name, by name. A law is one file (laws/<name>.cpp for the
+// built-in ones): it reads its parameters from its study-file table through TomlReader (so
+// defaults land in the resolved configuration), validates them, builds its Controller and, where
+// the paper gives them, its Theorem-1-style bounds. The study reader, the runner and
+// `stewartlab laws` only go through here.
+//
+// Registration. Built-in laws are added by an explicit list in law_registry.cpp, not by static
+// objects in their own files: libstewartlab is a static library, and the linker drops archive
+// members nothing references, so self-registering objects there would silently vanish from
+// programs (or appear in some and not others). A law outside the library registers with a
+// static LawRegistrar in the program's own sources (object files given to the linker are always
+// kept), or by calling law_registry().add() before loading a study.
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "stewartlab/control/controller.hpp"
+#include "stewartlab/io/toml_reader.hpp"
+#include "stewartlab/model/platform_model.hpp"
+#include "stewartlab/sim/theorem1.hpp"
+
+namespace stewartlab {
+
+// One controller's law with its parameters read and validated: immutable, shared by the runs of
+// a study (each run makes its own Controller, which owns the per-run state).
+class LawSetup {
+ public:
+  virtual ~LawSetup() = default;
+  virtual std::unique_ptr<Controller> make(const PlatformModel& model) const = 0;
+  // The theory's bounds given ||s(t0)||; not available unless the law overrides this.
+  virtual TheoryBounds bounds(double /*m_low*/, double /*m_high*/,
+                              double /*s_initial_norm*/) const {
+    return {};
+  }
+};
+
+// The usual LawSetup: a law's parameter struct, reachable by type (dynamic_cast) for tests and
+// tools that want the values.
+template <class Params>
+class LawSetupOf : public LawSetup {
+ public:
+  explicit LawSetupOf(Params params) : params(std::move(params)) {}
+  const Params params;
+};
+
+// A parameter as `stewartlab laws` lists it; its default is what the law's reader resolves for an
+// empty table, so it is never written twice.
+struct LawParameter {
+  std::string key;      // in the study file's [controllers.<name>] table
+  std::string unit;     // SI, "1" for dimensionless
+  std::string meaning;  // one line
+};
+
+struct LawEntry {
+  std::string name;
+  std::string summary;  // one line: what the law is, and its source
+  std::vector<LawParameter> parameters;
+  // Reads and validates the parameters from the law's table (every key through `table`, so
+  // unknown keys are caught by the caller); errors are InputError naming `where`, the file and
+  // the key.
+  std::function<std::shared_ptr<const LawSetup>(TomlReader& table, const PlatformModel& model,
+                                                const std::string& where)>
+      read;
+};
+
+class LawRegistry {
+ public:
+  // Throws InputError if a law of that name is already registered.
+  void add(LawEntry entry);
+  // Throws InputError listing the registered names if there is none called `name`.
+  const LawEntry& find(const std::string& name) const;
+  std::vector<std::string> names() const;  // sorted
+
+ private:
+  mutable std::mutex mutex_;
+  std::map<std::string, LawEntry> entries_;  // node-based: references stay valid on add
+};
+
+// The process's registry, with the built-in laws in it.
+LawRegistry& law_registry();
+
+// Registers a law at static initialization: `static LawRegistrar r{LawEntry{...}};` in a .cpp
+// of the program (not of a static library: see the note at the top). A clash of names ends the
+// program with the registry's message.
+struct LawRegistrar {
+  explicit LawRegistrar(LawEntry entry) { law_registry().add(std::move(entry)); }
+};
+
+}  // namespace stewartlab

@@ -1,0 +1,38 @@
+// The MathWorks demo's PID per leg (control/leg_pid.hpp) as a study law; its preload defaults to
+// the demo's for the study's model.
+#include "stewartlab/control/leg_pid.hpp"
+#include "stewartlab/laws/builtin_laws.hpp"
+
+namespace stewartlab {
+namespace {
+
+class LegPidSetup final : public LawSetupOf<LegPidParams> {
+ public:
+  using LawSetupOf::LawSetupOf;
+
+  std::unique_ptr<Controller> make(const PlatformModel& model) const override {
+    return std::make_unique<LegPid>(model, params);
+  }
+};
+
+}  // namespace
+
+LawEntry leg_pid_law() {
+  return {"leg_pid",
+          "the MathWorks demo's PID on each leg's length, integrator preloaded",
+          {{"kp", "N/m", "proportional gain"},
+           {"ki", "N/(m s)", "integral gain"},
+           {"kd", "N s/m", "derivative gain"},
+           {"preload", "N", "initial integral force per leg (default: the demo's, for the model)"}},
+          [](TomlReader& t, const PlatformModel& model, const std::string& where) {
+            LegPidParams p;
+            p.kp = t.number_or("kp", p.kp);
+            p.ki = t.number_or("ki", p.ki);
+            p.kd = t.number_or("kd", p.kd);
+            p.preload = t.number_or("preload", LegPidParams::demo_preload(model));
+            p.validate(where);
+            return std::make_shared<const LegPidSetup>(p);
+          }};
+}
+
+}  // namespace stewartlab

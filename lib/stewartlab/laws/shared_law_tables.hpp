@@ -1,0 +1,23 @@
+#pragma once
+// Reading the parameter groups that several laws share, from a law's study-file table: the
+// terminal sliding mode (tsmc_prototype, ctsmc) and the robust term v (tsmc_prototype,
+// robust_nonlinear). Defaults are the parameter structs' own.
+#include <vector>
+
+#include "stewartlab/control/robust_term.hpp"
+#include "stewartlab/control/tsm_error.hpp"
+#include "stewartlab/io/toml_reader.hpp"
+#include "stewartlab/laws/law_registry.hpp"
+
+namespace stewartlab {
+
+TsmGains read_tsm_gains(TomlReader& t);
+RobustTermParams read_robust_term(TomlReader& t);
+
+// Their entries for `stewartlab laws`.
+std::vector<LawParameter> tsm_gains_parameters();
+std::vector<LawParameter> robust_term_parameters();
+// friction_hat, which every model-based law has.
+LawParameter friction_hat_parameter();
+
+}  // namespace stewartlab

@@ -1,0 +1,51 @@
+# The installed package, as a project outside the tree uses it: installs the build into a fresh
+# prefix, configures and builds examples/custom_law against it (find_package(stewartlab) alone),
+# runs its study (its own law beside built-in ones) and reads the results file back with
+# `stewartlab info`. Run by ctest: cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DCLI=...
+# -DCXX=... [-DLAUNCHER=ccache] -P custom_law_test.cmake
+foreach(var IN ITEMS BUILD_DIR SOURCE_DIR WORK_DIR CLI CXX)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "custom_law_test.cmake needs -D${var}=...")
+  endif()
+endforeach()
+
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT code EQUAL 0)
+    string(REPLACE ";" " " command "${ARGN}")
+    message(FATAL_ERROR "${command}\nexit ${code}\n${out}\n${err}")
+  endif()
+  set(out "${out}" PARENT_SCOPE)
+endfunction()
+
+function(expect_in text what)
+  foreach(needle IN LISTS ARGN)
+    string(FIND "${text}" "${needle}" at)
+    if(at EQUAL -1)
+      message(FATAL_ERROR "${what} lacks \"${needle}\":\n${text}")
+    endif()
+  endforeach()
+endfunction()
+
+file(REMOVE_RECURSE "${WORK_DIR}")
+set(prefix "${WORK_DIR}/prefix")
+run(${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}")
+foreach(installed IN ITEMS lib/cmake/stewartlab/stewartlabConfig.cmake
+        lib/cmake/stewartlab/stewartlabConfigVersion.cmake include/stewartlab/laws/law_registry.hpp)
+  if(NOT EXISTS "${prefix}/${installed}")
+    message(FATAL_ERROR "not installed: ${installed}")
+  endif()
+endforeach()
+
+set(example "${WORK_DIR}/build")
+run(${CMAKE_COMMAND} -S "${SOURCE_DIR}/examples/custom_law" -B "${example}"
+  -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER})
+run(${CMAKE_COMMAND} --build "${example}")
+
+set(results "${WORK_DIR}/custom.h5")
+run("${example}/custom_law_study" "${SOURCE_DIR}/examples/custom_law/study.toml" --out "${results}")
+expect_in("${out}" "the example's output" "pd_gravity          pd_gravity"
+  "tsmc_prototype      tsmc_prototype" "computed_torque     computed_torque")
+run("${CLI}" info "${results}")
+expect_in("${out}" "stewartlab info" "study \"custom_law\"" "(complete)" "pd_gravity" "tsmc_prototype"
+  "computed_torque")
