@@ -39,14 +39,6 @@ class PdGravity final : public Controller {
   NominalFeedforward feedforward_;
 };
 
-class PdGravitySetup final : public LawSetupOf<PdGravityParams> {
- public:
-  using LawSetupOf::LawSetupOf;
-  std::unique_ptr<Controller> make(const PlatformModel& model) const override {
-    return std::make_unique<PdGravity>(model, params);
-  }
-};
-
 // Registered when the program starts, under the name studies use: law = "pd_gravity".
 const LawRegistrar registrar{
     LawEntry{"pd_gravity",
@@ -60,7 +52,7 @@ const LawRegistrar registrar{
                p.kd = vec6_or_scalar(t, "kd", p.kd);
                p.friction_hat = vec6_or_scalar(t, "friction_hat", p.friction_hat);
                p.validate(where);
-               return std::make_shared<const PdGravitySetup>(p);
+               return std::make_shared<const ControllerSetup<PdGravity, PdGravityParams>>(p);
              }}};
 
 }  // namespace

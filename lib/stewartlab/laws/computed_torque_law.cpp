@@ -5,18 +5,6 @@
 #include "stewartlab/laws/shared_law_tables.hpp"
 
 namespace stewartlab {
-namespace {
-
-class ComputedTorqueSetup final : public LawSetupOf<ComputedTorqueParams> {
- public:
-  using LawSetupOf::LawSetupOf;
-
-  std::unique_ptr<Controller> make(const PlatformModel& model) const override {
-    return std::make_unique<ComputedTorque>(model, params);
-  }
-};
-
-}  // namespace
 
 LawEntry computed_torque_law() {
   return {"computed_torque",
@@ -30,7 +18,7 @@ LawEntry computed_torque_law() {
             p.kd = vec6_or_scalar(t, "kd", p.kd);
             p.friction_hat = vec6_or_scalar(t, "friction_hat", p.friction_hat);
             p.validate(where);
-            return std::make_shared<const ComputedTorqueSetup>(p);
+            return std::make_shared<const ControllerSetup<ComputedTorque, ComputedTorqueParams>>(p);
           }};
 }
 

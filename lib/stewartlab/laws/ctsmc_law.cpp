@@ -6,18 +6,6 @@
 #include "stewartlab/laws/shared_law_tables.hpp"
 
 namespace stewartlab {
-namespace {
-
-class CtsmcSetup final : public LawSetupOf<CtsmcParams> {
- public:
-  using LawSetupOf::LawSetupOf;
-
-  std::unique_ptr<Controller> make(const PlatformModel& model) const override {
-    return std::make_unique<Ctsmc>(model, params);
-  }
-};
-
-}  // namespace
 
 LawEntry ctsmc_law() {
   std::vector<LawParameter> parameters = tsm_gains_parameters();
@@ -28,7 +16,7 @@ LawEntry ctsmc_law() {
             p.tsm = read_tsm_gains(t);
             p.friction_hat = vec6_or_scalar(t, "friction_hat", p.friction_hat);
             p.validate(where);
-            return std::make_shared<const CtsmcSetup>(p);
+            return std::make_shared<const ControllerSetup<Ctsmc, CtsmcParams>>(p);
           }};
 }
 

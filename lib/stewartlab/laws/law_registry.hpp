@@ -38,13 +38,23 @@ class LawSetup {
   }
 };
 
-// The usual LawSetup: a law's parameter struct, reachable by type (dynamic_cast) for tests and
+// A LawSetup holding a law's parameter struct, reachable by type (dynamic_cast) for tests and
 // tools that want the values.
 template <class Params>
 class LawSetupOf : public LawSetup {
  public:
   explicit LawSetupOf(Params params) : params(std::move(params)) {}
   const Params params;
+};
+
+// The usual one: a Controller class built from (model, params); derive to add bounds().
+template <class Law, class Params>
+class ControllerSetup : public LawSetupOf<Params> {
+ public:
+  using LawSetupOf<Params>::LawSetupOf;
+  std::unique_ptr<Controller> make(const PlatformModel& model) const override {
+    return std::make_unique<Law>(model, this->params);
+  }
 };
 
 // A parameter as `stewartlab laws` lists it; its default is what the law's reader resolves for an

@@ -4,18 +4,6 @@
 #include "stewartlab/laws/builtin_laws.hpp"
 
 namespace stewartlab {
-namespace {
-
-class LegPidSetup final : public LawSetupOf<LegPidParams> {
- public:
-  using LawSetupOf::LawSetupOf;
-
-  std::unique_ptr<Controller> make(const PlatformModel& model) const override {
-    return std::make_unique<LegPid>(model, params);
-  }
-};
-
-}  // namespace
 
 LawEntry leg_pid_law() {
   return {"leg_pid",
@@ -31,7 +19,7 @@ LawEntry leg_pid_law() {
             p.kd = t.number_or("kd", p.kd);
             p.preload = t.number_or("preload", LegPidParams::demo_preload(model));
             p.validate(where);
-            return std::make_shared<const LegPidSetup>(p);
+            return std::make_shared<const ControllerSetup<LegPid, LegPidParams>>(p);
           }};
 }
 

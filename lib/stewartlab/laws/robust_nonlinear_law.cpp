@@ -10,13 +10,9 @@
 namespace stewartlab {
 namespace {
 
-class RobustNonlinearSetup final : public LawSetupOf<RobustNonlinearParams> {
+class RobustNonlinearSetup final : public ControllerSetup<RobustNonlinear, RobustNonlinearParams> {
  public:
-  using LawSetupOf::LawSetupOf;
-
-  std::unique_ptr<Controller> make(const PlatformModel& model) const override {
-    return std::make_unique<RobustNonlinear>(model, params);
-  }
+  using ControllerSetup::ControllerSetup;
 
   TheoryBounds bounds(double m_low, double m_high, double s_initial_norm) const override {
     TheoryBounds b;

@@ -22,13 +22,9 @@ double tsm_delta(double rhs, double beta) {
   return 0.5 * (lo + hi);
 }
 
-class TsmcPrototypeSetup final : public LawSetupOf<TsmcPrototypeParams> {
+class TsmcPrototypeSetup final : public ControllerSetup<TsmcPrototype, TsmcPrototypeParams> {
  public:
-  using LawSetupOf::LawSetupOf;
-
-  std::unique_ptr<Controller> make(const PlatformModel& model) const override {
-    return std::make_unique<TsmcPrototype>(model, params);
-  }
+  using ControllerSetup::ControllerSetup;
 
   TheoryBounds bounds(double m_low, double m_high, double s_initial_norm) const override {
     TheoryBounds b;
