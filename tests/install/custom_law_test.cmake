@@ -1,8 +1,8 @@
 # The installed package, as a project outside the tree uses it: installs the build into a fresh
 # prefix, configures and builds examples/custom_law against it (find_package(stewartlab) alone),
 # runs its study (its own law beside built-in ones) and reads the results file back with
-# `stewartlab info`. Run by ctest: cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DCLI=...
-# -DCXX=... [-DLAUNCHER=ccache] -P custom_law_test.cmake
+# `stewartlab info` and the report. Run by ctest: cmake -DBUILD_DIR=... -DSOURCE_DIR=...
+# -DWORK_DIR=... -DCLI=... -DCXX=... [-DLAUNCHER=ccache] -P custom_law_test.cmake
 foreach(var IN ITEMS BUILD_DIR SOURCE_DIR WORK_DIR CLI CXX)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "custom_law_test.cmake needs -D${var}=...")
@@ -49,3 +49,7 @@ expect_in("${out}" "the example's output" "pd_gravity          pd_gravity"
 run("${CLI}" info "${results}")
 expect_in("${out}" "stewartlab info" "study \"custom_law\"" "(complete)" "pd_gravity" "tsmc_prototype"
   "computed_torque")
+run("${SOURCE_DIR}/apps/report/stewartlab-report" "${results}" --out "${WORK_DIR}/report")
+file(READ "${WORK_DIR}/report/index.html" html)
+expect_in("${html}" "the report" "<td>pd_gravity</td>" "<td>computed_torque</td>"
+  "<td>TSMC prototype</td>")
