@@ -1,5 +1,5 @@
 #pragma once
-// The control laws a study can name, by name. A law is one file (laws/<name>.cpp for the
+// The control laws a study can name, by name. A law is one file (laws/<name>_law.cpp for the
 // built-in ones): it reads its parameters from its study-file table through TomlReader (so
 // defaults land in the resolved configuration), validates them, builds its Controller and, where
 // the paper gives them, its Theorem-1-style bounds. The study reader, the runner and
@@ -10,7 +10,8 @@
 // members nothing references, so self-registering objects there would silently vanish from
 // programs (or appear in some and not others). A law outside the library registers with a
 // static LawRegistrar in the program's own sources (object files given to the linker are always
-// kept), or by calling law_registry().add() before loading a study.
+// kept), or by calling law_registry().add() before loading a study (how a law written in another
+// language would enter: a LawEntry whose reader wraps its table and returns a LawSetup).
 #include <functional>
 #include <map>
 #include <memory>
