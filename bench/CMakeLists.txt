@@ -8,3 +8,8 @@ endfunction()
 stewartlab_benchmark(nominal_bench nominal_bench.cpp allocation_counter.cpp)
 stewartlab_benchmark(plant_bench plant_bench.cpp)
 stewartlab_benchmark(controller_bench controller_bench.cpp allocation_counter.cpp)
+# Not a benchmark: the experiment behind the README's control-rate table.
+add_executable(control_rate_table control_rate_table.cpp)
+target_compile_options(control_rate_table PRIVATE ${STEWARTLAB_WARNINGS})
+target_compile_definitions(control_rate_table PRIVATE STEWARTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(control_rate_table PRIVATE stewartlab::stewartlab)

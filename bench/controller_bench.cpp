@@ -47,7 +47,7 @@ BENCHMARK(evaluate<Ctsmc, CtsmcParams>)->Name("BM_Ctsmc");
 
 // The three laws of the paper study one after another on one thread (trial 0, 5 s each).
 void BM_PaperStudyThreeLaws(benchmark::State& state) {
-  const StudyContext context = study_context(paper().model);
+  const StudyContext context = study_context(paper());
   for (auto _ : state) {
     TrialOutcome t = run_study_trial(paper(), context, 0);
     benchmark::DoNotOptimize(t);

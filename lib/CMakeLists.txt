@@ -22,6 +22,7 @@ add_library(stewartlab
   stewartlab/plant/sensor.cpp
   stewartlab/sim/metrics.cpp
   stewartlab/sim/run_status.cpp
+  stewartlab/sim/sampled_loop.cpp
   stewartlab/sim/signal_log.cpp
   stewartlab/sim/theorem1.cpp
   stewartlab/sim/trajectory.cpp
@@ -29,6 +30,7 @@ add_library(stewartlab
   stewartlab/study/controller_factory.cpp
   stewartlab/study/study_runner.cpp
   stewartlab/study/trial_sampler.cpp
+  stewartlab/study/visited_inertia.cpp
 )
 add_library(stewartlab::stewartlab ALIAS stewartlab)
 target_include_directories(stewartlab PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -35,12 +35,15 @@ stewartlab_test(plant_test
 stewartlab_test(sim_test
   sim/metrics_test.cpp
   sim/theorem1_test.cpp
+  sim/sampled_loop_test.cpp
   sim/trajectory_test.cpp
   sim/trial_test.cpp)
 stewartlab_test(study_test
   study/study_file_test.cpp
   study/trial_sampler_test.cpp
-  study/paper_study_test.cpp)
+  study/paper_study_test.cpp
+  study/visited_inertia_test.cpp
+  study/control_rate_test.cpp)
 
 # Python tests of the results files, with an interpreter that has h5py and NumPy (Debian's
 # python3-h5py lives in /usr/bin/python3, which a pyenv python3 earlier in PATH lacks).

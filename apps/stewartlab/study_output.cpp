@@ -68,6 +68,8 @@ const std::atomic<bool>& install_stop_handler() {
 }
 
 StudyReport run_study_with_progress(const LoadedStudy& study, StudyOptions options) {
+  for (const std::string& warning : study.spec.warnings)
+    std::cerr << "warning: " << warning << "\n";
   const auto start = std::chrono::steady_clock::now();
   options.on_trial = [&](const TrialOutcome& t, int done, int total) {
     const double elapsed =

@@ -1,5 +1,6 @@
 // The robust term v: its two branches, continuity of the default form across the boundary
-// layer, and the jump of the paper's literal switch when rho != 1.
+// layer, the jump of the paper's literal switch when rho != 1, and the boundary-layer form's
+// closed forms (linear in s inside, rho / (1 - k) in norm outside) and continuity.
 #include "stewartlab/control/robust_term.hpp"
 
 #include <gtest/gtest.h>
@@ -45,6 +46,52 @@ TEST(RobustTerm, LiteralFormJumpsWhenRhoIsNotOne) {
   const Vec6 above = robust_term(p, (p.epsilon * (1 + 1e-9)) * direction(), zero, zero);
   // Inside: rho^2 / (1-k) ~ 3125; outside: rho / (1-k) = 62.5.
   EXPECT_NEAR(below.norm() / above.norm(), 50.0, 1e-6);
+}
+
+RobustTermParams boundary_layer(double phi) {
+  RobustTermParams p = params(RobustSwitch::boundary_layer);
+  p.phi = phi;
+  return p;
+}
+
+TEST(RobustTerm, BoundaryLayerIsLinearInsideAndSaturatedOutside) {
+  const RobustTermParams p = boundary_layer(0.02);
+  const Vec6 zero = Vec6::Zero();
+  const double gain = 50.0 / 0.8;  // rho / (1 - k)
+  // Inside: -rho / (1 - k) s / phi, whatever epsilon says.
+  const Vec6 s_in = 0.005 * direction();
+  EXPECT_LT((robust_term(p, s_in, zero, zero) - (-gain / 0.02) * s_in).norm(), 1e-12);
+  // Outside: the unit vector, norm rho / (1 - k) however large s is.
+  for (double r : {0.02 * (1 + 1e-12), 0.5, 1e3}) {
+    const Vec6 v = robust_term(p, r * direction(), zero, zero);
+    EXPECT_LT((v - (-gain) * direction()).norm(), 1e-9) << r;
+  }
+  EXPECT_EQ(robust_term(p, zero, zero, zero), zero);  // sat(0) = 0, not 0 / 0
+}
+
+TEST(RobustTerm, BoundaryLayerIsContinuousAndLipschitzWithSlopeGainOverPhi) {
+  const RobustTermParams p = boundary_layer(0.02);
+  const Vec6 zero = Vec6::Zero();
+  const double slope = 50.0 / 0.8 / 0.02;  // rho / ((1 - k) phi): the inner gain
+  const Vec6 below = robust_term(p, (0.02 * (1 - 1e-9)) * direction(), zero, zero);
+  const Vec6 above = robust_term(p, (0.02 * (1 + 1e-9)) * direction(), zero, zero);
+  EXPECT_LT((below - above).norm(), 1e-6);
+  // ||v(a) - v(b)|| <= slope ||a - b|| for points on both sides of and across the boundary.
+  const Vec6 other = (Vec6() << 0, 1, 0, -1, 2, 0).finished().normalized();
+  for (double a : {0.001, 0.015, 0.019, 0.021, 0.05}) {
+    for (double b : {0.002, 0.018, 0.02, 0.03}) {
+      const Vec6 sa = a * direction(), sb = b * other;
+      const double dv = (robust_term(p, sa, zero, zero) - robust_term(p, sb, zero, zero)).norm();
+      EXPECT_LE(dv, slope * (sa - sb).norm() * (1 + 1e-12)) << a << " " << b;
+    }
+  }
+}
+
+TEST(RobustTerm, BoundaryLayerNeedsAPositiveWidth) {
+  RobustTermParams p = boundary_layer(0.0);
+  EXPECT_THROW(p.validate("controllers.x"), InputError);
+  p.phi = 1e-3;
+  EXPECT_NO_THROW(p.validate("controllers.x"));
 }
 
 TEST(RobustTerm, RhoGrowsWithTheErrors) {

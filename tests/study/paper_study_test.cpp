@@ -12,7 +12,7 @@ TEST(PaperStudy, TsmcPrototypeBeatsRobustNonlinearOnEveryAxis) {
   StudyOverrides o;
   o.controllers = {"tsmc_prototype", "robust_nonlinear"};
   const LoadedStudy study = load_study(STEWARTLAB_SOURCE_DIR "/studies/paper.toml", o);
-  const TrialOutcome t = run_study_trial(study, study_context(study.model), 0);
+  const TrialOutcome t = run_study_trial(study, study_context(study), 0);
   ASSERT_EQ(study.spec.controllers[0].name, "tsmc_prototype");  // the order asked for
   ASSERT_EQ(t.runs[0].status, RunStatus::ok) << t.runs[0].message;
   ASSERT_EQ(t.runs[1].status, RunStatus::ok) << t.runs[1].message;

@@ -3,6 +3,7 @@
 #include "stewartlab/io/study_file.hpp"
 
 #include <gtest/gtest.h>
+#include <toml++/toml.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -89,6 +90,43 @@ TEST(StudyFile, ExtendsMergesTablesAndReplacesControllers) {
   }
 }
 
+TEST(StudyFile, SampledLoopWarningsNameTheLawsWithVAndAreRecorded) {
+  const LoadedStudy s = load_study(kPaper);
+  // The paper's epsilon gives a layer of 1e-6 m/s: both laws with v are flagged, no other.
+  ASSERT_EQ(s.spec.warnings.size(), 2u);
+  EXPECT_NE(s.spec.warnings[0].find("(robust_nonlinear)"), std::string::npos);
+  EXPECT_NE(s.spec.warnings[1].find("(tsmc_prototype)"), std::string::npos);
+  const toml::table config = toml::parse(s.spec.resolved_config);
+  const auto* recorded = config["study"]["controllers"]["tsmc_prototype"]["warnings"].as_array();
+  ASSERT_NE(recorded, nullptr);
+  EXPECT_EQ(recorded->at(0).value<std::string>(), s.spec.warnings[1]);
+  EXPECT_FALSE(config["study"]["controllers"]["ctsmc"]["warnings"]);
+}
+
+TEST(StudyFile, ControlRateOverrideKeepsTheLogRateItDivides) {
+  StudyOverrides o;
+  o.control_rate = 20000.0;
+  const LoadedStudy s = load_study(kPaper, o);
+  EXPECT_DOUBLE_EQ(s.spec.trial.control_rate, 20000.0);
+  EXPECT_EQ(s.spec.trial.log_every, 20);  // the file's 1 kHz log
+  o.control_rate = 500.0;                 // below the log rate: logged at the control rate
+  EXPECT_EQ(load_study(kPaper, o).spec.trial.log_every, 1);
+}
+
+TEST(StudyFile, ControlRateStudyRunsThePapersLawsWithV) {
+  const toml::table paper = toml::parse(load_study(kPaper).spec.resolved_config);
+  const toml::table rate = toml::parse(
+      load_study(STEWARTLAB_SOURCE_DIR "/studies/paper-control-rate.toml").spec.resolved_config);
+  const auto* laws = rate["study"]["controllers"].as_table();
+  ASSERT_NE(laws, nullptr);
+  ASSERT_EQ(laws->size(), 2u);
+  for (const char* law : {"tsmc_prototype", "robust_nonlinear"}) {
+    EXPECT_EQ(*rate["study"]["controllers"][law].as_table(),
+              *paper["study"]["controllers"][law].as_table())
+        << law;
+  }
+}
+
 struct BadStudy {
   const char* name;
   const char* from;
@@ -143,6 +181,16 @@ INSTANTIATE_TEST_SUITE_P(
         BadStudy{"Switching", "k = 0.1\nfriction_hat",
                  "k = 0.1\nswitching = \"sometimes\"\nfriction_hat",
                  "'controllers.tsmc_prototype.switching'"},
+        BadStudy{"BoundaryLayerWithoutPhi", "k = 0.1\nfriction_hat",
+                 "k = 0.1\nswitching = \"boundary_layer\"\nfriction_hat",
+                 "'controllers.tsmc_prototype.phi': required with switching = "
+                 "\"boundary_layer\""},
+        BadStudy{"BoundaryLayerNegativePhi", "k = 0.1\nfriction_hat",
+                 "k = 0.1\nswitching = \"boundary_layer\"\nphi = -0.01\nfriction_hat",
+                 "'controllers.tsmc_prototype.phi': must be a positive number"},
+        BadStudy{"PhiWithoutBoundaryLayer", "k = 0.1\nfriction_hat",
+                 "k = 0.1\nphi = 0.01\nfriction_hat",
+                 "unknown key 'controllers.tsmc_prototype.phi'"},
         BadStudy{"MissingModel", "model = \"../models/mathworks-stewart.toml\"",
                  "model = \"../models/none.toml\"", "none.toml"},
         BadStudy{"TrajectoryType", "type = \"sinusoid\"", "type = \"spiral\"",

@@ -14,11 +14,15 @@ void RobustTermParams::validate(const std::string& where) const {
     fail_parameter(where, "rho0", rho.rho0, "must be > 0 (rho is positive definite)");
   if (!(k >= 0.0 && k < 1.0)) fail_parameter(where, "k", k, "must be in [0, 1)");
   require_positive(where, "epsilon", epsilon);
+  if (switching == RobustSwitch::boundary_layer) require_positive(where, "phi", phi);
 }
 
 Vec6 robust_term(const RobustTermParams& p, const Vec6& s, const Vec6& e, const Vec6& e_dot) {
   const double rho = p.rho(e, e_dot);
   const double norm_s = s.norm();
+  if (p.switching == RobustSwitch::boundary_layer) {
+    return -(rho / (1.0 - p.k)) * (norm_s < p.phi ? s / p.phi : s / norm_s);
+  }
   const bool outside =
       p.switching == RobustSwitch::continuous ? rho * norm_s >= p.epsilon : norm_s >= p.epsilon;
   if (outside) return -(rho / (1.0 - p.k)) * (s / norm_s);

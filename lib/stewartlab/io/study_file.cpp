@@ -6,6 +6,8 @@
 #include "stewartlab/error.hpp"
 #include "stewartlab/io/model_file.hpp"
 #include "stewartlab/io/toml_reader.hpp"
+#include "stewartlab/sim/sampled_loop.hpp"
+#include "stewartlab/study/visited_inertia.hpp"
 
 namespace stewartlab {
 namespace {
@@ -30,10 +32,15 @@ RobustTermParams read_robust(TomlReader& t) {
     p.switching = RobustSwitch::continuous;
   } else if (switching == "literal") {
     p.switching = RobustSwitch::literal;
+  } else if (switching == "boundary_layer") {
+    p.switching = RobustSwitch::boundary_layer;
+    // No paper value to default to: the width trades chattering against precision.
+    if (!t.has("phi")) t.fail("phi", "required with switching = \"boundary_layer\" (m/s, rad/s)");
+    p.phi = t.positive("phi");
   } else {
     t.fail("switching",
-           "must be \"continuous\" (rho ||s|| >= epsilon) or \"literal\" "
-           "(||s|| >= epsilon), got \"" +
+           "must be \"continuous\" (rho ||s|| >= epsilon), \"literal\" "
+           "(||s|| >= epsilon) or \"boundary_layer\" (sat(s / phi)), got \"" +
                switching + "\"");
   }
   return p;
@@ -241,9 +248,17 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
   if (overrides.trials) table.insert_or_assign("trials", *overrides.trials);
   if (overrides.seed) table.insert_or_assign("seed", *overrides.seed);
   if (overrides.timeseries) table.insert_or_assign("timeseries", *overrides.timeseries);
-  if (overrides.duration) {
-    if (!table.contains("run")) table.insert("run", toml::table{});
-    if (auto* run = table["run"].as_table()) run->insert_or_assign("duration", *overrides.duration);
+  if ((overrides.duration || overrides.control_rate) && !table.contains("run")) {
+    table.insert("run", toml::table{});
+  }
+  if (auto* run = table["run"].as_table()) {
+    if (overrides.duration) run->insert_or_assign("duration", *overrides.duration);
+    if (overrides.control_rate) {
+      run->insert_or_assign("control_rate", *overrides.control_rate);
+      // A log rate the new control rate no longer divides is logged at the control rate.
+      const auto log_rate = (*run)["log_rate"].value<double>();
+      if (log_rate && *log_rate > *overrides.control_rate) run->erase("log_rate");
+    }
   }
   if (!overrides.controllers.empty()) {
     const toml::table* all = table["controllers"].as_table();
@@ -327,6 +342,20 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
     if (spec.controllers.empty()) controllers.fail("controllers", "names no controller");
   }
   root.reject_unknown_keys();
+  {
+    // M0's m_low over the visited poses: the plant's own is at least as large (legs add
+    // inertia), so a configuration flagged here is beyond the limit on either plant.
+    const double m_low = nominal_inertia_bounds(model, visited_poses(spec)).m_low;
+    const double period = 1.0 / spec.trial.control_rate;
+    for (const ControllerSpec& c : spec.controllers) {
+      const std::string warning = sampled_loop_warning(c, m_low, period);
+      if (warning.empty()) continue;
+      spec.warnings.push_back(warning);
+      if (auto* table = resolved["controllers"][c.name].as_table()) {
+        table->insert_or_assign("warnings", toml::array{warning});
+      }
+    }
+  }
 
   resolved.insert_or_assign("model", spec.model_path);
   toml::table config;

@@ -27,6 +27,7 @@ struct StudyOverrides {
   std::optional<std::int64_t> seed;        // --seed
   std::optional<std::int64_t> timeseries;  // --timeseries
   std::optional<double> duration;          // --duration: replaces run.duration
+  std::optional<double> control_rate;      // replaces run.control_rate (and a log_rate above it)
   std::vector<std::string> controllers;    // --controller: keep only these, in this order
 };
 

@@ -12,14 +12,21 @@ namespace stewartlab {
 
 InertiaBounds inertia_bounds(const PlatformModel& model, const WorkspaceBox& box, int samples,
                              std::uint64_t seed) {
+  return inertia_bounds(model, model.home_pose - box.half_width, model.home_pose + box.half_width,
+                        samples, seed);
+}
+
+InertiaBounds inertia_bounds(const PlatformModel& model, const Vec6& low, const Vec6& high,
+                             int samples, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const Vec6 centre = 0.5 * (low + high), half_width = 0.5 * (high - low);
   InertiaBounds bounds{std::numeric_limits<double>::infinity(), 0.0, 0};
   NominalTerms terms;
   LegKinematics kin;
   for (int n = 0; n < samples; ++n) {
-    Vec6 q = model.home_pose;
-    for (int k = 0; k < 6; ++k) q[k] += box.half_width[k] * unit(rng);
+    Vec6 q = centre;
+    for (int k = 0; k < 6; ++k) q[k] += half_width[k] * unit(rng);
     nominal_terms(model, q, Vec6::Zero(), terms, kin);
     if (workspace_violation(model, kin)) continue;
     const Eigen::SelfAdjointEigenSolver<Mat6> eig(terms.M0, Eigen::EigenvaluesOnly);

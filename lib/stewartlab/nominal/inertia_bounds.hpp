@@ -24,4 +24,8 @@ struct InertiaBounds {
 InertiaBounds inertia_bounds(const PlatformModel& model, const WorkspaceBox& box, int samples,
                              std::uint64_t seed);
 
+// The same over the box low <= q <= high (per axis; m for X, Y, Z; rad for angles).
+InertiaBounds inertia_bounds(const PlatformModel& model, const Vec6& low, const Vec6& high,
+                             int samples, std::uint64_t seed);
+
 }  // namespace stewartlab

@@ -8,16 +8,23 @@
 #include <tuple>
 
 #include "stewartlab/io/results_file.hpp"
-#include "stewartlab/nominal/inertia_bounds.hpp"
 #include "stewartlab/plant/plate_plant.hpp"
 #include "stewartlab/plant/simbody_plant.hpp"
 #include "stewartlab/study/trial_sampler.hpp"
+#include "stewartlab/study/visited_inertia.hpp"
 
 namespace stewartlab {
 
-StudyContext study_context(const PlatformModel& model) {
-  const InertiaBounds b = inertia_bounds(model, WorkspaceBox{}, 20000, 1);
-  return {b.m_low, b.m_high};
+StudyContext study_context(const LoadedStudy& study) {
+  StudyContext c;
+  const PoseRange visited = visited_poses(study.spec);
+  c.nominal = nominal_inertia_bounds(study.model, visited);
+  c.full = study.spec.plant == PlantKind::simbody
+               ? full_inertia_bounds(study.model, study.spec, visited)
+               : c.nominal;
+  c.m_low = c.full.m_low;
+  c.m_high = c.full.m_high;
+  return c;
 }
 
 namespace {
@@ -89,7 +96,7 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
   report.trials_total = spec.trials;
   report.trials_in_file = static_cast<int>(done.size());
 
-  const StudyContext context = study_context(study.model);
+  const StudyContext context = study_context(study);
   // The work: every (trial, controller) run; a trial is written once all its runs are done, in
   // trial order.
   const std::size_t controllers = spec.controllers.size();

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "stewartlab/io/study_file.hpp"
+#include "stewartlab/nominal/inertia_bounds.hpp"
 #include "stewartlab/sim/theorem1.hpp"
 #include "stewartlab/sim/trial.hpp"
 
@@ -26,13 +27,18 @@ struct TrialOutcome {
   bool keep_timeseries = false;
 };
 
-// Property 1 bounds used for the theory columns, computed once per study.
+// Property 1 bounds used for the theory columns, computed once per study over the poses its
+// runs visit (study/visited_inertia.hpp). Theorem 1's V = 1/2 s^T M s is in the plant's own
+// inertia M, so the theory columns use the full task inertia (legs included) for the Simbody
+// plant and M0 for the plate plant, whose inertia M0 is.
 struct StudyContext {
-  double m_low = 0.0;
+  double m_low = 0.0;  // kg (kg m^2 in rotation): the bounds the theory columns use
   double m_high = 0.0;
+  InertiaBounds nominal{};  // M0 over the visited poses
+  InertiaBounds full{};     // the Simbody plant's task inertia there (= nominal for the plate)
 };
 
-StudyContext study_context(const PlatformModel& model);
+StudyContext study_context(const LoadedStudy& study);
 
 // Trial `id`'s realization: its seed, parameters and whether its signals are kept (no runs).
 TrialOutcome prepare_trial(const StudySpec& spec, std::int64_t id);

@@ -84,6 +84,9 @@ struct StudySpec {
   std::vector<ControllerSpec> controllers;
 
   std::string resolved_config;  // the study and model with every default filled in, as TOML
+  // What the study asks that its control period cannot deliver (sim/sampled_loop.hpp): said on
+  // stderr by the command line and kept in the resolved configuration, in the controller's table.
+  std::vector<std::string> warnings;
 };
 
 }  // namespace stewartlab
