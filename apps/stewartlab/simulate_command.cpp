@@ -24,20 +24,31 @@ int simulate_command(const std::vector<std::string>& args) {
          "study file giving the plant, sensing, reference and the law's parameters")
         ("model", po::value<std::string>(), "model file, replacing the study's 'model'")
         ("duration", po::value<double>(), "simulated time (s), replacing the study's")
-        ("seed", po::value<std::int64_t>(), "seed of the run's noise, replacing the study's")
+        ("seed", po::value<std::int64_t>(), "study seed (the trials' draws and noise), "
+         "replacing the study's")
+        ("trial", po::value<std::int64_t>(), "run this trial of the study: its draws of the "
+         "[uncertainty] ranges and its noise (default: trial 0)")
+        ("nominal", "run at the nominal conditions: the study's [plant] and [sensor] values, "
+         "no [uncertainty] draws (trial 0's noise)")
         ("overwrite", "replace an existing results file");
     // clang-format on
     po::variables_map vm;
     if (parse_options("simulate --controller NAME --out F.h5 [options]",
-                      "One run of one control law (trial 0 of the study: its nominal plant), "
-                      "with all signals kept.",
+                      "One run of one control law with all signals kept: trial 0 of the study, "
+                      "whose plant\nconditions are its first draw of the [uncertainty] ranges "
+                      "(the nominal ones when the study\nhas no ranges, as studies/paper.toml), "
+                      "or --trial ID's draws, or --nominal.",
                       options, args, vm)) {
       return kExitOk;
     }
+    if (vm.count("trial") && vm.count("nominal")) {
+      throw InputError("--trial and --nominal exclude each other");
+    }
     StudyOverrides overrides;
     overrides.controllers = {vm["controller"].as<std::string>()};
-    overrides.trials = 1;
+    if (!vm.count("trial")) overrides.trials = 1;  // the trial's id must stay within the study's
     overrides.timeseries = -1;
+    overrides.nominal = vm.count("nominal") > 0;
     if (vm.count("model")) overrides.model = vm["model"].as<std::string>();
     if (vm.count("seed")) overrides.seed = vm["seed"].as<std::int64_t>();
     if (vm.count("duration")) {
@@ -49,6 +60,7 @@ int simulate_command(const std::vector<std::string>& args) {
     run.out = vm["out"].as<std::string>();
     run.threads = 1;
     run.overwrite = vm.count("overwrite") > 0;
+    if (vm.count("trial")) run.trial = vm["trial"].as<std::int64_t>();
     run.stop = &install_stop_handler();
     const StudyReport report = run_study_with_progress(study, run);
     print_summary(std::cout, study, report);

@@ -174,6 +174,41 @@ class ResultsFileTest(unittest.TestCase):
         self.assertEqual(other.returncode, 2)
         self.assertIn("different study configuration", other.stderr)
 
+    def simulate(self, out, *extra):
+        return subprocess.run([CLI, "simulate", "--study", STUDY, "--controller", "tsmc_prototype",
+                               "--duration", "0.05", "--out", out, *extra],
+                              capture_output=True, text=True, timeout=600)
+
+    def test_simulate_runs_a_trials_draws_or_the_nominal_conditions(self):
+        with h5py.File(self.two_threads, "r") as f:
+            study_params = {k: f["trials/params"][k][2] for k in f["trials/params"]}
+            study_seed = f["trials/seed"][2]
+        trial = os.path.join(self.tmp.name, "trial2.h5")
+        result = self.simulate(trial, "--trial", "2")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with h5py.File(trial, "r") as f:
+            np.testing.assert_array_equal(f["trials/id"][:], [2])
+            self.assertEqual(f["trials/seed"][0], study_seed)
+            self.assertEqual(int(f.attrs["complete"]), 1)
+            for k, v in study_params.items():
+                self.assertEqual(f["trials/params"][k][0], v, k)
+        nominal = os.path.join(self.tmp.name, "nominal.h5")
+        result = self.simulate(nominal, "--nominal")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with h5py.File(nominal, "r") as f:
+            params = f["trials/params"]
+            # The study's [plant] values: friction 1000 N, payload 100 kg, unscaled legs and noise.
+            self.assertEqual(params["friction_coeff"][0], 1000.0)
+            self.assertEqual(params["payload_mass"][0], 100.0)
+            self.assertEqual(params["noise_std_scale"][0], 1.0)
+            self.assertEqual(params["leg_mass_scale"][0], 1.0)
+        bad = self.simulate(os.path.join(self.tmp.name, "bad.h5"), "--trial", "4")
+        self.assertEqual(bad.returncode, 2)
+        self.assertIn("trial 4 is not one of the study's 4 trials (0 .. 3)", bad.stderr)
+        both = self.simulate(os.path.join(self.tmp.name, "both.h5"), "--trial", "1", "--nominal")
+        self.assertEqual(both.returncode, 2)
+        self.assertIn("--trial and --nominal exclude each other", both.stderr)
+
 
 if __name__ == "__main__":
     unittest.main()

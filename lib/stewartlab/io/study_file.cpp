@@ -248,6 +248,7 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
   if (overrides.trials) table.insert_or_assign("trials", *overrides.trials);
   if (overrides.seed) table.insert_or_assign("seed", *overrides.seed);
   if (overrides.timeseries) table.insert_or_assign("timeseries", *overrides.timeseries);
+  if (overrides.nominal) table.erase("uncertainty");  // every range falls back to its nominal
   if ((overrides.duration || overrides.control_rate) && !table.contains("run")) {
     table.insert("run", toml::table{});
   }

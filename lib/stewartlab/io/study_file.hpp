@@ -29,6 +29,7 @@ struct StudyOverrides {
   std::optional<double> duration;          // --duration: replaces run.duration
   std::optional<double> control_rate;      // replaces run.control_rate (and a log_rate above it)
   std::vector<std::string> controllers;    // --controller: keep only these, in this order
+  bool nominal = false;  // --nominal: no [uncertainty] (every trial at the nominal conditions)
 };
 
 LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides = {});

@@ -7,6 +7,7 @@
 #include <thread>
 #include <tuple>
 
+#include "stewartlab/error.hpp"
 #include "stewartlab/io/results_file.hpp"
 #include "stewartlab/plant/plate_plant.hpp"
 #include "stewartlab/plant/simbody_plant.hpp"
@@ -81,7 +82,13 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
   header.study = spec.name;
   header.config = spec.resolved_config;
   header.seed = spec.seed;
-  header.trials = spec.trials;
+  if (options.trial && (*options.trial < 0 || *options.trial >= spec.trials)) {
+    throw InputError("trial " + std::to_string(*options.trial) + " is not one of the study's " +
+                     std::to_string(spec.trials) + " trials (0 .. " +
+                     std::to_string(spec.trials - 1) + ")");
+  }
+  // A single trial makes a file of one planned trial, complete once it is in.
+  header.trials = options.trial ? 1 : spec.trials;
   for (const auto& c : spec.controllers) header.controllers.push_back(c.name);
   ResultsFile file = options.resume ? ResultsFile::resume(options.out, header)
                                     : ResultsFile::create(options.out, header, options.overwrite);
@@ -90,10 +97,10 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
   const std::set<std::int64_t> done(present.begin(), present.end());
   std::vector<std::int64_t> todo;
   for (std::int64_t id = 0; id < spec.trials; ++id) {
-    if (!done.count(id)) todo.push_back(id);
+    if (!done.count(id) && (!options.trial || id == *options.trial)) todo.push_back(id);
   }
   StudyReport report;
-  report.trials_total = spec.trials;
+  report.trials_total = static_cast<int>(header.trials);
   report.trials_in_file = static_cast<int>(done.size());
 
   const StudyContext context = study_context(study);

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,7 @@ struct StudyOptions {
   int threads = 0;  // 0: one per core
   bool resume = false;
   bool overwrite = false;
+  std::optional<std::int64_t> trial;        // run this trial alone (its draws and noise), not all
   const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to stop after running trials
   // Called in trial order after each trial is written (for progress output).
   std::function<void(const TrialOutcome&, int done, int total)> on_trial;
