@@ -127,6 +127,61 @@ TEST(StudyFile, ControlRateStudyRunsThePapersLawsWithV) {
   }
 }
 
+// A study beside paper.toml that extends it; removed when it goes out of scope.
+struct ChildStudy {
+  std::string path;
+  ChildStudy(const std::string& name, const std::string& text)
+      : path(STEWARTLAB_SOURCE_DIR "/studies/.test-" + name + "-" + std::to_string(getpid()) +
+             ".toml") {
+    std::ofstream(path) << "extends = \"paper.toml\"\nname = \"" << name << "\"\n" << text;
+  }
+  ~ChildStudy() { std::filesystem::remove(path); }
+  std::string error() const {
+    try {
+      load_study(path);
+    } catch (const InputError& err) {
+      return err.what();
+    }
+    return "";
+  }
+};
+
+TEST(StudyFile, ExtendsReplacesATableOfAnotherType) {
+  const ChildStudy child("p2p",
+                         "[trajectory]\ntype = \"point_to_point\"\n"
+                         "goal = [0.1, 0.0, 2.0, 0.0, 0.0, 0.0]\nt1 = 2.0\n");
+  const LoadedStudy s = load_study(child.path);  // the parent's amplitude is not inherited
+  const auto& p2p = dynamic_cast<const PointToPointTrajectory&>(*s.spec.trajectory);
+  EXPECT_DOUBLE_EQ(p2p.goal[0], 0.1);
+  EXPECT_DOUBLE_EQ(p2p.t1, 2.0);
+}
+
+TEST(StudyFile, ExtendsReplacesATableThatSaysReplace) {
+  const ChildStudy child("replace", "[plant]\nreplace = true\ntype = \"simbody\"\n");
+  const LoadedStudy s = load_study(child.path);
+  // The parent's friction and [plant.disturbance] are gone with its [plant].
+  EXPECT_DOUBLE_EQ(s.spec.conditions.friction.coulomb[0], 0.0);
+  EXPECT_DOUBLE_EQ(s.spec.conditions.disturbance.magnitude[0], 0.0);
+  EXPECT_EQ(s.spec.resolved_config.find("replace ="), std::string::npos);
+  // Without it the tables merge: the parent's friction stays.
+  const ChildStudy merged("merge", "[plant]\nreplace = false\nintegrator = \"rk3\"\n");
+  EXPECT_DOUBLE_EQ(load_study(merged.path).spec.conditions.friction.coulomb[0], 1000.0);
+  const ChildStudy bad("bad-replace", "[plant]\nreplace = \"yes\"\n");
+  EXPECT_NE(bad.error().find(bad.path + ": key 'plant.replace': must be true or false"),
+            std::string::npos)
+      << bad.error();
+}
+
+TEST(StudyFile, ErrorsAtAnInheritedKeyNameTheChild) {
+  // The parent's log_rate (1 kHz) no longer divides the child's control rate.
+  const ChildStudy child("rate", "[run]\ncontrol_rate = 300.0\n");
+  const std::string message = child.error();
+  EXPECT_NE(message.find("paper.toml:"), std::string::npos) << message;
+  EXPECT_NE(message.find("(inherited by " + child.path + "): key 'run.log_rate'"),
+            std::string::npos)
+      << message;
+}
+
 struct BadStudy {
   const char* name;
   const char* from;

@@ -205,17 +205,37 @@ void read_run(TomlReader t, StudySpec& spec, const PlatformModel& model) {
   t.reject_unknown_keys();
 }
 
-// Merges `child` into `base`: tables merge key by key, anything else (and the whole
-// [controllers] table, so that a variant names exactly its own laws) replaces.
-void merge_into(toml::table& base, const toml::table& child, bool top_level) {
-  for (const auto& [key, node] : child) {
-    toml::node* existing = base.get(key.str());
-    const bool replace_whole = top_level && key.str() == "controllers";
-    if (existing && existing->is_table() && node.is_table() && !replace_whole) {
-      merge_into(*existing->as_table(), *node.as_table(), false);
-    } else {
-      base.insert_or_assign(key, node);
+// Removes a child table's `replace` key and returns its value (false when absent).
+bool take_replace(toml::table& child, const std::string& where) {
+  const toml::node* replace = child.get("replace");
+  if (!replace) return false;
+  if (!replace->is_boolean()) throw InputError(where + "replace': must be true or false");
+  const bool value = replace->value_or(false);
+  child.erase("replace");
+  return value;
+}
+
+// Merges `child` (from file `path`) into `base`. A child's table replaces the base's whole when
+// it says `replace = true`, when its `type` differs from the base's (the keys of one type mean
+// nothing to another: a point_to_point trajectory has no amplitude), and always for the
+// top-level [controllers], so that a variant names exactly its own laws; otherwise tables merge
+// key by key. Anything else replaces.
+void merge_into(toml::table& base, toml::table& child, const std::string& path,
+                const std::string& prefix) {
+  for (auto&& [key, node] : child) {
+    const std::string name = prefix + std::string(key.str());
+    toml::table* table = node.as_table();
+    toml::table* existing = base[key.str()].as_table();
+    const bool replace = table && take_replace(*table, path + ": key '" + name + ".");
+    if (existing && table && !replace && name != "controllers") {
+      const auto base_type = (*existing)["type"].value<std::string>();
+      const auto child_type = (*table)["type"].value<std::string>();
+      if (!base_type || !child_type || *base_type == *child_type) {
+        merge_into(*existing, *table, path, name + ".");
+        continue;
+      }
     }
+    base.insert_or_assign(key, node);
   }
 }
 
@@ -236,7 +256,7 @@ toml::table parse_study_table(const std::string& path, int depth) {
   }
   toml::table merged = parse_study_table((dir / *base_name).lexically_normal().string(), depth + 1);
   table.erase("extends");
-  merge_into(merged, table, true);
+  merge_into(merged, table, path, "");
   return merged;
 }
 

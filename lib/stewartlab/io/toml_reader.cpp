@@ -45,9 +45,12 @@ std::string TomlReader::key_path(std::string_view key) const {
 std::string TomlReader::location(const toml::node* node) const {
   // A node knows its own file: in a study that extends another, it may be the base's.
   const auto& origin = node ? node->source().path : table_->source().path;
-  std::string where = origin && !origin->empty() ? *origin : source_;
+  const std::string file = origin && !origin->empty() ? *origin : source_;
+  std::string where = file;
   const auto line = node ? node->source().begin.line : table_->source().begin.line;
   if (line > 0) where += ":" + std::to_string(line);
+  // Name the file being read too, which is the one to change (e.g. to replace the table).
+  if (file != source_) where += " (inherited by " + source_ + ")";
   return where;
 }
 
