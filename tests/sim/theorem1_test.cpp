@@ -33,6 +33,16 @@ TEST(Theorem1, LinearExponentsGiveRemark10) {
   EXPECT_NEAR(a.t1, b.t1, 1e-9);
 }
 
+TEST(Theorem1, BoundaryLayerTakesRho0PhiForEpsilon) {
+  // With sat(s / phi) the proof's (24) holds with rho0 phi in place of epsilon.
+  TsmcPrototypeParams bl, eps;
+  bl.robust.switching = RobustSwitch::boundary_layer;
+  bl.robust.phi = 0.02;
+  eps.robust.epsilon = bl.robust.rho.rho0 * 0.02;
+  EXPECT_DOUBLE_EQ(theory_bounds(bl, 242.65, 1216.93, 0.3).delta,
+                   theory_bounds(eps, 242.65, 1216.93, 0.3).delta);
+}
+
 TEST(Theorem1, NoBoundForCtsmc) {
   EXPECT_FALSE(theory_bounds(CtsmcParams{}, 242.65, 1216.93, 0.3).available);
 }

@@ -16,13 +16,20 @@ double tsm_delta(double rhs, double beta) {
   return 0.5 * (lo + hi);
 }
 
+// The epsilon of the proof's (24), V_dot <= -a3 + epsilon / 4. With the boundary-layer form
+// the same step gives -rho ||s||^2 / phi + rho ||s|| <= rho phi / 4, so epsilon becomes rho phi,
+// with rho at zero error (rho0): near the residual set the errors are small.
+double proof_epsilon(const RobustTermParams& p) {
+  return p.switching == RobustSwitch::boundary_layer ? p.rho.rho0 * p.phi : p.epsilon;
+}
+
 }  // namespace
 
 TheoryBounds theory_bounds(const LawParams& law, double m_low, double m_high,
                            double s_initial_norm) {
   TheoryBounds b;
   if (const auto* p = std::get_if<TsmcPrototypeParams>(&law)) {
-    const double eps = p->robust.epsilon;
+    const double eps = proof_epsilon(p->robust);
     const TsmGains& g = p->tsm;
     const double k_min = std::min(g.K1.minCoeff(), g.K2.minCoeff());
     b.delta = tsm_delta(m_high * eps / (2.0 * m_low * k_min), g.beta);
@@ -33,7 +40,7 @@ TheoryBounds theory_bounds(const LawParams& law, double m_low, double m_high,
            (m_high * s_initial_norm * s_initial_norm - m_low * eps / (2.0 * k_min * (1.0 + N)));
     b.available = true;
   } else if (const auto* p = std::get_if<RobustNonlinearParams>(&law)) {
-    const double eps = p->robust.epsilon;
+    const double eps = proof_epsilon(p->robust);
     const double k_min = p->K.minCoeff();
     b.delta = std::sqrt(m_high * eps / (4.0 * m_low * k_min));
     for (int i = 0; i < 6; ++i) b.e_bound[i] = b.delta / p->Lambda[i];
