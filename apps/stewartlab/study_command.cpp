@@ -34,7 +34,11 @@ int study_command(const std::vector<std::string>& args) {
                       "Runs every controller of the study on each trial (an uncertainty "
                       "realization) and writes the results file;\nprints a summary, and the ITSE "
                       "table beside the paper's Table 1 when the study has its three laws.\n"
-                      "Ctrl-C stops after the running trials; --resume continues.",
+                      "Ctrl-C stops after the running trials; --resume continues.\n"
+                      "Every study file key, with its unit, default and range: "
+                      "docs/study-file.md. Loading warns on stderr (and\nrecords it in the "
+                      "controller's resolved table) when a law's boundary layer is narrower than "
+                      "the\ncontrol period resolves or its inner gain above 2 m_low / T.",
                       options, args, vm, &positional)) {
       return kExitOk;
     }
