@@ -154,6 +154,9 @@ TEST(StudyFile, ExtendsReplacesATableOfAnotherType) {
   const auto& p2p = dynamic_cast<const PointToPointTrajectory&>(*s.spec.trajectory);
   EXPECT_DOUBLE_EQ(p2p.goal[0], 0.1);
   EXPECT_DOUBLE_EQ(p2p.t1, 2.0);
+  // [plant] of another type merges: the plate variant keeps the parent's friction.
+  const ChildStudy plate("plate", "[plant]\ntype = \"plate\"\n");
+  EXPECT_DOUBLE_EQ(load_study(plate.path).spec.conditions.friction.coulomb[0], 1000.0);
 }
 
 TEST(StudyFile, ExtendsReplacesATableThatSaysReplace) {

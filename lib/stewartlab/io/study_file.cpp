@@ -216,10 +216,11 @@ bool take_replace(toml::table& child, const std::string& where) {
 }
 
 // Merges `child` (from file `path`) into `base`. A child's table replaces the base's whole when
-// it says `replace = true`, when its `type` differs from the base's (the keys of one type mean
-// nothing to another: a point_to_point trajectory has no amplitude), and always for the
-// top-level [controllers], so that a variant names exactly its own laws; otherwise tables merge
-// key by key. Anything else replaces.
+// it says `replace = true`; a [trajectory] also when its `type` differs from the base's (its keys
+// depend on the type: a point_to_point reference has no amplitude; [plant]'s keys mean the same
+// for both plants, so a plate variant keeps the base's friction); and [controllers] always, so
+// that a variant names exactly its own laws. Otherwise tables merge key by key; anything else
+// replaces.
 void merge_into(toml::table& base, toml::table& child, const std::string& path,
                 const std::string& prefix) {
   for (auto&& [key, node] : child) {
@@ -230,7 +231,7 @@ void merge_into(toml::table& base, toml::table& child, const std::string& path,
     if (existing && table && !replace && name != "controllers") {
       const auto base_type = (*existing)["type"].value<std::string>();
       const auto child_type = (*table)["type"].value<std::string>();
-      if (!base_type || !child_type || *base_type == *child_type) {
+      if (name != "trajectory" || !base_type || !child_type || *base_type == *child_type) {
         merge_into(*existing, *table, path, name + ".");
         continue;
       }

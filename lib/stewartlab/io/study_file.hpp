@@ -2,8 +2,8 @@
 // Loading a StudySpec from a study file (every key: docs/study-file.md). The model file it
 // names is loaded too (`model`, relative to the study file). A study file may start from
 // another, `extends = "paper.toml"`: its tables are merged into the other's key by key, except
-// that a table replaces the other's whole when it says `replace = true` or has another `type`,
-// and [controllers] always does. Every problem is an InputError naming file, key and rule (and,
+// that a table replaces the other's whole when it says `replace = true`, a [trajectory] also
+// when it has another `type`, and [controllers] always does. Every problem is an InputError naming file, key and rule (and,
 // for an inherited key, the file that inherits it); the fully resolved study and model
 // (defaults filled in) are kept as TOML text in StudySpec::resolved_config.
 #include <optional>

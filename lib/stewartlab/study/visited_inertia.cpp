@@ -1,12 +1,8 @@
 #include "stewartlab/study/visited_inertia.hpp"
 
-#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
-#include <limits>
-#include <random>
 
-#include "stewartlab/error.hpp"
-#include "stewartlab/geometry/workspace.hpp"
 #include "stewartlab/plant/simbody_plant.hpp"
 
 namespace stewartlab {
@@ -37,27 +33,9 @@ InertiaBounds full_inertia_bounds(const PlatformModel& model, const StudySpec& s
   for (int k = 0; k < samples; ++k) {
     poses.push_back(spec.trajectory->at(spec.trial.duration * k / std::max(1, samples - 1)).q);
   }
-  std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (int k = 0; k < samples; ++k) {
-    Vec6 q;
-    for (int i = 0; i < 6; ++i) q[i] = range.low[i] + (range.high[i] - range.low[i]) * unit(rng);
-    poses.push_back(q);
-  }
-  InertiaBounds bounds{std::numeric_limits<double>::infinity(), 0.0, 0};
-  LegKinematics kin;
-  for (const Vec6& q : poses) {
-    leg_kinematics(model, q, kin);
-    if (workspace_violation(model, kin)) continue;
-    const Eigen::SelfAdjointEigenSolver<Mat6> eig(plant.task_inertia(q), Eigen::EigenvaluesOnly);
-    bounds.m_low = std::min(bounds.m_low, eig.eigenvalues()[0]);
-    bounds.m_high = std::max(bounds.m_high, eig.eigenvalues()[5]);
-    ++bounds.poses;
-  }
-  if (bounds.poses == 0) {
-    throw KinematicsError("full inertia bounds: none of the sampled poses is reachable");
-  }
-  return bounds;
+  const std::vector<Vec6> drawn = sample_poses(range.low, range.high, samples, 1);
+  poses.insert(poses.end(), drawn.begin(), drawn.end());
+  return inertia_bounds_at(model, poses, [&](const Vec6& q) { return plant.task_inertia(q); });
 }
 
 }  // namespace stewartlab
