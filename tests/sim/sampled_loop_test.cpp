@@ -75,6 +75,14 @@ TEST(SampledLoop, WarningNamesTheControllerTheLawAndTheNumbers) {
                            "0.0185 m/s", "1.11e+10 N s/m", "6e+05 N s/m", "1e+04 N"}) {
     EXPECT_NE(w.find(part), std::string::npos) << part << " in: " << w;
   }
+  // A literal layer wide enough but with too high an inner gain: over-correction, not a switch.
+  RobustNonlinearParams literal;
+  literal.robust.switching = RobustSwitch::literal;
+  literal.robust.epsilon = 1.0;
+  const std::string over = sampled_loop_warning(ControllerSpec{"rn", literal}, kMass, kPeriod);
+  EXPECT_NE(over.find("inner gain 1.11e+08 N s/m is above"), std::string::npos) << over;
+  EXPECT_NE(over.find("over-corrects"), std::string::npos) << over;
+  EXPECT_EQ(over.find("boundary layer"), std::string::npos) << over;
   EXPECT_EQ(sampled_loop_warning(ControllerSpec{"ctsmc", CtsmcParams{}}, kMass, kPeriod), "");
   TsmcPrototypeParams wide;
   wide.robust.switching = RobustSwitch::boundary_layer;

@@ -54,8 +54,12 @@ std::string sampled_loop_warning(const ControllerSpec& controller, double m_low,
     msg << "v's inner gain " << c.inner_gain
         << " N s/m is above the sampled-loop limit 2 m_low / T = " << c.max_gain << " N s/m";
   }
-  msg << ": v acts as a switch of about " << p->rho.rho0 / (1.0 - p->k)
-      << " N held for a control period";
+  if (c.width < c.min_width) {
+    msg << ": v acts as a switch of about " << p->rho.rho0 / (1.0 - p->k)
+        << " N held for a control period";
+  } else {
+    msg << ": inside its layer v over-corrects s at every period (the loop may diverge)";
+  }
   return msg.str();
 }
 
