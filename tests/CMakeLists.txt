@@ -34,6 +34,7 @@ stewartlab_test(plant_test
   plant/simbody_plant_test.cpp)
 stewartlab_test(sim_test
   sim/metrics_test.cpp
+  sim/sampled_loop_test.cpp
   sim/trajectory_test.cpp
   sim/trial_test.cpp)
 stewartlab_test(laws_test
@@ -42,7 +43,10 @@ stewartlab_test(laws_test
 stewartlab_test(study_test
   study/study_file_test.cpp
   study/trial_sampler_test.cpp
-  study/paper_study_test.cpp)
+  study/paper_study_test.cpp
+  study/visited_inertia_test.cpp
+  study/control_rate_test.cpp
+  study/study_keys_doc_test.cpp)
 
 # Python tests of the results files, with an interpreter that has h5py and NumPy (Debian's
 # python3-h5py lives in /usr/bin/python3, which a pyenv python3 earlier in PATH lacks).

@@ -73,12 +73,17 @@ TEST(LawRegistry, ALawNeedsANameAndAReader) {
 TEST(LawRegistry, ListedParametersAreTheKeysTheReaderResolves) {
   for (const std::string& name : law_registry().names()) {
     const LawEntry& law = law_registry().find(name);
-    const toml::table empty;
-    toml::table resolved;
-    TomlReader t(empty, "test", "controllers." + name, &resolved);
-    ASSERT_TRUE(law.read(t, testing::default_model(), name)) << name;
+    // Some keys are read only with a given form (phi with switching = "boundary_layer"): the
+    // listed keys are those read from an empty table or from one choosing that form (a law
+    // without the key ignores it here; the study reader rejects unknown keys).
     std::set<std::string> read, listed;
-    for (const auto& [key, node] : resolved) read.insert(std::string(key.str()));
+    for (const toml::table& table :
+         {toml::table{}, toml::table{{"switching", "boundary_layer"}, {"phi", 0.1}}}) {
+      toml::table resolved;
+      TomlReader t(table, "test", "controllers." + name, &resolved);
+      ASSERT_TRUE(law.read(t, testing::default_model(), name)) << name;
+      for (const auto& [key, node] : resolved) read.insert(std::string(key.str()));
+    }
     for (const LawParameter& p : law.parameters) {
       EXPECT_TRUE(listed.insert(p.key).second) << name << ": " << p.key << " listed twice";
       EXPECT_FALSE(p.meaning.empty()) << name << ": " << p.key;

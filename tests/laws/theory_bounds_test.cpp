@@ -41,6 +41,14 @@ TEST(TheoryBounds, LinearExponentsGiveRemark10) {
   EXPECT_NEAR(a.t1, b.t1, 1e-9);
 }
 
+TEST(TheoryBounds, BoundaryLayerTakesRho0PhiForEpsilon) {
+  // With sat(s / phi) the proof's (24) holds with rho0 phi in place of epsilon.
+  const auto bl =
+      read_law("tsmc_prototype", toml::table{{"switching", "boundary_layer"}, {"phi", 0.02}});
+  const auto eps = read_law("tsmc_prototype", toml::table{{"epsilon", 1e4 * 0.02}});  // rho0 phi
+  EXPECT_DOUBLE_EQ(bl->bounds(242.65, 1216.93, 0.3).delta, eps->bounds(242.65, 1216.93, 0.3).delta);
+}
+
 TEST(TheoryBounds, NoBoundForTheOtherLaws) {
   for (const char* law : {"ctsmc", "leg_pid", "computed_torque"}) {
     EXPECT_FALSE(read_law(law)->bounds(242.65, 1216.93, 0.3).available) << law;

@@ -3,6 +3,7 @@
 #include "stewartlab/io/study_file.hpp"
 
 #include <gtest/gtest.h>
+#include <toml++/toml.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -97,6 +98,101 @@ TEST(StudyFile, ExtendsMergesTablesAndReplacesControllers) {
   }
 }
 
+TEST(StudyFile, SampledLoopWarningsNameTheLawsWithVAndAreRecorded) {
+  const LoadedStudy s = load_study(kPaper);
+  // The paper's epsilon gives a layer of 1e-6 m/s: both laws with v are flagged, no other.
+  ASSERT_EQ(s.spec.warnings.size(), 2u);
+  EXPECT_NE(s.spec.warnings[0].find("(robust_nonlinear)"), std::string::npos);
+  EXPECT_NE(s.spec.warnings[1].find("(tsmc_prototype)"), std::string::npos);
+  const toml::table config = toml::parse(s.spec.resolved_config);
+  const auto* recorded = config["study"]["controllers"]["tsmc_prototype"]["warnings"].as_array();
+  ASSERT_NE(recorded, nullptr);
+  EXPECT_EQ(recorded->at(0).value<std::string>(), s.spec.warnings[1]);
+  EXPECT_FALSE(config["study"]["controllers"]["ctsmc"]["warnings"]);
+}
+
+TEST(StudyFile, ControlRateOverrideKeepsTheLogRateItDivides) {
+  StudyOverrides o;
+  o.control_rate = 20000.0;
+  const LoadedStudy s = load_study(kPaper, o);
+  EXPECT_DOUBLE_EQ(s.spec.trial.control_rate, 20000.0);
+  EXPECT_EQ(s.spec.trial.log_every, 20);  // the file's 1 kHz log
+  o.control_rate = 500.0;                 // below the log rate: logged at the control rate
+  EXPECT_EQ(load_study(kPaper, o).spec.trial.log_every, 1);
+}
+
+TEST(StudyFile, ControlRateStudyRunsThePapersLawsWithV) {
+  const toml::table paper = toml::parse(load_study(kPaper).spec.resolved_config);
+  const toml::table rate = toml::parse(
+      load_study(STEWARTLAB_SOURCE_DIR "/studies/paper-control-rate.toml").spec.resolved_config);
+  const auto* laws = rate["study"]["controllers"].as_table();
+  ASSERT_NE(laws, nullptr);
+  ASSERT_EQ(laws->size(), 2u);
+  for (const char* law : {"tsmc_prototype", "robust_nonlinear"}) {
+    EXPECT_EQ(*rate["study"]["controllers"][law].as_table(),
+              *paper["study"]["controllers"][law].as_table())
+        << law;
+  }
+}
+
+// A study beside paper.toml that extends it; removed when it goes out of scope.
+struct ChildStudy {
+  std::string path;
+  ChildStudy(const std::string& name, const std::string& text)
+      : path(STEWARTLAB_SOURCE_DIR "/studies/.test-" + name + "-" + std::to_string(getpid()) +
+             ".toml") {
+    std::ofstream(path) << "extends = \"paper.toml\"\nname = \"" << name << "\"\n" << text;
+  }
+  ~ChildStudy() { std::filesystem::remove(path); }
+  std::string error() const {
+    try {
+      load_study(path);
+    } catch (const InputError& err) {
+      return err.what();
+    }
+    return "";
+  }
+};
+
+TEST(StudyFile, ExtendsReplacesATableOfAnotherType) {
+  const ChildStudy child("p2p",
+                         "[trajectory]\ntype = \"point_to_point\"\n"
+                         "goal = [0.1, 0.0, 2.0, 0.0, 0.0, 0.0]\nt1 = 2.0\n");
+  const LoadedStudy s = load_study(child.path);  // the parent's amplitude is not inherited
+  const auto& p2p = dynamic_cast<const PointToPointTrajectory&>(*s.spec.trajectory);
+  EXPECT_DOUBLE_EQ(p2p.goal[0], 0.1);
+  EXPECT_DOUBLE_EQ(p2p.t1, 2.0);
+  // [plant] of another type merges: the plate variant keeps the parent's friction.
+  const ChildStudy plate("plate", "[plant]\ntype = \"plate\"\n");
+  EXPECT_DOUBLE_EQ(load_study(plate.path).spec.conditions.friction.coulomb[0], 1000.0);
+}
+
+TEST(StudyFile, ExtendsReplacesATableThatSaysReplace) {
+  const ChildStudy child("replace", "[plant]\nreplace = true\ntype = \"simbody\"\n");
+  const LoadedStudy s = load_study(child.path);
+  // The parent's friction and [plant.disturbance] are gone with its [plant].
+  EXPECT_DOUBLE_EQ(s.spec.conditions.friction.coulomb[0], 0.0);
+  EXPECT_DOUBLE_EQ(s.spec.conditions.disturbance.magnitude[0], 0.0);
+  EXPECT_EQ(s.spec.resolved_config.find("replace ="), std::string::npos);
+  // Without it the tables merge: the parent's friction stays.
+  const ChildStudy merged("merge", "[plant]\nreplace = false\nintegrator = \"rk3\"\n");
+  EXPECT_DOUBLE_EQ(load_study(merged.path).spec.conditions.friction.coulomb[0], 1000.0);
+  const ChildStudy bad("bad-replace", "[plant]\nreplace = \"yes\"\n");
+  EXPECT_NE(bad.error().find(bad.path + ": key 'plant.replace': must be true or false"),
+            std::string::npos)
+      << bad.error();
+}
+
+TEST(StudyFile, ErrorsAtAnInheritedKeyNameTheChild) {
+  // The parent's log_rate (1 kHz) no longer divides the child's control rate.
+  const ChildStudy child("rate", "[run]\ncontrol_rate = 300.0\n");
+  const std::string message = child.error();
+  EXPECT_NE(message.find("paper.toml:"), std::string::npos) << message;
+  EXPECT_NE(message.find("(inherited by " + child.path + "): key 'run.log_rate'"),
+            std::string::npos)
+      << message;
+}
+
 struct BadStudy {
   const char* name;
   const char* from;
@@ -152,6 +248,16 @@ INSTANTIATE_TEST_SUITE_P(
         BadStudy{"Switching", "k = 0.1\nfriction_hat",
                  "k = 0.1\nswitching = \"sometimes\"\nfriction_hat",
                  "'controllers.tsmc_prototype.switching'"},
+        BadStudy{"BoundaryLayerWithoutPhi", "k = 0.1\nfriction_hat",
+                 "k = 0.1\nswitching = \"boundary_layer\"\nfriction_hat",
+                 "'controllers.tsmc_prototype.phi': required with switching = "
+                 "\"boundary_layer\""},
+        BadStudy{"BoundaryLayerNegativePhi", "k = 0.1\nfriction_hat",
+                 "k = 0.1\nswitching = \"boundary_layer\"\nphi = -0.01\nfriction_hat",
+                 "'controllers.tsmc_prototype.phi': must be a positive number"},
+        BadStudy{"PhiWithoutBoundaryLayer", "k = 0.1\nfriction_hat",
+                 "k = 0.1\nphi = 0.01\nfriction_hat",
+                 "unknown key 'controllers.tsmc_prototype.phi'"},
         BadStudy{"MissingModel", "model = \"../models/mathworks-stewart.toml\"",
                  "model = \"../models/none.toml\"", "none.toml"},
         BadStudy{"TrajectoryType", "type = \"sinusoid\"", "type = \"spiral\"",

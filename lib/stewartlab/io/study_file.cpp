@@ -7,6 +7,8 @@
 #include "stewartlab/io/model_file.hpp"
 #include "stewartlab/io/toml_reader.hpp"
 #include "stewartlab/io/toml_vec6.hpp"
+#include "stewartlab/sim/sampled_loop.hpp"
+#include "stewartlab/study/visited_inertia.hpp"
 
 namespace stewartlab {
 namespace {
@@ -115,17 +117,38 @@ void read_run(TomlReader t, StudySpec& spec, const PlatformModel& model) {
   t.reject_unknown_keys();
 }
 
-// Merges `child` into `base`: tables merge key by key, anything else (and the whole
-// [controllers] table, so that a variant names exactly its own laws) replaces.
-void merge_into(toml::table& base, const toml::table& child, bool top_level) {
-  for (const auto& [key, node] : child) {
-    toml::node* existing = base.get(key.str());
-    const bool replace_whole = top_level && key.str() == "controllers";
-    if (existing && existing->is_table() && node.is_table() && !replace_whole) {
-      merge_into(*existing->as_table(), *node.as_table(), false);
-    } else {
-      base.insert_or_assign(key, node);
+// Removes a child table's `replace` key and returns its value (false when absent).
+bool take_replace(toml::table& child, const std::string& where) {
+  const toml::node* replace = child.get("replace");
+  if (!replace) return false;
+  if (!replace->is_boolean()) throw InputError(where + "replace': must be true or false");
+  const bool value = replace->value_or(false);
+  child.erase("replace");
+  return value;
+}
+
+// Merges `child` (from file `path`) into `base`. A child's table replaces the base's whole when
+// it says `replace = true`; a [trajectory] also when its `type` differs from the base's (its keys
+// depend on the type: a point_to_point reference has no amplitude; [plant]'s keys mean the same
+// for both plants, so a plate variant keeps the base's friction); and [controllers] always, so
+// that a variant names exactly its own laws. Otherwise tables merge key by key; anything else
+// replaces.
+void merge_into(toml::table& base, toml::table& child, const std::string& path,
+                const std::string& prefix) {
+  for (auto&& [key, node] : child) {
+    const std::string name = prefix + std::string(key.str());
+    toml::table* table = node.as_table();
+    toml::table* existing = base[key.str()].as_table();
+    const bool replace = table && take_replace(*table, path + ": key '" + name + ".");
+    if (existing && table && !replace && name != "controllers") {
+      const auto base_type = (*existing)["type"].value<std::string>();
+      const auto child_type = (*table)["type"].value<std::string>();
+      if (name != "trajectory" || !base_type || !child_type || *base_type == *child_type) {
+        merge_into(*existing, *table, path, name + ".");
+        continue;
+      }
     }
+    base.insert_or_assign(key, node);
   }
 }
 
@@ -146,7 +169,7 @@ toml::table parse_study_table(const std::string& path, int depth) {
   }
   toml::table merged = parse_study_table((dir / *base_name).lexically_normal().string(), depth + 1);
   table.erase("extends");
-  merge_into(merged, table, true);
+  merge_into(merged, table, path, "");
   return merged;
 }
 
@@ -158,9 +181,18 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
   if (overrides.trials) table.insert_or_assign("trials", *overrides.trials);
   if (overrides.seed) table.insert_or_assign("seed", *overrides.seed);
   if (overrides.timeseries) table.insert_or_assign("timeseries", *overrides.timeseries);
-  if (overrides.duration) {
-    if (!table.contains("run")) table.insert("run", toml::table{});
-    if (auto* run = table["run"].as_table()) run->insert_or_assign("duration", *overrides.duration);
+  if (overrides.nominal) table.erase("uncertainty");  // every range falls back to its nominal
+  if ((overrides.duration || overrides.control_rate) && !table.contains("run")) {
+    table.insert("run", toml::table{});
+  }
+  if (auto* run = table["run"].as_table()) {
+    if (overrides.duration) run->insert_or_assign("duration", *overrides.duration);
+    if (overrides.control_rate) {
+      run->insert_or_assign("control_rate", *overrides.control_rate);
+      // A log rate the new control rate no longer divides is logged at the control rate.
+      const auto log_rate = (*run)["log_rate"].value<double>();
+      if (log_rate && *log_rate > *overrides.control_rate) run->erase("log_rate");
+    }
   }
   if (!overrides.controllers.empty()) {
     const toml::table* all = table["controllers"].as_table();
@@ -249,6 +281,20 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
     if (spec.controllers.empty()) controllers.fail("controllers", "names no controller");
   }
   root.reject_unknown_keys();
+  {
+    // M0's m_low over the visited poses: the plant's own is at least as large (legs add
+    // inertia), so a configuration flagged here is beyond the limit on either plant.
+    const double m_low = nominal_inertia_bounds(model, visited_poses(spec)).m_low;
+    const double period = 1.0 / spec.trial.control_rate;
+    for (const ControllerSpec& c : spec.controllers) {
+      const std::string warning = sampled_loop_warning(c, m_low, period);
+      if (warning.empty()) continue;
+      spec.warnings.push_back(warning);
+      if (auto* table = resolved["controllers"][c.name].as_table()) {
+        table->insert_or_assign("warnings", toml::array{warning});
+      }
+    }
+  }
 
   resolved.insert_or_assign("model", spec.model_path);
   toml::table config;

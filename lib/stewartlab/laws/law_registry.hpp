@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "stewartlab/control/controller.hpp"
+#include "stewartlab/control/robust_term.hpp"
 #include "stewartlab/io/toml_reader.hpp"
 #include "stewartlab/model/platform_model.hpp"
 #include "stewartlab/sim/theorem1.hpp"
@@ -37,6 +38,8 @@ class LawSetup {
                               double /*s_initial_norm*/) const {
     return {};
   }
+  // The law's robust term v (robust_term.hpp), for the sampled-loop check; null without one.
+  virtual const RobustTermParams* robust_term() const { return nullptr; }
 };
 
 // A LawSetup holding a law's parameter struct, reachable by type (dynamic_cast) for tests and

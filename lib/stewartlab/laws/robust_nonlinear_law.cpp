@@ -16,7 +16,7 @@ class RobustNonlinearSetup final : public ControllerSetup<RobustNonlinear, Robus
 
   TheoryBounds bounds(double m_low, double m_high, double s_initial_norm) const override {
     TheoryBounds b;
-    const double eps = params.robust.epsilon;
+    const double eps = params.robust.proof_epsilon();
     const double k_min = params.K.minCoeff();
     b.delta = std::sqrt(m_high * eps / (4.0 * m_low * k_min));
     for (int i = 0; i < 6; ++i) b.e_bound[i] = b.delta / params.Lambda[i];
@@ -25,6 +25,8 @@ class RobustNonlinearSetup final : public ControllerSetup<RobustNonlinear, Robus
     b.available = true;
     return b;
   }
+
+  const RobustTermParams* robust_term() const override { return &params.robust; }
 };
 
 }  // namespace

@@ -26,10 +26,15 @@ RobustTermParams read_robust_term(TomlReader& t) {
     p.switching = RobustSwitch::continuous;
   } else if (switching == "literal") {
     p.switching = RobustSwitch::literal;
+  } else if (switching == "boundary_layer") {
+    p.switching = RobustSwitch::boundary_layer;
+    // No paper value to default to: the width trades chattering against precision.
+    if (!t.has("phi")) t.fail("phi", "required with switching = \"boundary_layer\" (m/s, rad/s)");
+    p.phi = t.positive("phi");
   } else {
     t.fail("switching",
-           "must be \"continuous\" (rho ||s|| >= epsilon) or \"literal\" "
-           "(||s|| >= epsilon), got \"" +
+           "must be \"continuous\" (rho ||s|| >= epsilon), \"literal\" "
+           "(||s|| >= epsilon) or \"boundary_layer\" (sat(s / phi)), got \"" +
                switching + "\"");
   }
   return p;
@@ -51,7 +56,10 @@ std::vector<LawParameter> robust_term_parameters() {
       {"rho", "N, N/m, N s/m", "[rho0, rho1, rho2]: rho = rho0 + rho1 ||e|| + rho2 ||e_dot||"},
       {"k", "1", "Assumption 5's bound ||dJ^T Je^-T|| <= k < 1"},
       {"epsilon", "N m/s", "boundary layer of v (on rho ||s||; on ||s||, m/s, if literal)"},
-      {"switching", "", "\"continuous\" (rho ||s|| >= epsilon) or \"literal\" (||s|| >= epsilon)"},
+      {"switching", "",
+       "\"continuous\" (rho ||s|| >= epsilon), \"literal\" (||s|| >= epsilon) or "
+       "\"boundary_layer\" (sat(s / phi))"},
+      {"phi", "m/s, rad/s", "boundary_layer's width in ||s|| (required with that form only)"},
   };
 }
 

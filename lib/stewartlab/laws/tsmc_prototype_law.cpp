@@ -28,7 +28,7 @@ class TsmcPrototypeSetup final : public ControllerSetup<TsmcPrototype, TsmcProto
 
   TheoryBounds bounds(double m_low, double m_high, double s_initial_norm) const override {
     TheoryBounds b;
-    const double eps = params.robust.epsilon;
+    const double eps = params.robust.proof_epsilon();
     const TsmGains& g = params.tsm;
     const double k_min = std::min(g.K1.minCoeff(), g.K2.minCoeff());
     b.delta = tsm_delta(m_high * eps / (2.0 * m_low * k_min), g.beta);
@@ -40,6 +40,8 @@ class TsmcPrototypeSetup final : public ControllerSetup<TsmcPrototype, TsmcProto
     b.available = true;
     return b;
   }
+
+  const RobustTermParams* robust_term() const override { return &params.robust; }
 };
 
 }  // namespace
