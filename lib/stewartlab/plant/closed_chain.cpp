@@ -8,6 +8,7 @@
 #include "stewartlab/error.hpp"
 #include "stewartlab/geometry/leg_kinematics.hpp"
 #include "stewartlab/geometry/rotation.hpp"
+#include "stewartlab/geometry/universal_joint.hpp"
 #include "stewartlab/geometry/workspace.hpp"
 
 namespace stewartlab {
@@ -39,12 +40,7 @@ SimTK::Mat33 to_simtk(const Mat3& m) {
 // The Universal joint's frame at a base point: x = rev1 = unit(n x z), y = rev2 =
 // -unit(rev1 x n) (the demo's axes), z = x cross y = n, the leg axis at home.
 SimTK::Rotation universal_frame(const Vec3& n) {
-  if (n.cross(Vec3::UnitZ()).norm() < 1e-9) {
-    throw InputError(
-        "a leg is vertical at the home pose: its universal joint's axes "
-        "(unit(n x z)) are undefined");
-  }
-  const Vec3 rev1 = n.cross(Vec3::UnitZ()).normalized();
+  const Vec3 rev1 = universal_first_axis(n);
   const Vec3 rev2 = -rev1.cross(n).normalized();
   SimTK::Mat33 m;
   m.col(0) = to_simtk(rev1);

@@ -1,0 +1,142 @@
+#include "stewartlab/plant/task_space_terms.hpp"
+
+#include "stewartlab/geometry/rotation.hpp"
+#include "stewartlab/geometry/universal_joint.hpp"
+#include "stewartlab/nominal/nominal_terms.hpp"
+
+namespace stewartlab {
+namespace {
+
+// Derivation. Every body b has a mass-centre velocity v_b and an angular velocity w_b linear in
+// q_dot: [v_b; w_b] = J_b q_dot. Lagrange's equations of T = 1/2 sum V_b^T M_b V_b give
+//   M = sum J_b^T M_b J_b,   C = sum J_b^T (M_b J_b_dot + [0; skew(w_b) I_b] J_b)
+// with M_b = diag(m_b, I_b) in world axes (Newton-Euler projected on q_dot); M_dot - 2 C is then
+// skew-symmetric body by body, as for the plate alone (nominal_terms.cpp).
+//
+// A leg's two parts move with its top joint t = p + R a_i, whose velocity is
+// v_t = J_t q_dot, J_t = [I, P], P = -skew(R a_i) Q. With l the leg length, n its axis,
+// l_dot = n . v_t and n_dot = (I - n n^T) v_t / l:
+//   lower part, mass centre b + c_l n:       v = A_l v_t,  A_l = (c_l / l) (I - n n^T)
+//   upper part, mass centre b + (l - c_u) n: v = A_u v_t,  A_u = (c_u / l) n n^T + (1 - c_u / l) I
+// Both parts turn with the universal joint. Its first axis e is fixed in the base and its second
+// is perpendicular to e and n, so w = alpha e + beta (e x n): the leg's spin about its own axis
+// is not free but set by the joint. Its part across n is n x n_dot, so with s = e . n,
+//   w = W v_t,  W = (I + k n e^T) skew(n) / l,  k = s / (1 - s^2).
+// The parts are axisymmetric, so their world inertia I_t (I - n n^T) + I_a n n^T needs n alone.
+// Per leg, with K = m_l A_l^2 + m_u A_u^2 + W^T I_w W and
+// D = m_l A_l A_l_dot + m_u A_u A_u_dot + W^T (I_w W_dot + skew(w) I_w W):
+//   M += J_t^T K J_t,   C += J_t^T (D J_t + K J_t_dot),   G -= J_t^T (m_l A_l + m_u A_u) g.
+
+// Adds J_t^T X J_t and J_t^T (X J_t + Y J_t_dot) blocks for J_t = [I, P], J_t_dot = [0, P_dot].
+void add_through_top_joint(const Mat3& K, const Mat3& D, const Mat3& P, const Mat3& P_dot,
+                           FullTerms& out) {
+  const Mat3 KP = K * P;
+  out.M.topLeftCorner<3, 3>() += K;
+  out.M.topRightCorner<3, 3>() += KP;
+  out.M.bottomLeftCorner<3, 3>() += KP.transpose();
+  out.M.bottomRightCorner<3, 3>().noalias() += P.transpose() * KP;
+  const Mat3 right = D * P + K * P_dot;
+  out.C.topLeftCorner<3, 3>() += D;
+  out.C.topRightCorner<3, 3>() += right;
+  out.C.bottomLeftCorner<3, 3>().noalias() += P.transpose() * D;
+  out.C.bottomRightCorner<3, 3>().noalias() += P.transpose() * right;
+}
+
+}  // namespace
+
+void full_terms(const PlatformModel& model, const PlantConditions& conditions, const Vec6& q,
+                const Vec6& q_dot, FullTerms& out, LegKinematics& kin) {
+  NominalTerms plate;
+  nominal_terms(model, q, q_dot, plate, kin);
+  out.M = plate.M0;
+  out.C = plate.C0;
+  out.G = plate.G0;
+  out.J = plate.J;
+  const Vec3& g = model.gravity;
+  double potential = -model.plate.mass * g.dot(q.head<3>());
+
+  const Mat3 Q = euler_rate_map(q[3], q[4]);
+  const Mat3 Q_dot = euler_rate_map_derivative(q[3], q[4], q_dot[3], q_dot[4]);
+  const Vec3 p_dot = q_dot.head<3>();
+  const Vec3 w = Q * q_dot.tail<3>();
+
+  // The payload: a rigid body on the plate, its mass centre at t = p + R c like a top joint.
+  const Payload& payload = conditions.payload;
+  if (payload.mass != 0.0 || !payload.inertia.isZero()) {
+    const Vec3 r = kin.R * payload.com_offset;
+    const Mat3 P = -skew(r) * Q;
+    const Mat3 P_dot = -skew(w.cross(r)) * Q - skew(r) * Q_dot;
+    add_through_top_joint(payload.mass * Mat3::Identity(), Mat3::Zero(), P, P_dot, out);
+    const Mat3 Iw = kin.R * payload.inertia * kin.R.transpose();
+    out.M.bottomRightCorner<3, 3>().noalias() += Q.transpose() * Iw * Q;
+    out.C.bottomRightCorner<3, 3>().noalias() += Q.transpose() * (Iw * Q_dot + skew(w) * Iw * Q);
+    out.G.head<3>() -= payload.mass * g;
+    out.G.tail<3>().noalias() -= payload.mass * (P.transpose() * g);
+    potential -= payload.mass * g.dot(q.head<3>() + r);
+  }
+
+  const double scale = conditions.leg_mass_scale;
+  const double m_l = scale * model.lower_leg.mass;
+  const double m_u = scale * model.upper_leg.mass;
+  const double I_t =
+      scale * (model.lower_leg.inertia_transverse + model.upper_leg.inertia_transverse);
+  const double I_a = scale * (model.lower_leg.inertia_axial + model.upper_leg.inertia_axial);
+  const double c_l = model.lower_leg.com_from_joint;
+  const double c_u = model.upper_leg.com_from_joint;
+  const Mat3 I3 = Mat3::Identity();
+  const Mat3 R_home = rotation(model.home_pose[3], model.home_pose[4], model.home_pose[5]);
+  for (int i = 0; i < kLegCount; ++i) {
+    const Vec3& n = kin.axis[i];
+    const Vec3& r = kin.top_world[i];
+    const double l = kin.length[i];
+    const Mat3 P = -skew(r) * Q;
+    const Mat3 P_dot = -skew(w.cross(r)) * Q - skew(r) * Q_dot;
+    const Vec3 v = p_dot + P * q_dot.tail<3>();
+    const double l_dot = n.dot(v);
+    const Vec3 n_dot = (v - l_dot * n) / l;
+    const Mat3 nn = n * n.transpose();
+    const Mat3 nn_dot = n_dot * n.transpose() + n * n_dot.transpose();
+
+    const Mat3 A_l = (c_l / l) * (I3 - nn);
+    const Mat3 A_l_dot = -(l_dot / l) * A_l - (c_l / l) * nn_dot;
+    const Mat3 A_u = (c_u / l) * nn + (1.0 - c_u / l) * I3;
+    const Mat3 A_u_dot = -(l_dot / l) * (A_u - I3) + (c_u / l) * nn_dot;
+
+    const Vec3 home_axis =
+        (model.home_pose.head<3>() + R_home * model.top_points[i] - model.base_points[i])
+            .normalized();
+    const Vec3 e = universal_first_axis(home_axis);
+    const double s = e.dot(n);
+    const double s_dot = e.dot(n_dot);
+    const double k = s / (1.0 - s * s);
+    const double k_dot = s_dot * (1.0 + s * s) / ((1.0 - s * s) * (1.0 - s * s));
+    const Mat3 Sn = skew(n);
+    const Mat3 E = I3 + k * n * e.transpose();
+    const Mat3 W = E * Sn / l;
+    const Mat3 W_dot =
+        -(l_dot / l) * W + ((k_dot * n + k * n_dot) * (e.transpose() * Sn) + E * skew(n_dot)) / l;
+    const Mat3 Iw = I_t * I3 + (I_a - I_t) * nn;
+    const Vec3 w_leg = W * v;
+
+    const Mat3 IwW = Iw * W;
+    const Mat3 K = m_l * A_l * A_l + m_u * A_u * A_u + W.transpose() * IwW;
+    const Mat3 D = m_l * A_l * A_l_dot + m_u * A_u * A_u_dot +
+                   W.transpose() * (Iw * W_dot + skew(w_leg) * IwW);
+    add_through_top_joint(K, D, P, P_dot, out);
+
+    const Vec3 weight = (m_l * A_l + m_u * A_u) * g;
+    out.G.head<3>() -= weight;
+    out.G.tail<3>().noalias() -= P.transpose() * weight;
+    const Vec3& b = model.base_points[i];
+    potential -= g.dot(m_l * (b + c_l * n) + m_u * (b + (l - c_u) * n));
+  }
+  out.energy = 0.5 * q_dot.dot(out.M * q_dot) + potential;
+}
+
+void full_terms(const PlatformModel& model, const PlantConditions& conditions, const Vec6& q,
+                const Vec6& q_dot, FullTerms& out) {
+  LegKinematics kin;
+  full_terms(model, conditions, q, q_dot, out, kin);
+}
+
+}  // namespace stewartlab
