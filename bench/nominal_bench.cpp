@@ -1,5 +1,7 @@
-// Cost of the nominal model: one evaluation of M0, C0, G0 and J together (target <= 0.5 us, no
-// heap allocation), and one solve J^T x = b (as the controllers' J^-T does).
+// Cost of the model terms: one evaluation of the nominal M0, C0, G0 and J together (target
+// <= 0.5 us, no heap allocation), one of the whole platform's M, C, G and J with legs and a
+// payload (full_terms, target <= 1 us, no heap allocation), and one solve J^T x = b (as the
+// controllers' J^-T does).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/LU>
@@ -7,6 +9,7 @@
 #include "allocation_counter.hpp"
 #include "stewartlab/io/model_file.hpp"
 #include "stewartlab/nominal/nominal_terms.hpp"
+#include "stewartlab/plant/task_space_terms.hpp"
 
 namespace {
 
@@ -41,6 +44,22 @@ void BM_NominalTerms(benchmark::State& state) {
   });
 }
 BENCHMARK(BM_NominalTerms);
+
+void BM_FullTerms(benchmark::State& state) {
+  const PlatformModel& m = model();
+  PlantConditions conditions;
+  conditions.payload.mass = 300.0;
+  conditions.payload.com_offset = Vec3(0.2, -0.1, 0.15);
+  conditions.payload.inertia = Vec3(20.0, 30.0, 40.0).asDiagonal();
+  Vec6 q = pose(), q_dot = rate();
+  FullTerms terms;
+  run_counting_allocations(state, [&] {
+    benchmark::DoNotOptimize(q);
+    full_terms(m, conditions, q, q_dot, terms);
+    benchmark::DoNotOptimize(terms);
+  });
+}
+BENCHMARK(BM_FullTerms);
 
 void BM_SolveJTranspose(benchmark::State& state) {
   const Mat6 J = jacobian(model(), pose());

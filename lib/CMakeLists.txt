@@ -20,6 +20,7 @@ add_library(stewartlab
   stewartlab/plant/plate_plant.cpp
   stewartlab/plant/simbody_plant.cpp
   stewartlab/plant/sensor.cpp
+  stewartlab/plant/task_space_plant.cpp
   stewartlab/plant/task_space_terms.cpp
   stewartlab/sim/metrics.cpp
   stewartlab/sim/run_status.cpp

@@ -32,7 +32,8 @@ stewartlab_test(plant_test
   plant/sensor_test.cpp
   plant/closed_chain_test.cpp
   plant/simbody_plant_test.cpp
-  plant/task_space_terms_test.cpp)
+  plant/task_space_terms_test.cpp
+  plant/task_space_plant_test.cpp)
 stewartlab_test(sim_test
   sim/metrics_test.cpp
   sim/theorem1_test.cpp

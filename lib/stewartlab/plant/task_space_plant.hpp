@@ -1,0 +1,52 @@
+#pragma once
+// The fast exact plant: the whole platform's dynamics in task coordinates (task_space_terms.hpp),
+//   M(q) q_ddot + C(q, q_dot) q_dot + G(q) = J^T (f + f_friction + f_d),
+// with the same model, friction, pulse, payload and leg-mass scaling as the Simbody closed chain
+// and no constraints to drift. It is integrated with an error-controlled Dormand-Prince 5(4)
+// method (Boost.Odeint): a violent transient shortens the steps, a quiet one takes the control
+// period whole. Steps end on control instants and on the pulse's edges, so that every step sees
+// smooth forces.
+#include <array>
+
+#include "stewartlab/model/platform_model.hpp"
+#include "stewartlab/plant/plant.hpp"
+#include "stewartlab/plant/plant_conditions.hpp"
+
+namespace stewartlab {
+
+struct TaskSpacePlantOptions {
+  // Per-step error tolerances (m, rad, m/s, rad/s). The defaults keep a 5 s closed-loop run
+  // within 1e-7 m of a tight Simbody reference (bench/plant_bench.cpp; figures in the README).
+  double absolute_tolerance = 1e-9;
+  double relative_tolerance = 1e-9;
+};
+
+class TaskSpacePlant final : public Plant {
+ public:
+  TaskSpacePlant(const PlatformModel& model, const PlantConditions& conditions,
+                 const TaskSpacePlantOptions& options = {});
+
+  void reset(const Vec6& q, const Vec6& q_dot) override;
+  void set_actuator_forces(const Vec6& f) override;
+  void advance_to(double t) override;
+  const PlantState& state() const override { return state_; }
+
+  // Task accelerations at (q, q_dot) under the held forces and the disturbance f_d.
+  Vec6 acceleration(const Vec6& q, const Vec6& q_dot, const Vec6& disturbance) const;
+
+ private:
+  using OdeState = std::array<double, 12>;  // [q, q_dot]
+  void integrate(double t_end);
+  void update_state(double t);
+
+  const PlatformModel& model_;
+  PlantConditions conditions_;
+  TaskSpacePlantOptions options_;
+  Vec6 force_ = Vec6::Zero();
+  OdeState x_{};
+  double t_ = 0.0;
+  double step_ = 0.0;  // s, the last accepted step size, where the next attempt starts
+  PlantState state_;
+};
+
+}  // namespace stewartlab
