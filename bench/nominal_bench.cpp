@@ -7,6 +7,7 @@
 #include <Eigen/LU>
 
 #include "allocation_counter.hpp"
+#include "stewartlab/geometry/universal_joint.hpp"
 #include "stewartlab/io/model_file.hpp"
 #include "stewartlab/nominal/nominal_terms.hpp"
 #include "stewartlab/plant/task_space_terms.hpp"
@@ -51,11 +52,13 @@ void BM_FullTerms(benchmark::State& state) {
   conditions.payload.mass = 300.0;
   conditions.payload.com_offset = Vec3(0.2, -0.1, 0.15);
   conditions.payload.inertia = Vec3(20.0, 30.0, 40.0).asDiagonal();
+  const LegPoints axes = universal_first_axes(m);
   Vec6 q = pose(), q_dot = rate();
   FullTerms terms;
+  LegKinematics kin;
   run_counting_allocations(state, [&] {
     benchmark::DoNotOptimize(q);
-    full_terms(m, conditions, q, q_dot, terms);
+    full_terms(m, conditions, axes, q, q_dot, terms, kin);
     benchmark::DoNotOptimize(terms);
   });
 }

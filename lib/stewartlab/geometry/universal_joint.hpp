@@ -4,6 +4,7 @@
 // its second axis rides on the leg, perpendicular to rev1 and to the leg axis. Both plants use
 // these axes, so that a leg's spin about its own axis is the same in both.
 #include "stewartlab/error.hpp"
+#include "stewartlab/geometry/leg_kinematics.hpp"
 #include "stewartlab/types.hpp"
 
 namespace stewartlab {
@@ -18,6 +19,15 @@ inline Vec3 universal_first_axis(const Vec3& n_home) {
         "(unit(n x z)) are undefined");
   }
   return c.normalized();
+}
+
+// rev1 of every leg of the model.
+inline LegPoints universal_first_axes(const PlatformModel& model) {
+  LegKinematics home;
+  leg_kinematics(model, model.home_pose, home);
+  LegPoints axes;
+  for (int i = 0; i < kLegCount; ++i) axes[i] = universal_first_axis(home.axis[i]);
+  return axes;
 }
 
 }  // namespace stewartlab

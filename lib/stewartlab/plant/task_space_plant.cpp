@@ -8,6 +8,7 @@
 #include <string>
 
 #include "stewartlab/error.hpp"
+#include "stewartlab/geometry/universal_joint.hpp"
 #include "stewartlab/geometry/workspace.hpp"
 #include "stewartlab/plant/task_space_terms.hpp"
 
@@ -15,13 +16,17 @@ namespace stewartlab {
 
 TaskSpacePlant::TaskSpacePlant(const PlatformModel& model, const PlantConditions& conditions,
                                const TaskSpacePlantOptions& options)
-    : model_(model), conditions_(conditions), options_(options) {
+    : model_(model),
+      conditions_(conditions),
+      options_(options),
+      universal_axes_(universal_first_axes(model)) {
   if (!(conditions.leg_mass_scale >= 0.0)) throw InputError("leg_mass_scale must be >= 0");
 }
 
 Vec6 TaskSpacePlant::acceleration(const Vec6& q, const Vec6& q_dot, const Vec6& disturbance) const {
   FullTerms terms;
-  full_terms(model_, conditions_, q, q_dot, terms);
+  LegKinematics kin;
+  full_terms(model_, conditions_, universal_axes_, q, q_dot, terms, kin);
   const Vec6 leg_force = force_ + conditions_.friction.force(terms.J * q_dot) + disturbance;
   const Vec6 rhs = terms.J.transpose() * leg_force - terms.C * q_dot - terms.G;
   return terms.M.llt().solve(rhs);
@@ -91,7 +96,7 @@ void TaskSpacePlant::update_state(double t) {
   state_.q_dot = Eigen::Map<const Vec6>(x_.data() + 6);
   FullTerms terms;
   LegKinematics kin;
-  full_terms(model_, conditions_, state_.q, state_.q_dot, terms, kin);
+  full_terms(model_, conditions_, universal_axes_, state_.q, state_.q_dot, terms, kin);
   state_.leg_length = kin.length;
   state_.leg_rate = terms.J * state_.q_dot;
   state_.friction_force = conditions_.friction.force(state_.leg_rate);

@@ -42,6 +42,7 @@ class TaskSpacePlant final : public Plant {
   const PlatformModel& model_;
   PlantConditions conditions_;
   TaskSpacePlantOptions options_;
+  LegPoints universal_axes_;
   Vec6 force_ = Vec6::Zero();
   OdeState x_{};
   double t_ = 0.0;

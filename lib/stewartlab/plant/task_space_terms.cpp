@@ -23,8 +23,9 @@ namespace {
 // is not free but set by the joint. Its part across n is n x n_dot, so with s = e . n,
 //   w = W v_t,  W = (I + k n e^T) skew(n) / l,  k = s / (1 - s^2).
 // The parts are axisymmetric, so their world inertia I_t (I - n n^T) + I_a n n^T needs n alone.
-// Per leg, with K = m_l A_l^2 + m_u A_u^2 + W^T I_w W and
-// D = m_l A_l A_l_dot + m_u A_u A_u_dot + W^T (I_w W_dot + skew(w) I_w W):
+// (Below, these products are written out in n, n_dot and u = e x n.) Per leg, with K = m_l A_l^2 +
+// m_u A_u^2 + W^T I_w W and D = m_l A_l A_l_dot + m_u A_u A_u_dot + W^T (I_w W_dot + skew(w) I_w
+// W):
 //   M += J_t^T K J_t,   C += J_t^T (D J_t + K J_t_dot),   G -= J_t^T (m_l A_l + m_u A_u) g.
 
 // Adds J_t^T X J_t and J_t^T (X J_t + Y J_t_dot) blocks for J_t = [I, P], J_t_dot = [0, P_dot].
@@ -44,8 +45,9 @@ void add_through_top_joint(const Mat3& K, const Mat3& D, const Mat3& P, const Ma
 
 }  // namespace
 
-void full_terms(const PlatformModel& model, const PlantConditions& conditions, const Vec6& q,
-                const Vec6& q_dot, FullTerms& out, LegKinematics& kin) {
+void full_terms(const PlatformModel& model, const PlantConditions& conditions,
+                const LegPoints& axes, const Vec6& q, const Vec6& q_dot, FullTerms& out,
+                LegKinematics& kin) {
   NominalTerms plate;
   nominal_terms(model, q, q_dot, plate, kin);
   out.M = plate.M0;
@@ -84,7 +86,6 @@ void full_terms(const PlatformModel& model, const PlantConditions& conditions, c
   const double c_l = model.lower_leg.com_from_joint;
   const double c_u = model.upper_leg.com_from_joint;
   const Mat3 I3 = Mat3::Identity();
-  const Mat3 R_home = rotation(model.home_pose[3], model.home_pose[4], model.home_pose[5]);
   for (int i = 0; i < kLegCount; ++i) {
     const Vec3& n = kin.axis[i];
     const Vec3& r = kin.top_world[i];
@@ -93,38 +94,37 @@ void full_terms(const PlatformModel& model, const PlantConditions& conditions, c
     const Mat3 P_dot = -skew(w.cross(r)) * Q - skew(r) * Q_dot;
     const Vec3 v = p_dot + P * q_dot.tail<3>();
     const double l_dot = n.dot(v);
+    const double rate = l_dot / l;
     const Vec3 n_dot = (v - l_dot * n) / l;
     const Mat3 nn = n * n.transpose();
-    const Mat3 nn_dot = n_dot * n.transpose() + n * n_dot.transpose();
+    const Mat3 across = I3 - nn;
 
-    const Mat3 A_l = (c_l / l) * (I3 - nn);
-    const Mat3 A_l_dot = -(l_dot / l) * A_l - (c_l / l) * nn_dot;
-    const Mat3 A_u = (c_u / l) * nn + (1.0 - c_u / l) * I3;
-    const Mat3 A_u_dot = -(l_dot / l) * (A_u - I3) + (c_u / l) * nn_dot;
-
-    const Vec3 home_axis =
-        (model.home_pose.head<3>() + R_home * model.top_points[i] - model.base_points[i])
-            .normalized();
-    const Vec3 e = universal_first_axis(home_axis);
-    const double s = e.dot(n);
-    const double s_dot = e.dot(n_dot);
+    // A_l = a_l across, A_u = nn + a_u across; their products with themselves and with their
+    // rates reduce to these, as n . n_dot = 0.
+    const double a_l = c_l / l, a_u = 1.0 - c_u / l;
+    // W = (skew(n) + k n u^T) / l with u = e x n; W^T I_w W = (I_t across + k^2 I_a u u^T) / l^2.
+    const Vec3& e = axes[i];
+    const Vec3 u = e.cross(n), u_dot = e.cross(n_dot);
+    const double s = e.dot(n), s_dot = e.dot(n_dot);
     const double k = s / (1.0 - s * s);
     const double k_dot = s_dot * (1.0 + s * s) / ((1.0 - s * s) * (1.0 - s * s));
-    const Mat3 Sn = skew(n);
-    const Mat3 E = I3 + k * n * e.transpose();
-    const Mat3 W = E * Sn / l;
+    const Mat3 W = (skew(n) + k * n * u.transpose()) / l;
     const Mat3 W_dot =
-        -(l_dot / l) * W + ((k_dot * n + k * n_dot) * (e.transpose() * Sn) + E * skew(n_dot)) / l;
+        -rate * W +
+        (skew(n_dot) + (k_dot * n + k * n_dot) * u.transpose() + k * n * u_dot.transpose()) / l;
     const Mat3 Iw = I_t * I3 + (I_a - I_t) * nn;
-    const Vec3 w_leg = W * v;
+    const Mat3 IwW = (I_t * skew(n) + (k * I_a) * n * u.transpose()) / l;
 
-    const Mat3 IwW = Iw * W;
-    const Mat3 K = m_l * A_l * A_l + m_u * A_u * A_u + W.transpose() * IwW;
-    const Mat3 D = m_l * A_l * A_l_dot + m_u * A_u * A_u_dot +
-                   W.transpose() * (Iw * W_dot + skew(w_leg) * IwW);
+    const Mat3 K = (m_l * a_l * a_l + m_u * a_u * a_u + I_t / (l * l)) * across + m_u * nn +
+                   (k * k * I_a / (l * l)) * u * u.transpose();
+    Mat3 D = (m_u * (1.0 - a_u) * a_u - m_l * a_l * a_l) * rate * across +
+             (m_u * (1.0 - a_u) * a_u - m_l * a_l * a_l) * n_dot * n.transpose() +
+             (m_u * (1.0 - a_u)) * n * n_dot.transpose();
+    D.noalias() += W.transpose() * (Iw * W_dot + skew(W * v) * IwW);
     add_through_top_joint(K, D, P, P_dot, out);
 
-    const Vec3 weight = (m_l * A_l + m_u * A_u) * g;
+    const double g_n = n.dot(g);
+    const Vec3 weight = (m_l * a_l + m_u * a_u) * (g - g_n * n) + (m_u * g_n) * n;
     out.G.head<3>() -= weight;
     out.G.tail<3>().noalias() -= P.transpose() * weight;
     const Vec3& b = model.base_points[i];
@@ -136,7 +136,7 @@ void full_terms(const PlatformModel& model, const PlantConditions& conditions, c
 void full_terms(const PlatformModel& model, const PlantConditions& conditions, const Vec6& q,
                 const Vec6& q_dot, FullTerms& out) {
   LegKinematics kin;
-  full_terms(model, conditions, q, q_dot, out, kin);
+  full_terms(model, conditions, universal_first_axes(model), q, q_dot, out, kin);
 }
 
 }  // namespace stewartlab

@@ -25,8 +25,11 @@ struct FullTerms {
 void full_terms(const PlatformModel& model, const PlantConditions& conditions, const Vec6& q,
                 const Vec6& q_dot, FullTerms& out);
 
-// The same with the leg kinematics at q also returned (lengths, axes).
-void full_terms(const PlatformModel& model, const PlantConditions& conditions, const Vec6& q,
-                const Vec6& q_dot, FullTerms& out, LegKinematics& kin);
+// The same for callers that evaluate it often: with the universal joints' first axes computed
+// once (universal_first_axes(model), universal_joint.hpp), and the leg kinematics at q also
+// returned (lengths, axes).
+void full_terms(const PlatformModel& model, const PlantConditions& conditions,
+                const LegPoints& universal_axes, const Vec6& q, const Vec6& q_dot, FullTerms& out,
+                LegKinematics& kin);
 
 }  // namespace stewartlab
