@@ -64,6 +64,24 @@ void BM_FullTerms(benchmark::State& state) {
 }
 BENCHMARK(BM_FullTerms);
 
+void BM_FullDynamics(benchmark::State& state) {
+  const PlatformModel& m = model();
+  PlantConditions conditions;
+  conditions.payload.mass = 300.0;
+  conditions.payload.com_offset = Vec3(0.2, -0.1, 0.15);
+  conditions.payload.inertia = Vec3(20.0, 30.0, 40.0).asDiagonal();
+  const LegPoints axes = universal_first_axes(m);
+  Vec6 q = pose(), q_dot = rate();
+  FullDynamics terms;
+  LegKinematics kin;
+  run_counting_allocations(state, [&] {
+    benchmark::DoNotOptimize(q);
+    full_dynamics(m, conditions, axes, q, q_dot, terms, kin);
+    benchmark::DoNotOptimize(terms);
+  });
+}
+BENCHMARK(BM_FullDynamics);
+
 void BM_SolveJTranspose(benchmark::State& state) {
   const Mat6 J = jacobian(model(), pose());
   Vec6 b = rate(), x;

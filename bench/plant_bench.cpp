@@ -1,15 +1,20 @@
-// Cost and accuracy of the Simbody plant per integrator setting: wall time per 5 s simulated
-// under a 1 kHz zero-order-hold PD loop (computed-torque PD, friction 1000 N in the plant), and
-// the largest deviation of the plate's pose from a tight-tolerance reference run.
+// Cost and accuracy of the plants per integrator setting: wall time per 5 s simulated under a
+// 1 kHz zero-order-hold PD loop (computed-torque PD, friction 1000 N in the plant), and the
+// largest deviation of the plate's pose from a tight-tolerance Simbody reference run. The
+// Simbody settings and the task-space plant's (target: 30x faster than the Simbody default,
+// within 1e-7 m) in one run, so that they share the machine's load.
 //   build/bench/plant_bench [repeats]      (median of `repeats` runs, default 3)
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
+#include <memory>
 #include <vector>
 
 #include "stewartlab/control/computed_torque.hpp"
 #include "stewartlab/io/model_file.hpp"
 #include "stewartlab/plant/simbody_plant.hpp"
+#include "stewartlab/plant/task_space_plant.hpp"
 #include "stewartlab/sim/trial.hpp"
 
 using namespace stewartlab;
@@ -18,8 +23,22 @@ namespace {
 
 struct Setting {
   const char* label;
-  IntegratorSpec spec;
+  std::function<std::unique_ptr<Plant>(const PlatformModel&, const PlantConditions&)> make;
 };
+
+Setting simbody(const char* label, const IntegratorSpec& spec) {
+  return {label, [spec](const PlatformModel& model, const PlantConditions& conditions) {
+            return std::unique_ptr<Plant>(new SimbodyPlant(model, conditions, spec));
+          }};
+}
+
+Setting task_space(const char* label, double tolerance) {
+  TaskSpacePlantOptions options;
+  options.absolute_tolerance = options.relative_tolerance = tolerance;
+  return {label, [options](const PlatformModel& model, const PlantConditions& conditions) {
+            return std::unique_ptr<Plant>(new TaskSpacePlant(model, conditions, options));
+          }};
+}
 
 IntegratorSpec spec(IntegratorKind kind, double step, double accuracy, double ctol) {
   IntegratorSpec s;
@@ -30,11 +49,11 @@ IntegratorSpec spec(IntegratorKind kind, double step, double accuracy, double ct
   return s;
 }
 
-TrialResult run(const PlatformModel& model, const IntegratorSpec& integrator) {
+TrialResult run(const PlatformModel& model, const Setting& setting) {
   PlantConditions conditions;
   conditions.friction.coulomb = Vec6::Constant(1000.0);
   conditions.friction.smoothing_velocity = 1e-2;
-  SimbodyPlant plant(model, conditions, integrator);
+  const std::unique_ptr<Plant> plant = setting.make(model, conditions);
   Sensor sensor(VelocityNoiseSpec{}, 1);
   ComputedTorqueParams params;
   params.friction_hat.setZero();  // sign() compensation would make the loop discontinuous
@@ -49,7 +68,7 @@ TrialResult run(const PlatformModel& model, const IntegratorSpec& integrator) {
   spec.start_pose = trajectory.at(0.0).q;
   spec.start_rate = trajectory.at(0.0).q_dot;
   spec.metrics.duration = 5.0;
-  return run_trial(model, plant, sensor, controller, trajectory, spec);
+  return run_trial(model, *plant, sensor, controller, trajectory, spec);
 }
 
 }  // namespace
@@ -59,7 +78,7 @@ int main(int argc, char** argv) {
   const PlatformModel model =
       load_platform_model(STEWARTLAB_SOURCE_DIR "/models/mathworks-stewart.toml");
   const TrialResult reference =
-      run(model, spec(IntegratorKind::runge_kutta_merson, 0.0, 1e-10, 1e-12));
+      run(model, simbody("reference", spec(IntegratorKind::runge_kutta_merson, 0.0, 1e-10, 1e-12)));
   if (reference.status != RunStatus::ok) {
     std::fprintf(stderr, "reference run failed: %s\n", reference.message.c_str());
     return 1;
@@ -69,14 +88,19 @@ int main(int argc, char** argv) {
       "%.2f s\n\n",
       reference.wall_time);
   const std::vector<Setting> settings = {
-      {"rk2, h = 1 ms, ctol 1e-8 (default)", IntegratorSpec{}},
-      {"rk3, h = 1 ms, ctol 1e-8", spec(IntegratorKind::runge_kutta_3, 1e-3, 1e-3, 1e-8)},
-      {"rk_merson, h = 1 ms, ctol 1e-8",
-       spec(IntegratorKind::runge_kutta_merson, 1e-3, 1e-3, 1e-8)},
-      {"rk_merson adaptive 1e-5", spec(IntegratorKind::runge_kutta_merson, 0.0, 1e-5, 1e-8)},
-      {"semi_explicit_euler2, h = 1 ms",
-       spec(IntegratorKind::semi_explicit_euler_2, 1e-3, 1e-3, 1e-8)},
-      {"verlet adaptive 1e-3", spec(IntegratorKind::verlet, 0.0, 1e-3, 1e-8)},
+      simbody("rk2, h = 1 ms, ctol 1e-8 (default)", IntegratorSpec{}),
+      simbody("rk3, h = 1 ms, ctol 1e-8", spec(IntegratorKind::runge_kutta_3, 1e-3, 1e-3, 1e-8)),
+      simbody("rk_merson, h = 1 ms, ctol 1e-8",
+              spec(IntegratorKind::runge_kutta_merson, 1e-3, 1e-3, 1e-8)),
+      simbody("rk_merson adaptive 1e-5", spec(IntegratorKind::runge_kutta_merson, 0.0, 1e-5, 1e-8)),
+      simbody("semi_explicit_euler2, h = 1 ms",
+              spec(IntegratorKind::semi_explicit_euler_2, 1e-3, 1e-3, 1e-8)),
+      simbody("verlet adaptive 1e-3", spec(IntegratorKind::verlet, 0.0, 1e-3, 1e-8)),
+      task_space("task_space, dopri5 tol 1e-9 (default)",
+                 TaskSpacePlantOptions{}.absolute_tolerance),
+      task_space("task_space, dopri5 tol 1e-8", 1e-8),
+      task_space("task_space, dopri5 tol 1e-7", 1e-7),
+      task_space("task_space, dopri5 tol 1e-6", 1e-6),
   };
   std::printf("%-38s %14s %16s %16s\n", "setting", "wall s / 5 s", "max |dp| m",
               "max |dangle| rad");
@@ -84,7 +108,7 @@ int main(int argc, char** argv) {
     std::vector<double> walls;
     TrialResult result;
     for (int r = 0; r < repeats; ++r) {
-      result = run(model, s.spec);
+      result = run(model, s);
       walls.push_back(result.wall_time);
     }
     std::sort(walls.begin(), walls.end());

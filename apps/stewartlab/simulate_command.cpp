@@ -23,6 +23,8 @@ int simulate_command(const std::vector<std::string>& args) {
         ("study", po::value<std::string>()->default_value(STEWARTLAB_DEFAULT_STUDY),
          "study file giving the plant, sensing, reference and the law's parameters")
         ("model", po::value<std::string>(), "model file, replacing the study's 'model'")
+        ("plant", po::value<std::string>(),
+         "simbody, task_space or plate, replacing the study's 'plant.type'")
         ("duration", po::value<double>(), "simulated time (s), replacing the study's")
         ("seed", po::value<std::int64_t>(), "seed of the run's noise, replacing the study's")
         ("overwrite", "replace an existing results file");
@@ -39,6 +41,7 @@ int simulate_command(const std::vector<std::string>& args) {
     overrides.trials = 1;
     overrides.timeseries = -1;
     if (vm.count("model")) overrides.model = vm["model"].as<std::string>();
+    if (vm.count("plant")) overrides.plant = vm["plant"].as<std::string>();
     if (vm.count("seed")) overrides.seed = vm["seed"].as<std::int64_t>();
     if (vm.count("duration")) {
       overrides.duration = vm["duration"].as<double>();

@@ -19,6 +19,8 @@ int study_command(const std::vector<std::string>& args) {
         ("study", po::value<std::string>()->required(), "study file (TOML), e.g. studies/paper.toml")
         ("out", po::value<std::string>()->required(), "results file to write (HDF5)")
         ("model", po::value<std::string>(), "model file, replacing the study's 'model'")
+        ("plant", po::value<std::string>(),
+         "simbody, task_space or plate, replacing the study's 'plant.type'")
         ("trials", po::value<std::int64_t>(), "number of trials, replacing the study's")
         ("seed", po::value<std::int64_t>(), "study seed, replacing the study's")
         ("timeseries", po::value<std::int64_t>(),
@@ -43,6 +45,7 @@ int study_command(const std::vector<std::string>& args) {
     }
     StudyOverrides overrides;
     if (vm.count("model")) overrides.model = vm["model"].as<std::string>();
+    if (vm.count("plant")) overrides.plant = vm["plant"].as<std::string>();
     if (vm.count("trials")) overrides.trials = vm["trials"].as<std::int64_t>();
     if (vm.count("seed")) overrides.seed = vm["seed"].as<std::int64_t>();
     if (vm.count("timeseries")) overrides.timeseries = vm["timeseries"].as<std::int64_t>();

@@ -7,6 +7,7 @@
 
 #include <Eigen/LU>
 
+#include "stewartlab/geometry/universal_joint.hpp"
 #include "stewartlab/nominal/nominal_terms.hpp"
 #include "stewartlab/plant/simbody_plant.hpp"
 #include "support/test_model.hpp"
@@ -156,6 +157,26 @@ TEST(FullTerms, GravityIsTheGradientOfThePotential) {
     }
     const Vec6 G = terms_at(c, q, Vec6::Zero()).G;
     EXPECT_LT((G - dV_dq).norm(), 1e-7 * G.norm()) << G.transpose() << "\n" << dV_dq.transpose();
+  }
+}
+
+TEST(FullDynamics, IsFullTermsWithTheVelocityForceAsAVector) {
+  std::mt19937_64 rng(87);
+  const LegPoints axes = universal_first_axes(default_model());
+  for (const PlantConditions& c : cases()) {
+    for (int n = 0; n < 10; ++n) {
+      const Vec6 q = testing::random_pose(rng, 0.4, 0.25);
+      const Vec6 q_dot = testing::random_vec6(rng, 1.0);
+      const FullTerms t = terms_at(c, q, q_dot);
+      FullDynamics d;
+      LegKinematics kin;
+      full_dynamics(default_model(), c, axes, q, q_dot, d, kin);
+      const Vec6 Cq_dot = t.C * q_dot;
+      EXPECT_LT((d.C_q_dot - Cq_dot).norm(), 1e-12 * Cq_dot.norm());
+      EXPECT_EQ(d.M, t.M);
+      EXPECT_EQ(d.G, t.G);
+      EXPECT_EQ(d.energy, t.energy);
+    }
   }
 }
 

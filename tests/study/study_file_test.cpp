@@ -52,6 +52,22 @@ TEST(StudyFile, PaperStudyHasThePapersSetUp) {
   EXPECT_NE(s.spec.resolved_config.find("[platform_model"), std::string::npos);
 }
 
+TEST(StudyFile, PlantOverrideIsValidatedAndRecorded) {
+  StudyOverrides o;
+  o.plant = "task_space";
+  const LoadedStudy s = load_study(kPaper, o);
+  EXPECT_EQ(s.spec.plant, PlantKind::task_space);
+  EXPECT_NE(s.spec.resolved_config.find("type = 'task_space'"), std::string::npos)
+      << s.spec.resolved_config;
+  o.plant = "fast";
+  try {
+    load_study(kPaper, o);
+    FAIL() << "loaded with plant 'fast'";
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("'plant.type'"), std::string::npos) << err.what();
+  }
+}
+
 TEST(StudyFile, OverridesReplaceTheFilesValues) {
   StudyOverrides o;
   o.trials = 3;
@@ -145,8 +161,9 @@ INSTANTIATE_TEST_SUITE_P(
                  "'controllers.tsmc_prototype.switching'"},
         BadStudy{"MissingModel", "model = \"../models/mathworks-stewart.toml\"",
                  "model = \"../models/none.toml\"", "none.toml"},
-        BadStudy{"TrajectoryType", "type = \"sinusoid\"", "type = \"spiral\"",
-                 "'trajectory.type'"}),
+        BadStudy{"TrajectoryType", "type = \"sinusoid\"", "type = \"spiral\"", "'trajectory.type'"},
+        BadStudy{"PlantType", "type = \"simbody\"", "type = \"fast\"",
+                 "'plant.type': must be \"simbody\""}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -130,12 +130,14 @@ void read_plant(TomlReader t, StudySpec& spec) {
   const std::string type = t.string_or("type", "simbody");
   if (type == "simbody") {
     spec.plant = PlantKind::simbody;
+  } else if (type == "task_space") {
+    spec.plant = PlantKind::task_space;
   } else if (type == "plate") {
     spec.plant = PlantKind::plate;
   } else {
     t.fail("type",
-           "must be \"simbody\" (the closed chain) or \"plate\" (the nominal plate "
-           "alone), got \"" +
+           "must be \"simbody\" (the closed chain), \"task_space\" (the same platform in "
+           "task coordinates) or \"plate\" (the nominal plate alone), got \"" +
                type + "\"");
   }
   IntegratorSpec& integ = spec.integrator;
@@ -241,6 +243,10 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
   if (overrides.trials) table.insert_or_assign("trials", *overrides.trials);
   if (overrides.seed) table.insert_or_assign("seed", *overrides.seed);
   if (overrides.timeseries) table.insert_or_assign("timeseries", *overrides.timeseries);
+  if (!overrides.plant.empty()) {
+    if (!table.contains("plant")) table.insert("plant", toml::table{});
+    if (auto* plant = table["plant"].as_table()) plant->insert_or_assign("type", overrides.plant);
+  }
   if (overrides.duration) {
     if (!table.contains("run")) table.insert("run", toml::table{});
     if (auto* run = table["run"].as_table()) run->insert_or_assign("duration", *overrides.duration);

@@ -27,6 +27,7 @@ struct StudyOverrides {
   std::optional<std::int64_t> seed;        // --seed
   std::optional<std::int64_t> timeseries;  // --timeseries
   std::optional<double> duration;          // --duration: replaces run.duration
+  std::string plant;                       // --plant: replaces plant.type
   std::vector<std::string> controllers;    // --controller: keep only these, in this order
 };
 

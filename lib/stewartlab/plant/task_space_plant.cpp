@@ -24,11 +24,11 @@ TaskSpacePlant::TaskSpacePlant(const PlatformModel& model, const PlantConditions
 }
 
 Vec6 TaskSpacePlant::acceleration(const Vec6& q, const Vec6& q_dot, const Vec6& disturbance) const {
-  FullTerms terms;
+  FullDynamics terms;
   LegKinematics kin;
-  full_terms(model_, conditions_, universal_axes_, q, q_dot, terms, kin);
+  full_dynamics(model_, conditions_, universal_axes_, q, q_dot, terms, kin);
   const Vec6 leg_force = force_ + conditions_.friction.force(terms.J * q_dot) + disturbance;
-  const Vec6 rhs = terms.J.transpose() * leg_force - terms.C * q_dot - terms.G;
+  const Vec6 rhs = terms.J.transpose() * leg_force - terms.C_q_dot - terms.G;
   return terms.M.llt().solve(rhs);
 }
 
@@ -94,9 +94,9 @@ void TaskSpacePlant::update_state(double t) {
   state_.t = t;
   state_.q = Eigen::Map<const Vec6>(x_.data());
   state_.q_dot = Eigen::Map<const Vec6>(x_.data() + 6);
-  FullTerms terms;
+  FullDynamics terms;
   LegKinematics kin;
-  full_terms(model_, conditions_, universal_axes_, state_.q, state_.q_dot, terms, kin);
+  full_dynamics(model_, conditions_, universal_axes_, state_.q, state_.q_dot, terms, kin);
   state_.leg_length = kin.length;
   state_.leg_rate = terms.J * state_.q_dot;
   state_.friction_force = conditions_.friction.force(state_.leg_rate);

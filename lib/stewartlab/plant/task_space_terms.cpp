@@ -28,52 +28,79 @@ namespace {
 // W):
 //   M += J_t^T K J_t,   C += J_t^T (D J_t + K J_t_dot),   G -= J_t^T (m_l A_l + m_u A_u) g.
 
-// Adds J_t^T X J_t and J_t^T (X J_t + Y J_t_dot) blocks for J_t = [I, P], J_t_dot = [0, P_dot].
-void add_through_top_joint(const Mat3& K, const Mat3& D, const Mat3& P, const Mat3& P_dot,
-                           FullTerms& out) {
+// Where the velocity force goes: the matrix C (full_terms) or the vector C q_dot alone
+// (full_dynamics, the plant's right-hand side: no 3x3 products for C's blocks).
+struct VelocityForceSink {
+  Mat6* C = nullptr;
+  Vec6* C_q_dot = nullptr;
+};
+
+// Adds J_t^T K J_t to M and the body's velocity force to the sink, for J_t = [I, P],
+// J_t_dot = [0, P_dot]: C += J_t^T (D J_t + K J_t_dot), or C q_dot += J_t^T (D v_t + K P_dot
+// theta_dot) with D v_t given.
+void add_through_top_joint(const Mat3& K, const Mat3& P, Mat6& M) {
   const Mat3 KP = K * P;
-  out.M.topLeftCorner<3, 3>() += K;
-  out.M.topRightCorner<3, 3>() += KP;
-  out.M.bottomLeftCorner<3, 3>() += KP.transpose();
-  out.M.bottomRightCorner<3, 3>().noalias() += P.transpose() * KP;
-  const Mat3 right = D * P + K * P_dot;
-  out.C.topLeftCorner<3, 3>() += D;
-  out.C.topRightCorner<3, 3>() += right;
-  out.C.bottomLeftCorner<3, 3>().noalias() += P.transpose() * D;
-  out.C.bottomRightCorner<3, 3>().noalias() += P.transpose() * right;
+  M.topLeftCorner<3, 3>() += K;
+  M.topRightCorner<3, 3>() += KP;
+  M.bottomLeftCorner<3, 3>() += KP.transpose();
+  M.bottomRightCorner<3, 3>().noalias() += P.transpose() * KP;
 }
 
-}  // namespace
+void add_velocity_force(const Mat3& K, const Mat3& D, const Mat3& P, const Mat3& P_dot, Mat6& C) {
+  const Mat3 right = D * P + K * P_dot;
+  C.topLeftCorner<3, 3>() += D;
+  C.topRightCorner<3, 3>() += right;
+  C.bottomLeftCorner<3, 3>().noalias() += P.transpose() * D;
+  C.bottomRightCorner<3, 3>().noalias() += P.transpose() * right;
+}
 
-void full_terms(const PlatformModel& model, const PlantConditions& conditions,
-                const LegPoints& axes, const Vec6& q, const Vec6& q_dot, FullTerms& out,
-                LegKinematics& kin) {
+void add_velocity_force(const Vec3& force, const Mat3& P, Vec6& C_q_dot) {
+  C_q_dot.head<3>() += force;
+  C_q_dot.tail<3>().noalias() += P.transpose() * force;
+}
+
+void evaluate(const PlatformModel& model, const PlantConditions& conditions, const LegPoints& axes,
+              const Vec6& q, const Vec6& q_dot, LegKinematics& kin, Mat6& M,
+              const VelocityForceSink& sink, Vec6& G, Mat6& J, double& energy) {
   NominalTerms plate;
   nominal_terms(model, q, q_dot, plate, kin);
-  out.M = plate.M0;
-  out.C = plate.C0;
-  out.G = plate.G0;
-  out.J = plate.J;
+  M = plate.M0;
+  if (sink.C) *sink.C = plate.C0;
+  if (sink.C_q_dot) sink.C_q_dot->noalias() = plate.C0 * q_dot;
+  G = plate.G0;
+  J = plate.J;
   const Vec3& g = model.gravity;
   double potential = -model.plate.mass * g.dot(q.head<3>());
 
   const Mat3 Q = euler_rate_map(q[3], q[4]);
   const Mat3 Q_dot = euler_rate_map_derivative(q[3], q[4], q_dot[3], q_dot[4]);
   const Vec3 p_dot = q_dot.head<3>();
-  const Vec3 w = Q * q_dot.tail<3>();
+  const Vec3 theta_dot = q_dot.tail<3>();
+  const Vec3 w = Q * theta_dot;
+  const Vec3 Q_dot_theta_dot = Q_dot * theta_dot;
 
   // The payload: a rigid body on the plate, its mass centre at t = p + R c like a top joint.
   const Payload& payload = conditions.payload;
   if (payload.mass != 0.0 || !payload.inertia.isZero()) {
     const Vec3 r = kin.R * payload.com_offset;
     const Mat3 P = -skew(r) * Q;
-    const Mat3 P_dot = -skew(w.cross(r)) * Q - skew(r) * Q_dot;
-    add_through_top_joint(payload.mass * Mat3::Identity(), Mat3::Zero(), P, P_dot, out);
+    const Mat3 K = payload.mass * Mat3::Identity();
+    add_through_top_joint(K, P, M);
     const Mat3 Iw = kin.R * payload.inertia * kin.R.transpose();
-    out.M.bottomRightCorner<3, 3>().noalias() += Q.transpose() * Iw * Q;
-    out.C.bottomRightCorner<3, 3>().noalias() += Q.transpose() * (Iw * Q_dot + skew(w) * Iw * Q);
-    out.G.head<3>() -= payload.mass * g;
-    out.G.tail<3>().noalias() -= payload.mass * (P.transpose() * g);
+    M.bottomRightCorner<3, 3>().noalias() += Q.transpose() * Iw * Q;
+    if (sink.C) {
+      const Mat3 P_dot = -skew(w.cross(r)) * Q - skew(r) * Q_dot;
+      add_velocity_force(K, Mat3::Zero(), P, P_dot, *sink.C);
+      sink.C->bottomRightCorner<3, 3>().noalias() +=
+          Q.transpose() * (Iw * Q_dot + skew(w) * Iw * Q);
+    } else {
+      // P_dot theta_dot = w x (w x r) - r x (Q_dot theta_dot)
+      const Vec3 P_dot_theta_dot = w.cross(w.cross(r)) - r.cross(Q_dot_theta_dot);
+      add_velocity_force(payload.mass * P_dot_theta_dot, P, *sink.C_q_dot);
+      sink.C_q_dot->tail<3>().noalias() += Q.transpose() * (Iw * Q_dot_theta_dot + w.cross(Iw * w));
+    }
+    G.head<3>() -= payload.mass * g;
+    G.tail<3>().noalias() -= payload.mass * (P.transpose() * g);
     potential -= payload.mass * g.dot(q.head<3>() + r);
   }
 
@@ -91,8 +118,7 @@ void full_terms(const PlatformModel& model, const PlantConditions& conditions,
     const Vec3& r = kin.top_world[i];
     const double l = kin.length[i];
     const Mat3 P = -skew(r) * Q;
-    const Mat3 P_dot = -skew(w.cross(r)) * Q - skew(r) * Q_dot;
-    const Vec3 v = p_dot + P * q_dot.tail<3>();
+    const Vec3 v = p_dot + P * theta_dot;
     const double l_dot = n.dot(v);
     const double rate = l_dot / l;
     const Vec3 n_dot = (v - l_dot * n) / l;
@@ -109,28 +135,61 @@ void full_terms(const PlatformModel& model, const PlantConditions& conditions,
     const double k = s / (1.0 - s * s);
     const double k_dot = s_dot * (1.0 + s * s) / ((1.0 - s * s) * (1.0 - s * s));
     const Mat3 W = (skew(n) + k * n * u.transpose()) / l;
-    const Mat3 W_dot =
-        -rate * W +
-        (skew(n_dot) + (k_dot * n + k * n_dot) * u.transpose() + k * n * u_dot.transpose()) / l;
     const Mat3 Iw = I_t * I3 + (I_a - I_t) * nn;
-    const Mat3 IwW = (I_t * skew(n) + (k * I_a) * n * u.transpose()) / l;
 
     const Mat3 K = (m_l * a_l * a_l + m_u * a_u * a_u + I_t / (l * l)) * across + m_u * nn +
                    (k * k * I_a / (l * l)) * u * u.transpose();
-    Mat3 D = (m_u * (1.0 - a_u) * a_u - m_l * a_l * a_l) * rate * across +
-             (m_u * (1.0 - a_u) * a_u - m_l * a_l * a_l) * n_dot * n.transpose() +
-             (m_u * (1.0 - a_u)) * n * n_dot.transpose();
-    D.noalias() += W.transpose() * (Iw * W_dot + skew(W * v) * IwW);
-    add_through_top_joint(K, D, P, P_dot, out);
+    add_through_top_joint(K, P, M);
+    const double d_across = m_u * (1.0 - a_u) * a_u - m_l * a_l * a_l;
+    const double d_up = m_u * (1.0 - a_u);
+    if (sink.C) {
+      const Mat3 W_dot =
+          -rate * W +
+          (skew(n_dot) + (k_dot * n + k * n_dot) * u.transpose() + k * n * u_dot.transpose()) / l;
+      const Mat3 IwW = (I_t * skew(n) + (k * I_a) * n * u.transpose()) / l;
+      Mat3 D = d_across * (rate * across + n_dot * n.transpose()) + d_up * n * n_dot.transpose();
+      D.noalias() += W.transpose() * (Iw * W_dot + skew(W * v) * IwW);
+      const Mat3 P_dot = -skew(w.cross(r)) * Q - skew(r) * Q_dot;
+      add_velocity_force(K, D, P, P_dot, *sink.C);
+    } else {
+      // D v_t + K P_dot theta_dot, with W_dot v_t and w_leg = W v_t as vectors.
+      const Vec3 w_leg = W * v;
+      const Vec3 W_dot_v = -rate * w_leg + (n_dot.cross(v) + (k_dot * u.dot(v)) * n +
+                                            (k * u.dot(v)) * n_dot + (k * u_dot.dot(v)) * n) /
+                                               l;
+      const Vec3 P_dot_theta_dot = w.cross(w.cross(r)) - r.cross(Q_dot_theta_dot);
+      const Vec3 force =
+          d_across * (rate * (v - n.dot(v) * n) + n.dot(v) * n_dot) + (d_up * n_dot.dot(v)) * n +
+          W.transpose() * (Iw * W_dot_v + w_leg.cross(Iw * w_leg)) + K * P_dot_theta_dot;
+      add_velocity_force(force, P, *sink.C_q_dot);
+    }
 
     const double g_n = n.dot(g);
     const Vec3 weight = (m_l * a_l + m_u * a_u) * (g - g_n * n) + (m_u * g_n) * n;
-    out.G.head<3>() -= weight;
-    out.G.tail<3>().noalias() -= P.transpose() * weight;
+    G.head<3>() -= weight;
+    G.tail<3>().noalias() -= P.transpose() * weight;
     const Vec3& b = model.base_points[i];
     potential -= g.dot(m_l * (b + c_l * n) + m_u * (b + (l - c_u) * n));
   }
-  out.energy = 0.5 * q_dot.dot(out.M * q_dot) + potential;
+  energy = 0.5 * q_dot.dot(M * q_dot) + potential;
+}
+
+}  // namespace
+
+void full_terms(const PlatformModel& model, const PlantConditions& conditions,
+                const LegPoints& axes, const Vec6& q, const Vec6& q_dot, FullTerms& out,
+                LegKinematics& kin) {
+  VelocityForceSink sink;
+  sink.C = &out.C;
+  evaluate(model, conditions, axes, q, q_dot, kin, out.M, sink, out.G, out.J, out.energy);
+}
+
+void full_dynamics(const PlatformModel& model, const PlantConditions& conditions,
+                   const LegPoints& axes, const Vec6& q, const Vec6& q_dot, FullDynamics& out,
+                   LegKinematics& kin) {
+  VelocityForceSink sink;
+  sink.C_q_dot = &out.C_q_dot;
+  evaluate(model, conditions, axes, q, q_dot, kin, out.M, sink, out.G, out.J, out.energy);
 }
 
 void full_terms(const PlatformModel& model, const PlantConditions& conditions, const Vec6& q,

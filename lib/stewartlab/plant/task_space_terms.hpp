@@ -32,4 +32,18 @@ void full_terms(const PlatformModel& model, const PlantConditions& conditions,
                 const LegPoints& universal_axes, const Vec6& q, const Vec6& q_dot, FullTerms& out,
                 LegKinematics& kin);
 
+// The same model with the velocity force as the vector C q_dot: all a plant's right-hand side
+// needs, at about half full_terms' cost.
+struct FullDynamics {
+  Mat6 M;
+  Vec6 C_q_dot;  // N and N m
+  Vec6 G;
+  Mat6 J;
+  double energy;
+};
+
+void full_dynamics(const PlatformModel& model, const PlantConditions& conditions,
+                   const LegPoints& universal_axes, const Vec6& q, const Vec6& q_dot,
+                   FullDynamics& out, LegKinematics& kin);
+
 }  // namespace stewartlab

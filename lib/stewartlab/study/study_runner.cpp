@@ -11,6 +11,7 @@
 #include "stewartlab/nominal/inertia_bounds.hpp"
 #include "stewartlab/plant/plate_plant.hpp"
 #include "stewartlab/plant/simbody_plant.hpp"
+#include "stewartlab/plant/task_space_plant.hpp"
 #include "stewartlab/study/trial_sampler.hpp"
 
 namespace stewartlab {
@@ -25,6 +26,9 @@ namespace {
 std::unique_ptr<Plant> make_plant(const PlatformModel& model, const StudySpec& spec,
                                   const PlantConditions& conditions) {
   if (spec.plant == PlantKind::plate) return std::make_unique<PlatePlant>(model, conditions);
+  if (spec.plant == PlantKind::task_space) {
+    return std::make_unique<TaskSpacePlant>(model, conditions);
+  }
   return std::make_unique<SimbodyPlant>(model, conditions, spec.integrator);
 }
 

@@ -38,7 +38,7 @@ struct ControllerSpec {
 
 std::unique_ptr<Controller> make_controller(const PlatformModel& model, const ControllerSpec& spec);
 
-enum class PlantKind { simbody, plate };
+enum class PlantKind { simbody, task_space, plate };
 
 // A uniform range [low, high] to sample a parameter from; low == high fixes it.
 struct Range {
