@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -98,27 +99,30 @@ int main(int argc, char** argv) {
       simbody("verlet adaptive 1e-3", spec(IntegratorKind::verlet, 0.0, 1e-3, 1e-8)),
       task_space("task_space, dopri5 tol 1e-9 (default)",
                  TaskSpacePlantOptions{}.absolute_tolerance),
-      task_space("task_space, dopri5 tol 1e-8", 1e-8),
-      task_space("task_space, dopri5 tol 1e-7", 1e-7),
       task_space("task_space, dopri5 tol 1e-6", 1e-6),
   };
-  std::printf("%-38s %14s %16s %16s\n", "setting", "wall s / 5 s", "max |dp| m",
+  // CPU time beside wall time: on a shared machine the wall time includes waiting for a core.
+  std::printf("%-38s %14s %14s %16s %16s\n", "setting", "wall s / 5 s", "cpu s / 5 s", "max |dp| m",
               "max |dangle| rad");
   for (const Setting& s : settings) {
-    std::vector<double> walls;
+    std::vector<double> walls, cpus;
     TrialResult result;
     for (int r = 0; r < repeats; ++r) {
+      const std::clock_t start = std::clock();
       result = run(model, s);
+      cpus.push_back(static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC);
       walls.push_back(result.wall_time);
     }
     std::sort(walls.begin(), walls.end());
+    std::sort(cpus.begin(), cpus.end());
     double dp = 0.0, da = 0.0;
     for (std::size_t k = 0; k < result.log.size() && k < reference.log.size(); ++k) {
       const Vec6 d = result.log.q[k] - reference.log.q[k];
       dp = std::max(dp, d.head<3>().norm());
       da = std::max(da, d.tail<3>().cwiseAbs().maxCoeff());
     }
-    std::printf("%-38s %14.3f %16.2e %16.2e%s\n", s.label, walls[walls.size() / 2], dp, da,
+    std::printf("%-38s %14.3f %14.3f %16.2e %16.2e%s\n", s.label, walls[walls.size() / 2],
+                cpus[cpus.size() / 2], dp, da,
                 result.status == RunStatus::ok ? "" : "  (run failed)");
   }
   return 0;
