@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <functional>
+#include <string>
 
 #include "stewartlab/error.hpp"
 #include "stewartlab/geometry/leg_kinematics.hpp"
@@ -124,17 +125,17 @@ TEST(TaskSpacePlant, LegSpacePdLoopMatchesSimbody) {
   EXPECT_LT(d.angle, 1e-7);
 }
 
-// The paper's TSMC prototype (studies/paper.toml: friction, pulse, noise) with a payload and
-// the legs' masses scaled.
-Deviation tsmc_run(double leg_mass_scale) {
+// A controller of studies/paper.toml (friction, pulse, noise) with a payload and the legs'
+// masses scaled, for `duration`.
+Deviation paper_run(const std::string& controller_name, double leg_mass_scale, double duration) {
   StudyOverrides o;
-  o.controllers = {"tsmc_prototype"};
+  o.controllers = {controller_name};
   const LoadedStudy study = load_study(STEWARTLAB_SOURCE_DIR "/studies/paper.toml", o);
   PlantConditions c = study.spec.conditions;
   c.leg_mass_scale = leg_mass_scale;
   c.payload = with_payload(leg_mass_scale).payload;
   TrialSpec run = study.spec.trial;
-  run.duration = run.metrics.duration = 5.0;
+  run.duration = run.metrics.duration = duration;
   auto results = [&](Plant& plant) {
     Sensor sensor(study.spec.noise, 7);
     auto controller = make_controller(study.model, study.spec.controllers[0]);
@@ -152,19 +153,27 @@ Deviation tsmc_run(double leg_mass_scale) {
     d.position = std::max(d.position, e.head<3>().norm());
     d.angle = std::max(d.angle, e.tail<3>().maxCoeff());
   }
-  std::cout << "leg mass scale " << leg_mass_scale << ": largest deviation " << d.position << " m, "
-            << d.angle << " rad\n";
+  std::cout << controller_name << ", leg mass scale " << leg_mass_scale << ": largest deviation "
+            << d.position << " m, " << d.angle << " rad\n";
   return d;
 }
 
 TEST(TaskSpacePlant, TsmcPrototypeWithLightLegsMatchesSimbody) {
-  const Deviation d = tsmc_run(0.7);
+  const Deviation d = paper_run("tsmc_prototype", 0.7, 5.0);
   EXPECT_LT(d.position, 1e-7);
   EXPECT_LT(d.angle, 1e-7);
 }
 
 TEST(TaskSpacePlant, TsmcPrototypeWithHeavyLegsMatchesSimbody) {
-  const Deviation d = tsmc_run(1.3);
+  const Deviation d = paper_run("tsmc_prototype", 1.3, 5.0);
+  EXPECT_LT(d.position, 1e-7);
+  EXPECT_LT(d.angle, 1e-7);
+}
+
+TEST(TaskSpacePlant, DemoPidStartMatchesSimbody) {
+  // The demo PID's start against the 0.25 m initial error: forces up to 770 kN, the violent
+  // transient that opened RK2's loops; its first 0.3 s hold the transient.
+  const Deviation d = paper_run("leg_pid", 1.0, 0.3);
   EXPECT_LT(d.position, 1e-7);
   EXPECT_LT(d.angle, 1e-7);
 }
