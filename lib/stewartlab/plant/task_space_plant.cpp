@@ -23,13 +23,21 @@ TaskSpacePlant::TaskSpacePlant(const PlatformModel& model, const PlantConditions
   if (!(conditions.leg_mass_scale >= 0.0)) throw InputError("leg_mass_scale must be >= 0");
 }
 
-Vec6 TaskSpacePlant::acceleration(const Vec6& q, const Vec6& q_dot, const Vec6& disturbance) const {
-  FullDynamics terms;
-  LegKinematics kin;
-  full_dynamics(model_, conditions_, universal_axes_, q, q_dot, terms, kin);
-  const Vec6 leg_force = force_ + conditions_.friction.force(terms.J * q_dot) + disturbance;
-  const Vec6 rhs = terms.J.transpose() * leg_force - terms.C_q_dot - terms.G;
-  return terms.M.llt().solve(rhs);
+const TaskSpacePlant::Evaluation& TaskSpacePlant::evaluation_at(const OdeState& x) {
+  if (last_.valid && last_.x == x) return last_;
+  last_.x = x;
+  const Vec6 q = Eigen::Map<const Vec6>(x.data());
+  const Vec6 q_dot = Eigen::Map<const Vec6>(x.data() + 6);
+  full_dynamics(model_, conditions_, universal_axes_, q, q_dot, last_.terms, last_.kin);
+  const FullDynamics& t = last_.terms;
+  last_.M_factor.compute(t.M);
+  last_.passive = t.J.transpose() * conditions_.friction.force(t.J * q_dot) - t.C_q_dot - t.G;
+  last_.valid = true;
+  return last_;
+}
+
+Vec6 TaskSpacePlant::acceleration_under(const Evaluation& e, const Vec6& disturbance) const {
+  return e.M_factor.solve(e.passive + e.terms.J.transpose() * (force_ + disturbance));
 }
 
 void TaskSpacePlant::reset(const Vec6& q, const Vec6& q_dot) {
@@ -63,13 +71,16 @@ void TaskSpacePlant::integrate(double t_end) {
   // Between edges the pulse is constant: its value just after the start of the interval.
   const Vec6 disturbance = conditions_.disturbance.force(t_);
   auto rhs = [&](const OdeState& x, OdeState& dxdt, double) {
-    const Vec6 q = Eigen::Map<const Vec6>(x.data());
-    const Vec6 q_dot = Eigen::Map<const Vec6>(x.data() + 6);
-    Eigen::Map<Vec6>(dxdt.data()) = q_dot;
-    Eigen::Map<Vec6>(dxdt.data() + 6) = acceleration(q, q_dot, disturbance);
+    const Evaluation& e = evaluation_at(x);
+    std::copy(x.begin() + 6, x.end(), dxdt.begin());
+    Eigen::Map<Vec6>(dxdt.data() + 6) = acceleration_under(e, disturbance);
   };
   auto stepper = odeint::make_controlled(options_.absolute_tolerance, options_.relative_tolerance,
                                          odeint::runge_kutta_dopri5<OdeState>());
+  // The first stage under the new force, from the last step's last evaluation when it is here.
+  OdeState dxdt;
+  rhs(x_, dxdt, t_);
+  stepper.initialize(dxdt);
   double dt = step_ > 0.0 ? step_ : t_end - t_;
   constexpr int kMaxAttempts = 100000;
   for (int attempt = 0; t_ < t_end; ++attempt) {
@@ -94,9 +105,9 @@ void TaskSpacePlant::update_state(double t) {
   state_.t = t;
   state_.q = Eigen::Map<const Vec6>(x_.data());
   state_.q_dot = Eigen::Map<const Vec6>(x_.data() + 6);
-  FullDynamics terms;
-  LegKinematics kin;
-  full_dynamics(model_, conditions_, universal_axes_, state_.q, state_.q_dot, terms, kin);
+  const Evaluation& e = evaluation_at(x_);
+  const FullDynamics& terms = e.terms;
+  const LegKinematics& kin = e.kin;
   state_.leg_length = kin.length;
   state_.leg_rate = terms.J * state_.q_dot;
   state_.friction_force = conditions_.friction.force(state_.leg_rate);

@@ -6,11 +6,13 @@
 // method (Boost.Odeint): a violent transient shortens the steps, a quiet one takes the control
 // period whole. Steps end on control instants and on the pulse's edges, so that every step sees
 // smooth forces.
+#include <Eigen/Cholesky>
 #include <array>
 
 #include "stewartlab/model/platform_model.hpp"
 #include "stewartlab/plant/plant.hpp"
 #include "stewartlab/plant/plant_conditions.hpp"
+#include "stewartlab/plant/task_space_terms.hpp"
 
 namespace stewartlab {
 
@@ -31,11 +33,22 @@ class TaskSpacePlant final : public Plant {
   void advance_to(double t) override;
   const PlantState& state() const override { return state_; }
 
-  // Task accelerations at (q, q_dot) under the held forces and the disturbance f_d.
-  Vec6 acceleration(const Vec6& q, const Vec6& q_dot, const Vec6& disturbance) const;
-
  private:
   using OdeState = std::array<double, 12>;  // [q, q_dot]
+
+  // One evaluation of the dynamics at state x, kept for the next use at the same state: a
+  // step's last stage is at its end, where the next period starts under a new force and the
+  // readings are taken, so two of every period's evaluations come from here.
+  struct Evaluation {
+    OdeState x{};
+    bool valid = false;
+    FullDynamics terms;
+    LegKinematics kin;
+    Eigen::LLT<Mat6> M_factor;
+    Vec6 passive;  // J^T f_friction - C q_dot - G: all but the held force and f_d
+  };
+  const Evaluation& evaluation_at(const OdeState& x);
+  Vec6 acceleration_under(const Evaluation& e, const Vec6& disturbance) const;
   void integrate(double t_end);
   void update_state(double t);
 
@@ -47,6 +60,7 @@ class TaskSpacePlant final : public Plant {
   OdeState x_{};
   double t_ = 0.0;
   double step_ = 0.0;  // s, the last accepted step size, where the next attempt starts
+  Evaluation last_;
   PlantState state_;
 };
 
