@@ -11,6 +11,7 @@
 #include "stewartlab/io/results_file.hpp"
 #include "stewartlab/plant/plate_plant.hpp"
 #include "stewartlab/plant/simbody_plant.hpp"
+#include "stewartlab/plant/task_space_plant.hpp"
 #include "stewartlab/study/trial_sampler.hpp"
 #include "stewartlab/study/visited_inertia.hpp"
 
@@ -20,7 +21,8 @@ StudyContext study_context(const LoadedStudy& study) {
   StudyContext c;
   const PoseRange visited = visited_poses(study.spec);
   c.nominal = nominal_inertia_bounds(study.model, visited);
-  c.full = study.spec.plant == PlantKind::simbody
+  // The task-space plant's M is the closed chain's (checked to 1e-9), so both take its bounds.
+  c.full = study.spec.plant != PlantKind::plate
                ? full_inertia_bounds(study.model, study.spec, visited)
                : c.nominal;
   c.m_low = c.full.m_low;
@@ -33,6 +35,9 @@ namespace {
 std::unique_ptr<Plant> make_plant(const PlatformModel& model, const StudySpec& spec,
                                   const PlantConditions& conditions) {
   if (spec.plant == PlantKind::plate) return std::make_unique<PlatePlant>(model, conditions);
+  if (spec.plant == PlantKind::task_space) {
+    return std::make_unique<TaskSpacePlant>(model, conditions);
+  }
   return std::make_unique<SimbodyPlant>(model, conditions, spec.integrator);
 }
 

@@ -23,7 +23,7 @@ struct ControllerSpec {
   std::shared_ptr<const LawSetup> setup;  // the law with its parameters, read and validated
 };
 
-enum class PlantKind { simbody, plate };
+enum class PlantKind { simbody, task_space, plate };
 
 // A uniform range [low, high] to sample a parameter from; low == high fixes it.
 struct Range {
