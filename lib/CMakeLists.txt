@@ -29,13 +29,16 @@ add_library(stewartlab
   stewartlab/study/controller_factory.cpp
   stewartlab/study/study_runner.cpp
   stewartlab/study/trial_sampler.cpp
+  stewartlab/study/distribution.cpp
+  stewartlab/study/sampling_design.cpp
+  stewartlab/study/uncertainty_spec.cpp
 )
 add_library(stewartlab::stewartlab ALIAS stewartlab)
 target_include_directories(stewartlab PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(stewartlab PRIVATE ${STEWARTLAB_WARNINGS})
 target_link_libraries(stewartlab
   PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus SimTKsimbody Threads::Threads
-  PRIVATE hdf5::hdf5
+  PRIVATE hdf5::hdf5 Boost::headers
 )
 # Recorded in results files (git_revision): the revision at configure time.
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

@@ -40,6 +40,8 @@ stewartlab_test(sim_test
 stewartlab_test(study_test
   study/study_file_test.cpp
   study/trial_sampler_test.cpp
+  study/distribution_test.cpp
+  study/uncertainty_file_test.cpp
   study/paper_study_test.cpp)
 
 # Python tests of the results files, with an interpreter that has h5py and NumPy (Debian's
@@ -55,7 +57,7 @@ if(NOT STEWARTLAB_PYTHON)
     endif()
   endforeach()
 endif()
-foreach(module IN ITEMS results_file report stats)
+foreach(module IN ITEMS results_file report stats uncertainty_designs)
   if(STEWARTLAB_PYTHON)
     add_test(NAME python.${module}
       COMMAND ${STEWARTLAB_PYTHON} -m unittest -v test_${module}

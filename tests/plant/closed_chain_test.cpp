@@ -18,7 +18,7 @@ using testing::default_model;
 
 PlantConditions massless_legs() {
   PlantConditions c;
-  c.leg_mass_scale = 0.0;
+  c.leg_mass_scale.setZero();
   return c;
 }
 
@@ -109,6 +109,31 @@ TEST(ClosedChain, LegsAddInertiaSeenInTaskSpace) {
   const Eigen::SelfAdjointEigenSolver<Mat6> eig(M - t.M0);
   EXPECT_GT(eig.eigenvalues().minCoeff(), -1e-9 * M.norm());
   EXPECT_GT(eig.eigenvalues().maxCoeff(), 10.0);
+}
+
+// Each leg's share of the task inertia is linear in its own mass scale: the shares added one
+// leg at a time (scale 1 -> 2 on leg i alone) sum to doubling every leg at once, and a scale on
+// one leg changes the inertia (each leg is scaled, not the first one for all).
+TEST(ClosedChain, LegMassScaleActsPerLeg) {
+  const Vec6 q = default_model().home_pose;
+  auto inertia = [&](const Vec6& scale) {
+    PlantConditions c;
+    c.leg_mass_scale = scale;
+    return ClosedChain(default_model(), c).task_inertia(q);
+  };
+  const Mat6 ones = inertia(Vec6::Ones());
+  Mat6 sum = Mat6::Zero();
+  for (int i = 0; i < kLegCount; ++i) {
+    Vec6 scale = Vec6::Ones();
+    scale[i] = 2.0;
+    const Mat6 share = inertia(scale) - ones;
+    EXPECT_GT(share.norm(), 1e-3 * ones.norm()) << "leg " << i;
+    sum += share;
+  }
+  EXPECT_LT((sum - (inertia(Vec6::Constant(2.0)) - ones)).norm(), 1e-9 * ones.norm());
+  Vec6 mixed = Vec6::Ones();
+  mixed[3] = 0.0;
+  EXPECT_THROW(inertia(mixed), InputError);  // massless and massive legs together
 }
 
 }  // namespace

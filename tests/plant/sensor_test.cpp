@@ -1,5 +1,5 @@
 // Band-limited white noise: sample variance P / Ts and correlation time Ts, and the same seed
-// giving the same noise.
+// giving the same noise; a rate bias and pose noise that leave the rate noise unchanged.
 #include "stewartlab/plant/sensor.hpp"
 
 #include <gtest/gtest.h>
@@ -76,6 +76,38 @@ TEST(Sensor, PoseIsExactRatesAreNoisy) {
   EXPECT_EQ(m.q, state.q);
   EXPECT_GT((m.q_dot - state.q_dot).norm(), 0.0);
   EXPECT_EQ(m.t, 0.5);
+}
+
+// A rate bias adds a constant; pose noise has the standard deviation asked for, held for Ts, and
+// its own generator, so that turning either on leaves the rate noise sample for sample as it was.
+TEST(Sensor, RateBiasAndPoseNoiseLeaveTheRateNoiseAsItWas) {
+  VelocityNoiseSpec plain;
+  plain.power = Vec6::Constant(1e-6);
+  VelocityNoiseSpec biased = plain;
+  biased.rate_bias << 0.01, 0.0, 0.0, 0.0, 0.0, -0.02;
+  biased.pose_noise_std << 1e-3, 1e-3, 1e-3, 2e-3, 2e-3, 2e-3;
+  Sensor a(plain, 5), b(biased, 5);
+  PlantState state;
+  state.q << 0.1, 0.2, 2.0, 0.01, 0.02, 0.03;
+  const int n = 100000;
+  Vec6 sum2 = Vec6::Zero();
+  Vec6 previous = Vec6::Zero();
+  int held = 0;
+  for (int k = 0; k < n; ++k) {
+    state.t = k * 0.5e-3;  // two reads per sample
+    const Measurement ma = a.measure(state), mb = b.measure(state);
+    ASSERT_EQ(b.noise_at(state.t), a.noise_at(state.t)) << k;
+    ASSERT_LT((mb.q_dot - ma.q_dot - biased.rate_bias).norm(), 1e-15) << k;
+    const Vec6 pose_error = mb.q - state.q;
+    if (k % 2 == 1) held += pose_error == previous;
+    previous = pose_error;
+    sum2 += pose_error.cwiseAbs2();
+  }
+  EXPECT_EQ(held, n / 2);
+  for (int i = 0; i < 6; ++i) {
+    const double var = biased.pose_noise_std[i] * biased.pose_noise_std[i];
+    EXPECT_NEAR(sum2[i] / n, var, 5.0 * std::sqrt(2.0 / (n / 2)) * var) << "axis " << i;
+  }
 }
 
 }  // namespace

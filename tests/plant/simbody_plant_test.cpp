@@ -61,7 +61,7 @@ TEST(SimbodyPlant, MasslessLegsMatchTheNominalPlateModel) {
   // Open loop under constant forces: the Simbody plate (legs massless) against integrating
   // M0 q_ddot + C0 q_dot + G0 = J^T f with Dormand-Prince.
   PlantConditions c;
-  c.leg_mass_scale = 0.0;
+  c.leg_mass_scale.setZero();
   SimbodyPlant simbody(default_model(), c, tight());
   PlatePlant nominal(default_model(), c);
   const Vec6 q0 = default_model().home_pose;

@@ -57,6 +57,8 @@ class ResultsFileTest(unittest.TestCase):
                 values = params[name][:]
                 self.assertEqual(values.shape, (4,))
                 self.assertTrue(params[name].attrs["units"])
+            self.assertEqual(params["friction_coeff"].attrs["distribution"],
+                             "uniform(low=800, high=1200)")
             self.assertTrue(np.all((params["friction_coeff"][:] >= 800)
                                    & (params["friction_coeff"][:] <= 1200)))
             self.assertEqual(len(set(params["payload_mass"][:])), 4)

@@ -75,8 +75,8 @@ TEST(StudyFile, ExtendsMergesTablesAndReplacesControllers) {
   EXPECT_DOUBLE_EQ(robust.spec.conditions.disturbance.magnitude[4], 15000.0);
   EXPECT_EQ(robust.spec.controllers.size(), paper.spec.controllers.size());
   // Its own: the ranges, merged into the plant's payload table key by key.
-  EXPECT_DOUBLE_EQ(robust.spec.uncertainty.friction_coeff.low, 500.0);
-  EXPECT_DOUBLE_EQ(robust.spec.uncertainty.leg_mass_scale.high, 1.3);
+  EXPECT_DOUBLE_EQ(robust.spec.uncertainty[Quantity::friction_coeff].distribution.low, 500.0);
+  EXPECT_DOUBLE_EQ(robust.spec.uncertainty[Quantity::leg_mass_scale].distribution.high, 1.3);
   EXPECT_DOUBLE_EQ(robust.spec.conditions.payload.com_offset.z(), 0.1);
   EXPECT_DOUBLE_EQ(robust.spec.conditions.friction.coulomb[0], 1000.0);
 

@@ -252,27 +252,6 @@ std::string utc_now() {
   return text;
 }
 
-constexpr const char* kParamNames[] = {"friction_coeff", "payload_mass", "noise_std_scale",
-                                       "leg_mass_scale"};
-constexpr const char* kParamUnits[] = {"N", "kg", "1", "1"};
-constexpr const char* kParamDescriptions[] = {
-    "Coulomb friction a_f of every actuator", "payload mass fixed to the plate",
-    "multiplier of the velocity noise's standard deviation",
-    "multiplier of every leg part's mass and inertia"};
-
-double param_value(const TrialParams& p, int k) {
-  switch (k) {
-    case 0:
-      return p.friction_coeff;
-    case 1:
-      return p.payload_mass;
-    case 2:
-      return p.noise_std_scale;
-    default:
-      return p.leg_mass_scale;
-  }
-}
-
 }  // namespace
 
 namespace {
@@ -360,6 +339,7 @@ struct ResultsFile::Impl {
   Handle file;
   std::string path;
   std::vector<std::string> controllers;
+  std::vector<std::string> params;  // /trials/params columns, in the records' order
 };
 
 ResultsFile::ResultsFile(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -378,6 +358,7 @@ ResultsFile ResultsFile::create(const std::string& path, const ResultsHeader& he
   auto impl = std::make_unique<Impl>();
   impl->path = path;
   impl->controllers = header.controllers;
+  for (const ParameterInfo& p : header.params) impl->params.push_back(p.name);
   impl->file = Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
                       "creating " + path);
   const hid_t root = impl->file.get();
@@ -397,9 +378,12 @@ ResultsFile ResultsFile::create(const std::string& path, const ResultsHeader& he
   create_rows(trials.get(), "seed", H5T_NATIVE_UINT64, 0, "1",
               "the trial's seed (its draws and its velocity noise)");
   const Handle params = create_group(trials.get(), "params");
-  for (int k = 0; k < 4; ++k) {
-    create_rows(params.get(), kParamNames[k], H5T_NATIVE_DOUBLE, 0, kParamUnits[k],
-                kParamDescriptions[k]);
+  for (const ParameterInfo& p : header.params) {
+    create_rows(params.get(), p.name.c_str(), H5T_NATIVE_DOUBLE, 0, p.unit.c_str(),
+                p.description.c_str());
+    const Handle ds(H5Dopen2(params.get(), p.name.c_str(), H5P_DEFAULT), H5Dclose,
+                    "dataset " + p.name);
+    set_string(ds.get(), "distribution", p.distribution);
   }
   const Handle runs = create_group(root, "runs");
   const Handle text = utf8_string_type();
@@ -426,6 +410,7 @@ ResultsFile ResultsFile::resume(const std::string& path, const ResultsHeader& he
   auto impl = std::make_unique<Impl>();
   impl->path = path;
   impl->controllers = header.controllers;
+  for (const ParameterInfo& p : header.params) impl->params.push_back(p.name);
   const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   if (file < 0) throw InputError(path + ": not a readable HDF5 file");
   impl->file = Handle(file, H5Fclose, "opening " + path);
@@ -446,7 +431,8 @@ ResultsFile ResultsFile::resume(const std::string& path, const ResultsHeader& he
   std::vector<Handle> groups;
   std::vector<std::pair<hid_t, const char*>> row_datasets = {{trials.get(), "id"},
                                                              {trials.get(), "seed"}};
-  for (const char* name : kParamNames) row_datasets.emplace_back(params.get(), name);
+  for (const ParameterInfo& p : header.params)
+    row_datasets.emplace_back(params.get(), p.name.c_str());
   for (const std::string& c : header.controllers) {
     if (!exists(runs.get(), c)) throw InputError(path + ": has no runs of controller " + c);
     const hid_t group = groups.emplace_back(open_group(runs.get(), c)).get();
@@ -536,9 +522,9 @@ void ResultsFile::append(const TrialRecord& record) {
     }
   }
   const Handle params = open_group(trials.get(), "params");
-  for (int k = 0; k < 4; ++k) {
-    const double v = param_value(record.params, k);
-    append_row(params.get(), kParamNames[k], H5T_NATIVE_DOUBLE, &v, 0);
+  for (std::size_t k = 0; k < record.params.recorded.size(); ++k) {
+    append_row(params.get(), impl_->params[k].c_str(), H5T_NATIVE_DOUBLE,
+               &record.params.recorded[k], 0);
   }
   append_row(trials.get(), "seed", H5T_NATIVE_UINT64, &record.seed, 0);
   append_row(trials.get(), "id", H5T_NATIVE_INT64, &record.id, 0);

@@ -22,6 +22,7 @@ struct ResultsHeader {
   std::uint64_t seed = 0;
   std::int64_t trials = 0;  // planned
   std::vector<std::string> controllers;
+  std::vector<ParameterInfo> params;  // the columns of /trials/params
 };
 
 struct RunRecord {
@@ -32,7 +33,7 @@ struct RunRecord {
 struct TrialRecord {
   std::int64_t id = 0;
   std::uint64_t seed = 0;
-  TrialParams params;
+  TrialParams params;           // params.recorded: one value per header column
   std::vector<RunRecord> runs;  // one per controller, in the header's order
   bool keep_timeseries = false;
 };

@@ -19,6 +19,14 @@ Vec6 vec6_or_scalar(TomlReader& t, std::string_view key, const Vec6& fallback) {
 
 std::vector<double> doubles(std::initializer_list<double> values) { return values; }
 
+// "a, b, c": the allowed names of an error message.
+template <std::size_t N>
+std::string joined(const char* const (&names)[N]) {
+  std::string text;
+  for (const char* name : names) text += std::string(text.empty() ? "" : ", ") + name;
+  return text;
+}
+
 RobustTermParams read_robust(TomlReader& t) {
   RobustTermParams p;
   const auto rho = t.numbers_or_scalar("rho", 3, doubles({p.rho.rho0, p.rho.rho1, p.rho.rho2}));
@@ -96,10 +104,89 @@ void validate_law(const LawParams& params, const std::string& where) {
   std::visit([&](const auto& p) { p.validate(where); }, params);
 }
 
-Range read_range(TomlReader& t, std::string_view key, double nominal) {
-  const auto v = t.numbers_or_scalar(key, 2, doubles({nominal, nominal}));
-  if (!(v[0] <= v[1])) t.fail(key, "must be [low, high] with low <= high");
-  return {v[0], v[1]};
+// A distribution in its table form: { dist = "normal", mean = 1000, std = 100 } and so on.
+Distribution read_distribution_table(TomlReader& d) {
+  Distribution dist;
+  const std::string kind = d.string("dist");
+  if (kind == "fixed") {
+    dist.value = d.number("value");
+    return dist;
+  }
+  if (kind == "uniform" || kind == "log_uniform") {
+    dist.kind = kind == "uniform" ? Distribution::Kind::uniform : Distribution::Kind::log_uniform;
+    dist.low = d.number("low");
+    dist.high = d.number("high");
+    return dist;
+  }
+  if (kind == "normal" || kind == "truncated_normal") {
+    dist.kind =
+        kind == "normal" ? Distribution::Kind::normal : Distribution::Kind::truncated_normal;
+    dist.mean = d.number("mean");
+    dist.std = d.number("std");
+    if (kind == "truncated_normal") {
+      dist.low = d.number("low");
+      dist.high = d.number("high");
+    }
+    return dist;
+  }
+  d.fail("dist",
+         "unknown distribution \"" + kind + "\" (allowed: " + joined(kDistributionNames) + ")");
+}
+
+// One quantity of [uncertainty]: a number (fixed), [low, high] (uniform) or a distribution
+// table, which may also say `shared` for quantities with a value per leg or axis.
+void read_quantity(TomlReader& u, Quantity q, double nominal, UncertainQuantity& out) {
+  const QuantityInfo& info = kQuantities[static_cast<int>(q)];
+  out.given = u.has(info.key);
+  out.shared = info.components == Components::legs;
+  if (!out.given && !info.always_recorded) return;
+  if (u.is_table(info.key)) {
+    TomlReader d = u.table(info.key);
+    out.distribution = read_distribution_table(d);
+    if (info.components != Components::one) out.shared = d.boolean_or("shared", out.shared);
+    d.reject_unknown_keys();
+  } else {
+    const auto v = u.numbers_or_scalar(info.key, 2, doubles({nominal, nominal}));
+    out.distribution = Distribution::uniform(v[0], v[1]);
+  }
+  try {
+    out.distribution.validate(out.distribution.text());
+  } catch (const InputError& err) {
+    u.fail(info.key, err.what());
+  }
+  if (info.non_negative && out.distribution.lower_bound() < 0.0) {
+    u.fail(info.key, "must not go below 0, got " + out.distribution.text() +
+                         " (a normal is unbounded: use truncated_normal with low >= 0, or "
+                         "log_uniform)");
+  }
+  if (q == Quantity::leg_mass_scale && !out.shared && out.distribution.varies() &&
+      !(out.distribution.lower_bound() > 0.0)) {
+    u.fail(info.key, "drawn per leg must stay above 0 (every leg massive, or all massless)");
+  }
+}
+
+void read_uncertainty(TomlReader u, StudySpec& spec) {
+  UncertaintySpec& uncertainty = spec.uncertainty;
+  const std::string sampling = u.string_or("sampling", "random");
+  bool known = false;
+  for (int k = 0; k < 3; ++k) {
+    if (sampling == kSamplingDesignNames[k]) {
+      uncertainty.sampling = static_cast<SamplingDesign>(k);
+      known = true;
+    }
+  }
+  if (!known) {
+    u.fail("sampling",
+           "must be \"random\", \"latin_hypercube\" or \"sobol\", got \"" + sampling + "\"");
+  }
+  const PlantConditions& c = spec.conditions;
+  // The nominal values of the four quantities every study records (the others, when not set,
+  // keep the plant's, sensor's and run's values and are not drawn).
+  const double nominal[] = {c.friction.coulomb[0], c.payload.mass, 1.0, c.leg_mass_scale[0]};
+  for (int q = 0; q < kQuantityCount; ++q) {
+    read_quantity(u, static_cast<Quantity>(q), q < 4 ? nominal[q] : 0.0, uncertainty.quantities[q]);
+  }
+  u.reject_unknown_keys();
 }
 
 std::shared_ptr<const Trajectory> read_trajectory(TomlReader t, const PlatformModel& model) {
@@ -152,7 +239,9 @@ void read_plant(TomlReader t, StudySpec& spec) {
   PlantConditions& c = spec.conditions;
   c.friction.coulomb.setConstant(t.non_negative_or("friction", 0.0));
   c.friction.smoothing_velocity = t.non_negative_or("friction_smoothing_velocity", 0.01);
-  c.leg_mass_scale = t.non_negative_or("leg_mass_scale", 1.0);
+  c.friction.viscous = vec6_or_scalar(t, "viscous_friction", Vec6::Zero());
+  if (!(c.friction.viscous.minCoeff() >= 0.0)) t.fail("viscous_friction", "must be >= 0");
+  c.leg_mass_scale.setConstant(t.non_negative_or("leg_mass_scale", 1.0));
   {
     TomlReader d = t.section("disturbance");
     c.disturbance.magnitude = vec6_or_scalar(d, "magnitude", Vec6::Zero());
@@ -295,22 +384,13 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
       if (!(spec.noise.power[i] >= 0.0)) s.fail("velocity_noise_power", "must be >= 0");
     }
     spec.noise.sample_time = s.positive_or("velocity_noise_sample_time", 1e-3);
+    spec.noise.rate_bias = vec6_or_scalar(s, "rate_bias", Vec6::Zero());
+    spec.noise.pose_noise_std = vec6_or_scalar(s, "pose_noise_std", Vec6::Zero());
+    if (!(spec.noise.pose_noise_std.minCoeff() >= 0.0)) s.fail("pose_noise_std", "must be >= 0");
     s.reject_unknown_keys();
   }
   spec.trajectory = read_trajectory(root.section("trajectory"), model);
-  {
-    TomlReader u = root.section("uncertainty");
-    const PlantConditions& c = spec.conditions;
-    spec.uncertainty.friction_coeff = read_range(u, "friction_coeff", c.friction.coulomb[0]);
-    spec.uncertainty.payload_mass = read_range(u, "payload_mass", c.payload.mass);
-    spec.uncertainty.noise_std_scale = read_range(u, "noise_std_scale", 1.0);
-    spec.uncertainty.leg_mass_scale = read_range(u, "leg_mass_scale", c.leg_mass_scale);
-    if (spec.uncertainty.friction_coeff.low < 0.0 || spec.uncertainty.payload_mass.low < 0.0 ||
-        spec.uncertainty.noise_std_scale.low < 0.0 || spec.uncertainty.leg_mass_scale.low < 0.0) {
-      throw InputError(path + ": [uncertainty]: ranges must not go below 0");
-    }
-    u.reject_unknown_keys();
-  }
+  read_uncertainty(root.section("uncertainty"), spec);
   {
     TomlReader controllers = root.table("controllers");
     // The file's tables come sorted by name; --controller gives its own order.

@@ -58,6 +58,11 @@ void TomlReader::fail(std::string_view key, const std::string& message) const {
 
 bool TomlReader::has(std::string_view key) const { return table_->contains(key); }
 
+bool TomlReader::is_table(std::string_view key) const {
+  const toml::node* node = table_->get(key);
+  return node && node->is_table();
+}
+
 const toml::node* TomlReader::find(std::string_view key) {
   const toml::node* node = table_->get(key);
   if (node && std::find(read_.begin(), read_.end(), key) == read_.end()) {
@@ -223,6 +228,18 @@ std::int64_t TomlReader::integer_or(std::string_view key, std::int64_t fallback)
     const toml::node& node = require(key);
     auto v = node.as_integer();
     if (!v) fail(key, std::string("must be an integer, got ") + type_name(node));
+    value = v->get();
+  }
+  record(key, value);
+  return value;
+}
+
+bool TomlReader::boolean_or(std::string_view key, bool fallback) {
+  bool value = fallback;
+  if (has(key)) {
+    const toml::node& node = require(key);
+    auto v = node.as_boolean();
+    if (!v) fail(key, std::string("must be true or false, got ") + type_name(node));
     value = v->get();
   }
   record(key, value);

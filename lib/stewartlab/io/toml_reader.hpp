@@ -21,6 +21,8 @@ class TomlReader {
              toml::table* resolved = nullptr);
 
   bool has(std::string_view key) const;
+  // Whether the key holds a table (e.g. an inline table { dist = "normal", ... }).
+  bool is_table(std::string_view key) const;
 
   // A number (TOML integer or float), required.
   double number(std::string_view key);
@@ -41,6 +43,7 @@ class TomlReader {
   std::string string(std::string_view key);
   std::string string_or(std::string_view key, std::string fallback);
   std::int64_t integer_or(std::string_view key, std::int64_t fallback);
+  bool boolean_or(std::string_view key, bool fallback);
   // A sub-table (required), or `section`: the sub-table if present, else an empty one, so that
   // every key of an optional section falls back to its default (and is recorded as such).
   TomlReader table(std::string_view key);

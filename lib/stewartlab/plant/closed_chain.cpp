@@ -133,10 +133,14 @@ class LegForceElement final : public SimTK::Force::Custom::Implementation {
 
 ClosedChain::ClosedChain(const PlatformModel& model, const PlantConditions& conditions)
     : model_(model), conditions_(conditions), matter_(system_), forces_(system_) {
-  const double scale = conditions.leg_mass_scale;
-  if (!(scale >= 0.0)) throw InputError("leg_mass_scale must be >= 0");
-  const bool lower_massive = scale * model.lower_leg.mass > 0.0;
-  const bool upper_massive = scale * model.upper_leg.mass > 0.0;
+  const Vec6& scale = conditions.leg_mass_scale;
+  if (!(scale.minCoeff() >= 0.0)) throw InputError("leg_mass_scale must be >= 0");
+  // Every leg alike: all with massive parts, or all massless (scale 0 on every leg).
+  const bool lower_massive = scale.minCoeff() * model.lower_leg.mass > 0.0;
+  const bool upper_massive = scale.minCoeff() * model.upper_leg.mass > 0.0;
+  if (scale.maxCoeff() > 0.0 && !(scale.minCoeff() > 0.0)) {
+    throw InputError("leg_mass_scale must be 0 on every leg or on none");
+  }
   if (lower_massive != upper_massive) {
     throw InputError(model.source +
                      ": the Simbody plant needs both leg parts with mass, or "
@@ -159,9 +163,9 @@ ClosedChain::ClosedChain(const PlatformModel& model, const PlantConditions& cond
       const double L = home.length[i];
       universal_frame_[i] = universal_frame(home.axis[i]);
       const SimTK::Body::Rigid lower(
-          leg_part_mass(model.lower_leg, scale, model.lower_leg.com_from_joint));
+          leg_part_mass(model.lower_leg, scale[i], model.lower_leg.com_from_joint));
       const SimTK::Body::Rigid upper(
-          leg_part_mass(model.upper_leg, scale, L - model.upper_leg.com_from_joint));
+          leg_part_mass(model.upper_leg, scale[i], L - model.upper_leg.com_from_joint));
       lower_[i] = SimTK::MobilizedBody::Universal(
           matter_.Ground(), SimTK::Transform(universal_frame_[i], to_simtk(model.base_points[i])),
           lower, SimTK::Transform());

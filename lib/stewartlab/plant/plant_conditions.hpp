@@ -7,11 +7,13 @@
 
 namespace stewartlab {
 
-// Coulomb friction at each prismatic joint, f_f,i = a_f,i sign(l_dot_i), opposing the motion.
-// With smoothing_velocity v_s > 0, sign(v) is replaced by tanh(v / v_s), which keeps the
-// plant's right-hand side smooth for the integrator; v_s = 0 is the paper's literal sign().
+// Friction at each prismatic joint, opposing the motion: Coulomb's f_f,i = a_f,i sign(l_dot_i)
+// (the paper's) plus a viscous b_i l_dot_i. With smoothing_velocity v_s > 0, sign(v) is
+// replaced by tanh(v / v_s), which keeps the plant's right-hand side smooth for the
+// integrator; v_s = 0 is the paper's literal sign().
 struct ActuatorFriction {
   Vec6 coulomb = Vec6::Zero();      // N, a_f,i per leg
+  Vec6 viscous = Vec6::Zero();      // N s/m, b_i per leg
   double smoothing_velocity = 0.0;  // m/s
 
   // The friction force on each leg (positive extends) at leg rates `leg_rate`: -f_f,i.
@@ -21,7 +23,7 @@ struct ActuatorFriction {
       const double v = leg_rate[i];
       const double direction = smoothing_velocity > 0.0 ? std::tanh(v / smoothing_velocity)
                                                         : static_cast<double>((v > 0) - (v < 0));
-      f[i] = -coulomb[i] * direction;
+      f[i] = -coulomb[i] * direction - viscous[i] * v;
     }
     return f;
   }
@@ -48,7 +50,7 @@ struct PlantConditions {
   ActuatorFriction friction;
   ForcePulse disturbance;
   Payload payload;
-  double leg_mass_scale = 1.0;  // multiplies every leg part's mass and inertia
+  Vec6 leg_mass_scale = Vec6::Ones();  // per leg: multiplies its parts' mass and inertia
 };
 
 }  // namespace stewartlab

@@ -34,7 +34,7 @@ TrialOutcome prepare_trial(const StudySpec& spec, std::int64_t id) {
   TrialOutcome out;
   out.id = id;
   out.seed = trial_seed(spec.seed, id);
-  out.params = sample_trial(spec.uncertainty, out.seed);
+  out.params = sample_trial(spec.uncertainty, spec.seed, id, spec.trials);
   out.keep_timeseries = spec.timeseries < 0 || id < spec.timeseries;
   out.runs.resize(spec.controllers.size());
   out.bounds.resize(spec.controllers.size());
@@ -48,6 +48,7 @@ std::pair<TrialResult, TheoryBounds> run_controller(const LoadedStudy& study,
   const PlantConditions conditions = trial_conditions(spec, trial.params);
   TrialSpec run = spec.trial;
   run.log_every = trial.keep_timeseries ? spec.trial.log_every : 0;
+  run.start_pose = trial_start_pose(spec, trial.params);
   const ForcePulse& pulse = conditions.disturbance;
   if (pulse.magnitude.any() && pulse.end > pulse.start) run.metrics.disturbance_start = pulse.start;
   auto plant = make_plant(study.model, spec, conditions);
@@ -76,6 +77,7 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
   header.seed = spec.seed;
   header.trials = spec.trials;
   for (const auto& c : spec.controllers) header.controllers.push_back(c.name);
+  header.params = recorded_parameters(spec.uncertainty);
   ResultsFile file = options.resume ? ResultsFile::resume(options.out, header)
                                     : ResultsFile::create(options.out, header, options.overwrite);
 

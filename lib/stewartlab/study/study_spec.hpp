@@ -19,6 +19,7 @@
 #include "stewartlab/plant/simbody_plant.hpp"
 #include "stewartlab/sim/trajectory.hpp"
 #include "stewartlab/sim/trial.hpp"
+#include "stewartlab/study/uncertainty_spec.hpp"
 
 namespace stewartlab {
 
@@ -40,29 +41,6 @@ std::unique_ptr<Controller> make_controller(const PlatformModel& model, const Co
 
 enum class PlantKind { simbody, plate };
 
-// A uniform range [low, high] to sample a parameter from; low == high fixes it.
-struct Range {
-  double low = 0.0;
-  double high = 0.0;
-};
-
-// What varies between trials. Every trial draws each range once (same values for all
-// controllers); a trial's draws depend on the study seed and the trial id alone.
-struct UncertaintySpec {
-  Range friction_coeff;   // N, a_f of every leg
-  Range payload_mass;     // kg, on the plate at payload.com_offset (inertia scaled with mass)
-  Range noise_std_scale;  // multiplies the velocity noise's standard deviation
-  Range leg_mass_scale;   // multiplies leg masses and inertias
-};
-
-// The parameter values of one trial, by the names used in results files (/trials/params).
-struct TrialParams {
-  double friction_coeff = 0.0;   // N
-  double payload_mass = 0.0;     // kg
-  double noise_std_scale = 1.0;  // 1
-  double leg_mass_scale = 1.0;   // 1
-};
-
 struct StudySpec {
   std::string name;
   std::string description;
@@ -74,7 +52,7 @@ struct StudySpec {
 
   PlantKind plant = PlantKind::simbody;
   IntegratorSpec integrator;
-  PlantConditions conditions;  // nominal values; uncertainty ranges below override per trial
+  PlantConditions conditions;  // nominal values; the uncertainty below overrides them per trial
   VelocityNoiseSpec noise;
   UncertaintySpec uncertainty;
 

@@ -1,0 +1,154 @@
+// The [uncertainty] section of study files: every distribution form loads, and each bad value
+// gives an error naming the key and what is allowed.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "stewartlab/error.hpp"
+#include "stewartlab/io/study_file.hpp"
+#include "stewartlab/study/uncertainty_spec.hpp"
+
+namespace stewartlab {
+namespace {
+
+// Loads the paper study with `text` appended through a study file extending it (written beside
+// it, so that the relative paths resolve); returns the error message, empty if it loaded.
+std::string load_extended(const std::string& text, LoadedStudy* out = nullptr) {
+  const std::string path =
+      STEWARTLAB_SOURCE_DIR "/studies/.test-uncertainty-" + std::to_string(getpid()) + ".toml";
+  std::ofstream(path) << "extends = \"paper.toml\"\n" << text;
+  std::string message;
+  try {
+    LoadedStudy s = load_study(path);
+    if (out) *out = std::move(s);
+  } catch (const InputError& err) {
+    message = err.what();
+  }
+  std::filesystem::remove(path);
+  return message;
+}
+
+TEST(UncertaintyFile, EveryFormLoads) {
+  LoadedStudy s;
+  ASSERT_EQ(load_extended(R"([uncertainty]
+sampling = "sobol"
+friction_coeff = { dist = "truncated_normal", mean = 1000, std = 100, low = 0, high = 2000, shared = false }
+payload_mass = 50
+noise_std_scale = [0.5, 2.0]
+leg_mass_scale = { dist = "log_uniform", low = 0.8, high = 1.25 }
+pulse_start = { dist = "uniform", low = 1.0, high = 3.0 }
+start_position_error = { dist = "normal", mean = 0.0, std = 0.01 }
+[sensor]
+rate_bias = [0.001, 0, 0, 0, 0, 0]
+pose_noise_std = 1e-4
+[plant]
+viscous_friction = 20.0
+)",
+                          &s),
+            "");
+  const UncertaintySpec& u = s.spec.uncertainty;
+  EXPECT_EQ(u.sampling, SamplingDesign::sobol);
+  EXPECT_EQ(u[Quantity::friction_coeff].distribution.kind, Distribution::Kind::truncated_normal);
+  EXPECT_FALSE(u[Quantity::friction_coeff].shared);
+  EXPECT_EQ(u[Quantity::payload_mass].distribution.quantile(0.3), 50.0);
+  EXPECT_EQ(u[Quantity::noise_std_scale].distribution.high, 2.0);
+  EXPECT_TRUE(u[Quantity::leg_mass_scale].shared);  // legs: shared unless told
+  EXPECT_TRUE(u[Quantity::pulse_start].given);
+  EXPECT_FALSE(u[Quantity::pulse_duration].given);
+  EXPECT_FALSE(u[Quantity::start_position_error].shared);  // axes: one draw each
+  EXPECT_EQ(s.spec.noise.rate_bias[0], 0.001);
+  EXPECT_EQ(s.spec.noise.pose_noise_std, Vec6::Constant(1e-4));
+  EXPECT_EQ(s.spec.conditions.friction.viscous, Vec6::Constant(20.0));
+}
+
+TEST(UncertaintyFile, ExtendedRobustnessStudyDrawsPerLegAndPerAxis) {
+  const LoadedStudy s = load_study(STEWARTLAB_SOURCE_DIR "/studies/robustness-extended.toml");
+  const UncertaintySpec& u = s.spec.uncertainty;
+  EXPECT_EQ(u.sampling, SamplingDesign::latin_hypercube);
+  EXPECT_FALSE(u[Quantity::friction_coeff].shared);
+  EXPECT_TRUE(u[Quantity::pulse_magnitude].shared);
+  EXPECT_EQ(u[Quantity::noise_std_scale].distribution.high, 3.0);  // from robustness.toml
+  const auto columns = recorded_parameters(u);
+  // 6 + 1 + 1 + 6 (the four always stored), 6 viscous, pulse 1 + 1 + 1, errors 3 + 3, bias 3.
+  EXPECT_EQ(columns.size(), 32u);
+}
+
+struct BadUncertainty {
+  const char* name;
+  const char* text;
+  const char* message;
+};
+
+void PrintTo(const BadUncertainty& c, std::ostream* os) { *os << c.name; }
+
+class BadUncertaintyFile : public ::testing::TestWithParam<BadUncertainty> {};
+
+TEST_P(BadUncertaintyFile, ErrorNamesTheKey) {
+  const std::string message = load_extended(GetParam().text);
+  ASSERT_FALSE(message.empty()) << "loaded without error";
+  EXPECT_NE(message.find(GetParam().message), std::string::npos) << message;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    UncertaintyFile, BadUncertaintyFile,
+    ::testing::Values(
+        BadUncertainty{"Sampling", "[uncertainty]\nsampling = \"grid\"\n",
+                       "'uncertainty.sampling': must be \"random\", \"latin_hypercube\" or "
+                       "\"sobol\", got \"grid\""},
+        BadUncertainty{"UnknownDistribution",
+                       "[uncertainty]\npulse_start = { dist = \"cauchy\", low = 1, high = 2 }\n",
+                       "'uncertainty.pulse_start.dist': unknown distribution \"cauchy\" "
+                       "(allowed: fixed, uniform, normal, truncated_normal, log_uniform)"},
+        BadUncertainty{"MissingParameter",
+                       "[uncertainty]\nstart_angle_error = { dist = \"normal\", mean = 0 }\n",
+                       "missing key 'uncertainty.start_angle_error.std'"},
+        BadUncertainty{"UnknownParameter",
+                       "[uncertainty]\npulse_duration = { dist = \"fixed\", value = 1, std = 2 }\n",
+                       "unknown key 'uncertainty.pulse_duration.std'"},
+        BadUncertainty{
+            "SharedOnAScalar",
+            "[uncertainty]\npayload_mass = { dist = \"fixed\", value = 1, shared = true }\n",
+            "unknown key 'uncertainty.payload_mass.shared'"},
+        BadUncertainty{
+            "SharedNotBoolean",
+            "[uncertainty]\nfriction_coeff = { dist = \"fixed\", value = 1, shared = 1 }\n",
+            "'uncertainty.friction_coeff.shared': must be true or false"},
+        BadUncertainty{
+            "NormalBelowZero",
+            "[uncertainty]\nfriction_coeff = { dist = \"normal\", mean = 1000, std = 100 }\n",
+            "'uncertainty.friction_coeff': must not go below 0"},
+        BadUncertainty{"TruncatedBelowZero",
+                       "[uncertainty]\nviscous_friction = { dist = \"truncated_normal\", mean = 1, "
+                       "std = 1, low = -1, high = 2 }\n",
+                       "'uncertainty.viscous_friction': must not go below 0"},
+        BadUncertainty{
+            "NormalZeroStd",
+            "[uncertainty]\nrate_bias_linear = { dist = \"normal\", mean = 0, std = 0 }\n",
+            "'uncertainty.rate_bias_linear': normal(mean=0, std=0): normal needs std > 0"},
+        BadUncertainty{"TruncatedEmpty",
+                       "[uncertainty]\npulse_magnitude = { dist = \"truncated_normal\", mean = 1, "
+                       "std = 1, low = 2, high = 2 }\n",
+                       "truncated_normal needs low < high"},
+        BadUncertainty{"LogUniformFromZero",
+                       "[uncertainty]\npayload_inertia_scale = { dist = \"log_uniform\", low = 0, "
+                       "high = 2 }\n",
+                       "log_uniform needs 0 < low <= high"},
+        BadUncertainty{"InvertedRange", "[uncertainty]\npayload_com_offset = [0.1, -0.1]\n",
+                       "'uncertainty.payload_com_offset': uniform(low=0.1, high=-0.1): uniform "
+                       "needs low <= high"},
+        BadUncertainty{"PerLegMassToZero",
+                       "[uncertainty]\nleg_mass_scale = { dist = \"uniform\", low = 0, high = 1, "
+                       "shared = false }\n",
+                       "'uncertainty.leg_mass_scale': drawn per leg must stay above 0"},
+        BadUncertainty{"UnknownQuantity", "[uncertainty]\ndisturbance_magnitude = [0, 1]\n",
+                       "unknown key 'uncertainty.disturbance_magnitude'"},
+        BadUncertainty{"PoseNoise", "[sensor]\npose_noise_std = -1.0\n",
+                       "'sensor.pose_noise_std': must be >= 0"},
+        BadUncertainty{"ViscousFriction", "[plant]\nviscous_friction = -1.0\n",
+                       "'plant.viscous_friction': must be >= 0"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace stewartlab
