@@ -30,6 +30,7 @@ stewartlab_test(control_test
   control/convergence_test.cpp)
 stewartlab_test(plant_test
   plant/sensor_test.cpp
+  plant/actuator_friction_test.cpp
   plant/closed_chain_test.cpp
   plant/simbody_plant_test.cpp)
 stewartlab_test(sim_test
