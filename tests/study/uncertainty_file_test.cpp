@@ -52,6 +52,7 @@ viscous_friction = 20.0
   EXPECT_EQ(u.sampling, SamplingDesign::sobol);
   EXPECT_EQ(u[Quantity::friction_coeff].distribution.kind, Distribution::Kind::truncated_normal);
   EXPECT_FALSE(u[Quantity::friction_coeff].shared);
+  EXPECT_EQ(u[Quantity::payload_mass].distribution.kind, Distribution::Kind::fixed);
   EXPECT_EQ(u[Quantity::payload_mass].distribution.quantile(0.3), 50.0);
   EXPECT_EQ(u[Quantity::noise_std_scale].distribution.high, 2.0);
   EXPECT_TRUE(u[Quantity::leg_mass_scale].shared);  // legs: shared unless told

@@ -146,8 +146,10 @@ void read_quantity(TomlReader& u, Quantity q, double nominal, UncertainQuantity&
     if (info.components != Components::one) out.shared = d.boolean_or("shared", out.shared);
     d.reject_unknown_keys();
   } else {
+    // A number or [x, x] is fixed (recorded as such); [low, high] is uniform.
     const auto v = u.numbers_or_scalar(info.key, 2, doubles({nominal, nominal}));
-    out.distribution = Distribution::uniform(v[0], v[1]);
+    out.distribution =
+        v[0] == v[1] ? Distribution::fixed_at(v[0]) : Distribution::uniform(v[0], v[1]);
   }
   try {
     out.distribution.validate(out.distribution.text());
