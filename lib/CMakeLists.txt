@@ -37,6 +37,9 @@ add_library(stewartlab
   stewartlab/sim/trial.cpp
   stewartlab/study/study_runner.cpp
   stewartlab/study/trial_sampler.cpp
+  stewartlab/study/distribution.cpp
+  stewartlab/study/sampling_design.cpp
+  stewartlab/study/uncertainty_spec.cpp
   stewartlab/study/visited_inertia.cpp
 )
 add_library(stewartlab::stewartlab ALIAS stewartlab)
@@ -54,6 +57,8 @@ target_link_libraries(stewartlab
   # Installed, HDF5 is named by its library files, so that a project using the package need not
   # run FindHDF5 (which wants the C language enabled).
   PRIVATE $<BUILD_INTERFACE:hdf5::hdf5> "$<INSTALL_INTERFACE:${HDF5_C_LIBRARIES}>"
+  # Boost.Random and Boost.Math are header-only and used inside the library alone.
+  PRIVATE $<BUILD_INTERFACE:Boost::headers>
 )
 # Recorded in results files (git_revision): the revision at configure time.
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

@@ -30,6 +30,7 @@ stewartlab_test(control_test
   control/convergence_test.cpp)
 stewartlab_test(plant_test
   plant/sensor_test.cpp
+  plant/actuator_friction_test.cpp
   plant/closed_chain_test.cpp
   plant/simbody_plant_test.cpp
   plant/task_space_terms_test.cpp
@@ -45,6 +46,8 @@ stewartlab_test(laws_test
 stewartlab_test(study_test
   study/study_file_test.cpp
   study/trial_sampler_test.cpp
+  study/distribution_test.cpp
+  study/uncertainty_file_test.cpp
   study/paper_study_test.cpp
   study/visited_inertia_test.cpp
   study/control_rate_test.cpp
@@ -63,7 +66,7 @@ if(NOT STEWARTLAB_PYTHON)
     endif()
   endforeach()
 endif()
-foreach(module IN ITEMS results_file report stats)
+foreach(module IN ITEMS results_file report stats uncertainty_designs)
   if(STEWARTLAB_PYTHON)
     add_test(NAME python.${module}
       COMMAND ${STEWARTLAB_PYTHON} -m unittest -v test_${module}

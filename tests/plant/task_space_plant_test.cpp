@@ -77,7 +77,7 @@ Deviation compare(const PlantConditions& c, const Vec6& q0, const Vec6& q_dot0, 
 
 PlantConditions with_payload(double leg_mass_scale) {
   PlantConditions c;
-  c.leg_mass_scale = leg_mass_scale;
+  c.leg_mass_scale.setConstant(leg_mass_scale);
   c.payload.mass = 300.0;
   c.payload.com_offset = Vec3(0.2, -0.1, 0.15);
   c.payload.inertia = Vec3(20.0, 30.0, 40.0).asDiagonal();
@@ -132,7 +132,7 @@ Deviation paper_run(const std::string& controller_name, double leg_mass_scale, d
   o.controllers = {controller_name};
   const LoadedStudy study = load_study(STEWARTLAB_SOURCE_DIR "/studies/paper.toml", o);
   PlantConditions c = study.spec.conditions;
-  c.leg_mass_scale = leg_mass_scale;
+  c.leg_mass_scale.setConstant(leg_mass_scale);
   c.payload = with_payload(leg_mass_scale).payload;
   TrialSpec run = study.spec.trial;
   run.duration = run.metrics.duration = duration;

@@ -19,7 +19,7 @@ using testing::default_model;
 
 PlantConditions with_payload(double leg_mass_scale) {
   PlantConditions c;
-  c.leg_mass_scale = leg_mass_scale;
+  c.leg_mass_scale.setConstant(leg_mass_scale);
   c.payload.mass = 300.0;
   c.payload.com_offset = Vec3(0.2, -0.1, 0.15);
   c.payload.inertia = Vec3(20.0, 30.0, 40.0).asDiagonal();
@@ -27,9 +27,12 @@ PlantConditions with_payload(double leg_mass_scale) {
   return c;
 }
 
-// The conditions every test runs on: the model's legs, scaled legs, and a payload.
+// The conditions every test runs on: the model's legs, scaled legs (alike, and each leg its own
+// scale, as a study's per-leg draws give), and a payload.
 std::vector<PlantConditions> cases() {
-  return {PlantConditions{}, with_payload(0.7), with_payload(1.3)};
+  PlantConditions per_leg = with_payload(1.0);
+  per_leg.leg_mass_scale << 0.6, 1.4, 0.9, 1.2, 0.75, 1.05;
+  return {PlantConditions{}, with_payload(0.7), with_payload(1.3), per_leg};
 }
 
 FullTerms terms_at(const PlantConditions& c, const Vec6& q, const Vec6& q_dot) {
@@ -52,7 +55,7 @@ TEST(FullTerms, InertiaEqualsTheSimbodyClosedChain) {
       const Mat6 reference = simbody.task_inertia(q);
       const Mat6 M = terms_at(c, q, Vec6::Zero()).M;
       EXPECT_LT((M - reference).norm(), 1e-9 * reference.norm())
-          << "pose " << q.transpose() << " scale " << c.leg_mass_scale << "\n"
+          << "pose " << q.transpose() << " scale " << c.leg_mass_scale.transpose() << "\n"
           << M - reference;
     }
   }
@@ -76,7 +79,7 @@ TEST(FullTerms, StaticForcesEqualTheSimbodyClosedChain) {
 
 TEST(FullTerms, MasslessLegsWithoutPayloadAreThePlateAlone) {
   PlantConditions c;
-  c.leg_mass_scale = 0.0;
+  c.leg_mass_scale.setZero();
   std::mt19937_64 rng(83);
   for (int n = 0; n < 20; ++n) {
     const Vec6 q = testing::random_pose(rng, 0.4, 0.25);

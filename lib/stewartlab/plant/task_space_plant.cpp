@@ -20,7 +20,7 @@ TaskSpacePlant::TaskSpacePlant(const PlatformModel& model, const PlantConditions
       conditions_(conditions),
       options_(options),
       universal_axes_(universal_first_axes(model)) {
-  if (!(conditions.leg_mass_scale >= 0.0)) throw InputError("leg_mass_scale must be >= 0");
+  if (!(conditions.leg_mass_scale.minCoeff() >= 0.0)) throw InputError("leg_mass_scale must be >= 0");
 }
 
 const TaskSpacePlant::Evaluation& TaskSpacePlant::evaluation_at(const OdeState& x) {

@@ -104,16 +104,16 @@ void evaluate(const PlatformModel& model, const PlantConditions& conditions, con
     potential -= payload.mass * g.dot(q.head<3>() + r);
   }
 
-  const double scale = conditions.leg_mass_scale;
-  const double m_l = scale * model.lower_leg.mass;
-  const double m_u = scale * model.upper_leg.mass;
-  const double I_t =
-      scale * (model.lower_leg.inertia_transverse + model.upper_leg.inertia_transverse);
-  const double I_a = scale * (model.lower_leg.inertia_axial + model.upper_leg.inertia_axial);
   const double c_l = model.lower_leg.com_from_joint;
   const double c_u = model.upper_leg.com_from_joint;
   const Mat3 I3 = Mat3::Identity();
   for (int i = 0; i < kLegCount; ++i) {
+    const double scale = conditions.leg_mass_scale[i];
+    const double m_l = scale * model.lower_leg.mass;
+    const double m_u = scale * model.upper_leg.mass;
+    const double I_t =
+        scale * (model.lower_leg.inertia_transverse + model.upper_leg.inertia_transverse);
+    const double I_a = scale * (model.lower_leg.inertia_axial + model.upper_leg.inertia_axial);
     const Vec3& n = kin.axis[i];
     const Vec3& r = kin.top_world[i];
     const double l = kin.length[i];
