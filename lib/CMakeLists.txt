@@ -10,10 +10,14 @@ add_library(stewartlab
   stewartlab/geometry/forward_kinematics.cpp
   stewartlab/geometry/leg_kinematics.cpp
   stewartlab/geometry/workspace.cpp
+  stewartlab/io/hdf5_support.cpp
   stewartlab/io/model_file.cpp
+  stewartlab/io/output_path.cpp
   stewartlab/io/results_file.cpp
+  stewartlab/io/results_reader.cpp
   stewartlab/io/study_file.cpp
   stewartlab/io/toml_reader.cpp
+  stewartlab/io/writer_lock.cpp
   stewartlab/nominal/inertia_bounds.cpp
   stewartlab/nominal/nominal_terms.cpp
   stewartlab/plant/closed_chain.cpp

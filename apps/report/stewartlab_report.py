@@ -9,10 +9,13 @@ Writes DIR/index.html with PNG figures beside it:
   itse.png        ITSE per axis and controller (with the paper's Table 1 for the paper study);
   robustness.png  with several trials: ITSE spread per controller and against each sampled
                   parameter.
-Exit codes: 0 written, 2 invalid input (not a stewartlab results file, unknown trial).
+Exit codes: 0 written; 2 invalid input (not a stewartlab results file of format version 2, a
+damaged or cut file, an unknown trial, an --out that cannot be a folder); 1 a failure while
+reading or writing (a checksum failure, a folder that turned unwritable).
 """
 import argparse
 import csv
+import ctypes
 import html
 import os
 import sys
@@ -37,17 +40,60 @@ class InputError(Exception):
     pass
 
 
+FORMAT_VERSION = 2
+
+
+class DamagedError(Exception):
+    pass
+
+
+def hdf5_library():
+    """The HDF5 C library h5py uses (already loaded in this process)."""
+    with open("/proc/self/maps") as maps:
+        for line in maps:
+            path = line.split()[-1]
+            name = os.path.basename(path)
+            if name.startswith("libhdf5") and "_hl" not in name and ".so" in name:
+                return ctypes.CDLL(path)
+    return None
+
+
+def open_swmr(path):
+    """Opens as a single-writer/multiple-reader reader, with few metadata read attempts: HDF5's
+    default (100, each waiting twice as long) never ends on a damaged file."""
+    fapl = h5py.h5p.create(h5py.h5p.FILE_ACCESS)
+    library = hdf5_library()
+    if library is not None:
+        library.H5Pset_metadata_read_attempts(ctypes.c_int64(fapl.id), ctypes.c_uint(24))
+    fid = h5py.h5f.open(os.fsencode(path), h5py.h5f.ACC_RDONLY | h5py.h5f.ACC_SWMR_READ, fapl)
+    return h5py.File(fid)
+
+
 def open_results(path):
+    """Opens a results file as a single-writer/multiple-reader reader (a running study's file,
+    or one left by a killed study, opens too)."""
     if not os.path.exists(path):
         raise InputError(f"{path}: no such file")
+    if os.path.isdir(path):
+        raise InputError(f"{path}: is a directory, not a results file")
     try:
         f = h5py.File(path, "r")
     except OSError as err:
-        raise InputError(f"{path}: not a readable HDF5 file ({err})") from err
-    if f.attrs.get("format") != "stewartlab-results":
+        try:  # a running study's file, or one whose writer was killed
+            f = open_swmr(path)
+        except OSError:
+            raise InputError(f"{path}: not a readable HDF5 file ({err})") from err
+    try:
+        if f.attrs.get("format") != "stewartlab-results":
+            raise InputError(f"{path}: not a stewartlab results file (no format attribute "
+                             "'stewartlab-results')")
+        version = int(f.attrs.get("format_version", 0))
+        if version != FORMAT_VERSION:
+            raise InputError(f"{path}: results format version {version}; this report reads "
+                             f"version {FORMAT_VERSION} (run the study again to write one)")
+    except BaseException:
         f.close()
-        raise InputError(f"{path}: not a stewartlab results file (no format attribute "
-                         "'stewartlab-results')")
+        raise
     return f
 
 
@@ -62,39 +108,28 @@ def read_paper_table(path):
     return table
 
 
-def disturbance_window(f):
-    """(start, end) of the force pulse from the resolved config, or None."""
-    config = f.attrs.get("config", "")
-    section, values = None, {}
-    for line in config.splitlines():
-        line = line.strip()
-        if line.startswith("["):
-            section = line.strip("[]").strip()
-        elif section == "study.plant.disturbance" and "=" in line:
-            key, value = (part.strip() for part in line.split("=", 1))
-            values[key] = value
-    try:
-        start, end = float(values["start"]), float(values["end"])
-        magnitude = values.get("magnitude", "0").strip("[] ")
-        if end > start and any(float(v) != 0 for v in magnitude.split(",") if v.strip()):
-            return start, end
-    except (KeyError, ValueError):
-        pass
-    return None
+def disturbance_window(f, row):
+    """(start, end) of the force pulse of a kept trial, from its stored signal, or None."""
+    t = f["timeseries/t"][row]
+    active = np.any(f["timeseries/disturbance"][row] != 0, axis=1)
+    if not active.any():
+        return None
+    return float(t[active][0]), float(t[active][-1])
 
 
 def label(controller):
     return PAPER_LAWS.get(controller, controller)
 
 
-def plot_signals(f, trial, signal, title, panel_names, ylabel_units, out_path, window):
-    group = f["timeseries"][f"trial_{trial}"]
+def plot_signals(f, row, trial, signal, title, panel_names, ylabel_units, out_path, window):
     fig, axes = plt.subplots(3, 2, figsize=(11, 8.5), sharex=True)
-    for controller in group:
-        g = group[controller]
-        t, values = g["t"][:], g[signal][:]
+    t = f["timeseries/t"][row]
+    for controller in controllers_of(f):
+        g = f["timeseries"][controller]
+        n = int(g["samples"][row])
+        values = g[signal][row]
         for k, ax in enumerate(axes.T.flat):
-            ax.plot(t, values[:, k], label=label(controller), linewidth=1.0)
+            ax.plot(t[:n], values[:n, k], label=label(controller), linewidth=1.0)
     for k, ax in enumerate(axes.T.flat):
         ax.set_title(panel_names[k])
         ax.set_ylabel(ylabel_units[k])
@@ -111,11 +146,25 @@ def plot_signals(f, trial, signal, title, panel_names, ylabel_units, out_path, w
     plt.close(fig)
 
 
+def controllers_of(f):
+    """The controllers in the study file's order."""
+    return [str(c) for c in f.attrs["controllers"]]
+
+
+def trial_count(f):
+    """Whole trials: a running or killed study's file may hold a part of the next one."""
+    return f["trials/id"].shape[0]
+
+
 def run_table(f):
-    """controller -> dict of arrays over trials."""
+    """controller -> dict of arrays over the whole trials."""
+    n = trial_count(f)
     runs = {}
-    for controller, g in f["runs"].items():
-        runs[controller] = {name: g[name][:] for name in g}
+    for controller in controllers_of(f):
+        g = f["runs"][controller]
+        runs[controller] = {name: g[name][:n] for name in g}
+        if runs[controller]["itse"].shape[0] != n:
+            raise DamagedError(f"/runs/{controller} holds fewer rows than /trials/id")
     return runs
 
 
@@ -149,7 +198,8 @@ def plot_itse(runs, paper, out_path):
 
 
 def plot_robustness(f, runs, out_path):
-    params = {name: f["trials/params"][name][:] for name in f["trials/params"]}
+    n = trial_count(f)
+    params = {name: f["trials/params"][name][:n] for name in f["trials/params"]}
     varying = {n: v for n, v in params.items() if np.ptp(v) > 0}
     units = {n: f["trials/params"][n].attrs.get("units", "") for n in params}
     columns = 1 + len(varying)
@@ -212,17 +262,32 @@ def html_table(header, rows):
     return f"<table><tr>{head}</tr>{body}</table>"
 
 
+def prepare_out_dir(out_dir):
+    """The report folder, created if missing; bad paths are input errors with the reason."""
+    if os.path.exists(out_dir) and not os.path.isdir(out_dir):
+        raise InputError(f"--out {out_dir}: is a file, not a folder")
+    try:
+        os.makedirs(out_dir, exist_ok=True)
+    except OSError as err:
+        raise InputError(f"--out {out_dir}: cannot create the folder: {err.strerror}") from err
+    if not os.access(out_dir, os.W_OK | os.X_OK):
+        raise InputError(f"--out {out_dir}: cannot write in the folder (read-only)")
+
+
 def write_report(path, out_dir, trial, paper_table_path):
     with open_results(path) as f:
-        os.makedirs(out_dir, exist_ok=True)
-        ids = list(f["trials/id"][:])
+        prepare_out_dir(out_dir)
+        ids = [int(i) for i in f["trials/id"][:]]
         if not ids:
             raise InputError(f"{path}: holds no finished trial yet")
+        kept = min(len(ids), f["timeseries/trial_id"].shape[0])
+        kept_ids = [int(i) for i in f["timeseries/trial_id"][:kept]]
         if trial is None:
-            trial = next((i for i in ids if f"trial_{i}" in f["timeseries"]), None)
-        elif trial not in ids or f"trial_{trial}" not in f["timeseries"]:
+            trial = kept_ids[0] if kept_ids else None
+        elif trial not in kept_ids:
             raise InputError(f"{path}: no signals of trial {trial} (trials with signals: "
-                             f"{sorted(int(k.split('_')[1]) for k in f['timeseries'])})")
+                             f"{kept_ids})")
+        row = kept_ids.index(trial) if trial is not None else None
         runs = run_table(f)
         study = f.attrs.get("study", "")
         # Beside the paper's Table 1 like the paper: one simulation with its three laws.
@@ -230,12 +295,12 @@ def write_report(path, out_dir, trial, paper_table_path):
         paper = read_paper_table(paper_table_path) if (
             has_laws and len(ids) == 1 and paper_table_path
             and os.path.exists(paper_table_path)) else None
-        window = disturbance_window(f)
+        window = disturbance_window(f, row) if row is not None else None
         figures = []
         if trial is not None:
-            plot_signals(f, trial, "e", "Tracking errors e = q - q_d", AXES, AXIS_UNITS,
+            plot_signals(f, row, trial, "e", "Tracking errors e = q - q_d", AXES, AXIS_UNITS,
                          os.path.join(out_dir, "errors.png"), window)
-            plot_signals(f, trial, "force", "Actuator forces",
+            plot_signals(f, row, trial, "force", "Actuator forces",
                          [f"leg {i}" for i in range(1, 7)], ["N"] * 6,
                          os.path.join(out_dir, "forces.png"), window)
             figures += [("errors.png", "Tracking errors per axis (the paper's Fig. 2)"),
@@ -246,12 +311,9 @@ def write_report(path, out_dir, trial, paper_table_path):
             plot_robustness(f, runs, os.path.join(out_dir, "robustness.png"))
             figures.append(("robustness.png", "Robustness over the trials"))
 
-        mapping = {}
-        first = next(iter(f["runs"].values()))
-        for item in first.attrs.get("status_mapping", "").split(","):
-            if "=" in item:
-                code, name = item.split("=")
-                mapping[int(code)] = name
+        first = controllers_of(f)[0]
+        mapping = {code: name for name, code in
+                   h5py.check_enum_dtype(f["runs"][first]["status"].dtype).items()}
         header = (["controller", "runs"] + [f"ITSE {a} ({u})" for a, u in zip(AXES, ITSE_UNITS)]
                   + ["final max |e| (m, rad)", "peak force (N)", "measured max ||s||, final",
                      "Δ (Thm. 1)", "t1 (s, Thm. 1)", "wall time (s)"])
@@ -272,8 +334,8 @@ def write_report(path, out_dir, trial, paper_table_path):
                          html_table(["axis"] + [f"{n} (here)" for n in PAPER_LAWS.values()]
                                     + [f"{n} (paper)" for n in PAPER_LAWS.values()]
                                     + ["RN/TSMC here (paper)"], rows)]
-        complete = int(f.attrs.get("complete", 0)) == 1
-        planned = int(f.attrs.get("trials_planned", len(ids)))
+        planned = int(f.attrs["trials_planned"])
+        complete = len(ids) == planned
         banner = "" if complete else (
             f"<p class='warn'>Incomplete: {len(ids)} of {planned} trials are in the file "
             "(the study was stopped or is still running).</p>")
@@ -313,6 +375,15 @@ def main(argv=None):
     except InputError as err:
         print(f"stewartlab-report: error: {err}", file=sys.stderr)
         return 2
+    except (DamagedError, KeyError, IndexError, ValueError, TypeError) as err:
+        print(f"stewartlab-report: error: {args.results}: damaged or incomplete results file "
+              f"({type(err).__name__}: {err})", file=sys.stderr)
+        return 2
+    except OSError as err:
+        # h5py reports damaged data (a failed checksum or inflate) as OSError; writing a figure
+        # into a folder that turned unwritable too.
+        print(f"stewartlab-report: error: {err}", file=sys.stderr)
+        return 1
     print(f"wrote {index}")
     return 0
 

@@ -34,7 +34,7 @@ int info_command(const std::vector<std::string>& args) {
               << "), created " << s.created_utc << ", seed " << s.seed << "\n";
     std::cout << "trials: " << s.trial_ids.size() << " of " << s.trials_planned
               << (s.complete ? " (complete)" : " (incomplete: stopped or still running)")
-              << "; signals kept for " << s.timeseries_trials.size() << " trial(s)\n\n";
+              << "; signals kept for " << s.timeseries_trials << " trial(s)\n\n";
     std::cout << "medians over ok runs; ITSE in m^2 s (X, Y, Z) and rad^2 s (alpha, beta, "
                  "gamma)\n";
     std::cout << std::left << std::setw(20) << "controller" << std::setw(28) << "runs";

@@ -50,11 +50,11 @@ class ReportTest(unittest.TestCase):
         with open(self.results, "rb") as src, open(partial, "wb") as dst:
             dst.write(src.read())
         with h5py.File(partial, "r+") as f:
-            f.attrs["complete"] = 0
+            f.attrs["trials_planned"] = 5
         out = os.path.join(self.tmp.name, "partial-report")
         self.assertEqual(self.report(partial, "--out", out).returncode, 0)
         with open(os.path.join(out, "index.html"), encoding="utf-8") as stream:
-            self.assertIn("Incomplete: 4 of 4", stream.read())
+            self.assertIn("Incomplete: 4 of 5", stream.read())
 
     def test_bad_input(self):
         missing = self.report(os.path.join(self.tmp.name, "none.h5"), "--out", self.tmp.name)

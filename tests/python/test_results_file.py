@@ -1,4 +1,4 @@
-"""The HDF5 results file, read with h5py as other tools will: the layout of DESIGN.md, the same
+"""The HDF5 results file, read with h5py as other tools will: the layout of docs/results-format.md, the same
 numbers whatever the thread count, a stopped study holding whole trials only and resuming to the
 same numbers as an uninterrupted one, and refusing to replace a file without --overwrite.
 
@@ -16,7 +16,7 @@ import numpy as np
 CLI = os.environ["STEWARTLAB_CLI"]
 SOURCE = os.environ["STEWARTLAB_SOURCE_DIR"]
 STUDY = os.path.join(SOURCE, "tests", "data", "short-study.toml")
-CONTROLLERS = ["computed_torque", "tsmc_prototype"]
+CONTROLLERS = ["tsmc_prototype", "computed_torque"]
 
 
 def run_study(out, *extra):
@@ -39,10 +39,12 @@ class ResultsFileTest(unittest.TestCase):
     def test_root_attributes(self):
         with h5py.File(self.two_threads, "r") as f:
             self.assertEqual(f.attrs["format"], "stewartlab-results")
-            self.assertEqual(int(f.attrs["format_version"]), 1)
+            self.assertEqual(int(f.attrs["format_version"]), 2)
             self.assertEqual(f.attrs["study"], "short")
             self.assertEqual(int(f.attrs["seed"]), 7)
-            self.assertEqual(int(f.attrs["complete"]), 1)
+            self.assertEqual(int(f.attrs["trials_planned"]), 4)
+            # The study file's order, not the alphabet's.
+            self.assertEqual(list(f.attrs["controllers"]), ["tsmc_prototype", "computed_torque"])
             for key in ("stewartlab_version", "git_revision", "created_utc"):
                 self.assertTrue(f.attrs[key])
             self.assertIn("[study", f.attrs["config"])
@@ -62,37 +64,74 @@ class ResultsFileTest(unittest.TestCase):
             self.assertEqual(len(set(params["payload_mass"][:])), 4)
             for c in CONTROLLERS:
                 g = f["runs"][c]
-                self.assertEqual(g["status"].dtype, np.int8)
-                self.assertIn("0=ok", g["status"].attrs.get("description", "") + g.attrs["status_mapping"])
+                self.assertEqual(h5py.check_enum_dtype(g["status"].dtype),
+                                 {"ok": 0, "diverged": 1, "singular": 2, "stroke_limit": 3,
+                                  "error": 4})
                 np.testing.assert_array_equal(g["status"][:], 0)
+                np.testing.assert_array_equal(g["trial_id"][:], [0, 1, 2, 3])
+                self.assertEqual(g.attrs["law"], c)
                 for name in ("itse", "iae", "rms_error", "max_abs_error_final", "settling_time"):
                     self.assertEqual(g[name].shape, (4, 6), name)
-                    self.assertEqual(g[name].attrs["columns"], "X,Y,Z,alpha,beta,gamma")
+                    self.assertEqual(list(g[name].attrs["columns"]),
+                                     ["X", "Y", "Z", "alpha", "beta", "gamma"])
+                self.assertEqual(list(g["itse"].attrs["units"]), ["m^2 s"] * 3 + ["rad^2 s"] * 3)
                 for name in ("rms_force", "peak_force"):
                     self.assertEqual(g[name].shape, (4, 6))
-                    self.assertEqual(g[name].attrs["columns"], "leg1,leg2,leg3,leg4,leg5,leg6")
-                    self.assertEqual(g[name].attrs["units"], "N")
+                    self.assertEqual(list(g[name].attrs["columns"]),
+                                     ["leg1", "leg2", "leg3", "leg4", "leg5", "leg6"])
+                    self.assertEqual(list(g[name].attrs["units"]), ["N"] * 6)
                 self.assertEqual(g["wall_time"].shape, (4,))
+                self.assertEqual(g["wall_time"].attrs["units"], "s")
                 for name, ds in g.items():
-                    self.assertTrue(ds.attrs["units"], name)
+                    self.assertGreater(len(ds.attrs["units"]), 0, name)
                     self.assertTrue(ds.attrs["description"], name)
                     self.assertIsNone(ds.maxshape[0], name + " is extendible")
                     self.assertIsNotNone(ds.chunks, name + " is chunked")
+                    self.assertTrue(ds.fletcher32, name + " is checksummed")
+            # Every resolved parameter of the law, from the study's defaults.
+            tsmc = f["runs"]["tsmc_prototype"].attrs
+            for key in ("alpha", "beta", "xi", "k1", "k2", "lambda", "rho", "k", "epsilon",
+                        "friction_hat", "switching"):
+                self.assertIn(key, tsmc)
+            self.assertEqual(len(tsmc["k1"]), 6)
+
+    def test_model_geometry(self):
+        with h5py.File(self.two_threads, "r") as f:
+            self.assertEqual(f["model/base_points"].shape, (6, 3))
+            self.assertEqual(f["model/top_points"].shape, (6, 3))
+            low, high = f["model/stroke"][:]
+            self.assertLess(0, low)
+            self.assertLess(low, high)
+            # Base joints lie on the base plate (z = 0 in the base frame).
+            radii = np.linalg.norm(f["model/base_points"][:, :2], axis=1)
+            np.testing.assert_allclose(radii, radii[0], rtol=1e-6)
 
     def test_timeseries_of_the_first_k_trials(self):
         with h5py.File(self.two_threads, "r") as f:
-            self.assertEqual(sorted(f["timeseries"].keys()), ["trial_0", "trial_1"])
-            g = f["timeseries/trial_1/tsmc_prototype"]
-            n = g["t"].shape[0]
-            self.assertEqual(n, 151)  # 0.3 s at 500 Hz, both ends
-            for name in ("q", "q_des", "e", "qdot_meas", "force", "s", "leg_length", "friction"):
-                self.assertEqual(g[name].shape, (n, 6), name)
-                self.assertTrue(g[name].attrs["units"], name)
-                self.assertTrue(g[name].attrs["columns"], name)
+            ts = f["timeseries"]
+            np.testing.assert_array_equal(ts["trial_id"][:], [0, 1])
+            n = 151  # 0.3 s at 500 Hz, both ends
+            self.assertEqual(ts["t"].shape, (2, n))
+            self.assertEqual(ts["q_des"].shape, (2, n, 6))
+            np.testing.assert_allclose(ts["t"][1, 1] - ts["t"][1, 0], 2e-3)
+            # The pulse of the study file: 5000 N on every leg for 0.1 <= t < 0.15 s.
+            t, pulse = ts["t"][1], ts["disturbance"][1]
+            on = (t >= 0.1 - 1e-9) & (t < 0.15 - 1e-9)
+            np.testing.assert_array_equal(pulse[on], 5000.0)
+            np.testing.assert_array_equal(pulse[~on], 0.0)
+            g = ts["tsmc_prototype"]
+            np.testing.assert_array_equal(g["samples"][:], [n, n])
+            for name in ("q", "e", "qdot_meas", "force", "s", "leg_length", "friction"):
+                self.assertEqual(g[name].shape, (2, n, 6), name)
+                self.assertEqual(len(g[name].attrs["units"]), 6, name)
+                self.assertEqual(len(g[name].attrs["columns"]), 6, name)
                 self.assertEqual(g[name].compression, "gzip", name)
-            np.testing.assert_allclose(g["e"][:], g["q"][:] - g["q_des"][:], atol=1e-12)
-            self.assertLess(np.max(g["constraint_error"][:]), 1e-6)
-            np.testing.assert_allclose(g["t"][1] - g["t"][0], 2e-3)
+                self.assertTrue(g[name].fletcher32, name)
+            np.testing.assert_allclose(g["e"][1], g["q"][1] - ts["q_des"][1], atol=1e-12)
+            self.assertLess(np.max(g["constraint_error"][1]), 1e-6)
+            # A law without a sliding surface logs NaN for s, one with it numbers.
+            self.assertTrue(np.all(np.isnan(ts["computed_torque"]["s"][0])))
+            self.assertTrue(np.all(np.isfinite(g["s"][0])))
 
     def test_same_numbers_whatever_the_thread_count(self):
         one = os.path.join(self.tmp.name, "one.h5")
@@ -102,8 +141,8 @@ class ResultsFileTest(unittest.TestCase):
             for c in CONTROLLERS:
                 for name in ("itse", "rms_force", "settling_time", "s_bound_final"):
                     np.testing.assert_array_equal(a["runs"][c][name][:], b["runs"][c][name][:])
-                np.testing.assert_array_equal(a[f"timeseries/trial_0/{c}/q"][:],
-                                              b[f"timeseries/trial_0/{c}/q"][:])
+                np.testing.assert_array_equal(a[f"timeseries/{c}/q"][:],
+                                              b[f"timeseries/{c}/q"][:])
             np.testing.assert_array_equal(a["trials/seed"][:], b["trials/seed"][:])
 
     def test_stop_keeps_whole_trials_and_resume_completes(self):
@@ -119,7 +158,6 @@ class ResultsFileTest(unittest.TestCase):
         self.assertEqual(proc.returncode, 130, err)
         self.assertIn("--resume", err)
         with h5py.File(out, "r") as f:
-            self.assertEqual(int(f.attrs["complete"]), 0)
             n = f["trials/id"].shape[0]
             self.assertGreaterEqual(n, 1)
             self.assertLess(n, 12)
@@ -131,7 +169,6 @@ class ResultsFileTest(unittest.TestCase):
         whole = os.path.join(self.tmp.name, "whole.h5")
         self.assertEqual(run_study(whole, "--trials", "12").returncode, 0)
         with h5py.File(out, "r") as a, h5py.File(whole, "r") as b:
-            self.assertEqual(int(a.attrs["complete"]), 1)
             np.testing.assert_array_equal(a["trials/id"][:], np.arange(12))
             for c in CONTROLLERS:
                 np.testing.assert_array_equal(a["runs"][c]["itse"][:], b["runs"][c]["itse"][:])
@@ -141,7 +178,7 @@ class ResultsFileTest(unittest.TestCase):
         out = os.path.join(self.tmp.name, "cut.h5")
         self.assertEqual(run_study(out, "--trials", "2").returncode, 0)
         with h5py.File(out, "r+") as f:
-            f.attrs["complete"] = 0
+            f["trials/id"].resize(1, axis=0)
             for c in CONTROLLERS[:1]:
                 ds = f["runs"][c]["itse"]
                 ds.resize(3, axis=0)
@@ -149,7 +186,7 @@ class ResultsFileTest(unittest.TestCase):
         resumed = run_study(out, "--trials", "2", "--resume")
         self.assertEqual(resumed.returncode, 0, resumed.stderr)
         with h5py.File(out, "r") as f:
-            self.assertEqual(int(f.attrs["complete"]), 1)
+            np.testing.assert_array_equal(f["trials/id"][:], [0, 1])
             for c in CONTROLLERS:
                 self.assertEqual(f["runs"][c]["itse"].shape, (2, 6))
             self.assertFalse(np.any(f["runs"][CONTROLLERS[0]]["itse"][:] == 99.0))

@@ -19,7 +19,7 @@ ControlOutput ComputedTorque::compute(const Measurement& m, const Reference& ref
   const Vec6 q_ddot = ref.q_ddot - p_.kd.cwiseProduct(e_dot) - p_.kp.cwiseProduct(e);
   feedforward_.evaluate(m);
   // With r = q_dot' the shared form gives M0 q_ddot + C0 q_dot' + G0.
-  return {feedforward_.leg_forces(m.q_dot, q_ddot, Vec6::Zero(), p_.friction_hat), Vec6::Zero()};
+  return {feedforward_.leg_forces(m.q_dot, q_ddot, Vec6::Zero(), p_.friction_hat)};  // no s
 }
 
 }  // namespace stewartlab

@@ -2,6 +2,7 @@
 // The controller interface: from a measurement and the reference, the six leg forces to hold over
 // the next control period. Controllers own their per-run state (PID integrators) and nothing
 // else; the PlatformModel they use for the nominal terms is shared and immutable.
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -20,7 +21,9 @@ struct Reference {
 // What a control law computed, for the log: the forces and its generalized error.
 struct ControlOutput {
   Vec6 force = Vec6::Zero();  // N, leg forces (positive extends)
-  Vec6 s = Vec6::Zero();      // the law's generalized (sliding) error; zero if it has none
+  // The law's generalized (sliding) error; NaN for laws without one (so that no plot or metric
+  // reads it as a perfect zero).
+  Vec6 s = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 class Controller {

@@ -30,7 +30,7 @@ ControlOutput LegPid::compute(const Measurement& m, const Reference& ref, double
   const Vec6 e = desired_.length - measured_.length;
   const Vec6 e_dot = desired_.J * ref.q_dot - measured_.J * m.q_dot;
   integral_ += e * dt;
-  return {p_.kp * e + p_.ki * integral_ + p_.kd * e_dot, Vec6::Zero()};
+  return {p_.kp * e + p_.ki * integral_ + p_.kd * e_dot};  // no s
 }
 
 }  // namespace stewartlab

@@ -1,195 +1,127 @@
 #include "stewartlab/io/results_file.hpp"
 
-#include <hdf5.h>
+#include <toml++/toml.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
-#include <stdexcept>
+#include <limits>
+#include <map>
 
 #include "stewartlab/error.hpp"
+#include "stewartlab/io/hdf5_support.hpp"
+#include "stewartlab/io/output_path.hpp"
+#include "stewartlab/io/results_reader.hpp"
+#include "stewartlab/io/writer_lock.hpp"
 
 namespace stewartlab {
 namespace {
 
-// An HDF5 identifier closed when it goes out of scope.
-class Handle {
- public:
-  Handle() = default;
-  Handle(hid_t id, herr_t (*close)(hid_t), const std::string& what) : id_(id), close_(close) {
-    if (id < 0) throw std::runtime_error("HDF5: " + what + " failed");
-  }
-  Handle(Handle&& other) noexcept : id_(other.id_), close_(other.close_) { other.id_ = -1; }
-  Handle& operator=(Handle&& other) noexcept {
-    std::swap(id_, other.id_);
-    std::swap(close_, other.close_);
-    return *this;
-  }
-  ~Handle() {
-    if (id_ >= 0) close_(id_);
-  }
-  hid_t get() const { return id_; }
+using hdf5::check;
+using hdf5::Handle;
 
- private:
-  hid_t id_ = -1;
-  herr_t (*close_)(hid_t) = nullptr;
+// Which axes a dataset's last dimension has: the task axes, the legs, or none (one value).
+enum class Columns { none, task, legs };
+
+std::vector<std::string> column_names(Columns columns) {
+  if (columns == Columns::task) return {"X", "Y", "Z", "alpha", "beta", "gamma"};
+  if (columns == Columns::legs) return {"leg1", "leg2", "leg3", "leg4", "leg5", "leg6"};
+  return {};
+}
+
+// Units and names of a dataset: `linear` for X, Y, Z (and legs, and single values), `angular`
+// for alpha, beta, gamma.
+void describe(hid_t obj, Columns columns, const char* linear, const char* angular,
+              const char* description) {
+  hdf5::set_string(obj, "description", description);
+  if (columns == Columns::none) {
+    hdf5::set_string(obj, "units", linear);
+    return;
+  }
+  hdf5::set_strings(obj, "columns", column_names(columns));
+  std::vector<std::string> units(6, linear);
+  if (columns == Columns::task) std::fill(units.begin() + 3, units.end(), angular);
+  hdf5::set_strings(obj, "units", units);
+}
+
+struct Shape {
+  std::vector<hsize_t> row;  // the dimensions after the first (the row's own)
 };
 
-void check(herr_t status, const std::string& what) {
-  if (status < 0) throw std::runtime_error("HDF5: " + what + " failed");
-}
-
-Handle open_group(hid_t loc, const std::string& name) {
-  return Handle(H5Gopen2(loc, name.c_str(), H5P_DEFAULT), H5Gclose, "opening group " + name);
-}
-
-Handle create_group(hid_t loc, const std::string& name) {
-  return Handle(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
-                "creating group " + name);
-}
-
-bool exists(hid_t loc, const std::string& name) {
-  return H5Lexists(loc, name.c_str(), H5P_DEFAULT) > 0;
-}
-
-Handle utf8_string_type() {
-  Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
-  check(H5Tset_size(type.get(), H5T_VARIABLE), "string size");
-  check(H5Tset_cset(type.get(), H5T_CSET_UTF8), "string charset");
-  return type;
-}
-
-void set_attribute(hid_t obj, const char* name, hid_t type, hid_t space, const void* data) {
-  if (H5Aexists(obj, name) > 0) check(H5Adelete(obj, name), std::string("replacing ") + name);
-  Handle attr(H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
-              std::string("attribute ") + name);
-  check(H5Awrite(attr.get(), type, data), std::string("writing attribute ") + name);
-}
-
-void set_string(hid_t obj, const char* name, const std::string& value) {
-  const Handle type = utf8_string_type();
-  const Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
-  const char* text = value.c_str();
-  set_attribute(obj, name, type.get(), space.get(), &text);
-}
-
-template <class T>
-void set_scalar(hid_t obj, const char* name, hid_t type, T value) {
-  const Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
-  set_attribute(obj, name, type, space.get(), &value);
-}
-
-std::string get_string(hid_t obj, const char* name) {
-  if (H5Aexists(obj, name) <= 0) return "";
-  const Handle attr(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose, std::string("attribute ") + name);
-  const Handle type = utf8_string_type();
-  char* text = nullptr;
-  check(H5Aread(attr.get(), type.get(), &text), std::string("reading attribute ") + name);
-  std::string value = text ? text : "";
-  H5free_memory(text);
-  return value;
-}
-
-constexpr const char* kTaskColumns = "X,Y,Z,alpha,beta,gamma";
-constexpr const char* kLegColumns = "leg1,leg2,leg3,leg4,leg5,leg6";
-constexpr const char* kTaskUnits = "m (X,Y,Z), rad (alpha,beta,gamma)";
-
-void describe(hid_t obj, const char* units, const char* description, const char* columns) {
-  set_string(obj, "units", units);
-  set_string(obj, "description", description);
-  if (columns) set_string(obj, "columns", columns);
-}
-
-// An extendible, chunked, compressed dataset of rows (cols == 0: a 1-D dataset).
-void create_rows(hid_t group, const char* name, hid_t type, int cols, const char* units,
-                 const char* description, const char* columns = nullptr) {
-  const int rank = cols > 0 ? 2 : 1;
-  const hsize_t dims[2] = {0, static_cast<hsize_t>(cols)};
-  const hsize_t maxdims[2] = {H5S_UNLIMITED, static_cast<hsize_t>(cols)};
-  const hsize_t chunk[2] = {256, static_cast<hsize_t>(std::max(cols, 1))};
-  const Handle space(H5Screate_simple(rank, dims, maxdims), H5Sclose, "row space");
-  const Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
-  check(H5Pset_chunk(dcpl.get(), rank, chunk), "chunking");
-  if (!H5Tis_variable_str(type)) check(H5Pset_deflate(dcpl.get(), 4), "compression");
-  const Handle ds(H5Dcreate2(group, name, type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
-                  H5Dclose, std::string("creating dataset ") + name);
-  describe(ds.get(), units, description, columns);
-}
-
-hsize_t row_count(hid_t group, const char* name) {
-  const Handle ds(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose, std::string("dataset ") + name);
-  const Handle space(H5Dget_space(ds.get()), H5Sclose, "dataspace");
-  hsize_t dims[2] = {0, 0};
-  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
-  return dims[0];
-}
-
-void set_row_count(hid_t group, const char* name, hsize_t rows) {
-  const Handle ds(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose, std::string("dataset ") + name);
-  const Handle space(H5Dget_space(ds.get()), H5Sclose, "dataspace");
-  hsize_t dims[2] = {0, 0};
-  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
-  dims[0] = rows;
-  check(H5Dset_extent(ds.get(), dims), std::string("resizing ") + name);
-}
-
-// Appends one row (cols values, or one value when cols == 0).
-void append_row(hid_t group, const char* name, hid_t memtype, const void* data, int cols) {
-  const Handle ds(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose, std::string("dataset ") + name);
-  hsize_t dims[2] = {0, static_cast<hsize_t>(cols)};
-  {
-    const Handle space(H5Dget_space(ds.get()), H5Sclose, "dataspace");
-    H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+// A chunked, checksummed, compressed dataset of rows: dims (rows, row...), first dimension
+// extendible (initially `initial_rows`).
+Handle create_dataset(hid_t group, const char* name, hid_t type, const std::vector<hsize_t>& row,
+                      hsize_t chunk_rows, hsize_t initial_rows = 0, bool extendible = true) {
+  std::vector<hsize_t> dims{initial_rows}, maxdims{extendible ? H5S_UNLIMITED : initial_rows},
+      chunk{chunk_rows};
+  for (hsize_t d : row) {
+    dims.push_back(d);
+    maxdims.push_back(d);
+    chunk.push_back(d);
   }
-  const int rank = cols > 0 ? 2 : 1;
-  const hsize_t row = dims[0];
-  dims[0] = row + 1;
-  check(H5Dset_extent(ds.get(), dims), std::string("extending ") + name);
-  const Handle file_space(H5Dget_space(ds.get()), H5Sclose, "dataspace");
-  const hsize_t start[2] = {row, 0};
-  const hsize_t count[2] = {1, static_cast<hsize_t>(cols)};
-  check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr),
+  if (row.size() == 2) chunk[1] = std::min<hsize_t>(row[0], 4096);  // signals: long rows
+  const int rank = static_cast<int>(dims.size());
+  const Handle space(H5Screate_simple(rank, dims.data(), maxdims.data()), H5Sclose,
+                     std::string("space of ") + name);
+  const Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
+  check(H5Pset_chunk(dcpl.get(), rank, chunk.data()), std::string("chunking ") + name);
+  check(H5Pset_fletcher32(dcpl.get()), std::string("checksum of ") + name);
+  check(H5Pset_shuffle(dcpl.get()), std::string("shuffle of ") + name);
+  check(H5Pset_deflate(dcpl.get(), 4), std::string("compression of ") + name);
+  if (H5Tget_class(type) == H5T_FLOAT) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();  // runs that end early
+    check(H5Pset_fill_value(dcpl.get(), H5T_NATIVE_DOUBLE, &nan), "fill value");
+  }
+  return Handle(H5Dcreate2(group, name, type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+                H5Dclose, std::string("creating dataset ") + name);
+}
+
+// Writes `count` leading elements along the second dimension (all of it when 0) of row `row`,
+// growing the dataset to row + 1 rows if needed.
+void write_row(hid_t ds, hsize_t row, hid_t memtype, const void* data, hsize_t count = 0) {
+  const Handle space(H5Dget_space(ds), H5Sclose, "dataspace");
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  hsize_t dims[3] = {0, 0, 0};
+  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  if (dims[0] < row + 1) {
+    dims[0] = row + 1;
+    check(H5Dset_extent(ds, dims), "extending a dataset");
+  }
+  const Handle file_space(H5Dget_space(ds), H5Sclose, "dataspace");
+  hsize_t start[3] = {row, 0, 0}, block[3] = {1, dims[1], dims[2]};
+  if (count > 0 && rank > 1) block[1] = count;
+  check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, block, nullptr),
         "row selection");
-  const Handle mem_space(H5Screate_simple(rank, count, nullptr), H5Sclose, "row space");
-  check(H5Dwrite(ds.get(), memtype, mem_space.get(), file_space.get(), H5P_DEFAULT, data),
-        std::string("writing ") + name);
+  const Handle mem_space(H5Screate_simple(rank, block, nullptr), H5Sclose, "row space");
+  check(H5Dwrite(ds, memtype, mem_space.get(), file_space.get(), H5P_DEFAULT, data),
+        "writing a row");
 }
 
-// A whole n x cols matrix (cols == 0: a vector of n), chunked, compressed and extendible.
-void write_matrix(hid_t group, const char* name, const double* data, hsize_t n, int cols,
-                  const char* units, const char* description, const char* columns) {
-  const int rank = cols > 0 ? 2 : 1;
-  const hsize_t dims[2] = {n, static_cast<hsize_t>(cols)};
-  const hsize_t maxdims[2] = {H5S_UNLIMITED, static_cast<hsize_t>(cols)};
-  const hsize_t chunk[2] = {std::max<hsize_t>(1, std::min<hsize_t>(n, 1024)),
-                            static_cast<hsize_t>(std::max(cols, 1))};
-  const Handle space(H5Screate_simple(rank, dims, maxdims), H5Sclose, "matrix space");
-  const Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
-  check(H5Pset_chunk(dcpl.get(), rank, chunk), "chunking");
-  check(H5Pset_deflate(dcpl.get(), 4), "compression");
-  const Handle ds(
-      H5Dcreate2(group, name, H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
-      H5Dclose, std::string("creating dataset ") + name);
+// A signal row: its first `n` samples, the rest left NaN (all of it when n == 0).
+void grow_or_write(hid_t ds, hsize_t row, const double* values, hsize_t n) {
   if (n > 0) {
-    check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
-          std::string("writing ") + name);
+    write_row(ds, row, H5T_NATIVE_DOUBLE, values, n);
+    return;
   }
-  describe(ds.get(), units, description, columns);
+  const Handle space(H5Dget_space(ds), H5Sclose, "dataspace");
+  hsize_t dims[3] = {0, 0, 0};
+  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  dims[0] = row + 1;
+  check(H5Dset_extent(ds, dims), "extending a dataset");
 }
 
-const double* flat(const std::vector<Vec6>& rows) {
-  return rows.empty() ? nullptr : rows.front().data();
-}
-
-// The numeric per-run datasets of /runs/<controller>/: one row per trial, cols values (0: one),
-// and where each row's values come from.
+// The numeric per-run datasets of /runs/<controller>/: one row per trial (6 columns or one
+// value), and where each row's values come from.
 struct RunDataset {
   const char* name;
-  int cols;
-  const char* units;
+  Columns columns;
+  const char* units;          // of X, Y, Z, of the legs, or of the one value
+  const char* angular_units;  // of alpha, beta, gamma
   const char* description;
-  const char* columns;
   const double* (*value)(const TrialResult&, const TheoryBounds&);
 };
 
@@ -200,44 +132,42 @@ struct RunDataset {
 #define BOUND_SCALAR(field) [](const TrialResult&, const TheoryBounds& b) { return &b.field; }
 
 const RunDataset kRunDatasets[] = {
-    {"itse", 6, "m^2 s (X,Y,Z), rad^2 s (alpha,beta,gamma)",
-     "integral of t e(t)^2 over the run, true error, trapezoid on the control grid", kTaskColumns,
-     METRIC(itse)},
-    {"iae", 6, "m s (X,Y,Z), rad s (alpha,beta,gamma)", "integral of |e(t)|", kTaskColumns,
-     METRIC(iae)},
-    {"rms_error", 6, kTaskUnits, "root mean square of e(t)", kTaskColumns, METRIC(rms_error)},
-    {"max_abs_error_final", 6, kTaskUnits, "max |e| over the final window (the last second)",
-     kTaskColumns, METRIC(max_abs_error_final)},
-    {"settling_time", 6, "s", "from then on |e_i| stays within the settling band (NaN: never)",
-     kTaskColumns, METRIC(settling_time)},
-    {"recovery_time", 6, "s",
+    {"itse", Columns::task, "m^2 s", "rad^2 s",
+     "integral of t e(t)^2 over the run, true error, trapezoid on the control grid", METRIC(itse)},
+    {"iae", Columns::task, "m s", "rad s", "integral of |e(t)|", METRIC(iae)},
+    {"rms_error", Columns::task, "m", "rad", "root mean square of e(t)", METRIC(rms_error)},
+    {"max_abs_error_final", Columns::task, "m", "rad",
+     "max |e| over the final window (the last second)", METRIC(max_abs_error_final)},
+    {"settling_time", Columns::task, "s", "s",
+     "from then on |e_i| stays within the settling band (NaN: never)", METRIC(settling_time)},
+    {"recovery_time", Columns::task, "s", "s",
      "after the disturbance starts, until |e_i| is back in the settling band for good (NaN: "
      "never, or no disturbance)",
-     kTaskColumns, METRIC(recovery_time)},
-    {"rms_force", 6, "N", "root mean square actuator force", kLegColumns, METRIC(rms_force)},
-    {"peak_force", 6, "N", "max |actuator force|", kLegColumns, METRIC(peak_force)},
-    {"chattering", 6, "N", "total variation of the actuator force, sum |f_k - f_k-1|", kLegColumns,
-     METRIC(chattering)},
-    {"e_bound_final", 6, kTaskUnits, "measured max |e'_i| over the final window (Theorem 1)",
-     kTaskColumns, METRIC(e_bound_final)},
-    {"e_dot_bound_final", 6, "m/s (X,Y,Z), rad/s (alpha,beta,gamma)",
-     "measured max |e_dot'_i| over the final window (Theorem 1)", kTaskColumns,
-     METRIC(e_dot_bound_final)},
-    {"theory_e_bound", 6, kTaskUnits, "paper's bound on |e_i|: eq. (30), or (34) for [10]",
-     kTaskColumns, BOUND(e_bound)},
-    {"wall_time", 0, "s", "wall-clock time of the run", nullptr,
+     METRIC(recovery_time)},
+    {"rms_force", Columns::legs, "N", "", "root mean square actuator force", METRIC(rms_force)},
+    {"peak_force", Columns::legs, "N", "", "max |actuator force|", METRIC(peak_force)},
+    {"chattering", Columns::legs, "N", "",
+     "total variation of the actuator force, sum |f_k - f_k-1|", METRIC(chattering)},
+    {"e_bound_final", Columns::task, "m", "rad",
+     "measured max |e'_i| over the final window (Theorem 1)", METRIC(e_bound_final)},
+    {"e_dot_bound_final", Columns::task, "m/s", "rad/s",
+     "measured max |e_dot'_i| over the final window (Theorem 1)", METRIC(e_dot_bound_final)},
+    {"theory_e_bound", Columns::task, "m", "rad",
+     "paper's bound on |e_i|: eq. (30), or (34) for [10]", BOUND(e_bound)},
+    {"wall_time", Columns::none, "s", "", "wall-clock time of the run",
      [](const TrialResult& r, const TheoryBounds&) { return &r.wall_time; }},
-    {"duration", 0, "s", "simulated time reached (less than planned if the run ended early)",
-     nullptr, METRIC_SCALAR(duration)},
-    {"s_initial", 0, "m/s, rad/s", "||s(0)||", nullptr, METRIC_SCALAR(s_initial)},
-    {"s_bound_final", 0, "m/s, rad/s", "measured max ||s|| over the final window", nullptr,
-     METRIC_SCALAR(s_bound_final)},
-    {"theory_delta", 0, "m/s, rad/s", "paper's bound Delta on ||s||: eq. (27), or (33) for [10]",
-     nullptr, BOUND_SCALAR(delta)},
-    {"theory_e_dot_bound", 0, "m/s, rad/s", "paper's bound 2 Delta on |e_dot_i|: eq. (31)", nullptr,
-     BOUND_SCALAR(e_dot_bound)},
-    {"theory_t1", 0, "s", "paper's settling-time estimate t1: eq. (26), or (32) for [10]", nullptr,
-     BOUND_SCALAR(t1)},
+    {"duration", Columns::none, "s", "",
+     "simulated time reached (less than planned if the run ended early)", METRIC_SCALAR(duration)},
+    {"s_initial", Columns::none, "m/s, rad/s (norm over mixed axes)", "", "||s(0)||",
+     METRIC_SCALAR(s_initial)},
+    {"s_bound_final", Columns::none, "m/s, rad/s (norm over mixed axes)", "",
+     "measured max ||s|| over the final window", METRIC_SCALAR(s_bound_final)},
+    {"theory_delta", Columns::none, "m/s, rad/s (norm over mixed axes)", "",
+     "paper's bound Delta on ||s||: eq. (27), or (33) for [10]", BOUND_SCALAR(delta)},
+    {"theory_e_dot_bound", Columns::none, "m/s, rad/s (norm over mixed axes)", "",
+     "paper's bound 2 Delta on |e_dot_i|: eq. (31)", BOUND_SCALAR(e_dot_bound)},
+    {"theory_t1", Columns::none, "s", "",
+     "paper's settling-time estimate t1: eq. (26), or (32) for [10]", BOUND_SCALAR(t1)},
 };
 
 #undef METRIC
@@ -245,12 +175,43 @@ const RunDataset kRunDatasets[] = {
 #undef BOUND
 #undef BOUND_SCALAR
 
-std::string utc_now() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  return text;
+// The signals of /timeseries/<controller>/: one row per kept trial, samples x (6 or 1).
+struct Signal {
+  const char* name;
+  Columns columns;
+  const char* units;
+  const char* angular_units;
+  const char* description;
+  const double* (*values)(const SignalLog&);
+};
+
+const double* flat(const std::vector<Vec6>& rows) {
+  return rows.empty() ? nullptr : rows.front().data();
 }
+
+#define LOG6(field) [](const SignalLog& log) { return flat(log.field); }
+#define LOG1(field) [](const SignalLog& log) { return log.field.data(); }
+
+const Signal kRunSignals[] = {
+    {"q", Columns::task, "m", "rad", "true pose of the plate", LOG6(q)},
+    {"e", Columns::task, "m", "rad", "true error q - q^d", LOG6(e)},
+    {"qdot_meas", Columns::task, "m/s", "rad/s",
+     "measured task rates (with velocity noise; alpha, beta, gamma: Euler-angle rates)",
+     LOG6(qdot_meas)},
+    {"force", Columns::legs, "N", "", "actuator forces held over the next control period",
+     LOG6(force)},
+    {"s", Columns::task, "m/s", "rad/s",
+     "the law's generalized (sliding) error s (NaN for laws without one)", LOG6(s)},
+    {"leg_length", Columns::legs, "m", "", "leg lengths", LOG6(leg_length)},
+    {"friction", Columns::legs, "N", "", "actuator friction force on the legs", LOG6(friction)},
+    {"constraint_error", Columns::none, "m", "", "largest loop-closure position error",
+     LOG1(constraint_error)},
+    {"energy", Columns::none, "J", "", "kinetic + gravitational potential energy of the plant",
+     LOG1(energy)},
+};
+
+#undef LOG6
+#undef LOG1
 
 constexpr const char* kParamNames[] = {"friction_coeff", "payload_mass", "noise_std_scale",
                                        "leg_mass_scale"};
@@ -273,94 +234,298 @@ double param_value(const TrialParams& p, int k) {
   }
 }
 
-}  // namespace
+std::string utc_now() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return text;
+}
 
-namespace {
+constexpr std::size_t kMessageBytes = 256;
+constexpr int kLastRunStatus = static_cast<int>(RunStatus::error);
 
-// The names of the links in a group, in HDF5's name order.
-std::vector<std::string> link_names(hid_t group) {
-  H5G_info_t info;
-  check(H5Gget_info(group, &info), "listing a group");
-  std::vector<std::string> names;
-  for (hsize_t i = 0; i < info.nlinks; ++i) {
-    const ssize_t size =
-        H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
-    std::string name(static_cast<std::size_t>(size), '\0');
-    H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size() + 1,
-                       H5P_DEFAULT);
-    names.push_back(name);
+Handle message_type() {
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "message type");
+  check(H5Tset_size(type.get(), kMessageBytes), "message size");
+  check(H5Tset_strpad(type.get(), H5T_STR_NULLTERM), "message padding");
+  check(H5Tset_cset(type.get(), H5T_CSET_UTF8), "message charset");
+  return type;
+}
+
+Handle status_type() {
+  Handle type(H5Tenum_create(H5T_NATIVE_INT8), H5Tclose, "status type");
+  for (int code = 0; code <= kLastRunStatus; ++code) {
+    const auto value = static_cast<std::int8_t>(code);
+    check(H5Tenum_insert(type.get(), run_status_name(static_cast<RunStatus>(code)), &value),
+          "status names");
   }
+  return type;
+}
+
+// A message cut to the fixed length, on a UTF-8 character boundary.
+std::array<char, kMessageBytes> fixed_message(const std::string& text) {
+  std::array<char, kMessageBytes> out{};
+  std::size_t n = std::min(text.size(), kMessageBytes - 1);
+  while (n > 0 && n < text.size() && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;
+  std::memcpy(out.data(), text.data(), n);
+  return out;
+}
+
+// The [study.controllers.<name>] table of the resolved config as attributes of `group`:
+// numbers, lists of numbers, texts and flags, nested tables as "table.key".
+void write_parameters(hid_t group, const toml::table& table, const std::string& prefix) {
+  for (const auto& [key, node] : table) {
+    const std::string name = prefix + std::string(key.str());
+    if (const auto* sub = node.as_table()) {
+      write_parameters(group, *sub, name + ".");
+    } else if (const auto* array = node.as_array()) {
+      std::vector<double> numbers;
+      std::vector<std::string> texts;
+      for (const auto& item : *array) {
+        if (auto v = item.value<double>()) numbers.push_back(*v);
+        if (auto s = item.value<std::string>()) texts.push_back(*s);
+      }
+      if (texts.size() == array->size() && !texts.empty()) {
+        hdf5::set_strings(group, name.c_str(), texts);
+      } else if (numbers.size() == array->size() && !numbers.empty()) {
+        hdf5::set_doubles(group, name.c_str(), numbers);
+      }
+    } else if (auto s = node.value_exact<std::string>()) {
+      hdf5::set_string(group, name.c_str(), *s);
+    } else if (auto b = node.value_exact<bool>()) {
+      hdf5::set_int64(group, name.c_str(), *b ? 1 : 0);
+    } else if (auto i = node.value_exact<std::int64_t>()) {
+      hdf5::set_int64(group, name.c_str(), *i);
+    } else if (auto d = node.value<double>()) {
+      hdf5::set_doubles(group, name.c_str(), {*d});
+    }
+  }
+}
+
+const toml::table* controller_table(const toml::table& config, const std::string& name) {
+  return config["study"]["controllers"][name].as_table();
+}
+
+void write_points(hid_t group, const char* name, const LegPoints& points, const char* what) {
+  std::vector<double> values;
+  for (const Vec3& p : points) values.insert(values.end(), p.data(), p.data() + 3);
+  const Handle ds =
+      create_dataset(group, name, H5T_NATIVE_DOUBLE, {3}, kLegCount, kLegCount, false);
+  check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+        std::string("writing ") + name);
+  hdf5::set_string(ds.get(), "description", what);
+  hdf5::set_strings(ds.get(), "columns", {"x", "y", "z"});
+  hdf5::set_strings(ds.get(), "units", {"m", "m", "m"});
+}
+
+// Every group, dataset and attribute of a version-2 file, with no trial in it.
+void write_layout(hid_t root, const ResultsHeader& header) {
+  hdf5::set_string(root, "format", kResultsFormatName);
+  hdf5::set_int64(root, "format_version", kResultsFormatVersion);
+  hdf5::set_string(root, "stewartlab_version", STEWARTLAB_VERSION);
+  hdf5::set_string(root, "git_revision", STEWARTLAB_GIT_REVISION);
+  hdf5::set_string(root, "study", header.study);
+  hdf5::set_string(root, "config", header.config);
+  hdf5::set_uint64(root, "seed", header.seed);
+  hdf5::set_int64(root, "trials_planned", header.trials);
+  hdf5::set_int64(root, "timeseries_trials_planned", header.timeseries_trials);
+  hdf5::set_strings(root, "controllers", header.controllers);
+  hdf5::set_string(root, "created_utc", utc_now());
+
+  const Handle model = hdf5::create_group(root, "model");
+  hdf5::set_string(model.get(), "name", header.model_name);
+  write_points(model.get(), "base_points", header.base_points,
+               "b_i, the legs' base joints in the base frame");
+  write_points(model.get(), "top_points", header.top_points,
+               "a_i, the legs' top joints in the plate frame (origin at its mass centre)");
+  {
+    const double limits[2] = {header.stroke_min, header.stroke_max};
+    const Handle ds = create_dataset(model.get(), "stroke", H5T_NATIVE_DOUBLE, {}, 2, 2, false);
+    check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, limits),
+          "writing stroke");
+    hdf5::set_string(ds.get(), "description",
+                     "shortest and longest allowed leg length (joint centre to joint centre)");
+    hdf5::set_strings(ds.get(), "columns", {"min", "max"});
+    hdf5::set_strings(ds.get(), "units", {"m", "m"});
+  }
+
+  const Handle trials = hdf5::create_group(root, "trials");
+  describe(create_dataset(trials.get(), "id", H5T_NATIVE_INT64, {}, 256).get(), Columns::none, "1",
+           "", "trial number (0, 1, ...: whole trials; readers count trials by it)");
+  describe(create_dataset(trials.get(), "seed", H5T_NATIVE_UINT64, {}, 256).get(), Columns::none,
+           "1", "", "the trial's seed (its draws and its velocity noise)");
+  const Handle params = hdf5::create_group(trials.get(), "params");
+  for (int k = 0; k < 4; ++k) {
+    describe(create_dataset(params.get(), kParamNames[k], H5T_NATIVE_DOUBLE, {}, 256).get(),
+             Columns::none, kParamUnits[k], "", kParamDescriptions[k]);
+  }
+
+  const toml::table config = toml::parse(header.config);
+  const Handle runs = hdf5::create_group(root, "runs");
+  const Handle status = status_type(), message = message_type();
+  for (const std::string& name : header.controllers) {
+    const Handle group = hdf5::create_group(runs.get(), name);
+    const toml::table* table = controller_table(config, name);
+    if (!table || !table->contains("law")) hdf5::set_string(group.get(), "law", name);
+    if (table) write_parameters(group.get(), *table, "");
+    describe(create_dataset(group.get(), "trial_id", H5T_NATIVE_INT64, {}, 256).get(),
+             Columns::none, "1", "", "the trial of each row");
+    describe(create_dataset(group.get(), "status", status.get(), {}, 256).get(), Columns::none, "1",
+             "", "how the run ended (an enumeration)");
+    describe(create_dataset(group.get(), "message", message.get(), {}, 256).get(), Columns::none,
+             "1", "", "why the run ended early, if it did (UTF-8, cut to 255 bytes)");
+    for (const auto& d : kRunDatasets) {
+      const std::vector<hsize_t> row =
+          d.columns == Columns::none ? std::vector<hsize_t>{} : std::vector<hsize_t>{6};
+      describe(create_dataset(group.get(), d.name, H5T_NATIVE_DOUBLE, row, 256).get(), d.columns,
+               d.units, d.angular_units, d.description);
+    }
+  }
+
+  const Handle timeseries = hdf5::create_group(root, "timeseries");
+  const auto samples = static_cast<hsize_t>(std::max<std::int64_t>(header.samples, 1));
+  hdf5::set_int64(timeseries.get(), "samples", header.samples);
+  describe(create_dataset(timeseries.get(), "trial_id", H5T_NATIVE_INT64, {}, 256).get(),
+           Columns::none, "1", "", "the trial of each row (the first trials keep signals)");
+  describe(create_dataset(timeseries.get(), "t", H5T_NATIVE_DOUBLE, {samples}, 1).get(),
+           Columns::none, "s", "", "time of each sample (NaN past the longest run's end)");
+  describe(create_dataset(timeseries.get(), "q_des", H5T_NATIVE_DOUBLE, {samples, 6}, 1).get(),
+           Columns::task, "m", "rad", "reference pose q^d");
+  describe(
+      create_dataset(timeseries.get(), "disturbance", H5T_NATIVE_DOUBLE, {samples, 6}, 1).get(),
+      Columns::legs, "N", "", "external force pulse along each leg, f_d");
+  for (const std::string& name : header.controllers) {
+    const Handle group = hdf5::create_group(timeseries.get(), name);
+    describe(create_dataset(group.get(), "samples", H5T_NATIVE_INT64, {}, 256).get(), Columns::none,
+             "1", "", "samples the run logged (fewer if it ended early)");
+    for (const auto& s : kRunSignals) {
+      const std::vector<hsize_t> row = s.columns == Columns::none
+                                           ? std::vector<hsize_t>{samples}
+                                           : std::vector<hsize_t>{samples, 6};
+      describe(create_dataset(group.get(), s.name, H5T_NATIVE_DOUBLE, row, 1).get(), s.columns,
+               s.units, s.angular_units, s.description);
+    }
+  }
+}
+
+// Paths of every row dataset of a layout (all but /model), found by walking the file.
+herr_t collect_dataset(hid_t, const char* name, const H5O_info_t* info, void* data) {
+  if (info->type == H5O_TYPE_DATASET && std::strncmp(name, "model/", 6) != 0) {
+    static_cast<std::vector<std::string>*>(data)->push_back(name);
+  }
+  return 0;
+}
+
+std::vector<std::string> row_datasets(hid_t file) {
+  std::vector<std::string> names;
+  check(H5Ovisit(file, H5_INDEX_NAME, H5_ITER_INC, collect_dataset, &names), "listing datasets");
   return names;
 }
 
-template <class T>
-std::vector<T> read_all(hid_t group, const char* name, hid_t memtype, std::size_t per_row) {
-  const Handle ds(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose, std::string("dataset ") + name);
-  std::vector<T> values(row_count(group, name) * per_row);
-  if (!values.empty()) {
-    check(H5Dread(ds.get(), memtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
-          std::string("reading ") + name);
-  }
-  return values;
-}
+bool is_timeseries(const std::string& name) { return name.rfind("timeseries/", 0) == 0; }
 
-template <class T>
-T get_scalar(hid_t obj, const char* name, hid_t memtype) {
-  T value{};
-  if (H5Aexists(obj, name) <= 0) return value;
-  const Handle attr(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose, std::string("attribute ") + name);
-  check(H5Aread(attr.get(), memtype, &value), std::string("reading attribute ") + name);
-  return value;
+// Copies the first `n` rows of `name` from one file to the other (same layout).
+void copy_rows(hid_t from, hid_t to, const std::string& name, hsize_t n) {
+  if (n == 0) return;
+  const Handle src = hdf5::open_dataset(from, name), dst = hdf5::open_dataset(to, name);
+  const Handle type(H5Dget_type(dst.get()), H5Tclose, "type of " + name);
+  const Handle space(H5Dget_space(dst.get()), H5Sclose, "space of " + name);
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  hsize_t dims[3] = {0, 1, 1};
+  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  const std::size_t row_bytes =
+      H5Tget_size(type.get()) * (rank > 1 ? dims[1] : 1) * (rank > 2 ? dims[2] : 1);
+  std::vector<unsigned char> row(row_bytes);
+  hsize_t count[3] = {1, dims[1], dims[2]};
+  const Handle mem(H5Screate_simple(rank, count, nullptr), H5Sclose, "row space");
+  for (hsize_t r = 0; r < n; ++r) {
+    const Handle src_space(H5Dget_space(src.get()), H5Sclose, "space of " + name);
+    const hsize_t start[3] = {r, 0, 0};
+    check(H5Sselect_hyperslab(src_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr),
+          "selecting a row of " + name);
+    check(H5Dread(src.get(), type.get(), mem.get(), src_space.get(), H5P_DEFAULT, row.data()),
+          "reading " + name);
+    write_row(dst.get(), r, type.get(), row.data());
+  }
 }
 
 }  // namespace
 
-ResultsSummary read_results_summary(const std::string& path) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  if (!std::filesystem::exists(path)) throw InputError(path + ": no such file");
-  const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (id < 0) throw InputError(path + ": not a readable HDF5 file");
-  const Handle file(id, H5Fclose, "opening " + path);
-  if (get_string(id, "format") != "stewartlab-results") {
-    throw InputError(path +
-                     ": not a stewartlab results file (no format attribute "
-                     "'stewartlab-results')");
+struct ResultsFile::Impl {
+  WriterLock lock;  // first in, last out
+  Handle file;
+  std::string path, temp_path;
+  bool on_path = false;  // temp_path renamed onto path
+  ResultsHeader header;
+  hsize_t trials = 0, timeseries = 0;  // rows written
+  // Datasets stay open while the file is: their chunk caches are written by H5Fflush, which
+  // reports a failed write (closing a dataset would write them and swallow the error).
+  std::map<std::string, Handle> datasets;
+
+  hid_t dataset(const std::string& name) {
+    auto it = datasets.find(name);
+    if (it == datasets.end())
+      it = datasets.emplace(name, hdf5::open_dataset(file.get(), name)).first;
+    return it->second.get();
   }
-  ResultsSummary s;
-  s.study = get_string(id, "study");
-  s.stewartlab_version = get_string(id, "stewartlab_version");
-  s.git_revision = get_string(id, "git_revision");
-  s.created_utc = get_string(id, "created_utc");
-  s.format_version = get_scalar<int>(id, "format_version", H5T_NATIVE_INT);
-  s.seed = get_scalar<std::uint64_t>(id, "seed", H5T_NATIVE_UINT64);
-  s.trials_planned = get_scalar<std::int64_t>(id, "trials_planned", H5T_NATIVE_INT64);
-  s.complete = get_scalar<int>(id, "complete", H5T_NATIVE_INT) == 1;
-  const Handle trials = open_group(id, "trials");
-  s.trial_ids = read_all<std::int64_t>(trials.get(), "id", H5T_NATIVE_INT64, 1);
-  const Handle timeseries = open_group(id, "timeseries");
-  for (const std::string& name : link_names(timeseries.get())) {
-    s.timeseries_trials.push_back(std::stoll(name.substr(name.find('_') + 1)));
+
+  explicit Impl(WriterLock held) : lock(std::move(held)) {}
+
+  ~Impl() {
+    datasets.clear();
+    const bool closed = file.close();
+    if (!on_path && !temp_path.empty()) std::remove(temp_path.c_str());
+    (void)closed;  // a failure was reported by append; the trials before it are whole
   }
-  std::sort(s.timeseries_trials.begin(), s.timeseries_trials.end());
-  const Handle runs = open_group(id, "runs");
-  for (const std::string& name : link_names(runs.get())) {
-    const Handle g = open_group(runs.get(), name);
-    ResultsSummary::Controller c;
-    c.name = name;
-    c.status = read_all<std::int8_t>(g.get(), "status", H5T_NATIVE_INT8, 1);
-    const auto itse = read_all<double>(g.get(), "itse", H5T_NATIVE_DOUBLE, 6);
-    for (std::size_t k = 0; k + 6 <= itse.size(); k += 6) c.itse.emplace_back(&itse[k]);
-    c.wall_time = read_all<double>(g.get(), "wall_time", H5T_NATIVE_DOUBLE, 1);
-    s.controllers.push_back(std::move(c));
+
+  void move_onto_path() {
+    if (std::rename(temp_path.c_str(), path.c_str()) != 0) {
+      throw std::runtime_error(path + ": replacing it with " + temp_path +
+                               " failed: " + std::strerror(errno));
+    }
+    on_path = true;
   }
-  return s;
+
+  [[noreturn]] void fail(const std::string& what, const std::exception& err) const {
+    throw std::runtime_error(path + ": " + what + ": " + err.what());
+  }
+};
+
+namespace {
+
+// Validates the output, takes the writer's lock and creates the temporary file with the whole
+// layout, ready to append (SWMR).
+std::unique_ptr<ResultsFile::Impl> start(const std::string& path, const ResultsHeader& header) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported as exceptions
+  validate_output_path(path);
+  validate_group_names(header.controllers);
+  auto impl = std::make_unique<ResultsFile::Impl>(WriterLock::acquire(path));
+  impl->path = path;
+  impl->temp_path = path + ".tmp";
+  impl->header = header;
+  std::remove(impl->temp_path.c_str());  // left by a writer that was killed (we hold the lock)
+  try {
+    const Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "file access properties");
+    check(H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_LATEST, H5F_LIBVER_LATEST), "format bounds");
+    impl->file = Handle(H5Fcreate(impl->temp_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()),
+                        H5Fclose, "creating " + impl->temp_path);
+    write_layout(impl->file.get(), header);
+  } catch (const std::exception& err) {
+    impl->fail("creating the results file", err);
+  }
+  return impl;
 }
 
-struct ResultsFile::Impl {
-  Handle file;
-  std::string path;
-  std::vector<std::string> controllers;
-};
+void start_appending(ResultsFile::Impl& impl) {
+  try {
+    check(H5Fstart_swmr_write(impl.file.get()), "starting single-writer/multiple-reader mode");
+    check(H5Fflush(impl.file.get(), H5F_SCOPE_GLOBAL), "flush");
+  } catch (const std::exception& err) {
+    impl.fail("creating the results file", err);
+  }
+}
+
+}  // namespace
 
 ResultsFile::ResultsFile(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 ResultsFile::ResultsFile(ResultsFile&&) noexcept = default;
@@ -369,113 +534,81 @@ ResultsFile::~ResultsFile() = default;
 
 ResultsFile ResultsFile::create(const std::string& path, const ResultsHeader& header,
                                 bool overwrite) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported as exceptions
-  if (std::filesystem::exists(path) && !overwrite) {
+  if (!overwrite && std::filesystem::exists(path)) {
+    validate_output_path(path);
+    WriterLock::acquire(path);  // a running study's lock is the better reason to name
     throw InputError(path +
                      " exists: pass --overwrite to replace it or --resume to add the "
                      "missing trials");
   }
-  auto impl = std::make_unique<Impl>();
-  impl->path = path;
-  impl->controllers = header.controllers;
-  impl->file = Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
-                      "creating " + path);
-  const hid_t root = impl->file.get();
-  set_string(root, "format", "stewartlab-results");
-  set_scalar(root, "format_version", H5T_NATIVE_INT, kResultsFormatVersion);
-  set_string(root, "stewartlab_version", STEWARTLAB_VERSION);
-  set_string(root, "git_revision", STEWARTLAB_GIT_REVISION);
-  set_string(root, "study", header.study);
-  set_string(root, "config", header.config);
-  set_scalar(root, "seed", H5T_NATIVE_UINT64, header.seed);
-  set_scalar(root, "trials_planned", H5T_NATIVE_INT64, header.trials);
-  set_string(root, "created_utc", utc_now());
-  set_scalar(root, "complete", H5T_NATIVE_INT, 0);
-
-  const Handle trials = create_group(root, "trials");
-  create_rows(trials.get(), "id", H5T_NATIVE_INT64, 0, "1", "trial number");
-  create_rows(trials.get(), "seed", H5T_NATIVE_UINT64, 0, "1",
-              "the trial's seed (its draws and its velocity noise)");
-  const Handle params = create_group(trials.get(), "params");
-  for (int k = 0; k < 4; ++k) {
-    create_rows(params.get(), kParamNames[k], H5T_NATIVE_DOUBLE, 0, kParamUnits[k],
-                kParamDescriptions[k]);
+  auto impl = start(path, header);
+  if (!overwrite && std::filesystem::exists(path)) {
+    throw InputError(path + " appeared while this study started; it was not replaced");
   }
-  const Handle runs = create_group(root, "runs");
-  const Handle text = utf8_string_type();
-  for (const std::string& name : header.controllers) {
-    const Handle group = create_group(runs.get(), name);
-    create_rows(group.get(), "status", H5T_NATIVE_INT8, 0, "1", "how the run ended");
-    set_string(group.get(), "status_mapping", run_status_mapping());
-    create_rows(group.get(), "message", text.get(), 0, "1", "why the run ended early, if it did");
-    for (const auto& d : kRunDatasets) {
-      create_rows(group.get(), d.name, H5T_NATIVE_DOUBLE, d.cols, d.units, d.description,
-                  d.columns);
-    }
-  }
-  create_group(root, "timeseries");
-  check(H5Fflush(root, H5F_SCOPE_GLOBAL), "flush");
+  start_appending(*impl);
+  // A new file is on its path at once (readers see the study start); a replaced one only when
+  // its first trial is in (append).
+  if (!std::filesystem::exists(path)) impl->move_onto_path();
   return ResultsFile(std::move(impl));
 }
 
 ResultsFile ResultsFile::resume(const std::string& path, const ResultsHeader& header) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   if (!std::filesystem::exists(path)) {
+    validate_output_path(path);
     throw InputError(path + " does not exist: nothing to resume (drop --resume to start it)");
   }
-  auto impl = std::make_unique<Impl>();
-  impl->path = path;
-  impl->controllers = header.controllers;
-  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-  if (file < 0) throw InputError(path + ": not a readable HDF5 file");
-  impl->file = Handle(file, H5Fclose, "opening " + path);
-  if (get_string(file, "format") != "stewartlab-results") {
-    throw InputError(path + ": not a stewartlab results file");
+  auto impl = start(path, header);
+  // The old file, as a reader sees it (also one whose writer was killed).
+  const OpenedResults old = open_results_for_reading(path);
+  if (old.format_version != kResultsFormatVersion) {
+    throw InputError(path + ": format version " + std::to_string(old.format_version) +
+                     ", --resume continues version " + std::to_string(kResultsFormatVersion) +
+                     " files only; use --overwrite to start again");
   }
-  if (get_string(file, "config") != header.config) {
+  std::string config;
+  try {
+    config = hdf5::get_string(old.file.get(), "config");
+  } catch (const std::exception& err) {
+    throw InputError(path + ": damaged: " + err.what());
+  }
+  if (config != header.config) {
     throw InputError(path +
                      " was written by a different study configuration (its 'config' "
                      "attribute differs): --resume needs the same study, model and "
                      "options; use --overwrite to start again");
   }
-  const Handle trials = open_group(file, "trials");
-  const Handle params = open_group(trials.get(), "params");
-  const Handle runs = open_group(file, "runs");
-  // Whole trials only: cut every row dataset to the shortest (a kill between the trial's row
-  // and its runs' rows leaves them unequal).
-  std::vector<Handle> groups;
-  std::vector<std::pair<hid_t, const char*>> row_datasets = {{trials.get(), "id"},
-                                                             {trials.get(), "seed"}};
-  for (const char* name : kParamNames) row_datasets.emplace_back(params.get(), name);
-  for (const std::string& c : header.controllers) {
-    if (!exists(runs.get(), c)) throw InputError(path + ": has no runs of controller " + c);
-    const hid_t group = groups.emplace_back(open_group(runs.get(), c)).get();
-    row_datasets.emplace_back(group, "status");
-    row_datasets.emplace_back(group, "message");
-    for (const auto& d : kRunDatasets) row_datasets.emplace_back(group, d.name);
-  }
-  hsize_t rows = row_count(trials.get(), "id");
-  for (const auto& [group, name] : row_datasets) rows = std::min(rows, row_count(group, name));
-  for (const auto& [group, name] : row_datasets) set_row_count(group, name, rows);
-  ResultsFile results(std::move(impl));
-  // Signals of trials whose rows were dropped are dropped too.
-  const auto kept = results.trial_ids();
-  const Handle timeseries = open_group(file, "timeseries");
-  for (std::int64_t id = 0; id < header.trials; ++id) {
-    const std::string name = "trial_" + std::to_string(id);
-    if (exists(timeseries.get(), name) && std::find(kept.begin(), kept.end(), id) == kept.end()) {
-      check(H5Ldelete(timeseries.get(), name.c_str(), H5P_DEFAULT), "dropping " + name);
+  try {
+    const auto names = row_datasets(impl->file.get());
+    // Whole trials: those with a /trials/id row and a row in every other row dataset.
+    hsize_t trials = hdf5::rows(hdf5::open_dataset(old.file.get(), "trials/id").get());
+    const auto kept = static_cast<hsize_t>(header.timeseries_trials);
+    for (const auto& name : names) {
+      const hsize_t n = hdf5::rows(hdf5::open_dataset(old.file.get(), name).get());
+      if (!is_timeseries(name)) {
+        trials = std::min(trials, n);
+      } else if (n < std::min(trials, kept)) {
+        trials = n;
+      }
     }
+    for (const auto& name : names) {
+      copy_rows(old.file.get(), impl->file.get(), name,
+                is_timeseries(name) ? std::min(trials, kept) : trials);
+    }
+    impl->trials = trials;
+    impl->timeseries = std::min(trials, kept);
+  } catch (const std::exception& err) {
+    throw InputError(path + " is damaged and cannot be resumed (" + err.what() +
+                     "); use --overwrite to start again");
   }
-  set_scalar(file, "complete", H5T_NATIVE_INT, 0);
-  check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush");
-  return results;
+  start_appending(*impl);
+  impl->move_onto_path();
+  return ResultsFile(std::move(impl));
 }
 
 std::vector<std::int64_t> ResultsFile::trial_ids() const {
-  const Handle trials = open_group(impl_->file.get(), "trials");
-  const Handle ds(H5Dopen2(trials.get(), "id", H5P_DEFAULT), H5Dclose, "dataset id");
-  std::vector<std::int64_t> ids(row_count(trials.get(), "id"));
+  const Handle ds = hdf5::open_dataset(impl_->file.get(), "trials/id");
+  std::vector<std::int64_t> ids(hdf5::rows(ds.get()));
   if (!ids.empty()) {
     check(H5Dread(ds.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, ids.data()),
           "reading trial ids");
@@ -484,70 +617,79 @@ std::vector<std::int64_t> ResultsFile::trial_ids() const {
 }
 
 void ResultsFile::append(const TrialRecord& record) {
-  const hid_t file = impl_->file.get();
-  const Handle trials = open_group(file, "trials");
-  const Handle runs = open_group(file, "runs");
-  // Runs first, the trial's own row last: a kill in between leaves the trial out entirely.
-  for (std::size_t c = 0; c < impl_->controllers.size(); ++c) {
-    const Handle group = open_group(runs.get(), impl_->controllers[c]);
-    const TrialResult& r = *record.runs[c].result;
-    const TheoryBounds& b = record.runs[c].bounds;
-    const auto status = static_cast<std::int8_t>(r.status);
-    append_row(group.get(), "status", H5T_NATIVE_INT8, &status, 0);
-    const Handle text = utf8_string_type();
-    const char* message = r.message.c_str();
-    append_row(group.get(), "message", text.get(), &message, 0);
-    for (const auto& d : kRunDatasets) {
-      append_row(group.get(), d.name, H5T_NATIVE_DOUBLE, d.value(r, b), d.cols);
+  Impl& impl = *impl_;
+  const hid_t file = impl.file.get();
+  const ResultsHeader& header = impl.header;
+  try {
+    if (record.id != static_cast<std::int64_t>(impl.trials)) {
+      throw std::logic_error("trials must be appended in order");
     }
-  }
-  if (record.keep_timeseries) {
-    const Handle timeseries = open_group(file, "timeseries");
-    const std::string trial_name = "trial_" + std::to_string(record.id);
-    if (exists(timeseries.get(), trial_name)) {
-      check(H5Ldelete(timeseries.get(), trial_name.c_str(), H5P_DEFAULT), "replacing signals");
+    const hsize_t row = impl.trials;
+    const Handle status = status_type(), message = message_type();
+    for (std::size_t c = 0; c < header.controllers.size(); ++c) {
+      const std::string group = "runs/" + header.controllers[c] + "/";
+      const TrialResult& r = *record.runs[c].result;
+      const TheoryBounds& b = record.runs[c].bounds;
+      write_row(impl.dataset(group + "trial_id"), row, H5T_NATIVE_INT64, &record.id);
+      const auto code = static_cast<std::int8_t>(r.status);
+      write_row(impl.dataset(group + "status"), row, status.get(), &code);
+      const auto text = fixed_message(r.message);
+      write_row(impl.dataset(group + "message"), row, message.get(), text.data());
+      for (const auto& d : kRunDatasets) {
+        write_row(impl.dataset(group + d.name), row, H5T_NATIVE_DOUBLE, d.value(r, b));
+      }
     }
-    const Handle trial = create_group(timeseries.get(), trial_name);
-    for (std::size_t c = 0; c < impl_->controllers.size(); ++c) {
-      const SignalLog& log = record.runs[c].result->log;
-      const Handle g = create_group(trial.get(), impl_->controllers[c]);
-      const hsize_t n = log.size();
-      write_matrix(g.get(), "t", log.t.data(), n, 0, "s", "time", nullptr);
-      write_matrix(g.get(), "q", flat(log.q), n, 6, kTaskUnits, "true pose of the plate",
-                   kTaskColumns);
-      write_matrix(g.get(), "q_des", flat(log.q_des), n, 6, kTaskUnits, "reference pose q^d",
-                   kTaskColumns);
-      write_matrix(g.get(), "e", flat(log.e), n, 6, kTaskUnits, "true error q - q^d", kTaskColumns);
-      write_matrix(g.get(), "qdot_meas", flat(log.qdot_meas), n, 6,
-                   "m/s (X,Y,Z), rad/s (alpha,beta,gamma: Euler-angle rates)",
-                   "measured task rates (with velocity noise)", kTaskColumns);
-      write_matrix(g.get(), "force", flat(log.force), n, 6, "N",
-                   "actuator forces held over the next control period", kLegColumns);
-      write_matrix(g.get(), "s", flat(log.s), n, 6, "m/s (X,Y,Z), rad/s (alpha,beta,gamma)",
-                   "the law's generalized error s (zero for laws without one)", kTaskColumns);
-      write_matrix(g.get(), "leg_length", flat(log.leg_length), n, 6, "m", "leg lengths",
-                   kLegColumns);
-      write_matrix(g.get(), "friction", flat(log.friction), n, 6, "N",
-                   "actuator friction force on the legs", kLegColumns);
-      write_matrix(g.get(), "constraint_error", log.constraint_error.data(), n, 0, "m",
-                   "largest loop-closure position error", nullptr);
-      write_matrix(g.get(), "energy", log.energy.data(), n, 0, "J",
-                   "kinetic + gravitational potential energy of the plant", nullptr);
+    if (record.keep_timeseries) {
+      const hsize_t ts_row = impl.timeseries;
+      const auto capacity = static_cast<std::size_t>(std::max<std::int64_t>(header.samples, 1));
+      const SignalLog* longest = nullptr;
+      for (const auto& run : record.runs) {
+        if (!longest || run.result->log.size() > longest->size()) longest = &run.result->log;
+      }
+      write_row(impl.dataset("timeseries/trial_id"), ts_row, H5T_NATIVE_INT64, &record.id);
+      const hsize_t n = std::min(longest->size(), capacity);
+      std::vector<Vec6> disturbance;
+      for (hsize_t k = 0; k < n; ++k)
+        disturbance.push_back(record.disturbance.force(longest->t[k]));
+      for (const auto& [name, values] :
+           {std::pair{"t", longest->t.data()}, std::pair{"q_des", flat(longest->q_des)},
+            std::pair{"disturbance", flat(disturbance)}}) {
+        grow_or_write(impl.dataset(std::string("timeseries/") + name), ts_row, values, n);
+      }
+      for (std::size_t c = 0; c < header.controllers.size(); ++c) {
+        const std::string group = "timeseries/" + header.controllers[c] + "/";
+        const SignalLog& log = record.runs[c].result->log;
+        const auto samples = static_cast<std::int64_t>(std::min(log.size(), capacity));
+        write_row(impl.dataset(group + "samples"), ts_row, H5T_NATIVE_INT64, &samples);
+        for (const auto& s : kRunSignals) {
+          grow_or_write(impl.dataset(group + s.name), ts_row, s.values(log),
+                        static_cast<hsize_t>(samples));
+        }
+      }
     }
+    for (int k = 0; k < 4; ++k) {
+      const double v = param_value(record.params, k);
+      write_row(impl.dataset(std::string("trials/params/") + kParamNames[k]), row,
+                H5T_NATIVE_DOUBLE, &v);
+    }
+    write_row(impl.dataset("trials/seed"), row, H5T_NATIVE_UINT64, &record.seed);
+    // Everything else is in the file before the trial's id row makes it count.
+    check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush");
+    write_row(impl.dataset("trials/id"), row, H5T_NATIVE_INT64, &record.id);
+    check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush");
+  } catch (const std::exception& err) {
+    impl.fail("writing trial " + std::to_string(record.id) + " failed", err);
   }
-  const Handle params = open_group(trials.get(), "params");
-  for (int k = 0; k < 4; ++k) {
-    const double v = param_value(record.params, k);
-    append_row(params.get(), kParamNames[k], H5T_NATIVE_DOUBLE, &v, 0);
-  }
-  append_row(trials.get(), "seed", H5T_NATIVE_UINT64, &record.seed, 0);
-  append_row(trials.get(), "id", H5T_NATIVE_INT64, &record.id, 0);
-  check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush");
+  ++impl.trials;
+  if (record.keep_timeseries) ++impl.timeseries;
+  if (!impl.on_path) impl.move_onto_path();  // --overwrite: the first trial is in
 }
 
-void ResultsFile::set_complete(bool complete) {
-  set_scalar(impl_->file.get(), "complete", H5T_NATIVE_INT, complete ? 1 : 0);
-  check(H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL), "flush");
+void ResultsFile::close() {
+  impl_->datasets.clear();
+  if (!impl_->file.close()) {
+    throw std::runtime_error(impl_->path + ": closing failed: " + hdf5::error_detail());
+  }
 }
 
 }  // namespace stewartlab

@@ -1,27 +1,42 @@
 #pragma once
-// The HDF5 results file of DESIGN.md: root attributes, /trials, /runs/<controller>/ and
-// /timeseries/trial_<id>/<controller>/. Rows are appended one trial at a time (the trial's row
-// and every controller's row together) and the file is flushed after each, so a file read
-// mid-study or after a kill holds whole trials only; `complete` turns 1 when every trial is in.
+// The HDF5 results file, format version 2 (docs/results-format.md is its reference).
+//
+// Crash safety: the file is written in HDF5's single-writer/multiple-reader (SWMR) mode. Every
+// group, dataset and attribute is created before writing starts; then each trial appends one
+// row to every row dataset (the trial's /trials/id row last, after a flush), so that a reader,
+// or the file left by a kill -9, holds whole trials plus at most a part of the next one, which
+// readers ignore (they count trials by /trials/id). Every dataset carries a Fletcher-32
+// checksum. One writer per file (writer_lock.hpp). A new file, a replaced one (--overwrite) and
+// a resumed one are written as "F.h5.tmp" and renamed onto F.h5: a new one when its header is
+// in, a replaced one when its first trial is in (the old file stays whole until then), a
+// resumed one when the old file's whole trials are copied into it.
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "stewartlab/plant/plant_conditions.hpp"
 #include "stewartlab/sim/theorem1.hpp"
 #include "stewartlab/sim/trial.hpp"
 #include "stewartlab/study/study_spec.hpp"
 
 namespace stewartlab {
 
-constexpr int kResultsFormatVersion = 1;
+constexpr int kResultsFormatVersion = 2;
 
 struct ResultsHeader {
   std::string study;
-  std::string config;  // resolved study and model, TOML
+  std::string config;  // resolved study and model, TOML ([study.controllers.<name>] tables)
   std::uint64_t seed = 0;
-  std::int64_t trials = 0;  // planned
-  std::vector<std::string> controllers;
+  std::int64_t trials = 0;               // planned
+  std::vector<std::string> controllers;  // in the study file's order
+  std::int64_t timeseries_trials = 0;    // the first this many trials keep their signals
+  std::int64_t samples = 0;              // signal samples of a run that reaches its end
+  // The model's geometry, for plotting and animation without the model file.
+  std::string model_name;
+  LegPoints base_points{};
+  LegPoints top_points{};
+  double stroke_min = 0.0, stroke_max = 0.0;  // m
 };
 
 struct RunRecord {
@@ -33,51 +48,58 @@ struct TrialRecord {
   std::int64_t id = 0;
   std::uint64_t seed = 0;
   TrialParams params;
+  ForcePulse disturbance;       // the trial's force pulse (stored as a signal with the others)
   std::vector<RunRecord> runs;  // one per controller, in the header's order
   bool keep_timeseries = false;
 };
 
-// What a results file holds, read back (for `stewartlab info`).
+// What a results file holds, read back (for `stewartlab info`), after verifying every
+// dataset's checksum.
 struct ResultsSummary {
   std::string study, stewartlab_version, git_revision, created_utc;
   int format_version = 0;
   std::uint64_t seed = 0;
   std::int64_t trials_planned = 0;
-  bool complete = false;
-  std::vector<std::int64_t> trial_ids;
-  std::vector<std::int64_t> timeseries_trials;  // trials whose signals are kept
+  bool complete = false;                // every planned trial is in
+  std::vector<std::int64_t> trial_ids;  // whole trials
+  std::int64_t timeseries_trials = 0;   // of those, how many keep their signals
   struct Controller {
-    std::string name;
+    std::string name, law;
     std::vector<std::int8_t> status;  // per trial
     std::vector<Vec6> itse;           // per trial
     std::vector<double> wall_time;    // s, per trial
   };
-  std::vector<Controller> controllers;
+  std::vector<Controller> controllers;  // in the study file's order
 };
 
-// Throws InputError when `path` is not a readable stewartlab results file.
+// Throws InputError when `path` is not a readable stewartlab results file of this format
+// version, or when a dataset is damaged (naming it).
 ResultsSummary read_results_summary(const std::string& path);
 
 class ResultsFile {
  public:
-  // Creates a new file; refuses to replace an existing one unless `overwrite`.
+  // Starts a new file; refuses to replace an existing one unless `overwrite`.
   static ResultsFile create(const std::string& path, const ResultsHeader& header, bool overwrite);
-  // Opens a file to add the missing trials; its config and controllers must equal `header`'s.
-  // Rows of a trial cut short by a kill are dropped (that trial runs again).
+  // Continues a file (also one left by a kill): its config must equal `header`'s. Its whole
+  // trials are copied into a fresh file that replaces it; a trial cut short runs again.
   static ResultsFile resume(const std::string& path, const ResultsHeader& header);
 
   ResultsFile(ResultsFile&&) noexcept;
   ResultsFile& operator=(ResultsFile&&) noexcept;
-  ~ResultsFile();
+  ~ResultsFile();  // closes; an --overwrite whose first trial never came leaves the old file
 
-  // Ids of the trials already in the file.
+  // Ids of the trials in the file.
   std::vector<std::int64_t> trial_ids() const;
 
+  // Appends a trial (ids in order). A failure (full disk) throws naming the file and the
+  // system's reason; the trials before it stay readable.
   void append(const TrialRecord& record);
-  void set_complete(bool complete);
+  // Closes the file, reporting a failure.
+  void close();
+
+  struct Impl;  // opaque (results_file.cpp)
 
  private:
-  struct Impl;
   explicit ResultsFile(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };

@@ -313,7 +313,7 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
   }
   {
     TomlReader controllers = root.table("controllers");
-    // The file's tables come sorted by name; --controller gives its own order.
+    // The file's order; --controller gives its own.
     const std::vector<std::string> names =
         overrides.controllers.empty() ? controllers.keys() : overrides.controllers;
     for (const std::string& name : names) {

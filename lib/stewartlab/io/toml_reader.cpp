@@ -253,8 +253,13 @@ TomlReader TomlReader::section(std::string_view key) {
 }
 
 std::vector<std::string> TomlReader::keys() const {
+  // toml++ keeps keys sorted by name; the file's order is the keys' positions in it.
+  std::vector<std::pair<toml::source_position, std::string>> keys;
+  for (const auto& [key, node] : *table_) keys.emplace_back(key.source().begin, key.str());
+  std::stable_sort(keys.begin(), keys.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<std::string> names;
-  for (const auto& [key, node] : *table_) names.emplace_back(key.str());
+  for (auto& [position, name] : keys) names.push_back(std::move(name));
   return names;
 }
 

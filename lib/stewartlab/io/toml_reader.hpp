@@ -45,7 +45,8 @@ class TomlReader {
   // every key of an optional section falls back to its default (and is recorded as such).
   TomlReader table(std::string_view key);
   TomlReader section(std::string_view key);
-  // Names of the keys of this table (for tables whose keys are names, e.g. controllers).
+  // Names of the keys of this table in the file's order (for tables whose keys are names, e.g.
+  // controllers).
   std::vector<std::string> keys() const;
 
   // Throws if the table holds a key that was never read.

@@ -22,7 +22,9 @@ void MetricsAccumulator::add(double t, const Vec6& e, const Vec6& e_meas, const 
   m_.peak_force = m_.peak_force.cwiseMax(force.cwiseAbs());
   if (t >= spec_.duration - spec_.final_window - 1e-12) {
     m_.max_abs_error_final = m_.max_abs_error_final.cwiseMax(e.cwiseAbs());
-    m_.s_bound_final = std::max(m_.s_bound_final, s.norm());
+    // NaN for laws without a sliding surface (their s is NaN), and it stays NaN.
+    const double s_norm = s.norm();
+    m_.s_bound_final = std::isnan(s_norm) ? s_norm : std::max(m_.s_bound_final, s_norm);
     m_.e_bound_final = m_.e_bound_final.cwiseMax(e_meas.cwiseAbs());
     m_.e_dot_bound_final = m_.e_dot_bound_final.cwiseMax(e_dot_meas.cwiseAbs());
   }

@@ -5,13 +5,26 @@
 
 namespace stewartlab {
 
+namespace {
+
+long control_steps(const TrialSpec& spec) {
+  return static_cast<long>(std::llround(spec.duration * spec.control_rate));
+}
+
+}  // namespace
+
+std::size_t log_samples(const TrialSpec& spec) {
+  return spec.log_every > 0 ? static_cast<std::size_t>(control_steps(spec) / spec.log_every + 1)
+                            : 0;
+}
+
 TrialResult run_trial(const PlatformModel& model, Plant& plant, Sensor& sensor,
                       Controller& controller, const Trajectory& trajectory, const TrialSpec& spec) {
   const auto wall_start = std::chrono::steady_clock::now();
   TrialResult result;
   const double dt = 1.0 / spec.control_rate;
-  const auto steps = static_cast<long>(std::llround(spec.duration * spec.control_rate));
-  if (spec.log_every > 0) result.log.reserve(static_cast<std::size_t>(steps / spec.log_every + 1));
+  const long steps = control_steps(spec);
+  result.log.reserve(log_samples(spec));
   MetricsAccumulator metrics(spec.metrics);
 
   try {

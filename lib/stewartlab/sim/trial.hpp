@@ -32,6 +32,9 @@ struct TrialResult {
   double wall_time = 0.0;  // s
 };
 
+// Samples of a run's signal log when it reaches its end (0 when nothing is logged).
+std::size_t log_samples(const TrialSpec& spec);
+
 TrialResult run_trial(const PlatformModel& model, Plant& plant, Sensor& sensor,
                       Controller& controller, const Trajectory& trajectory, const TrialSpec& spec);
 

@@ -76,6 +76,14 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
   header.seed = spec.seed;
   header.trials = spec.trials;
   for (const auto& c : spec.controllers) header.controllers.push_back(c.name);
+  header.timeseries_trials =
+      spec.timeseries < 0 ? spec.trials : std::min<std::int64_t>(spec.timeseries, spec.trials);
+  header.samples = static_cast<std::int64_t>(log_samples(spec.trial));
+  header.model_name = study.model.name;
+  header.base_points = study.model.base_points;
+  header.top_points = study.model.top_points;
+  header.stroke_min = study.model.stroke_min;
+  header.stroke_max = study.model.stroke_max;
   ResultsFile file = options.resume ? ResultsFile::resume(options.out, header)
                                     : ResultsFile::create(options.out, header, options.overwrite);
 
@@ -149,6 +157,7 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
     record.id = outcome.id;
     record.seed = outcome.seed;
     record.params = outcome.params;
+    record.disturbance = trial_conditions(spec, outcome.params).disturbance;
     record.keep_timeseries = outcome.keep_timeseries;
     for (std::size_t c = 0; c < controllers; ++c) {
       record.runs.push_back({&outcome.runs[c], outcome.bounds[c]});
@@ -176,7 +185,7 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
   for (auto& t : pool) t.join();
   if (!failure.empty()) throw std::runtime_error(failure);
   report.interrupted = report.trials_in_file < report.trials_total;
-  if (!report.interrupted) file.set_complete(true);
+  file.close();
   return report;
 }
 

@@ -1,0 +1,163 @@
+#include "stewartlab/io/results_reader.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+
+#include "stewartlab/error.hpp"
+#include "stewartlab/io/results_file.hpp"
+
+namespace stewartlab {
+namespace {
+
+using hdf5::check;
+using hdf5::Handle;
+
+herr_t collect_dataset(hid_t, const char* name, const H5O_info_t* info, void* data) {
+  if (info->type == H5O_TYPE_DATASET) static_cast<std::vector<std::string>*>(data)->push_back(name);
+  return 0;
+}
+
+// Reads every element of a dataset, a block of rows at a time, so that its checksums are
+// verified; throws naming the dataset.
+void verify_dataset(hid_t file, const std::string& name) {
+  try {
+    const Handle ds = hdf5::open_dataset(file, name);
+    const Handle type(H5Dget_type(ds.get()), H5Tclose, "type");
+    if (H5Tdetect_class(type.get(), H5T_VLEN) > 0 || H5Tis_variable_str(type.get()) > 0) {
+      throw std::runtime_error("variable-length data is not part of the format");
+    }
+    const Handle space(H5Dget_space(ds.get()), H5Sclose, "dataspace");
+    const int rank = H5Sget_simple_extent_ndims(space.get());
+    if (rank < 1 || rank > 3) throw std::runtime_error("unexpected rank");
+    hsize_t dims[3] = {0, 1, 1};
+    check(H5Sget_simple_extent_dims(space.get(), dims, nullptr), "extent");
+    const std::size_t row_bytes =
+        H5Tget_size(type.get()) * (rank > 1 ? dims[1] : 1) * (rank > 2 ? dims[2] : 1);
+    const hsize_t block = std::max<hsize_t>(1, (1u << 22) / std::max<std::size_t>(row_bytes, 1));
+    std::vector<unsigned char> buffer;
+    for (hsize_t start = 0; start < dims[0]; start += block) {
+      hsize_t offset[3] = {start, 0, 0},
+              count[3] = {std::min(block, dims[0] - start), dims[1], dims[2]};
+      buffer.resize(row_bytes * count[0]);
+      const Handle file_space(H5Dget_space(ds.get()), H5Sclose, "dataspace");
+      check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, offset, nullptr, count, nullptr),
+            "selection");
+      const Handle mem(H5Screate_simple(rank, count, nullptr), H5Sclose, "memory space");
+      check(H5Dread(ds.get(), type.get(), mem.get(), file_space.get(), H5P_DEFAULT, buffer.data()),
+            "reading");
+    }
+  } catch (const std::exception& err) {
+    throw InputError("dataset /" + name + " is damaged: " + err.what());
+  }
+}
+
+template <class T>
+std::vector<T> read_rows(hid_t file, const std::string& name, hid_t memtype, hsize_t rows,
+                         std::size_t per_row) {
+  const Handle ds = hdf5::open_dataset(file, name);
+  if (hdf5::rows(ds.get()) < rows) throw std::runtime_error("/" + name + " has too few rows");
+  std::vector<T> values(rows * per_row);
+  if (rows == 0) return values;
+  const Handle space(H5Dget_space(ds.get()), H5Sclose, "dataspace");
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  hsize_t offset[2] = {0, 0}, count[2] = {rows, per_row};
+  if (rank != (per_row > 1 ? 2 : 1)) throw std::runtime_error("/" + name + ": unexpected shape");
+  check(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, offset, nullptr, count, nullptr),
+        "selection");
+  const Handle mem(H5Screate_simple(rank, count, nullptr), H5Sclose, "memory space");
+  // An enumeration is read with its own type (HDF5 converts enumerations only to enumerations).
+  const Handle own(H5Dget_type(ds.get()), H5Tclose, "type");
+  if (H5Tget_class(own.get()) == H5T_ENUM) {
+    if (H5Tget_size(own.get()) != sizeof(T)) throw std::runtime_error("/" + name + ": bad type");
+    memtype = own.get();
+  }
+  check(H5Dread(ds.get(), memtype, mem.get(), space.get(), H5P_DEFAULT, values.data()),
+        "reading /" + name);
+  return values;
+}
+
+}  // namespace
+
+OpenedResults open_results_for_reading(const std::string& path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(path + ": no such file");
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory");
+  // An SWMR reader retries a metadata read whose checksum fails (the writer may be mid-flush),
+  // sleeping twice as long each time: HDF5's default of 100 attempts never ends on a damaged
+  // file. 24 attempts wait about 17 ms in all.
+  const Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "file access properties");
+  check(H5Pset_metadata_read_attempts(fapl.get(), 24), "metadata read attempts");
+  hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, fapl.get());
+  if (id < 0) id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);  // not an SWMR file
+  if (id < 0) {
+    throw InputError(path + ": not a readable HDF5 file (" + hdf5::error_detail() + ")");
+  }
+  OpenedResults opened{Handle(id, H5Fclose, "opening " + path), 0};
+  try {
+    if (!hdf5::has_attribute(id, "format") ||
+        hdf5::get_string(id, "format") != kResultsFormatName) {
+      throw InputError(path + ": not a stewartlab results file (no format attribute '" +
+                       kResultsFormatName + "')");
+    }
+    if (H5Aexists(id, "format_version") <= 0) throw InputError(path + ": no format_version");
+    opened.format_version = static_cast<int>(hdf5::get_int64(id, "format_version"));
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& err) {
+    throw InputError(path + ": damaged root attributes: " + err.what());
+  }
+  return opened;
+}
+
+ResultsSummary read_results_summary(const std::string& path) {
+  const OpenedResults opened = open_results_for_reading(path);
+  if (opened.format_version != kResultsFormatVersion) {
+    throw InputError(path + ": results format version " + std::to_string(opened.format_version) +
+                     "; this stewartlab reads version " + std::to_string(kResultsFormatVersion) +
+                     " (run the study again to write one)");
+  }
+  const hid_t id = opened.file.get();
+  std::vector<std::string> datasets;
+  if (H5Ovisit(id, H5_INDEX_NAME, H5_ITER_INC, collect_dataset, &datasets) < 0) {
+    throw InputError(path + " is damaged: listing its datasets failed: " + hdf5::error_detail());
+  }
+  for (const auto& name : datasets) verify_dataset(id, name);
+  try {
+    ResultsSummary s;
+    s.format_version = opened.format_version;
+    s.study = hdf5::get_string(id, "study");
+    s.stewartlab_version = hdf5::get_string(id, "stewartlab_version");
+    s.git_revision = hdf5::get_string(id, "git_revision");
+    s.created_utc = hdf5::get_string(id, "created_utc");
+    s.seed = hdf5::get_uint64(id, "seed");
+    s.trials_planned = hdf5::get_int64(id, "trials_planned");
+    const std::int64_t kept_planned = hdf5::get_int64(id, "timeseries_trials_planned");
+    // A file being written (or left by a kill) may hold part of the next trial: whole trials
+    // are those with an id row.
+    const hsize_t trials = hdf5::rows(hdf5::open_dataset(id, "trials/id").get());
+    s.trial_ids = read_rows<std::int64_t>(id, "trials/id", H5T_NATIVE_INT64, trials, 1);
+    s.complete = static_cast<std::int64_t>(trials) == s.trials_planned;
+    s.timeseries_trials =
+        std::min<std::int64_t>({static_cast<std::int64_t>(trials), kept_planned,
+                                static_cast<std::int64_t>(hdf5::rows(
+                                    hdf5::open_dataset(id, "timeseries/trial_id").get()))});
+    for (const std::string& name : hdf5::get_strings(id, "controllers")) {
+      ResultsSummary::Controller c;
+      c.name = name;
+      const std::string group = "runs/" + name + "/";
+      c.law = hdf5::get_string(hdf5::open_group(id, "runs/" + name).get(), "law");
+      c.status = read_rows<std::int8_t>(id, group + "status", H5T_NATIVE_INT8, trials, 1);
+      const auto itse = read_rows<double>(id, group + "itse", H5T_NATIVE_DOUBLE, trials, 6);
+      for (std::size_t k = 0; k + 6 <= itse.size(); k += 6) c.itse.emplace_back(&itse[k]);
+      c.wall_time = read_rows<double>(id, group + "wall_time", H5T_NATIVE_DOUBLE, trials, 1);
+      s.controllers.push_back(std::move(c));
+    }
+    return s;
+  } catch (const std::exception& err) {
+    throw InputError(path + ": damaged or incomplete results file: " + err.what());
+  }
+}
+
+}  // namespace stewartlab

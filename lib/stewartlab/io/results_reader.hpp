@@ -1,0 +1,21 @@
+#pragma once
+// Opening a results file for reading, shared by `info` (read_results_summary) and --resume:
+// as a single-writer/multiple-reader (SWMR) reader, so that a file being written, or left by a
+// writer that was killed, opens too; files of other HDF5 formats open as plain files.
+#include <string>
+
+#include "stewartlab/io/hdf5_support.hpp"
+
+namespace stewartlab {
+
+constexpr const char* kResultsFormatName = "stewartlab-results";
+
+struct OpenedResults {
+  hdf5::Handle file;
+  int format_version = 0;
+};
+
+// Throws InputError when `path` is missing, not HDF5 or not a stewartlab results file.
+OpenedResults open_results_for_reading(const std::string& path);
+
+}  // namespace stewartlab

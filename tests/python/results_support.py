@@ -1,0 +1,57 @@
+"""Shared pieces of the results-file tests: running the stewartlab command and comparing two
+results files dataset for dataset."""
+import os
+import subprocess
+
+import h5py
+import numpy as np
+
+CLI = os.environ["STEWARTLAB_CLI"]
+SOURCE = os.environ["STEWARTLAB_SOURCE_DIR"]
+REPORT = os.path.join(SOURCE, "apps", "report", "stewartlab-report")
+PLATE_STUDY = os.path.join(SOURCE, "tests", "data", "plate-study.toml")
+# Values that differ between two runs of the same study: when and how fast it ran.
+VOLATILE_DATASETS = ("wall_time",)
+VOLATILE_ATTRIBUTES = ("created_utc",)
+
+
+def run(*args, timeout=600):
+    return subprocess.run([CLI, *args], capture_output=True, text=True, timeout=timeout)
+
+
+def open_results(path):
+    """As every reader of a running or killed study opens it."""
+    return h5py.File(path, "r", swmr=True)
+
+
+def differences(path_a, path_b):
+    """Every dataset and attribute that differs between two results files (wall times and the
+    creation time aside), as a list of names; [] when they are equal."""
+    found = []
+    with open_results(path_a) as a, open_results(path_b) as b:
+        names_a, names_b = [], []
+        a.visit(names_a.append)
+        b.visit(names_b.append)
+        if names_a != names_b:
+            return [f"objects: {sorted(set(names_a) ^ set(names_b))}"]
+        for name in [""] + names_a:
+            oa, ob = (a[name], b[name]) if name else (a, b)
+            keys = sorted(set(oa.attrs) | set(ob.attrs))
+            for key in keys:
+                if key in VOLATILE_ATTRIBUTES:
+                    continue
+                va, vb = oa.attrs.get(key), ob.attrs.get(key)
+                if not np.array_equal(np.asarray(va), np.asarray(vb)):
+                    found.append(f"{name or '/'} attribute {key}")
+            if isinstance(oa, h5py.Dataset):
+                if name.split("/")[-1] in VOLATILE_DATASETS:
+                    if oa.shape != ob.shape:
+                        found.append(f"{name} shape")
+                    continue
+                da, db = oa[()], ob[()]
+                same = (da.shape == db.shape and
+                        (np.array_equal(da, db, equal_nan=True) if da.dtype.kind == "f"
+                         else np.array_equal(da, db)))
+                if not same:
+                    found.append(name)
+    return found

@@ -1,0 +1,94 @@
+"""docs/results-format.md against what the writer creates: every dataset it lists exists with
+that shape, type and units, every dataset the writer creates is listed, and so are the root
+attributes."""
+import os
+import re
+import tempfile
+import unittest
+
+import h5py
+
+from results_support import PLATE_STUDY, SOURCE, run
+
+DOC = os.path.join(SOURCE, "docs", "results-format.md")
+
+
+def table_rows(text):
+    """Rows of the markdown tables whose first cell is a `code` name: the cells, split on
+    unescaped '|'."""
+    rows = []
+    for line in text.splitlines():
+        if line.startswith("| `"):
+            cells = [c.strip().replace("\\|", "|") for c in re.split(r"(?<!\\)\|", line)[1:-1]]
+            rows.append([cells[0].strip("`")] + cells[1:])
+    return rows
+
+
+def shape_of(ds, name):
+    dims = []
+    for k, d in enumerate(ds.shape):
+        if k == 0 and ds.maxshape[0] is None:
+            dims.append("kept" if name.startswith("/timeseries") else "trials")
+        elif k == 1 and name.startswith("/timeseries") and len(ds.shape) > 1:
+            dims.append("samples")
+        else:
+            dims.append(str(d))
+    return "(" + ", ".join(dims) + ")"
+
+
+def type_of(ds):
+    if h5py.check_enum_dtype(ds.dtype):
+        return "enum int8"
+    if ds.dtype.kind == "S":
+        return f"string[{ds.dtype.itemsize}]"
+    return str(ds.dtype)
+
+
+def units_of(ds):
+    units = ds.attrs["units"]
+    if isinstance(units, str):
+        return units
+    units = list(dict.fromkeys(units))
+    return ", ".join(units)
+
+
+class FormatDocTest(unittest.TestCase):
+    def test_doc_lists_what_the_writer_creates(self):
+        with open(DOC, encoding="utf-8") as stream:
+            rows = table_rows(stream.read())
+        datasets = {r[0]: r[1:] for r in rows if r[0].startswith("/")}
+        attributes = {r[0] for r in rows if not r[0].startswith("/")}
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "doc.h5")
+            done = run("study", PLATE_STUDY, "--out", out, "--trials", "2")
+            self.assertEqual(done.returncode, 0, done.stderr)
+            with h5py.File(out, "r") as f:
+                controllers = list(f.attrs["controllers"])
+                written = {}
+
+                def visit(name, obj):
+                    if isinstance(obj, h5py.Dataset):
+                        written["/" + name] = obj
+                f.visititems(visit)
+                documented = set()
+                for path in datasets:
+                    if "<c>" in path:
+                        documented |= {path.replace("<c>", c) for c in controllers}
+                    else:
+                        documented.add(path)
+                self.assertEqual(sorted(documented - set(written)), [], "documented, not written")
+                self.assertEqual(sorted(set(written) - documented), [], "written, not documented")
+                for path, (shape, dtype, units, meaning) in datasets.items():
+                    ds = written[path.replace("<c>", controllers[0])]
+                    self.assertEqual(shape_of(ds, path), shape, path)
+                    self.assertEqual(type_of(ds), dtype, path)
+                    self.assertEqual(units_of(ds), units, path)
+                    self.assertTrue(meaning, path)
+                for name in written.values():
+                    self.assertTrue(name.fletcher32, name.name)
+                self.assertEqual(set(f.attrs) - attributes, set(), "root attributes not documented")
+                self.assertEqual(attributes - set(f.attrs), set(), "documented, not written")
+
+
+if __name__ == "__main__":
+    unittest.main()
