@@ -55,7 +55,7 @@ if(NOT STEWARTLAB_PYTHON)
     endif()
   endforeach()
 endif()
-foreach(module IN ITEMS results_file report results_format_doc)
+foreach(module IN ITEMS results_file report results_format_doc crash_safety damaged_files)
   if(STEWARTLAB_PYTHON)
     add_test(NAME python.${module}
       COMMAND ${STEWARTLAB_PYTHON} -m unittest -v test_${module}

@@ -18,6 +18,7 @@ import csv
 import ctypes
 import html
 import os
+import subprocess
 import sys
 
 import h5py
@@ -358,7 +359,43 @@ seed {int(f.attrs.get('seed', 0))}.</p>
     return os.path.join(out_dir, "index.html")
 
 
+def verify(path):
+    """Reads every dataset and attribute of the file (checksums included); raises on damage."""
+    with open_results(path) as f:
+        def read(name, obj):
+            for key in obj.attrs:
+                obj.attrs[key]
+            if isinstance(obj, h5py.Dataset):
+                obj[()]
+        read("/", f)
+        f.visititems(read)
+
+
+def verify_in_child(path):
+    """Damage that HDF5 does not catch can crash the process reading it: verify in a child
+    first, so that a crash is reported as damage, not as this tool's."""
+    done = subprocess.run([sys.executable, os.path.abspath(__file__), "--verify-only", path],
+                          capture_output=True, text=True)
+    if done.returncode < 0:
+        raise InputError(f"{path}: damaged: reading it crashed the HDF5 library "
+                         f"(signal {-done.returncode})")
+    if done.returncode != 0:
+        raise InputError(done.stderr.strip().removeprefix("stewartlab-report: error: ")
+                         or f"{path}: damaged")
+
+
 def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    if len(argv) == 2 and argv[0] == "--verify-only":
+        try:
+            verify(argv[1])
+        except InputError as err:
+            print(f"stewartlab-report: error: {err}", file=sys.stderr)
+            return 2
+        except Exception as err:  # noqa: BLE001 - whatever h5py raises, the file is damaged
+            print(f"stewartlab-report: error: {argv[1]}: damaged ({err})", file=sys.stderr)
+            return 2
+        return 0
     parser = argparse.ArgumentParser(
         prog="stewartlab-report",
         description="The report (HTML + PNG) of a stewartlab results file.")
@@ -371,11 +408,12 @@ def main(argv=None):
                              "paper's three laws")
     args = parser.parse_args(argv)
     try:
+        verify_in_child(args.results)
         index = write_report(args.results, args.out, args.trial, args.paper_table)
     except InputError as err:
         print(f"stewartlab-report: error: {err}", file=sys.stderr)
         return 2
-    except (DamagedError, KeyError, IndexError, ValueError, TypeError) as err:
+    except (DamagedError, KeyError, IndexError, ValueError, TypeError, RuntimeError) as err:
         print(f"stewartlab-report: error: {args.results}: damaged or incomplete results file "
               f"({type(err).__name__}: {err})", file=sys.stderr)
         return 2

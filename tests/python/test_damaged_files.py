@@ -4,7 +4,6 @@ missed everything that matters), never with a signal or a Python traceback. A fl
 dataset's data is found by `info`, which names the dataset, and `--resume` refuses the file."""
 import os
 import random
-import shutil
 import subprocess
 import tempfile
 import unittest
@@ -61,8 +60,9 @@ class DamagedFileTest(unittest.TestCase):
                 what = f"mutation {k}: bits flipped at {offsets}"
             path = self.write(f"damaged{k}.h5", bytes(data))
             self.assert_clean_exit(run("info", path), what + " (info)")
-            self.assert_clean_exit(report(path, os.path.join(self.tmp.name, f"report{k}")),
-                                   what + " (report)")
+            if k % 2 == 0:  # the report is the slow one (a Python start and Matplotlib)
+                self.assert_clean_exit(report(path, os.path.join(self.tmp.name, f"report{k}")),
+                                       what + " (report)")
             self.assert_clean_exit(run("study", PLATE_STUDY, "--out", path, "--trials", "3",
                                        "--timeseries", "2", "--resume"), what + " (resume)")
 

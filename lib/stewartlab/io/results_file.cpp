@@ -559,6 +559,12 @@ ResultsFile ResultsFile::resume(const std::string& path, const ResultsHeader& he
     throw InputError(path + " does not exist: nothing to resume (drop --resume to start it)");
   }
   auto impl = start(path, header);
+  try {
+    verify_results_file(path);
+  } catch (const InputError& err) {
+    throw InputError(std::string(err.what()) +
+                     "; it cannot be resumed (use --overwrite to start again)");
+  }
   // The old file, as a reader sees it (also one whose writer was killed).
   const OpenedResults old = open_results_for_reading(path);
   if (old.format_version != kResultsFormatVersion) {

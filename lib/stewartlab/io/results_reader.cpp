@@ -1,6 +1,10 @@
 #include "stewartlab/io/results_reader.hpp"
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 
@@ -77,7 +81,67 @@ std::vector<T> read_rows(hid_t file, const std::string& name, hid_t memtype, hsi
   return values;
 }
 
+// Runs `body` in a child process first: damage that HDF5 does not catch may crash it (a
+// signal), which must end as an error here, not as a crash. Returns the child's InputError as
+// one of ours.
+template <class Body>
+void survive_in_child(const std::string& path, Body body) {
+  int pipe_fds[2];
+  if (pipe(pipe_fds) != 0) return body();
+  const pid_t child = fork();
+  if (child < 0) {
+    close(pipe_fds[0]);
+    close(pipe_fds[1]);
+    return body();
+  }
+  if (child == 0) {
+    close(pipe_fds[0]);
+    int code = 0;
+    try {
+      body();
+    } catch (const std::exception& err) {
+      const std::string message = err.what();
+      const ssize_t written = write(pipe_fds[1], message.data(), message.size());
+      (void)written;  // the parent reports a damaged file either way
+      code = 2;
+    }
+    _exit(code);
+  }
+  close(pipe_fds[1]);
+  std::string message;
+  char buffer[512];
+  for (ssize_t n; (n = read(pipe_fds[0], buffer, sizeof buffer)) > 0;) message.append(buffer, n);
+  close(pipe_fds[0]);
+  int status = 0;
+  while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFSIGNALED(status)) {
+    throw InputError(path + " is damaged: reading it crashed the HDF5 library (signal " +
+                     std::to_string(WTERMSIG(status)) + ")");
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) != 0) {
+    throw InputError(message.empty() ? path + " is damaged" : message);
+  }
+}
+
+void verify_all_datasets(const std::string& path, hid_t id) {
+  std::vector<std::string> datasets;
+  if (H5Ovisit(id, H5_INDEX_NAME, H5_ITER_INC, collect_dataset, &datasets) < 0) {
+    throw InputError(path + " is damaged: listing its datasets failed: " + hdf5::error_detail());
+  }
+  for (const auto& name : datasets) verify_dataset(id, name);
+}
+
+ResultsSummary read_summary(const std::string& path, bool verify);
+
 }  // namespace
+
+void verify_results_file(const std::string& path) {
+  survive_in_child(path, [&] {
+    const OpenedResults opened = open_results_for_reading(path);
+    verify_all_datasets(path, opened.file.get());
+  });
+}
 
 OpenedResults open_results_for_reading(const std::string& path) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
@@ -112,6 +176,13 @@ OpenedResults open_results_for_reading(const std::string& path) {
 }
 
 ResultsSummary read_results_summary(const std::string& path) {
+  survive_in_child(path, [&] { read_summary(path, true); });
+  return read_summary(path, false);
+}
+
+namespace {
+
+ResultsSummary read_summary(const std::string& path, bool verify) {
   const OpenedResults opened = open_results_for_reading(path);
   if (opened.format_version != kResultsFormatVersion) {
     throw InputError(path + ": results format version " + std::to_string(opened.format_version) +
@@ -119,11 +190,7 @@ ResultsSummary read_results_summary(const std::string& path) {
                      " (run the study again to write one)");
   }
   const hid_t id = opened.file.get();
-  std::vector<std::string> datasets;
-  if (H5Ovisit(id, H5_INDEX_NAME, H5_ITER_INC, collect_dataset, &datasets) < 0) {
-    throw InputError(path + " is damaged: listing its datasets failed: " + hdf5::error_detail());
-  }
-  for (const auto& name : datasets) verify_dataset(id, name);
+  if (verify) verify_all_datasets(path, id);
   try {
     ResultsSummary s;
     s.format_version = opened.format_version;
@@ -159,5 +226,7 @@ ResultsSummary read_results_summary(const std::string& path) {
     throw InputError(path + ": damaged or incomplete results file: " + err.what());
   }
 }
+
+}  // namespace
 
 }  // namespace stewartlab

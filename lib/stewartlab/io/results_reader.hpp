@@ -18,4 +18,8 @@ struct OpenedResults {
 // Throws InputError when `path` is missing, not HDF5 or not a stewartlab results file.
 OpenedResults open_results_for_reading(const std::string& path);
 
+// Reads every dataset (verifying its checksums) in a child process, so that damage HDF5 does
+// not catch ends as an InputError naming the file, never as a crash of this process.
+void verify_results_file(const std::string& path);
+
 }  // namespace stewartlab
