@@ -2,7 +2,8 @@
 // trial, or for every trial) against the same trials run without any file.
 //   build/bench/results_writing_bench
 // The study: tests/data/short-study.toml (Simbody plant, 0.3 s runs, two controllers), 8
-// trials on one thread.
+// trials on one worker thread. CPU time of the whole process (every thread): on a shared machine
+// the wall time mostly measures the other processes.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -45,11 +46,15 @@ void BM_StudyWithFile(benchmark::State& state) {
   std::remove(out.c_str());
 }
 
-BENCHMARK(BM_StudyWithoutFile)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5);
+BENCHMARK(BM_StudyWithoutFile)->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->Iterations(1)
+    ->Repetitions(5);
 BENCHMARK(BM_StudyWithFile)
     ->Arg(0)
     ->Arg(-1)
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
     ->Iterations(1)
     ->Repetitions(5);
 

@@ -55,7 +55,8 @@ if(NOT STEWARTLAB_PYTHON)
     endif()
   endforeach()
 endif()
-foreach(module IN ITEMS results_file report results_format_doc crash_safety damaged_files)
+foreach(module IN ITEMS results_file report results_format_doc crash_safety damaged_files
+    output_paths)
   if(STEWARTLAB_PYTHON)
     add_test(NAME python.${module}
       COMMAND ${STEWARTLAB_PYTHON} -m unittest -v test_${module}
