@@ -46,7 +46,8 @@ void BM_StudyWithFile(benchmark::State& state) {
   std::remove(out.c_str());
 }
 
-BENCHMARK(BM_StudyWithoutFile)->Unit(benchmark::kMillisecond)
+BENCHMARK(BM_StudyWithoutFile)
+    ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->Iterations(1)
     ->Repetitions(5);

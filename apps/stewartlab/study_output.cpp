@@ -164,8 +164,7 @@ void print_paper_comparison(std::ostream& out, const LoadedStudy& study, const S
 int finish_study(const StudyReport& report, const std::string& out_path) {
   if (report.interrupted) {
     std::cerr << "stopped: " << report.trials_in_file << " of " << report.trials_total
-              << " trials are in " << out_path
-              << "; run again with --resume to add the rest\n";
+              << " trials are in " << out_path << "; run again with --resume to add the rest\n";
     return 130;
   }
   std::cerr << "wrote " << out_path << " (" << report.trials_in_file << " trials, complete)\n";

@@ -74,10 +74,6 @@ Handle open_dataset(hid_t loc, const std::string& name) {
   return Handle(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), H5Dclose, "opening dataset " + name);
 }
 
-bool exists(hid_t loc, const std::string& name) {
-  return H5Lexists(loc, name.c_str(), H5P_DEFAULT) > 0;
-}
-
 namespace {
 
 Handle variable_string_type() {
@@ -201,29 +197,6 @@ hsize_t rows(hid_t dataset) {
   hsize_t dims[3] = {0, 0, 0};
   check(H5Sget_simple_extent_dims(space.get(), dims, nullptr), "dataset extent");
   return dims[0];
-}
-
-std::vector<std::string> link_names(hid_t group) {
-  H5G_info_t info;
-  check(H5Gget_info(group, &info), "listing a group");
-  const Handle gcpl(H5Gget_create_plist(group), H5Pclose, "group properties");
-  unsigned order = 0;
-  check(H5Pget_link_creation_order(gcpl.get(), &order), "link creation order");
-  const H5_index_t index = (order & H5P_CRT_ORDER_INDEXED) ? H5_INDEX_CRT_ORDER : H5_INDEX_NAME;
-  std::vector<std::string> names;
-  for (hsize_t i = 0; i < info.nlinks; ++i) {
-    const ssize_t size =
-        H5Lget_name_by_idx(group, ".", index, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
-    if (size < 0) check(-1, "reading a link name");
-    std::string name(static_cast<std::size_t>(size), '\0');
-    check(static_cast<herr_t>(H5Lget_name_by_idx(group, ".", index, H5_ITER_INC, i, name.data(),
-                                                 name.size() + 1, H5P_DEFAULT) < 0
-                                  ? -1
-                                  : 0),
-          "reading a link name");
-    names.push_back(name);
-  }
-  return names;
 }
 
 }  // namespace stewartlab::hdf5

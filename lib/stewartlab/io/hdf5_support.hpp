@@ -39,7 +39,6 @@ void check(herr_t status, const std::string& what);
 Handle open_group(hid_t loc, const std::string& name);
 Handle create_group(hid_t loc, const std::string& name);
 Handle open_dataset(hid_t loc, const std::string& name);
-bool exists(hid_t loc, const std::string& name);
 
 // Attributes, written before the file turns single-writer/multiple-reader (SWMR).
 void set_string(hid_t obj, const char* name, const std::string& value);
@@ -57,7 +56,5 @@ std::uint64_t get_uint64(hid_t obj, const char* name);
 
 // The first dimension of a dataset (its rows).
 hsize_t rows(hid_t dataset);
-// Names of a group's links, in creation order when it is tracked, else name order.
-std::vector<std::string> link_names(hid_t group);
 
 }  // namespace stewartlab::hdf5

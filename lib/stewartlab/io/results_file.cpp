@@ -48,10 +48,6 @@ void describe(hid_t obj, Columns columns, const char* linear, const char* angula
   hdf5::set_strings(obj, "units", units);
 }
 
-struct Shape {
-  std::vector<hsize_t> row;  // the dimensions after the first (the row's own)
-};
-
 // A chunked, checksummed, compressed dataset of rows: dims (rows, row...), first dimension
 // extendible (initially `initial_rows`).
 Handle create_dataset(hid_t group, const char* name, hid_t type, const std::vector<hsize_t>& row,
