@@ -10,8 +10,11 @@ add_library(stewartlab
   stewartlab/geometry/forward_kinematics.cpp
   stewartlab/geometry/leg_kinematics.cpp
   stewartlab/geometry/workspace.cpp
+  stewartlab/io/hdf5_support.cpp
   stewartlab/io/model_file.cpp
+  stewartlab/io/output_path.cpp
   stewartlab/io/results_file.cpp
+  stewartlab/io/results_reader.cpp
   stewartlab/io/study_file.cpp
   stewartlab/io/toml_reader.cpp
   stewartlab/laws/computed_torque_law.cpp
@@ -21,6 +24,7 @@ add_library(stewartlab
   stewartlab/laws/robust_nonlinear_law.cpp
   stewartlab/laws/shared_law_tables.cpp
   stewartlab/laws/tsmc_prototype_law.cpp
+  stewartlab/io/writer_lock.cpp
   stewartlab/nominal/inertia_bounds.cpp
   stewartlab/nominal/nominal_terms.cpp
   stewartlab/plant/closed_chain.cpp

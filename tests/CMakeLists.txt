@@ -66,7 +66,8 @@ if(NOT STEWARTLAB_PYTHON)
     endif()
   endforeach()
 endif()
-foreach(module IN ITEMS results_file report stats uncertainty_designs)
+foreach(module IN ITEMS results_file report stats uncertainty_designs results_format_doc
+    crash_safety damaged_files output_paths)
   if(STEWARTLAB_PYTHON)
     add_test(NAME python.${module}
       COMMAND ${STEWARTLAB_PYTHON} -m unittest -v test_${module}

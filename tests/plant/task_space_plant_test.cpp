@@ -13,6 +13,7 @@
 #include "stewartlab/error.hpp"
 #include "stewartlab/geometry/leg_kinematics.hpp"
 #include "stewartlab/geometry/workspace.hpp"
+#include "stewartlab/laws/law_registry.hpp"
 #include "stewartlab/plant/simbody_plant.hpp"
 #include "stewartlab/sim/trial.hpp"
 #include "stewartlab/study/study_runner.hpp"
@@ -138,7 +139,7 @@ Deviation paper_run(const std::string& controller_name, double leg_mass_scale, d
   run.duration = run.metrics.duration = duration;
   auto results = [&](Plant& plant) {
     Sensor sensor(study.spec.noise, 7);
-    auto controller = make_controller(study.model, study.spec.controllers[0]);
+    auto controller = study.spec.controllers[0].setup->make(study.model);
     return run_trial(study.model, plant, sensor, *controller, *study.spec.trajectory, run);
   };
   SimbodyPlant simbody(study.model, c, tight());

@@ -117,13 +117,14 @@ TEST(StudyFile, ExtendsMergesTablesAndReplacesControllers) {
 TEST(StudyFile, SampledLoopWarningsNameTheLawsWithVAndAreRecorded) {
   const LoadedStudy s = load_study(kPaper);
   // The paper's epsilon gives a layer of 1e-6 m/s: both laws with v are flagged, no other.
+  // Controllers in the study file's order: tsmc_prototype, then robust_nonlinear.
   ASSERT_EQ(s.spec.warnings.size(), 2u);
-  EXPECT_NE(s.spec.warnings[0].find("(robust_nonlinear)"), std::string::npos);
-  EXPECT_NE(s.spec.warnings[1].find("(tsmc_prototype)"), std::string::npos);
+  EXPECT_NE(s.spec.warnings[0].find("(tsmc_prototype)"), std::string::npos);
+  EXPECT_NE(s.spec.warnings[1].find("(robust_nonlinear)"), std::string::npos);
   const toml::table config = toml::parse(s.spec.resolved_config);
   const auto* recorded = config["study"]["controllers"]["tsmc_prototype"]["warnings"].as_array();
   ASSERT_NE(recorded, nullptr);
-  EXPECT_EQ(recorded->at(0).value<std::string>(), s.spec.warnings[1]);
+  EXPECT_EQ(recorded->at(0).value<std::string>(), s.spec.warnings[0]);
   EXPECT_FALSE(config["study"]["controllers"]["ctsmc"]["warnings"]);
 }
 
