@@ -9,6 +9,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(STEWARTLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(STEWARTLAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(STEWARTLAB_SANITIZE
+  "Instrument stewartlab (not Simbody) with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(STEWARTLAB_SIMBODY_NDEBUG
   "The Simbody found was built with NDEBUG (a Release build from source, scripts/build-simbody.sh)"
   OFF)
@@ -49,6 +51,13 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Threads REQUIRED)
 
 set(STEWARTLAB_WARNINGS -Wall -Wextra -Wpedantic)
+if(STEWARTLAB_SANITIZE)
+  # Any finding ends the program (UBSan's recovery off); ASAN_OPTIONS/UBSAN_OPTIONS from
+  # scripts/test.sh make ctest see it as a failure.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 add_subdirectory(lib)
 add_subdirectory(apps)

@@ -10,6 +10,7 @@ add_library(stewartlab
   stewartlab/geometry/forward_kinematics.cpp
   stewartlab/geometry/leg_kinematics.cpp
   stewartlab/geometry/workspace.cpp
+  stewartlab/io/config_diff.cpp
   stewartlab/io/model_file.cpp
   stewartlab/io/results_file.cpp
   stewartlab/io/study_file.cpp
@@ -28,6 +29,7 @@ add_library(stewartlab
   stewartlab/sim/trial.cpp
   stewartlab/study/controller_factory.cpp
   stewartlab/study/study_runner.cpp
+  stewartlab/study/thread_start.cpp
   stewartlab/study/trial_sampler.cpp
 )
 add_library(stewartlab::stewartlab ALIAS stewartlab)

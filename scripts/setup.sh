@@ -7,6 +7,8 @@
 #   BUILD_DIR=dir scripts/setup.sh           another build directory
 #   STEWARTLAB_SIMBODY=system scripts/setup.sh   use Debian's Simbody binaries (about 2x slower
 #                                            plant, no 7-13 minute Simbody build)
+#   STEWARTLAB_SANITIZE=1 BUILD_DIR=dir scripts/setup.sh   stewartlab under AddressSanitizer and
+#                                            UndefinedBehaviorSanitizer (no benchmarks)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -45,7 +47,11 @@ case "${STEWARTLAB_SIMBODY:-release}" in
     echo "setup: error: STEWARTLAB_SIMBODY must be 'release' or 'system'" >&2
     exit 2 ;;
 esac
+sanitize=(-DSTEWARTLAB_SANITIZE=OFF)
+if [[ ${STEWARTLAB_SANITIZE:-0} == 1 ]]; then
+  sanitize=(-DSTEWARTLAB_SANITIZE=ON -DSTEWARTLAB_BUILD_BENCHMARKS=OFF)
+fi
 # The Optimized build type is -O2 (NDEBUG only to match a Release Simbody): see CMakeLists.txt.
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Optimized "${simbody[@]}" >/dev/null
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Optimized "${simbody[@]}" "${sanitize[@]}" >/dev/null
 cmake --build "$build_dir" -j"$(nproc)"
 echo "setup: built $build_dir/apps/stewartlab"

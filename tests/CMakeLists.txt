@@ -19,7 +19,8 @@ stewartlab_test(geometry_test
 stewartlab_test(nominal_test
   nominal/nominal_terms_test.cpp
   nominal/inertia_bounds_test.cpp)
-stewartlab_test(io_test io/model_file_test.cpp)
+stewartlab_test(io_test io/model_file_test.cpp io/config_diff_test.cpp)
+stewartlab_test(fuzz_test io/toml_fuzz_test.cpp)
 stewartlab_test(cli_test cli/model_command_test.cpp)
 add_dependencies(cli_test stewartlab-cli)
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
@@ -40,6 +41,7 @@ stewartlab_test(sim_test
 stewartlab_test(study_test
   study/study_file_test.cpp
   study/trial_sampler_test.cpp
+  study/study_runner_test.cpp
   study/paper_study_test.cpp)
 
 # Python tests of the results files, with an interpreter that has h5py and NumPy (Debian's

@@ -62,7 +62,7 @@ void print_matrix(std::ostream& out, const char* title, const Eigen::MatrixXd& m
   out << title << "\n";
   for (Eigen::Index i = 0; i < m.rows(); ++i) {
     out << "  ";
-    for (Eigen::Index j = 0; j < m.cols(); ++j) out << std::setw(13) << m(i, j);
+    for (Eigen::Index j = 0; j < m.cols(); ++j) out << " " << std::setw(12) << m(i, j);
     out << "\n";
   }
 }
@@ -75,7 +75,7 @@ void print_table(std::ostream& out, const ModelReport& r) {
   out << "leg   length m   rate m/s   (stroke " << r.model.stroke_min << " .. "
       << r.model.stroke_max << " m)\n";
   for (int i = 0; i < kLegCount; ++i) {
-    out << std::setw(3) << i + 1 << std::setw(11) << r.kin.length[i] << std::setw(11)
+    out << std::setw(3) << i + 1 << " " << std::setw(10) << r.kin.length[i] << " " << std::setw(10)
         << r.leg_rates[i] << "\n";
   }
   out << "\ncondition number of J: " << r.condition << "\n\n";
@@ -135,6 +135,15 @@ int model_command(const std::vector<std::string>& args) {
     const SimbodyPlant plant(r.model, PlantConditions{});
     r.task_inertia = plant.task_inertia(r.q);
     if (r.statics) r.static_forces = plant.static_forces(r.q);
+    // The model's values are bounded (model_file), a rate is not: its products may overflow.
+    const bool finite = r.terms.J.allFinite() && r.terms.M0.allFinite() && r.terms.C0.allFinite() &&
+                        r.terms.G0.allFinite() && r.leg_rates.allFinite() &&
+                        r.task_inertia.allFinite() && r.static_forces.allFinite();
+    if (!finite) {
+      throw InputError(
+          "--rate: the terms at this state overflow (are not finite numbers); give "
+          "smaller rates");
+    }
     if (vm.count("json")) {
       std::cout << report_json(r).dump(2) << "\n";
     } else {

@@ -1,4 +1,5 @@
 // `stewartlab simulate --controller NAME --out F.h5`: one closed-loop run of one law.
+#include <filesystem>
 #include <iostream>
 
 #include "cli_support.hpp"
@@ -47,9 +48,13 @@ int simulate_command(const std::vector<std::string>& args) {
     const LoadedStudy study = load_study(vm["study"].as<std::string>(), overrides);
     StudyOptions run;
     run.out = vm["out"].as<std::string>();
+    // The results file would suggest --resume, which one run does not take.
+    if (std::filesystem::exists(run.out) && !vm.count("overwrite")) {
+      throw InputError(run.out + " exists: pass --overwrite to replace it");
+    }
     run.threads = 1;
     run.overwrite = vm.count("overwrite") > 0;
-    run.stop = &install_stop_handler();
+    install_stop_handler(run);
     const StudyReport report = run_study_with_progress(study, run);
     print_summary(std::cout, study, report);
     return finish_study(report, run.out);

@@ -24,6 +24,8 @@ int study_command(const std::vector<std::string>& args) {
         ("timeseries", po::value<std::int64_t>(),
          "keep the signals of the first K trials (-1: all), replacing the study's")
         ("threads", po::value<int>()->default_value(0), "worker threads (0: one per core)")
+        ("stop-wait", po::value<double>()->default_value(30.0),
+         "after Ctrl-C or SIGTERM, wait at most this long (s) for the running trials")
         ("resume", "add the missing trials to an existing results file of the same study")
         ("overwrite", "replace an existing results file");
     // clang-format on
@@ -34,7 +36,8 @@ int study_command(const std::vector<std::string>& args) {
                       "Runs every controller of the study on each trial (an uncertainty "
                       "realization) and writes the results file;\nprints a summary, and the ITSE "
                       "table beside the paper's Table 1 when the study has its three laws.\n"
-                      "Ctrl-C stops after the running trials; --resume continues.",
+                      "Ctrl-C stops after the running trials (a second one abandons them); "
+                      "--resume continues.",
                       options, args, vm, &positional)) {
       return kExitOk;
     }
@@ -48,14 +51,19 @@ int study_command(const std::vector<std::string>& args) {
     if (vm.count("timeseries")) overrides.timeseries = vm["timeseries"].as<std::int64_t>();
     const int threads = vm["threads"].as<int>();
     if (threads < 0) throw InputError("--threads must be >= 0");
+    const double stop_wait = vm["stop-wait"].as<double>();
+    if (!(stop_wait >= 0.0 && stop_wait <= 1e6)) {
+      throw InputError("--stop-wait must be between 0 and 1e6 s");
+    }
     const LoadedStudy study = load_study(vm["study"].as<std::string>(), overrides);
 
     StudyOptions run;
     run.out = vm["out"].as<std::string>();
     run.threads = threads;
+    run.stop_wait = stop_wait;
     run.resume = vm.count("resume") > 0;
     run.overwrite = vm.count("overwrite") > 0;
-    run.stop = &install_stop_handler();
+    install_stop_handler(run);
     const StudyReport report = run_study_with_progress(study, run);
     print_summary(std::cout, study, report);
     print_paper_comparison(std::cout, study, report, STEWARTLAB_PAPER_TABLE);

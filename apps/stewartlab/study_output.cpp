@@ -16,11 +16,13 @@
 namespace stewartlab::cli {
 namespace {
 
-std::atomic<bool> g_stop{false};
+std::atomic<bool> g_stop{false}, g_abort{false};
 
+// The first signal stops, the second aborts the running trials, a third ends the process.
 extern "C" void on_stop_signal(int signal) {
-  g_stop.store(true);
-  std::signal(signal, SIG_DFL);  // a second one ends the process at once
+  if (!g_stop.exchange(true)) return;
+  g_abort.store(true);
+  std::signal(signal, SIG_DFL);
 }
 
 // The study's controller of a given law, if it has exactly one.
@@ -61,15 +63,32 @@ std::map<std::string, std::vector<double>> read_paper_table(const std::string& p
 
 }  // namespace
 
-const std::atomic<bool>& install_stop_handler() {
+void install_stop_handler(StudyOptions& options) {
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
-  return g_stop;
+  options.stop = &g_stop;
+  options.abort = &g_abort;
 }
 
 StudyReport run_study_with_progress(const LoadedStudy& study, StudyOptions options) {
   const auto start = std::chrono::steady_clock::now();
-  options.on_trial = [&](const TrialOutcome& t, int done, int total) {
+  options.on_stop = [wait = options.stop_wait](const std::vector<std::int64_t>& running) {
+    std::cerr << "stopping: waiting at most " << wait << " s for " << running.size()
+              << " running trial(s)";
+    if (!running.empty()) {
+      std::cerr << " (" << running.front();
+      if (running.size() > 1) std::cerr << ".." << running.back();
+      std::cerr << ")";
+    }
+    std::cerr << " to finish; a second signal abandons them at once (finished trials stay in "
+                 "the file)\n";
+  };
+  options.on_thread_shortage = [](int created, int wanted, const std::string& why) {
+    std::cerr << "warning: only " << created << " of " << wanted
+              << " worker threads could be started (" << why << "); running with " << created
+              << "\n";
+  };
+  options.on_trial = [&](const TrialOutcome& t, std::int64_t done, std::int64_t total) {
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cerr << "[" << done << "/" << total << "] trial " << t.id << ":";
@@ -88,39 +107,65 @@ void print_summary(std::ostream& out, const LoadedStudy& study, const StudyRepor
   out << "study " << spec.name << ": " << report.outcomes.size() << " trial(s) run now, "
       << report.trials_in_file << " of " << report.trials_total << " in the file\n";
   if (report.outcomes.empty()) return;
-  out << "medians over the trials run now (ITSE in m^2 s for X,Y,Z and rad^2 s for angles; "
-         "final error: max |e| over the last second, m and rad; force in N)\n";
+  out << "medians over the ok runs of the trials run now (ITSE in m^2 s for X,Y,Z and rad^2 s "
+         "for angles; final error: max |e| over the last "
+      << spec.trial.metrics.final_window << " s, m and rad; force in N); '-': no ok run\n";
   out << std::left << std::setw(20) << "controller" << std::setw(10) << "ok/runs";
   for (const char* axis : kTaskAxes) out << std::setw(12) << (std::string("itse ") + axis);
   out << std::setw(14) << "final |e|max" << std::setw(12) << "peak force"
-      << "\n";
+      << "failed runs\n";
   for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
-    int ok = 0;
+    std::map<RunStatus, std::int64_t> failed;
     std::vector<std::vector<double>> itse(6);
     std::vector<double> final_error, peak;
     for (const auto& t : report.outcomes) {
       const TrialResult& r = t.runs[c];
-      ok += r.status == RunStatus::ok;
+      if (r.status != RunStatus::ok) {
+        ++failed[r.status];
+        continue;
+      }
       for (int i = 0; i < 6; ++i) itse[i].push_back(r.metrics.itse[i]);
       final_error.push_back(r.metrics.max_abs_error_final.maxCoeff());
       peak.push_back(r.metrics.peak_force.maxCoeff());
     }
-    std::ostringstream runs;
-    runs << ok << "/" << report.outcomes.size();
+    std::ostringstream runs, failures;
+    runs << final_error.size() << "/" << report.outcomes.size();
+    for (const auto& [status, n] : failed) {
+      failures << (failures.tellp() > 0 ? ", " : "") << n << " " << run_status_name(status);
+    }
+    auto cell = [&](int width, const std::vector<double>& values) {
+      std::ostringstream text;
+      if (values.empty()) {
+        text << "-";
+      } else {
+        text << std::setprecision(3) << median(values);
+      }
+      out << std::setw(width) << text.str();
+    };
     out << std::setw(20) << spec.controllers[c].name << std::setw(10) << runs.str();
-    out << std::setprecision(3);
-    for (int i = 0; i < 6; ++i) out << std::setw(12) << median(itse[i]);
-    out << std::setw(14) << median(final_error) << std::setw(12) << median(peak) << "\n";
+    for (int i = 0; i < 6; ++i) cell(12, itse[i]);
+    cell(14, final_error);
+    cell(12, peak);
+    out << (failed.empty() ? "none" : failures.str()) << "\n";
   }
   out << std::right;
+  // Why runs failed, the first few of them.
+  constexpr std::size_t kFailuresListed = 10;
+  std::size_t listed = 0, unlisted = 0;
   for (const auto& t : report.outcomes) {
     for (std::size_t c = 0; c < t.runs.size(); ++c) {
-      if (t.runs[c].status != RunStatus::ok) {
-        out << "trial " << t.id << ", " << spec.controllers[c].name << ": "
-            << run_status_name(t.runs[c].status) << ": " << t.runs[c].message << "\n";
+      if (t.runs[c].status == RunStatus::ok) continue;
+      if (listed == kFailuresListed) {
+        ++unlisted;
+        continue;
       }
+      ++listed;
+      out << "trial " << t.id << ", " << spec.controllers[c].name << ": "
+          << run_status_name(t.runs[c].status) << " after " << t.runs[c].metrics.duration
+          << " s: " << t.runs[c].message << "\n";
     }
   }
+  if (unlisted > 0) out << "(and " << unlisted << " more failed runs)\n";
 }
 
 void print_paper_comparison(std::ostream& out, const LoadedStudy& study, const StudyReport& report,
@@ -131,8 +176,15 @@ void print_paper_comparison(std::ostream& out, const LoadedStudy& study, const S
   const int ctsmc = controller_of_law(spec, "ctsmc");
   // Like the paper: one simulation (a Monte Carlo study's trial 0 is just one random draw).
   if (tsmc < 0 || rn < 0 || ctsmc < 0 || spec.trials != 1 || report.outcomes.empty()) return;
-  const auto paper = read_paper_table(table_path);
   const TrialOutcome& t = report.outcomes.front();
+  for (int c : {tsmc, rn, ctsmc}) {
+    if (t.runs[c].status != RunStatus::ok) {
+      out << "\nno comparison with the paper's Table 1: " << spec.controllers[c].name << " "
+          << run_status_name(t.runs[c].status) << " (a failed run has no ITSE over the run)\n";
+      return;
+    }
+  }
+  const auto paper = read_paper_table(table_path);
   out << "\nITSE over 0.." << spec.trial.duration << " s, trial " << t.id
       << ", beside the paper's Table 1 (m^2 s for X, Y, Z; rad^2 s for alpha, beta, gamma)\n";
   out << std::setw(6) << "axis"

@@ -9,8 +9,10 @@
 
 namespace stewartlab::cli {
 
-// Installs a SIGINT/SIGTERM handler that sets the returned flag (a second signal kills).
-const std::atomic<bool>& install_stop_handler();
+// Installs a SIGINT/SIGTERM handler and points `options`' stop and abort flags at its own: the
+// first signal stops (running trials finish within options.stop_wait), the second abandons the
+// running trials, a third ends the process.
+void install_stop_handler(StudyOptions& options);
 
 // Runs the study with progress lines on stderr; returns the report.
 StudyReport run_study_with_progress(const LoadedStudy& study, StudyOptions options);

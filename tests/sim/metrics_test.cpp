@@ -64,5 +64,42 @@ TEST(Metrics, ForceStatisticsAndFinalWindow) {
   EXPECT_NEAR(m.s_bound_final, 0.1 * std::sqrt(6.0), 1e-12);
 }
 
+// A run cut short at 0.5 s of a 2 s run: the integrals cover what was simulated, the values that
+// need the whole run (final window, settling) are NaN, never 0.
+TEST(Metrics, ARunCutShortHasNoFinalWindowOrSettlingValues) {
+  MetricsSpec spec;
+  spec.duration = 2.0;
+  spec.final_window = 1.0;
+  MetricsAccumulator acc(spec);
+  for (int k = 0; k <= 50; ++k) {
+    acc.add(k * 1e-2, Vec6::Constant(0.1), Vec6::Constant(0.1), Vec6::Zero(), Vec6::Constant(5.0),
+            Vec6::Zero());
+  }
+  const Metrics m = acc.finish_cut_short();
+  EXPECT_NEAR(m.iae[0], 0.1 * 0.5, 1e-12);                // int_0^0.5 0.1 dt
+  EXPECT_NEAR(m.itse[0], 0.01 * 0.5 * 0.5 / 2.0, 1e-12);  // int_0^0.5 t 0.01 dt
+  EXPECT_DOUBLE_EQ(m.peak_force[0], 5.0);
+  EXPECT_DOUBLE_EQ(m.duration, 0.5);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_TRUE(std::isnan(m.max_abs_error_final[i])) << i;
+    EXPECT_TRUE(std::isnan(m.settling_time[i])) << i;
+  }
+  EXPECT_TRUE(std::isnan(m.s_bound_final));
+  // Ended as planned but short of the final window (no sample in it): NaN as well.
+  EXPECT_TRUE(std::isnan(acc.finish().max_abs_error_final[0]));
+}
+
+TEST(Metrics, ARunCutShortAtTheStartHasNoNumbers) {
+  MetricsSpec spec;
+  MetricsAccumulator acc(spec);
+  acc.add(0.0, Vec6::Constant(0.1), Vec6::Constant(0.1), Vec6::Zero(), Vec6::Zero(), Vec6::Zero());
+  const Metrics m = acc.finish_cut_short();
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_TRUE(std::isnan(m.itse[i])) << i;
+    EXPECT_TRUE(std::isnan(m.rms_error[i])) << i;
+    EXPECT_TRUE(std::isnan(m.max_abs_error_final[i])) << i;
+  }
+}
+
 }  // namespace
 }  // namespace stewartlab

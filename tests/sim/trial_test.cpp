@@ -61,6 +61,37 @@ TEST(Trial, NonFiniteForceIsReportedAsDivergence) {
   const TrialResult r = run_trial(default_model(), plant, sensor, nan, at_home(), two_seconds());
   EXPECT_EQ(r.status, RunStatus::diverged);
   EXPECT_NE(r.message.find("not finite"), std::string::npos) << r.message;
+  // Diverged at t = 0: nothing was simulated, so no metric may look like perfect tracking.
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_TRUE(std::isnan(r.metrics.itse[i])) << i;
+    EXPECT_TRUE(std::isnan(r.metrics.max_abs_error_final[i])) << i;
+  }
+}
+
+TEST(Trial, ARunThatWouldSimulateNothingIsRefused) {
+  PlatePlant plant(default_model(), PlantConditions{});
+  Sensor sensor(VelocityNoiseSpec{}, 1);
+  ConstantForce none(Vec6::Zero());
+  TrialSpec spec = two_seconds();
+  spec.duration = 1e-7;
+  EXPECT_THROW(run_trial(default_model(), plant, sensor, none, at_home(), spec),
+               std::invalid_argument);
+  spec.duration = 1e300;
+  EXPECT_THROW(run_trial(default_model(), plant, sensor, none, at_home(), spec),
+               std::invalid_argument);
+  EXPECT_FALSE(trial_spec_violation(two_seconds()).has_value());
+}
+
+TEST(Trial, AnAbandonedRunEndsAtOnce) {
+  PlatePlant plant(default_model(), PlantConditions{});
+  Sensor sensor(VelocityNoiseSpec{}, 1);
+  ConstantForce none(Vec6::Zero());
+  const std::atomic<bool> abandon{true};
+  const TrialResult r =
+      run_trial(default_model(), plant, sensor, none, at_home(), two_seconds(), &abandon);
+  EXPECT_EQ(r.status, RunStatus::error);
+  EXPECT_NE(r.message.find("abandoned"), std::string::npos) << r.message;
+  EXPECT_DOUBLE_EQ(r.metrics.duration, 0.0);
 }
 
 TEST(Trial, ConstraintErrorAboveItsBoundIsReportedAsDivergence) {

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "stewartlab/error.hpp"
+#include "stewartlab/study/study_runner.hpp"
 
 namespace stewartlab {
 namespace {
@@ -89,6 +90,49 @@ TEST(StudyFile, ExtendsMergesTablesAndReplacesControllers) {
   }
 }
 
+TEST(StudyFile, TrialCountsPast32BitsAreKept) {
+  StudyOverrides o;
+  o.trials = 4294967297;      // 2^32 + 1
+  o.timeseries = 4294967296;  // 2^32
+  const LoadedStudy s = load_study(kPaper, o);
+  EXPECT_EQ(s.spec.trials, 4294967297);
+  EXPECT_EQ(s.spec.timeseries, 4294967296);
+  EXPECT_TRUE(prepare_trial(s.spec, 5).keep_timeseries);
+  EXPECT_NE(s.spec.resolved_config.find("trials = 4294967297"), std::string::npos);
+}
+
+TEST(StudyFile, MoreTrialsThanTheMemoryHoldsAreRefusedNamingTrials) {
+  StudyOverrides o;
+  o.trials = std::int64_t{1} << 40;
+  const LoadedStudy s = load_study(kPaper, o);
+  EXPECT_GT(max_trials_in_memory(s.spec.controllers.size()), 1000);
+  try {
+    check_trials_fit(s.spec);
+    FAIL() << "2^40 trials accepted";
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("key 'trials'"), std::string::npos) << err.what();
+  }
+}
+
+TEST(StudyFile, ResolvedConfigurationDoesNotDependOnTheWorkingDirectory) {
+  const auto cwd = std::filesystem::current_path();
+  std::filesystem::current_path(STEWARTLAB_SOURCE_DIR);
+  const std::string from_top = load_study("studies/paper.toml").spec.resolved_config;
+  std::filesystem::current_path(STEWARTLAB_SOURCE_DIR "/studies");
+  const std::string from_studies = load_study("paper.toml").spec.resolved_config;
+  std::filesystem::current_path(cwd);
+  EXPECT_EQ(from_top, from_studies);
+}
+
+TEST(StudyFile, ADirectoryIsNotAStudyFile) {
+  try {
+    load_study(STEWARTLAB_SOURCE_DIR "/studies");
+    FAIL() << "a directory loaded";
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("is a directory"), std::string::npos) << err.what();
+  }
+}
+
 struct BadStudy {
   const char* name;
   const char* from;
@@ -145,8 +189,54 @@ INSTANTIATE_TEST_SUITE_P(
                  "'controllers.tsmc_prototype.switching'"},
         BadStudy{"MissingModel", "model = \"../models/mathworks-stewart.toml\"",
                  "model = \"../models/none.toml\"", "none.toml"},
-        BadStudy{"TrajectoryType", "type = \"sinusoid\"", "type = \"spiral\"",
-                 "'trajectory.type'"}),
+        BadStudy{"TrajectoryType", "type = \"sinusoid\"", "type = \"spiral\"", "'trajectory.type'"},
+        // Runs that would simulate nothing, or more than a run can do.
+        BadStudy{"HugeDuration", "duration = 5.0", "duration = 1e300", "'run.duration'"},
+        BadStudy{"TinyDuration", "duration = 5.0", "duration = 1e-7",
+                 "'run.duration': must be at least one control period"},
+        BadStudy{"TinyControlRate", "control_rate = 1000.0", "control_rate = 1e-9",
+                 "'run.duration': must be at least one control period"},
+        BadStudy{"HugeControlRate", "control_rate = 1000.0", "control_rate = 1e9",
+                 "'run.control_rate'"},
+        BadStudy{"HugeLog", "duration = 5.0", "duration = 5000.0", "'run.log_rate'"},
+        // Numbers that are not finite, for any key.
+        BadStudy{"NanStartPose", "start_pose = [0.0, 0.0, 2.0", "start_pose = [nan, 0.0, 2.0",
+                 "'run.start_pose': must be a finite number"},
+        BadStudy{"InfStartRate", "settling_band = 1e-3", "settling_band = 1e-3\nstart_rate = inf",
+                 "'run.start_rate': must be a finite number"},
+        BadStudy{"NanAmplitude", "amplitude = [0.25", "amplitude = [nan",
+                 "'trajectory.amplitude': must be a finite number"},
+        BadStudy{"InfFrequency", "frequency = 3.0", "frequency = inf",
+                 "'trajectory.frequency': must be a finite number"},
+        BadStudy{"NanOffset", "offset = [0.0, 0.0, 2.0", "offset = [0.0, nan, 2.0",
+                 "'trajectory.offset': must be a finite number"},
+        BadStudy{"NanPayloadOffset", "[sensor]", "[plant.payload]\ncom_offset = nan\n[sensor]",
+                 "'plant.payload.com_offset': must be a finite number"},
+        BadStudy{"InfPayloadInertia", "[sensor]", "[plant.payload]\ninertia = inf\n[sensor]",
+                 "'plant.payload.inertia': must be a finite number"},
+        BadStudy{"NanNoisePower", "velocity_noise_power = 1e-9", "velocity_noise_power = nan",
+                 "'sensor.velocity_noise_power': must be a finite number"},
+        BadStudy{"InfUncertainty", "[sensor]", "[uncertainty]\npayload_mass = [0.0, inf]\n[sensor]",
+                 "'uncertainty.payload_mass': must be a finite number"},
+        BadStudy{"NanPulse", "magnitude = 15000.0", "magnitude = nan",
+                 "'plant.disturbance.magnitude': must be a finite number"},
+        BadStudy{"InfPulseEnd", "end = 2.1", "end = inf", "'plant.disturbance.end'"},
+        BadStudy{"InfT1", "type = \"sinusoid\"", "type = \"point_to_point\"\nt1 = inf",
+                 "'trajectory.t1': must be a finite number"},
+        // Impossible values.
+        BadStudy{"NanSettlingBand", "settling_band = 1e-3", "settling_band = nan",
+                 "'run.settling_band'"},
+        BadStudy{"NegativeSettlingBand", "settling_band = 1e-3", "settling_band = -1.0",
+                 "'run.settling_band': must be >= 0"},
+        BadStudy{"LongFinalWindow", "settling_band = 1e-3",
+                 "settling_band = 1e-3\nfinal_window = 6.0",
+                 "'run.final_window': must not be longer than the run"},
+        BadStudy{"UnreachableStart", "start_pose = [0.0, 0.0, 2.0", "start_pose = [0.0, 0.0, 5.0",
+                 "'run.start_pose': is not a pose the platform can take: leg"},
+        BadStudy{"UnreachableReference", "amplitude = [0.25, 0.25, 0.1",
+                 "amplitude = [0.25, 0.25, 2.0",
+                 "'trajectory': the reference leaves the workspace at t = "},
+        BadStudy{"ExtendsADirectory", "seed = 1", "seed = 1\nextends = \".\"", "is a directory"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -20,6 +20,22 @@ std::string str(double value) {
   return out.str();
 }
 
+// Bounds on model values, far beyond any Stewart platform and small enough that the nominal
+// terms (products of masses, inertias, lengths and rates) stay finite.
+constexpr double kMaxLength = 1e3;    // m
+constexpr double kMaxMass = 1e9;      // kg
+constexpr double kMaxInertia = 1e12;  // kg m^2
+constexpr double kMaxGravity = 1e3;   // m/s^2
+
+// `value` of `key`, refused beyond `most` in magnitude.
+double bounded(const TomlReader& t, std::string_view key, double value, double most,
+               const char* unit) {
+  if (!(std::abs(value) <= most)) {
+    t.fail(key, "must be at most " + str(most) + " " + unit + " in magnitude, got " + str(value));
+  }
+  return value;
+}
+
 // Attachment points: either `radius` with `angles_deg` (points on a circle at z = 0), or
 // `points` as six [x, y, z].
 LegPoints read_points(TomlReader& t) {
@@ -29,9 +45,12 @@ LegPoints read_points(TomlReader& t) {
       t.fail("points", "give either 'points' or 'radius' with 'angles_deg', not both");
     }
     const auto rows = t.number_rows("points", kLegCount, 3);
-    for (int i = 0; i < kLegCount; ++i) points[i] = Vec3(rows[i][0], rows[i][1], rows[i][2]);
+    for (int i = 0; i < kLegCount; ++i) {
+      for (double x : rows[i]) bounded(t, "points", x, kMaxLength, "m");
+      points[i] = Vec3(rows[i][0], rows[i][1], rows[i][2]);
+    }
   } else {
-    const double radius = t.positive("radius");
+    const double radius = bounded(t, "radius", t.positive("radius"), kMaxLength, "m");
     const auto angles = t.numbers("angles_deg", kLegCount);
     for (int i = 0; i < kLegCount; ++i) {
       const double a = angles[i] * kPi / 180.0;
@@ -39,8 +58,6 @@ LegPoints read_points(TomlReader& t) {
     }
   }
   for (int i = 0; i < kLegCount; ++i) {
-    if (!points[i].allFinite())
-      t.fail("points", "point " + std::to_string(i + 1) + " is not finite");
     for (int j = 0; j < i; ++j) {
       if ((points[i] - points[j]).norm() < kMinPointSeparation) {
         t.fail(t.has("points") ? "points" : "angles_deg",
@@ -54,12 +71,11 @@ LegPoints read_points(TomlReader& t) {
 
 RigidBody read_plate(TomlReader t) {
   RigidBody plate;
-  plate.mass = t.positive("mass");
+  plate.mass = bounded(t, "mass", t.positive("mass"), kMaxMass, "kg");
   const auto inertia = t.numbers("inertia", 3);
   for (double v : inertia) {
-    if (!(v > 0.0 && std::isfinite(v))) {
-      t.fail("inertia", "principal moments must be positive, got " + str(v));
-    }
+    if (!(v > 0.0)) t.fail("inertia", "principal moments must be positive, got " + str(v));
+    bounded(t, "inertia", v, kMaxInertia, "kg m^2");
   }
   // A real body's principal moments satisfy the triangle inequality (Ixx + Iyy >= Izz, ...).
   for (int i = 0; i < 3; ++i) {
@@ -76,10 +92,12 @@ RigidBody read_plate(TomlReader t) {
 
 LegPart read_leg_part(TomlReader t, std::string_view com_key) {
   LegPart part;
-  part.mass = t.non_negative("mass");
-  part.inertia_transverse = t.non_negative("inertia_transverse");
-  part.inertia_axial = t.non_negative("inertia_axial");
-  part.length = t.positive("length");
+  part.mass = bounded(t, "mass", t.non_negative("mass"), kMaxMass, "kg");
+  part.inertia_transverse =
+      bounded(t, "inertia_transverse", t.non_negative("inertia_transverse"), kMaxInertia, "kg m^2");
+  part.inertia_axial =
+      bounded(t, "inertia_axial", t.non_negative("inertia_axial"), kMaxInertia, "kg m^2");
+  part.length = bounded(t, "length", t.positive("length"), kMaxLength, "m");
   part.com_from_joint = t.non_negative(com_key);
   if (part.inertia_axial > 2.0 * part.inertia_transverse) {
     t.fail("inertia_axial",
@@ -105,8 +123,8 @@ PlatformModel platform_model_from_toml(const toml::table& table, const std::stri
   model.source = source;
   model.name = root.string("name");
   const auto g = root.numbers("gravity", 3);
+  for (double x : g) bounded(root, "gravity", x, kMaxGravity, "m/s^2");
   model.gravity = Vec3(g[0], g[1], g[2]);
-  if (!model.gravity.allFinite()) root.fail("gravity", "must be finite");
 
   {
     TomlReader base = root.table("base");
@@ -116,7 +134,7 @@ PlatformModel platform_model_from_toml(const toml::table& table, const std::stri
   {
     TomlReader top = root.table("top");
     model.top_points = read_points(top);
-    model.home_pose[2] = top.positive("home_height");
+    model.home_pose[2] = bounded(top, "home_height", top.positive("home_height"), kMaxLength, "m");
     top.reject_unknown_keys();
   }
   model.plate = read_plate(root.table("plate"));
@@ -125,8 +143,10 @@ PlatformModel platform_model_from_toml(const toml::table& table, const std::stri
     model.lower_leg = read_leg_part(leg.table("lower"), "com_from_base_joint");
     model.upper_leg = read_leg_part(leg.table("upper"), "com_from_top_joint");
     TomlReader stroke = leg.table("stroke");
-    model.stroke_min = stroke.positive("min_length");
-    model.stroke_max = stroke.positive("max_length");
+    model.stroke_min =
+        bounded(stroke, "min_length", stroke.positive("min_length"), kMaxLength, "m");
+    model.stroke_max =
+        bounded(stroke, "max_length", stroke.positive("max_length"), kMaxLength, "m");
     if (model.stroke_max <= model.stroke_min) {
       stroke.fail("max_length",
                   "must be greater than min_length (" + str(model.stroke_min) + " m)");

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "stewartlab/error.hpp"
+#include "stewartlab/io/config_diff.hpp"
 
 namespace stewartlab {
 namespace {
@@ -432,11 +433,10 @@ ResultsFile ResultsFile::resume(const std::string& path, const ResultsHeader& he
   if (get_string(file, "format") != "stewartlab-results") {
     throw InputError(path + ": not a stewartlab results file");
   }
-  if (get_string(file, "config") != header.config) {
-    throw InputError(path +
-                     " was written by a different study configuration (its 'config' "
-                     "attribute differs): --resume needs the same study, model and "
-                     "options; use --overwrite to start again");
+  const std::string stored_config = get_string(file, "config");
+  if (stored_config != header.config) {
+    const auto held = static_cast<std::int64_t>(row_count(open_group(file, "trials").get(), "id"));
+    throw InputError(resume_refusal(path, stored_config, header.config, held));
   }
   const Handle trials = open_group(file, "trials");
   const Handle params = open_group(trials.get(), "params");

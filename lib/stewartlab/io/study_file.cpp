@@ -1,9 +1,12 @@
 #include "stewartlab/io/study_file.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
 #include "stewartlab/error.hpp"
+#include "stewartlab/geometry/workspace.hpp"
 #include "stewartlab/io/model_file.hpp"
 #include "stewartlab/io/toml_reader.hpp"
 
@@ -180,22 +183,60 @@ void read_run(TomlReader t, StudySpec& spec, const PlatformModel& model) {
   TrialSpec& trial = spec.trial;
   trial.duration = t.positive_or("duration", 5.0);
   trial.control_rate = t.positive_or("control_rate", 1000.0);
+  trial.log_every = 0;  // the run's own bounds first, the log's once its rate is known
+  if (auto violation = trial_spec_violation(trial)) t.fail(violation->key, violation->message);
   spec.log_rate = t.positive_or("log_rate", trial.control_rate);
   const double ratio = trial.control_rate / spec.log_rate;
   if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1.0) {
     t.fail("log_rate", "must divide control_rate (log every k-th control period)");
   }
-  trial.log_every = static_cast<int>(std::lround(ratio));
+  trial.log_every = static_cast<int>(std::min(std::round(ratio), kMaxControlSteps));
+  TrialSpec logged = trial;  // a study that keeps no signals logs nothing
+  if (spec.timeseries == 0) logged.log_every = 0;
+  if (auto violation = trial_spec_violation(logged)) t.fail(violation->key, violation->message);
   trial.start_pose = vec6_or_scalar(t, "start_pose", model.home_pose);
+  try {
+    reachable_leg_kinematics(model, trial.start_pose, "is not a pose the platform can take");
+  } catch (const KinematicsError& err) {
+    t.fail("start_pose", err.what());
+  }
   trial.start_rate = vec6_or_scalar(t, "start_rate", Vec6::Zero());
   trial.metrics.duration = trial.duration;
   trial.metrics.settling_band = vec6_or_scalar(t, "settling_band", trial.metrics.settling_band);
-  trial.metrics.final_window = t.positive_or("final_window", 1.0);
+  if (!(trial.metrics.settling_band.minCoeff() >= 0.0)) {
+    t.fail("settling_band", "must be >= 0 (m for X, Y, Z; rad for angles)");
+  }
+  trial.metrics.final_window = t.positive_or("final_window", std::min(1.0, trial.duration));
+  if (trial.metrics.final_window > trial.duration) {
+    t.fail("final_window", "must not be longer than the run (duration)");
+  }
   trial.limits.max_constraint_error =
       t.positive_or("max_constraint_error", trial.limits.max_constraint_error);
   trial.limits.max_condition_number =
       t.positive_or("max_condition_number", trial.limits.max_condition_number);
   t.reject_unknown_keys();
+}
+
+// At most this many poses of the reference are checked for reachability before a study runs:
+// every control period of a run up to this long, evenly spaced ones beyond.
+constexpr double kMaxReferenceChecks = 1e5;
+
+// Throws InputError naming [trajectory] when the reference leaves the workspace during the run
+// (sampled on the control grid), so that no trial starts a run that cannot be tracked.
+void check_reference_reachable(TomlReader& root, const StudySpec& spec,
+                               const PlatformModel& model) {
+  const double steps = control_steps(spec.trial);
+  const double stride = std::max(1.0, std::ceil(steps / kMaxReferenceChecks));
+  for (double k = 0.0; k <= steps; k += stride) {
+    const double t = std::min(k, steps) / spec.trial.control_rate;
+    try {
+      reachable_leg_kinematics(model, spec.trajectory->at(t).q, "");
+    } catch (const KinematicsError& err) {
+      std::ostringstream msg;
+      msg << "the reference leaves the workspace at t = " << t << " s" << err.what();
+      root.fail("trajectory", msg.str());
+    }
+  }
 }
 
 // Merges `child` into `base`: tables merge key by key, anything else (and the whole
@@ -212,14 +253,20 @@ void merge_into(toml::table& base, const toml::table& child, bool top_level) {
   }
 }
 
+// The absolute form of `path`: the resolved configuration names the model file this way, so
+// that a results file resumed from another working directory has the same configuration.
+std::string absolute_path(const std::filesystem::path& path) {
+  return std::filesystem::absolute(path).lexically_normal().string();
+}
+
 // Parses a study file, following `extends = "other.toml"` (relative to the file). `model` is
-// made relative to the working directory here, while the file it was written in is known.
+// made absolute here, while the file it was written in is known.
 toml::table parse_study_table(const std::string& path, int depth) {
   if (depth > 8) throw InputError(path + ": 'extends' chain longer than 8 files (a cycle?)");
   toml::table table = TomlReader::parse_file(path);
   const auto dir = std::filesystem::path(path).parent_path();
   if (auto model = table["model"].value<std::string>()) {
-    table.insert_or_assign("model", (dir / *model).lexically_normal().string());
+    table.insert_or_assign("model", absolute_path(dir / *model));
   }
   const toml::node* extends = table.get("extends");
   if (!extends) return table;
@@ -269,9 +316,9 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
   spec.name = root.string("name");
   spec.description = root.string_or("description", "");
 
-  // The model (already relative to the working directory: parse_study_table).
+  // The model (already absolute: parse_study_table).
   const std::string model_key = root.string("model");
-  spec.model_path = overrides.model.empty() ? model_key : overrides.model;
+  spec.model_path = overrides.model.empty() ? model_key : absolute_path(overrides.model);
   toml::table resolved_model;
   PlatformModel model = platform_model_from_toml(TomlReader::parse_file(spec.model_path),
                                                  spec.model_path, &resolved_model);
@@ -281,10 +328,10 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
   spec.seed = static_cast<std::uint64_t>(seed);
   const std::int64_t trials = root.integer_or("trials", 1);
   if (trials < 1) root.fail("trials", "must be at least 1");
-  spec.trials = static_cast<int>(trials);
+  spec.trials = trials;
   const std::int64_t timeseries = root.integer_or("timeseries", -1);
   if (timeseries < -1) root.fail("timeseries", "must be -1 (all trials), 0 or more");
-  spec.timeseries = static_cast<int>(timeseries);
+  spec.timeseries = timeseries;
 
   read_run(root.section("run"), spec, model);
   read_plant(root.section("plant"), spec);
@@ -298,6 +345,7 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
     s.reject_unknown_keys();
   }
   spec.trajectory = read_trajectory(root.section("trajectory"), model);
+  check_reference_reachable(root, spec, model);
   {
     TomlReader u = root.section("uncertainty");
     const PlantConditions& c = spec.conditions;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "stewartlab/error.hpp"
@@ -9,6 +10,10 @@
 namespace stewartlab {
 
 toml::table TomlReader::parse_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InputError(path + ": is a directory, not a TOML file");
+  }
   try {
     return toml::parse_file(path);
   } catch (const toml::parse_error& err) {
@@ -99,9 +104,20 @@ const char* type_name(const toml::node& node) {
 }
 }  // namespace
 
+std::optional<double> TomlReader::finite_number(std::string_view key,
+                                                const toml::node& node) const {
+  auto v = as_number(node);
+  if (v && !std::isfinite(*v)) {
+    std::ostringstream msg;
+    msg << "must be a finite number, got " << *v;
+    fail(key, msg.str());
+  }
+  return v;
+}
+
 double TomlReader::number(std::string_view key) {
   const toml::node& node = require(key);
-  auto v = as_number(node);
+  auto v = finite_number(key, node);
   if (!v) fail(key, std::string("must be a number, got ") + type_name(node));
   record(key, *v);
   return *v;
@@ -151,7 +167,7 @@ std::vector<double> TomlReader::numbers(std::string_view key, std::size_t count)
   std::vector<double> values;
   values.reserve(count);
   for (const toml::node& element : *array) {
-    auto v = as_number(element);
+    auto v = finite_number(key, element);
     if (!v) fail(key, std::string("must hold numbers only, found ") + type_name(element));
     values.push_back(*v);
   }
@@ -164,7 +180,7 @@ std::vector<double> TomlReader::numbers_or_scalar(std::string_view key, std::siz
   std::vector<double> values = fallback;
   if (has(key)) {
     const toml::node& node = require(key);
-    if (auto v = as_number(node)) {
+    if (auto v = finite_number(key, node)) {
       values.assign(count, *v);
     } else if (node.is_array()) {
       return numbers(key, count);
@@ -190,7 +206,7 @@ std::vector<std::vector<double>> TomlReader::number_rows(std::string_view key, s
     if (!row || row->size() != inner) fail(key, "must be " + shape);
     std::vector<double>& values = rows.emplace_back();
     for (const toml::node& element : *row) {
-      auto v = as_number(element);
+      auto v = finite_number(key, element);
       if (!v) fail(key, "must be " + shape + ", found " + type_name(element));
       values.push_back(*v);
     }

@@ -1,11 +1,13 @@
 #pragma once
 // Validated reading of TOML files (model and study files). A TomlReader wraps one table, knows
 // the file and key path it came from, and remembers which keys were read so that a misspelt or
-// unknown key is an error rather than silently ignored. Every error names file, line, key and
-// what is allowed. Optionally it records every value it hands out, given or defaulted, into a
-// "resolved" table: the fully resolved configuration that results files keep.
+// unknown key is an error rather than silently ignored. Every number must be finite (TOML's nan
+// and inf are refused for every key). Every error names file, line, key and what is allowed.
+// Optionally it records every value it hands out, given or defaulted, into a "resolved" table: the
+// fully resolved configuration that results files keep.
 #include <toml++/toml.h>
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -61,6 +63,8 @@ class TomlReader {
   std::string location(const toml::node* node) const;
   template <class T>
   void record(std::string_view key, T&& value);
+  // The node's value if it is a number (nothing otherwise); fails on nan and inf.
+  std::optional<double> finite_number(std::string_view key, const toml::node& node) const;
   double require_sign(std::string_view key, double value, bool zero_allowed) const;
 
   const toml::table* table_;

@@ -21,6 +21,7 @@ void MetricsAccumulator::add(double t, const Vec6& e, const Vec6& e_meas, const 
   }
   m_.peak_force = m_.peak_force.cwiseMax(force.cwiseAbs());
   if (t >= spec_.duration - spec_.final_window - 1e-12) {
+    final_window_reached_ = true;
     m_.max_abs_error_final = m_.max_abs_error_final.cwiseMax(e.cwiseAbs());
     m_.s_bound_final = std::max(m_.s_bound_final, s.norm());
     m_.e_bound_final = m_.e_bound_final.cwiseMax(e_meas.cwiseAbs());
@@ -50,6 +51,30 @@ Metrics MetricsAccumulator::finish() const {
       out.recovery_time[i] = nan;
     } else {
       out.recovery_time[i] = std::max(0.0, last_unsettled_[i] - spec_.disturbance_start);
+    }
+  }
+  if (!final_window_reached_) {
+    out.max_abs_error_final.setConstant(nan);
+    out.s_bound_final = nan;
+    out.e_bound_final.setConstant(nan);
+    out.e_dot_bound_final.setConstant(nan);
+  }
+  return out;
+}
+
+Metrics MetricsAccumulator::finish_cut_short() const {
+  Metrics out = finish();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  out.max_abs_error_final.setConstant(nan);
+  out.s_bound_final = nan;
+  out.e_bound_final.setConstant(nan);
+  out.e_dot_bound_final.setConstant(nan);
+  out.settling_time.setConstant(nan);
+  out.recovery_time.setConstant(nan);
+  if (!(m_.duration > 0.0)) {
+    for (Vec6* v :
+         {&out.itse, &out.iae, &out.rms_error, &out.rms_force, &out.peak_force, &out.chattering}) {
+      v->setConstant(nan);
     }
   }
   return out;

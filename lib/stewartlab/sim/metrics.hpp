@@ -41,8 +41,14 @@ class MetricsAccumulator {
   void add(double t, const Vec6& e, const Vec6& e_meas, const Vec6& e_dot_meas, const Vec6& force,
            const Vec6& s);
 
-  // The metrics over the samples so far.
+  // The metrics of a run that ended as planned. Final-window values are NaN if no sample fell
+  // into the window.
   Metrics finish() const;
+  // The metrics of a run cut short by a fault: the integrals, rms values, peak force and
+  // chattering up to the failure (Metrics::duration, NaN if it failed before the first control
+  // period ended); the final-window, settling and recovery values, which need the whole run,
+  // NaN.
+  Metrics finish_cut_short() const;
 
  private:
   MetricsSpec spec_;
@@ -53,6 +59,7 @@ class MetricsAccumulator {
   double previous_t_ = 0.0;
   Vec6 previous_e_ = Vec6::Zero(), previous_force_ = Vec6::Zero();
   bool first_ = true;
+  bool final_window_reached_ = false;
 };
 
 }  // namespace stewartlab

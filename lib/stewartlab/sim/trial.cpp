@@ -2,15 +2,50 @@
 
 #include <chrono>
 #include <cmath>
+#include <sstream>
+#include <stdexcept>
 
 namespace stewartlab {
 
+double control_steps(const TrialSpec& spec) {
+  return std::round(spec.duration * spec.control_rate);
+}
+
+std::optional<TrialSpecViolation> trial_spec_violation(const TrialSpec& spec) {
+  std::ostringstream why;
+  const char* key = nullptr;
+  const double steps = control_steps(spec);
+  if (!(spec.control_rate > 0.0 && spec.control_rate <= kMaxControlRate)) {
+    key = "control_rate";
+    why << "must be in (0, " << kMaxControlRate << "] Hz, got " << spec.control_rate;
+  } else if (!(steps >= 1.0)) {
+    key = "duration";
+    why << "must be at least one control period (" << 1.0 / spec.control_rate << " s), got "
+        << spec.duration << " s: the run would simulate nothing";
+  } else if (!(steps <= kMaxControlSteps)) {
+    key = "duration";
+    why << "duration * control_rate = " << steps << " control periods, more than a run can do ("
+        << kMaxControlSteps << ")";
+  } else if (spec.log_every > 0 && steps / spec.log_every + 1 > kMaxLogSamples) {
+    key = "log_rate";
+    why << "the log would keep " << steps / spec.log_every + 1 << " samples per run, more than "
+        << kMaxLogSamples << " (lower log_rate, or keep no signals: timeseries = 0)";
+  } else {
+    return std::nullopt;
+  }
+  return TrialSpecViolation{key, why.str()};
+}
+
 TrialResult run_trial(const PlatformModel& model, Plant& plant, Sensor& sensor,
-                      Controller& controller, const Trajectory& trajectory, const TrialSpec& spec) {
+                      Controller& controller, const Trajectory& trajectory, const TrialSpec& spec,
+                      const std::atomic<bool>* abandon) {
   const auto wall_start = std::chrono::steady_clock::now();
   TrialResult result;
+  if (auto why = trial_spec_violation(spec)) {
+    throw std::invalid_argument(std::string("run_trial: ") + why->key + ": " + why->message);
+  }
   const double dt = 1.0 / spec.control_rate;
-  const auto steps = static_cast<long>(std::llround(spec.duration * spec.control_rate));
+  const auto steps = static_cast<long>(control_steps(spec));
   if (spec.log_every > 0) result.log.reserve(static_cast<std::size_t>(steps / spec.log_every + 1));
   MetricsAccumulator metrics(spec.metrics);
 
@@ -19,6 +54,11 @@ TrialResult run_trial(const PlatformModel& model, Plant& plant, Sensor& sensor,
     controller.reset(0.0);
     for (long k = 0; k <= steps; ++k) {
       const double t = k * dt;  // on the grid, without accumulated rounding
+      if (abandon && abandon->load(std::memory_order_relaxed)) {
+        result.status = RunStatus::error;
+        result.message = "t = " + std::to_string(t) + " s: abandoned (the study is stopping)";
+        break;
+      }
       const PlantState& state = plant.state();
       if (auto fault = detect_fault(model, state, spec.limits)) {
         result.status = fault->status;
@@ -56,7 +96,7 @@ TrialResult run_trial(const PlatformModel& model, Plant& plant, Sensor& sensor,
     result.status = RunStatus::error;
     result.message = err.what();
   }
-  result.metrics = metrics.finish();
+  result.metrics = result.status == RunStatus::ok ? metrics.finish() : metrics.finish_cut_short();
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

@@ -2,6 +2,8 @@
 // One closed-loop run: plant + sensor + controller with a zero-order hold at the control rate,
 // a signal log at the log rate, and the metrics. A run that diverges, turns singular, leaves
 // the stroke or fails in the plant ends with that status and the metrics so far.
+#include <atomic>
+#include <optional>
 #include <string>
 
 #include "stewartlab/control/controller.hpp"
@@ -24,6 +26,24 @@ struct TrialSpec {
   FaultLimits limits;
 };
 
+// What one run can do. A run has at least one control period and at most kMaxControlSteps (at
+// the paper's 1 kHz, 28 hours simulated: days of computing); its forces are held for at least
+// 1 us; its signal log keeps at most kMaxLogSamples samples (about 0.5 GB).
+constexpr double kMaxControlRate = 1e6;   // Hz
+constexpr double kMaxControlSteps = 1e8;  // control periods per run
+constexpr double kMaxLogSamples = 1e6;    // samples per run
+
+// The number of control periods of `spec` (duration * control_rate, rounded).
+double control_steps(const TrialSpec& spec);
+
+struct TrialSpecViolation {
+  const char* key;  // the study file's key of [run] to blame: control_rate, duration, log_rate
+  std::string message;
+};
+
+// Why `spec` is beyond what a run can do (the limits above), or nothing.
+std::optional<TrialSpecViolation> trial_spec_violation(const TrialSpec& spec);
+
 struct TrialResult {
   RunStatus status = RunStatus::ok;
   std::string message;  // why the run ended early, if it did
@@ -32,7 +52,11 @@ struct TrialResult {
   double wall_time = 0.0;  // s
 };
 
+// Throws std::invalid_argument when trial_spec_violation(spec) finds the run cannot be done.
+// `abandon`, when given and set (by another thread), ends the run at the next control step with
+// status error: a study that stops gives up its running trials this way.
 TrialResult run_trial(const PlatformModel& model, Plant& plant, Sensor& sensor,
-                      Controller& controller, const Trajectory& trajectory, const TrialSpec& spec);
+                      Controller& controller, const Trajectory& trajectory, const TrialSpec& spec,
+                      const std::atomic<bool>* abandon = nullptr);
 
 }  // namespace stewartlab

@@ -1,16 +1,22 @@
 #include "stewartlab/study/study_runner.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
 #include <condition_variable>
+#include <deque>
 #include <mutex>
 #include <set>
 #include <thread>
 #include <tuple>
 
+#include "stewartlab/error.hpp"
 #include "stewartlab/io/results_file.hpp"
 #include "stewartlab/nominal/inertia_bounds.hpp"
 #include "stewartlab/plant/plate_plant.hpp"
 #include "stewartlab/plant/simbody_plant.hpp"
+#include "stewartlab/study/thread_start.hpp"
 #include "stewartlab/study/trial_sampler.hpp"
 
 namespace stewartlab {
@@ -43,7 +49,8 @@ TrialOutcome prepare_trial(const StudySpec& spec, std::int64_t id) {
 
 std::pair<TrialResult, TheoryBounds> run_controller(const LoadedStudy& study,
                                                     const StudyContext& context,
-                                                    const TrialOutcome& trial, std::size_t c) {
+                                                    const TrialOutcome& trial, std::size_t c,
+                                                    const std::atomic<bool>* abandon) {
   const StudySpec& spec = study.spec;
   const PlantConditions conditions = trial_conditions(spec, trial.params);
   TrialSpec run = spec.trial;
@@ -53,7 +60,8 @@ std::pair<TrialResult, TheoryBounds> run_controller(const LoadedStudy& study,
   auto plant = make_plant(study.model, spec, conditions);
   Sensor sensor(trial_noise(spec, trial.params), trial.seed);  // the same for every controller
   auto controller = make_controller(study.model, spec.controllers[c]);
-  TrialResult result = run_trial(study.model, *plant, sensor, *controller, *spec.trajectory, run);
+  TrialResult result =
+      run_trial(study.model, *plant, sensor, *controller, *spec.trajectory, run, abandon);
   const TheoryBounds bounds = theory_bounds(spec.controllers[c].params, context.m_low,
                                             context.m_high, result.metrics.s_initial);
   return {std::move(result), bounds};
@@ -68,8 +76,46 @@ TrialOutcome run_study_trial(const LoadedStudy& study, const StudyContext& conte
   return out;
 }
 
+std::int64_t max_trials_in_memory(std::size_t controllers) {
+  const long pages = sysconf(_SC_PHYS_PAGES), page_size = sysconf(_SC_PAGE_SIZE);
+  const double memory = pages > 0 && page_size > 0 ? double(pages) * double(page_size) : 1e9;
+  // A kept trial: its outcome, and per controller a result (metrics, an empty log, a short
+  // message) and its bounds.
+  const double per_trial = sizeof(TrialOutcome) +
+                           double(controllers) * (sizeof(TrialResult) + sizeof(TheoryBounds) + 64);
+  return static_cast<std::int64_t>(0.5 * memory / per_trial);
+}
+
+void check_trials_fit(const StudySpec& spec) {
+  const std::int64_t most = max_trials_in_memory(spec.controllers.size());
+  if (spec.trials > most) {
+    throw InputError(spec.source + ": key 'trials': " + std::to_string(spec.trials) +
+                     " trials do not fit this machine's memory: a study keeps every trial's "
+                     "metrics for its summary, which allows at most " +
+                     std::to_string(most) + " trials of " +
+                     std::to_string(spec.controllers.size()) + " controller(s) here");
+  }
+}
+
+namespace {
+
+// A trial between its preparation and its writing: how many of its runs were started and done.
+struct Slot {
+  TrialOutcome outcome;
+  std::size_t started = 0;
+  std::size_t done = 0;
+};
+
+// Prepared trials ahead of the writer, per worker thread: enough to keep every thread busy while
+// the writer waits for a slow trial, few enough that memory does not grow with planned trials.
+constexpr std::size_t kTrialsAheadPerThread = 4;
+constexpr auto kPollPeriod = std::chrono::milliseconds(100);  // for stop and abort flags
+
+}  // namespace
+
 StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
   const StudySpec& spec = study.spec;
+  check_trials_fit(spec);
   ResultsHeader header;
   header.study = spec.name;
   header.config = spec.resolved_config;
@@ -81,70 +127,114 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
 
   const auto present = file.trial_ids();
   const std::set<std::int64_t> done(present.begin(), present.end());
-  std::vector<std::int64_t> todo;
-  for (std::int64_t id = 0; id < spec.trials; ++id) {
-    if (!done.count(id)) todo.push_back(id);
-  }
   StudyReport report;
   report.trials_total = spec.trials;
-  report.trials_in_file = static_cast<int>(done.size());
+  report.trials_in_file = static_cast<std::int64_t>(done.size());
 
   const StudyContext context = study_context(study.model);
   // The work: every (trial, controller) run; a trial is written once all its runs are done, in
-  // trial order.
+  // trial order. Trials are prepared as the workers reach them, a bounded window ahead.
   const std::size_t controllers = spec.controllers.size();
-  const std::size_t runs_total = todo.size() * controllers;
-  const int threads = static_cast<int>(std::max<std::size_t>(
-      1, std::min<std::size_t>(
-             options.threads > 0 ? options.threads : std::thread::hardware_concurrency(),
-             runs_total)));
+  // At most max_trials_in_memory trials of a few controllers: the product cannot overflow.
+  const std::int64_t runs_to_do =
+      (spec.trials - report.trials_in_file) * static_cast<std::int64_t>(controllers);
+  const std::int64_t wanted =
+      options.threads > 0 ? options.threads : std::thread::hardware_concurrency();
+  const int threads = static_cast<int>(std::max<std::int64_t>(1, std::min(wanted, runs_to_do)));
+  const std::size_t window_limit = kTrialsAheadPerThread * static_cast<std::size_t>(threads);
 
   std::mutex mutex;
-  std::condition_variable finished;
-  std::vector<TrialOutcome> trials;  // by position in todo
-  std::vector<std::size_t> runs_done(todo.size(), 0);
-  for (std::int64_t id : todo) trials.push_back(prepare_trial(spec, id));
-  std::size_t next_run = 0;
+  std::condition_variable finished, space;
+  std::deque<Slot> window;  // in id order; deque keeps references to elements valid
+  std::int64_t next_id = 0;
+  auto skip_done = [&] {
+    while (next_id < spec.trials && done.count(next_id)) ++next_id;
+  };
+  skip_done();
   std::string failure;
+  std::atomic<bool> abandon{false};  // running trials are given up
+  bool quit = false;                 // the writer has finished: workers start nothing more
   auto stopping = [&] { return options.stop && options.stop->load(); };
   auto worker = [&] {
+    std::unique_lock<std::mutex> lock(mutex);
     while (true) {
-      std::size_t run;
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        // A stop lets the started trials finish, so that none is lost.
-        const bool trial_started = next_run % controllers != 0;
-        if (next_run >= runs_total || !failure.empty() || (stopping() && !trial_started)) return;
-        run = next_run++;
+      if (quit || !failure.empty() || abandon) return;
+      Slot* slot = nullptr;
+      if (!window.empty() && window.back().started < controllers) {
+        slot = &window.back();  // a stop lets the started trials finish, so that none is lost
+      } else if (stopping() || next_id >= spec.trials) {
+        return;
+      } else if (window.size() >= window_limit) {
+        space.wait_for(lock, kPollPeriod);
+        continue;
+      } else {
+        slot = &window.emplace_back(Slot{prepare_trial(spec, next_id)});
+        ++next_id;
+        skip_done();
       }
-      const std::size_t index = run / controllers, c = run % controllers;
+      const std::size_t c = slot->started++;
+      TrialOutcome& trial = slot->outcome;
+      lock.unlock();
       try {
-        auto [result, bounds] = run_controller(study, context, trials[index], c);
-        std::lock_guard<std::mutex> lock(mutex);
-        trials[index].runs[c] = std::move(result);
-        trials[index].bounds[c] = bounds;
-        ++runs_done[index];
+        auto [result, bounds] = run_controller(study, context, trial, c, &abandon);
+        lock.lock();
+        trial.runs[c] = std::move(result);
+        trial.bounds[c] = bounds;
+        ++slot->done;
       } catch (const std::exception& err) {
-        std::lock_guard<std::mutex> lock(mutex);
-        failure = "trial " + std::to_string(todo[index]) + ", controller " +
-                  spec.controllers[c].name + ": " + err.what();
+        lock.lock();
+        failure = "trial " + std::to_string(trial.id) + ", controller " + spec.controllers[c].name +
+                  ": " + err.what();
       }
       finished.notify_all();
     }
   };
-  std::vector<std::thread> pool;
-  for (int k = 0; k < threads; ++k) pool.emplace_back(worker);
+  StartedThreads pool = start_threads(threads, worker);
+  if (pool.threads.empty()) {
+    throw std::runtime_error("no worker thread could be started: " + pool.refusal);
+  }
+  if (!pool.refusal.empty() && options.on_thread_shortage) {
+    options.on_thread_shortage(static_cast<int>(pool.threads.size()), threads, pool.refusal);
+  }
 
-  for (std::size_t index = 0; index < todo.size(); ++index) {
-    {
-      std::unique_lock<std::mutex> lock(mutex);
-      finished.wait(lock, [&] {
-        const bool started = index * controllers < next_run;
-        return runs_done[index] == controllers || !failure.empty() || (stopping() && !started);
-      });
-      if (runs_done[index] != controllers) break;  // stopped or failed before this trial
+  bool stop_seen = false;
+  std::chrono::steady_clock::time_point stop_deadline;
+  while (true) {
+    std::unique_lock<std::mutex> lock(mutex);
+    // Wait for the oldest trial to be complete, for the end of the work, or for a reason to
+    // give up: a failure, an abort, or a stop that waited long enough.
+    while (true) {
+      if (!failure.empty()) break;
+      if (options.abort && options.abort->load()) {
+        abandon = true;
+        break;
+      }
+      if (!window.empty() && window.front().done == controllers) break;
+      if (window.empty() && (stopping() || next_id >= spec.trials)) break;
+      if (stopping() && !stop_seen) {
+        stop_seen = true;
+        stop_deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(options.stop_wait));
+        if (options.on_stop) {
+          std::vector<std::int64_t> running;
+          for (const Slot& s : window) running.push_back(s.outcome.id);
+          options.on_stop(running);
+        }
+      }
+      if (stop_seen && std::chrono::steady_clock::now() >= stop_deadline) {
+        abandon = true;
+        break;
+      }
+      finished.wait_for(lock, kPollPeriod);
     }
-    TrialOutcome& outcome = trials[index];
+    if (abandon || !failure.empty() || window.empty() || window.front().done != controllers) {
+      break;
+    }
+    TrialOutcome outcome = std::move(window.front().outcome);
+    window.pop_front();
+    space.notify_all();
+    lock.unlock();
     TrialRecord record;
     record.id = outcome.id;
     record.seed = outcome.seed;
@@ -156,8 +246,9 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
     try {
       file.append(record);
     } catch (const std::exception& err) {
-      std::lock_guard<std::mutex> lock(mutex);
+      std::lock_guard<std::mutex> guard(mutex);
       failure = err.what();
+      abandon = true;  // the file cannot take more: the running trials are lost anyway
       break;
     }
     ++report.trials_in_file;
@@ -167,13 +258,14 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
     report.outcomes.push_back(std::move(outcome));
   }
   {
-    // Workers must not start new runs once the writer has given up.
+    // Workers start nothing once the writer has finished, and give up what they run (nothing,
+    // unless the writer gave up: an abort, a stop that waited long enough, a failure).
     std::lock_guard<std::mutex> lock(mutex);
-    if (failure.empty() && report.trials_in_file < static_cast<int>(done.size() + todo.size())) {
-      next_run = runs_total;
-    }
+    quit = true;
+    abandon = true;
   }
-  for (auto& t : pool) t.join();
+  space.notify_all();
+  for (auto& t : pool.threads) t.join();
   if (!failure.empty()) throw std::runtime_error(failure);
   report.interrupted = report.trials_in_file < report.trials_total;
   if (!report.interrupted) file.set_complete(true);

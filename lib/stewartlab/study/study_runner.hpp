@@ -38,9 +38,11 @@ StudyContext study_context(const PlatformModel& model);
 TrialOutcome prepare_trial(const StudySpec& spec, std::int64_t id);
 
 // Runs controller `c` of the study on the prepared trial; returns its result and bounds.
+// `abandon`: see run_trial.
 std::pair<TrialResult, TheoryBounds> run_controller(const LoadedStudy& study,
                                                     const StudyContext& context,
-                                                    const TrialOutcome& trial, std::size_t c);
+                                                    const TrialOutcome& trial, std::size_t c,
+                                                    const std::atomic<bool>* abandon = nullptr);
 
 // Runs trial `id` of the study: every controller on the same realization.
 TrialOutcome run_study_trial(const LoadedStudy& study, const StudyContext& context,
@@ -51,17 +53,33 @@ struct StudyOptions {
   int threads = 0;  // 0: one per core
   bool resume = false;
   bool overwrite = false;
-  const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to stop after running trials
+  // Set (e.g. by SIGINT) to start no new trial: the running ones finish, for at most
+  // `stop_wait` seconds, after which they are abandoned (not written).
+  const std::atomic<bool>* stop = nullptr;
+  double stop_wait = 30.0;  // s
+  // Set (e.g. by a second SIGINT) to abandon the running trials at once.
+  const std::atomic<bool>* abort = nullptr;
   // Called in trial order after each trial is written (for progress output).
-  std::function<void(const TrialOutcome&, int done, int total)> on_trial;
+  std::function<void(const TrialOutcome&, std::int64_t done, std::int64_t total)> on_trial;
+  // Called once when a stop is seen, with the ids of the trials it waits for.
+  std::function<void(const std::vector<std::int64_t>& running)> on_stop;
+  // Called when fewer worker threads than asked for could be created (at least one was).
+  std::function<void(int created, int wanted, const std::string& why)> on_thread_shortage;
 };
 
 struct StudyReport {
-  int trials_total = 0;
-  int trials_in_file = 0;
+  std::int64_t trials_total = 0;
+  std::int64_t trials_in_file = 0;
   bool interrupted = false;
-  std::vector<TrialOutcome> outcomes;  // the trials run now, in id order
+  std::vector<TrialOutcome> outcomes;  // the trials run now, in id order (metrics only)
 };
+
+// The most trials a study of `controllers` controllers may plan on this machine: run_study keeps
+// every trial's metrics in memory (StudyReport::outcomes) and may take half of the memory.
+std::int64_t max_trials_in_memory(std::size_t controllers);
+
+// Throws InputError naming 'trials' when the study plans more than max_trials_in_memory.
+void check_trials_fit(const StudySpec& spec);
 
 StudyReport run_study(const LoadedStudy& study, const StudyOptions& options);
 

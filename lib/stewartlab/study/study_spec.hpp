@@ -69,8 +69,8 @@ struct StudySpec {
   std::string source;      // the study file
   std::string model_path;  // resolved path of the model file
   std::uint64_t seed = 1;
-  int trials = 1;
-  int timeseries = -1;  // trials whose signals are kept: the first K (-1: all)
+  std::int64_t trials = 1;
+  std::int64_t timeseries = -1;  // trials whose signals are kept: the first K (-1: all)
 
   PlantKind plant = PlantKind::simbody;
   IntegratorSpec integrator;
