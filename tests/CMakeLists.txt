@@ -21,7 +21,7 @@ stewartlab_test(nominal_test
   nominal/inertia_bounds_test.cpp)
 stewartlab_test(io_test io/model_file_test.cpp io/config_diff_test.cpp)
 stewartlab_test(fuzz_test io/toml_fuzz_test.cpp)
-stewartlab_test(cli_test cli/model_command_test.cpp)
+stewartlab_test(cli_test cli/model_command_test.cpp cli/study_command_test.cpp)
 add_dependencies(cli_test stewartlab-cli)
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
 stewartlab_test(control_test

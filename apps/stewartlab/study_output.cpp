@@ -161,8 +161,7 @@ void print_summary(std::ostream& out, const LoadedStudy& study, const StudyRepor
       }
       ++listed;
       out << "trial " << t.id << ", " << spec.controllers[c].name << ": "
-          << run_status_name(t.runs[c].status) << " after " << t.runs[c].metrics.duration
-          << " s: " << t.runs[c].message << "\n";
+          << run_status_name(t.runs[c].status) << ": " << t.runs[c].message << "\n";
     }
   }
   if (unlisted > 0) out << "(and " << unlisted << " more failed runs)\n";

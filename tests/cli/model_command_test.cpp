@@ -1,45 +1,21 @@
 // `stewartlab model` end to end: JSON fields and values, and each kind of bad input gives its
 // message on stderr and exit code 2.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <Eigen/LU>
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "stewartlab/nominal/nominal_terms.hpp"
+#include "support/run_cli.hpp"
 #include "support/test_model.hpp"
 
 namespace stewartlab {
 namespace {
 
-struct Result {
-  int exit_code;
-  std::string out, err;
-};
-
-Result run_cli(const std::string& args) {
-  // One file per process: ctest runs the cases of this program in parallel.
-  const std::string err_path =
-      ::testing::TempDir() + "stewartlab-cli-stderr-" + std::to_string(getpid()) + ".txt";
-  const std::string command = std::string(STEWARTLAB_CLI) + " " + args + " 2>" + err_path;
-  Result r{};
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buffer;
-  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe))
-    r.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_path);
-  std::stringstream err;
-  err << in.rdbuf();
-  r.err = err.str();
-  return r;
-}
+using testing::Result;
+using testing::run_cli;
 
 TEST(ModelCommand, JsonHasTheContractFieldsAndValues) {
   const Result r =
@@ -141,6 +117,32 @@ INSTANTIATE_TEST_SUITE_P(
                                "/nonexistent.toml"},
                       BadInput{"UnknownCommand", "frobnicate", "unknown command 'frobnicate'"}),
     [](const auto& info) { return std::string(info.param.name); });
+
+TEST(ModelCommand, HugeRatesKeepTheTableColumnsApart) {
+  const Result r = run_cli("model --pose 0,0,2,0,0,0 --rate 1e100,1e100,1e100,1e100,1e100,1e100");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::string line;
+  int rows = 0;
+  while (std::getline(lines, line)) {
+    std::istringstream fields(line);
+    int leg;
+    double length, rate;
+    if (line.size() > 3 && line[2] >= '1' && line[2] <= '6' && line[0] == ' ') {
+      ASSERT_TRUE(fields >> leg >> length >> rate) << line;
+      EXPECT_TRUE(length > 2.0 && length < 5.0) << line;
+      ++rows;
+    }
+  }
+  EXPECT_EQ(rows, 6) << r.out;
+}
+
+TEST(ModelCommand, RatesWhoseTermsOverflowAreRefused) {
+  const Result r = run_cli("model --pose 0,0,2,0,0,0 --rate 1e308,0,0,0,1e308,0 --json");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.err.find("--rate"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("null"), std::string::npos) << r.out;
+}
 
 }  // namespace
 }  // namespace stewartlab

@@ -47,7 +47,7 @@ TEST(StudyRunner, AStopWaitsForRunningTrialsAtMostStopWait) {
   std::vector<std::int64_t> waited_for;
   options.on_stop = [&](const std::vector<std::int64_t>& running) { waited_for = running; };
   std::thread signal([&] {
-    std::this_thread::sleep_for(std::chrono::seconds(1));
+    std::this_thread::sleep_for(std::chrono::seconds(3));  // the first trials have started
     stop = true;
   });
   const auto start = std::chrono::steady_clock::now();
@@ -58,10 +58,10 @@ TEST(StudyRunner, AStopWaitsForRunningTrialsAtMostStopWait) {
   EXPECT_TRUE(report.interrupted);
   EXPECT_EQ(report.trials_in_file, 0);  // the running trials were abandoned, not written
   EXPECT_TRUE(report.outcomes.empty());
-  EXPECT_FALSE(waited_for.empty());
+  ASSERT_FALSE(waited_for.empty());
   EXPECT_EQ(waited_for.front(), 0);
-  // 1 s before the stop, 0.5 s of waiting, and one control step per thread to give up.
-  EXPECT_LT(elapsed, 10.0);
+  // 3 s before the stop, 0.5 s of waiting, and one control step per thread to give up.
+  EXPECT_LT(elapsed, 15.0);
 }
 
 TEST(StudyRunner, AnAbortGivesUpRunningTrialsAtOnce) {

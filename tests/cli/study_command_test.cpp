@@ -1,0 +1,124 @@
+// `stewartlab study` and `simulate` end to end: trial counts past 2^31, an existing output
+// file, and signals: the first stops within --stop-wait, the second abandons at once.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "support/run_cli.hpp"
+
+namespace stewartlab {
+namespace {
+
+using testing::Result;
+using testing::run_cli;
+using testing::run_shell;
+
+const std::string kShort = STEWARTLAB_SOURCE_DIR "/tests/data/short-study.toml";
+
+std::string temp_path(const std::string& name) {
+  return ::testing::TempDir() + "stewartlab-study-cli-" + std::to_string(getpid()) + "-" + name;
+}
+
+TEST(StudyCommand, TrialsPast32BitsAreRefusedBeforeAnyFileIsWritten) {
+  const std::string out = temp_path("huge.h5");
+  for (const char* trials : {"2147483648", "4294967297"}) {
+    const Result r = run_cli("study " + kShort + " --out " + out + " --trials " + trials);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("key 'trials'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(trials), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+}
+
+TEST(SimulateCommand, AnExistingFileIsRefusedWithoutSuggestingResume) {
+  const std::string out = temp_path("exists.h5");
+  std::ofstream(out) << "x";
+  const Result r =
+      run_cli("simulate --controller tsmc_prototype --study " + kShort + " --out " + out);
+  std::filesystem::remove(out);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--overwrite"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("--resume"), std::string::npos) << r.err;
+}
+
+TEST(StudyCommand, AFailedRunIsCountedNotShownAsNumbers) {
+  const std::string study = temp_path("diverging.toml"), out = temp_path("diverging.h5");
+  std::ofstream(study) << "extends = \"" << kShort << "\"\nname = \"diverging\"\ntrials = 1\n"
+                       << "[controllers.wild]\nlaw = \"tsmc_prototype\"\nk1 = 1e12\n";
+  const Result r = run_cli("study " + study + " --out " + out);
+  std::filesystem::remove(out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::string line, row;
+  while (std::getline(lines, line)) {
+    if (line.rfind("wild ", 0) == 0) row = line;
+  }
+  ASSERT_FALSE(row.empty()) << r.out;
+  // No ok run: every median is '-', and the failure is a count.
+  std::istringstream fields(row);
+  std::string name, runs, cell;
+  fields >> name >> runs;
+  EXPECT_EQ(runs, "0/1") << row;
+  for (int k = 0; k < 8; ++k) {
+    fields >> cell;
+    EXPECT_EQ(cell, "-") << row;
+  }
+  EXPECT_NE(row.find("1 diverged"), std::string::npos) << row;
+}
+
+// A study whose runs take far longer than the test (1e4 s simulated each).
+std::string endless_study() {
+  const std::string path = temp_path("endless.toml");
+  std::ofstream(path) << "extends = \"" << kShort << "\"\nname = \"endless\"\ntimeseries = 0\n"
+                      << "[run]\nduration = 1e4\n";
+  return path;
+}
+
+struct Stopped {
+  Result result;
+  double seconds;
+};
+
+// Starts the endless study and sends SIGTERM 2 s after its file appears, when its first trials
+// run (and again `second_after` s later, if >= 0).
+Stopped stop_study(const std::string& out, double stop_wait, double second_after) {
+  std::string script = std::string(STEWARTLAB_CLI) + " study " + endless_study() + " --out " + out +
+                       " --threads 2 --stop-wait " + std::to_string(stop_wait) +
+                       " & pid=$!; while [ ! -f " + out +
+                       " ]; do sleep 0.1; done; sleep 2; kill -TERM $pid;";
+  if (second_after >= 0) script += " sleep " + std::to_string(second_after) + "; kill -TERM $pid;";
+  script += " wait $pid";
+  const auto start = std::chrono::steady_clock::now();
+  Result r = run_shell(script);
+  return {r, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+}
+
+TEST(StudyCommand, ASignalWaitsAtMostStopWaitThenAbandonsTheRunningTrials) {
+  const std::string out = temp_path("stopped.h5");
+  const Stopped s = stop_study(out, 1.0, -1);
+  EXPECT_EQ(s.result.exit_code, 130) << s.result.err;
+  EXPECT_NE(s.result.err.find("waiting at most 1 s for 1 running trial(s) (0)"), std::string::npos)
+      << s.result.err;
+  EXPECT_LT(s.seconds, 20.0);
+  const Result info = run_cli("info " + out);
+  std::filesystem::remove(out);
+  EXPECT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("trials: 0 of 4"), std::string::npos) << info.out;
+}
+
+TEST(StudyCommand, ASecondSignalAbandonsTheRunningTrialsAtOnce) {
+  const std::string out = temp_path("aborted.h5");
+  const Stopped s = stop_study(out, 1e5, 0.5);
+  EXPECT_EQ(s.result.exit_code, 130) << s.result.err;
+  EXPECT_LT(s.seconds, 20.0);
+  const Result info = run_cli("info " + out);
+  std::filesystem::remove(out);
+  EXPECT_EQ(info.exit_code, 0) << info.err;
+}
+
+}  // namespace
+}  // namespace stewartlab
