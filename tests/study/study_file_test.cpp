@@ -236,6 +236,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadStudy{"UnreachableReference", "amplitude = [0.25, 0.25, 0.1",
                  "amplitude = [0.25, 0.25, 2.0",
                  "'trajectory': the reference leaves the workspace at t = "},
+        BadStudy{"HugePayloadMass", "[sensor]", "[plant.payload]\nmass = 1e300\n[sensor]",
+                 "'plant.payload.mass': must be at most 1e+09 kg"},
+        BadStudy{"HugePayloadOffset", "[sensor]", "[plant.payload]\ncom_offset = 1e300\n[sensor]",
+                 "'plant.payload.com_offset': must be at most 1000 m"},
+        BadStudy{"HugeFriction", "friction = 1000.0", "friction = 1e300",
+                 "'plant.friction': must be at most 1e+09 N"},
         BadStudy{"ExtendsADirectory", "seed = 1", "seed = 1\nextends = \".\"", "is a directory"}),
     [](const auto& info) { return std::string(info.param.name); });
 

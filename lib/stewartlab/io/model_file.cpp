@@ -7,6 +7,7 @@
 #include "stewartlab/geometry/leg_kinematics.hpp"
 #include "stewartlab/geometry/workspace.hpp"
 #include "stewartlab/io/toml_reader.hpp"
+#include "stewartlab/io/value_bounds.hpp"
 
 namespace stewartlab {
 namespace {
@@ -20,22 +21,6 @@ std::string str(double value) {
   return out.str();
 }
 
-// Bounds on model values, far beyond any Stewart platform and small enough that the nominal
-// terms (products of masses, inertias, lengths and rates) stay finite.
-constexpr double kMaxLength = 1e3;    // m
-constexpr double kMaxMass = 1e9;      // kg
-constexpr double kMaxInertia = 1e12;  // kg m^2
-constexpr double kMaxGravity = 1e3;   // m/s^2
-
-// `value` of `key`, refused beyond `most` in magnitude.
-double bounded(const TomlReader& t, std::string_view key, double value, double most,
-               const char* unit) {
-  if (!(std::abs(value) <= most)) {
-    t.fail(key, "must be at most " + str(most) + " " + unit + " in magnitude, got " + str(value));
-  }
-  return value;
-}
-
 // Attachment points: either `radius` with `angles_deg` (points on a circle at z = 0), or
 // `points` as six [x, y, z].
 LegPoints read_points(TomlReader& t) {
@@ -46,11 +31,11 @@ LegPoints read_points(TomlReader& t) {
     }
     const auto rows = t.number_rows("points", kLegCount, 3);
     for (int i = 0; i < kLegCount; ++i) {
-      for (double x : rows[i]) bounded(t, "points", x, kMaxLength, "m");
+      for (double x : rows[i]) t.bounded("points", x, kMaxLength, "m");
       points[i] = Vec3(rows[i][0], rows[i][1], rows[i][2]);
     }
   } else {
-    const double radius = bounded(t, "radius", t.positive("radius"), kMaxLength, "m");
+    const double radius = t.bounded("radius", t.positive("radius"), kMaxLength, "m");
     const auto angles = t.numbers("angles_deg", kLegCount);
     for (int i = 0; i < kLegCount; ++i) {
       const double a = angles[i] * kPi / 180.0;
@@ -71,11 +56,11 @@ LegPoints read_points(TomlReader& t) {
 
 RigidBody read_plate(TomlReader t) {
   RigidBody plate;
-  plate.mass = bounded(t, "mass", t.positive("mass"), kMaxMass, "kg");
+  plate.mass = t.bounded("mass", t.positive("mass"), kMaxMass, "kg");
   const auto inertia = t.numbers("inertia", 3);
   for (double v : inertia) {
     if (!(v > 0.0)) t.fail("inertia", "principal moments must be positive, got " + str(v));
-    bounded(t, "inertia", v, kMaxInertia, "kg m^2");
+    t.bounded("inertia", v, kMaxInertia, "kg m^2");
   }
   // A real body's principal moments satisfy the triangle inequality (Ixx + Iyy >= Izz, ...).
   for (int i = 0; i < 3; ++i) {
@@ -92,12 +77,12 @@ RigidBody read_plate(TomlReader t) {
 
 LegPart read_leg_part(TomlReader t, std::string_view com_key) {
   LegPart part;
-  part.mass = bounded(t, "mass", t.non_negative("mass"), kMaxMass, "kg");
+  part.mass = t.bounded("mass", t.non_negative("mass"), kMaxMass, "kg");
   part.inertia_transverse =
-      bounded(t, "inertia_transverse", t.non_negative("inertia_transverse"), kMaxInertia, "kg m^2");
+      t.bounded("inertia_transverse", t.non_negative("inertia_transverse"), kMaxInertia, "kg m^2");
   part.inertia_axial =
-      bounded(t, "inertia_axial", t.non_negative("inertia_axial"), kMaxInertia, "kg m^2");
-  part.length = bounded(t, "length", t.positive("length"), kMaxLength, "m");
+      t.bounded("inertia_axial", t.non_negative("inertia_axial"), kMaxInertia, "kg m^2");
+  part.length = t.bounded("length", t.positive("length"), kMaxLength, "m");
   part.com_from_joint = t.non_negative(com_key);
   if (part.inertia_axial > 2.0 * part.inertia_transverse) {
     t.fail("inertia_axial",
@@ -123,7 +108,7 @@ PlatformModel platform_model_from_toml(const toml::table& table, const std::stri
   model.source = source;
   model.name = root.string("name");
   const auto g = root.numbers("gravity", 3);
-  for (double x : g) bounded(root, "gravity", x, kMaxGravity, "m/s^2");
+  for (double x : g) root.bounded("gravity", x, kMaxGravity, "m/s^2");
   model.gravity = Vec3(g[0], g[1], g[2]);
 
   {
@@ -134,7 +119,7 @@ PlatformModel platform_model_from_toml(const toml::table& table, const std::stri
   {
     TomlReader top = root.table("top");
     model.top_points = read_points(top);
-    model.home_pose[2] = bounded(top, "home_height", top.positive("home_height"), kMaxLength, "m");
+    model.home_pose[2] = top.bounded("home_height", top.positive("home_height"), kMaxLength, "m");
     top.reject_unknown_keys();
   }
   model.plate = read_plate(root.table("plate"));
@@ -143,10 +128,8 @@ PlatformModel platform_model_from_toml(const toml::table& table, const std::stri
     model.lower_leg = read_leg_part(leg.table("lower"), "com_from_base_joint");
     model.upper_leg = read_leg_part(leg.table("upper"), "com_from_top_joint");
     TomlReader stroke = leg.table("stroke");
-    model.stroke_min =
-        bounded(stroke, "min_length", stroke.positive("min_length"), kMaxLength, "m");
-    model.stroke_max =
-        bounded(stroke, "max_length", stroke.positive("max_length"), kMaxLength, "m");
+    model.stroke_min = stroke.bounded("min_length", stroke.positive("min_length"), kMaxLength, "m");
+    model.stroke_max = stroke.bounded("max_length", stroke.positive("max_length"), kMaxLength, "m");
     if (model.stroke_max <= model.stroke_min) {
       stroke.fail("max_length",
                   "must be greater than min_length (" + str(model.stroke_min) + " m)");

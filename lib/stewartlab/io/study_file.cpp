@@ -9,6 +9,7 @@
 #include "stewartlab/geometry/workspace.hpp"
 #include "stewartlab/io/model_file.hpp"
 #include "stewartlab/io/toml_reader.hpp"
+#include "stewartlab/io/value_bounds.hpp"
 
 namespace stewartlab {
 namespace {
@@ -153,12 +154,14 @@ void read_plant(TomlReader t, StudySpec& spec) {
   integ.constraint_tolerance = t.positive_or("constraint_tolerance", integ.constraint_tolerance);
 
   PlantConditions& c = spec.conditions;
-  c.friction.coulomb.setConstant(t.non_negative_or("friction", 0.0));
+  c.friction.coulomb.setConstant(
+      t.bounded("friction", t.non_negative_or("friction", 0.0), kMaxForce, "N"));
   c.friction.smoothing_velocity = t.non_negative_or("friction_smoothing_velocity", 0.01);
   c.leg_mass_scale = t.non_negative_or("leg_mass_scale", 1.0);
   {
     TomlReader d = t.section("disturbance");
     c.disturbance.magnitude = vec6_or_scalar(d, "magnitude", Vec6::Zero());
+    d.bounded("magnitude", c.disturbance.magnitude.cwiseAbs().maxCoeff(), kMaxForce, "N");
     c.disturbance.start = d.non_negative_or("start", 0.0);
     c.disturbance.end = d.non_negative_or("end", 0.0);
     if (c.disturbance.end < c.disturbance.start) d.fail("end", "must not be before start");
@@ -166,12 +169,14 @@ void read_plant(TomlReader t, StudySpec& spec) {
   }
   {
     TomlReader p = t.section("payload");
-    c.payload.mass = p.non_negative_or("mass", 0.0);
+    c.payload.mass = p.bounded("mass", p.non_negative_or("mass", 0.0), kMaxMass, "kg");
     const auto offset = p.numbers_or_scalar("com_offset", 3, doubles({0.0, 0.0, 0.0}));
+    for (double x : offset) p.bounded("com_offset", x, kMaxLength, "m");
     c.payload.com_offset = Vec3(offset[0], offset[1], offset[2]);
     const auto moments = p.numbers_or_scalar("inertia", 3, doubles({0.0, 0.0, 0.0}));
     for (double m : moments) {
       if (!(m >= 0.0)) p.fail("inertia", "principal moments must be >= 0");
+      p.bounded("inertia", m, kMaxInertia, "kg m^2");
     }
     c.payload.inertia = Vec3(moments[0], moments[1], moments[2]).asDiagonal();
     p.reject_unknown_keys();
@@ -350,7 +355,9 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
     TomlReader u = root.section("uncertainty");
     const PlantConditions& c = spec.conditions;
     spec.uncertainty.friction_coeff = read_range(u, "friction_coeff", c.friction.coulomb[0]);
+    u.bounded("friction_coeff", spec.uncertainty.friction_coeff.high, kMaxForce, "N");
     spec.uncertainty.payload_mass = read_range(u, "payload_mass", c.payload.mass);
+    u.bounded("payload_mass", spec.uncertainty.payload_mass.high, kMaxMass, "kg");
     spec.uncertainty.noise_std_scale = read_range(u, "noise_std_scale", 1.0);
     spec.uncertainty.leg_mass_scale = read_range(u, "leg_mass_scale", c.leg_mass_scale);
     if (spec.uncertainty.friction_coeff.low < 0.0 || spec.uncertainty.payload_mass.low < 0.0 ||

@@ -61,6 +61,16 @@ void TomlReader::fail(std::string_view key, const std::string& message) const {
   throw InputError(location(node) + ": key '" + key_path(key) + "': " + message);
 }
 
+double TomlReader::bounded(std::string_view key, double value, double most,
+                           const char* unit) const {
+  if (!(std::abs(value) <= most)) {
+    std::ostringstream msg;
+    msg << "must be at most " << most << " " << unit << " in magnitude, got " << value;
+    fail(key, msg.str());
+  }
+  return value;
+}
+
 bool TomlReader::has(std::string_view key) const { return table_->contains(key); }
 
 const toml::node* TomlReader::find(std::string_view key) {

@@ -53,6 +53,9 @@ class TomlReader {
   // Throws if the table holds a key that was never read.
   void reject_unknown_keys() const;
 
+  // `value` (read from `key`), refused beyond `most` in magnitude (in `unit`).
+  double bounded(std::string_view key, double value, double most, const char* unit) const;
+
   // Throws InputError "<file>:<line>: key '<path.key>': <message>".
   [[noreturn]] void fail(std::string_view key, const std::string& message) const;
 
