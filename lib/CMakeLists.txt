@@ -11,6 +11,7 @@ add_library(stewartlab
   stewartlab/geometry/leg_kinematics.cpp
   stewartlab/geometry/workspace.cpp
   stewartlab/io/hdf5_support.cpp
+  stewartlab/io/config_diff.cpp
   stewartlab/io/model_file.cpp
   stewartlab/io/output_path.cpp
   stewartlab/io/results_file.cpp
@@ -40,6 +41,7 @@ add_library(stewartlab
   stewartlab/sim/trajectory.cpp
   stewartlab/sim/trial.cpp
   stewartlab/study/study_runner.cpp
+  stewartlab/study/thread_start.cpp
   stewartlab/study/trial_sampler.cpp
   stewartlab/study/distribution.cpp
   stewartlab/study/sampling_design.cpp

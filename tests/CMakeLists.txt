@@ -19,8 +19,9 @@ stewartlab_test(geometry_test
 stewartlab_test(nominal_test
   nominal/nominal_terms_test.cpp
   nominal/inertia_bounds_test.cpp)
-stewartlab_test(io_test io/model_file_test.cpp)
-stewartlab_test(cli_test cli/model_command_test.cpp cli/laws_command_test.cpp)
+stewartlab_test(io_test io/model_file_test.cpp io/config_diff_test.cpp)
+stewartlab_test(fuzz_test io/toml_fuzz_test.cpp)
+stewartlab_test(cli_test cli/model_command_test.cpp cli/laws_command_test.cpp cli/study_command_test.cpp)
 add_dependencies(cli_test stewartlab-cli)
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
 stewartlab_test(control_test
@@ -48,6 +49,7 @@ stewartlab_test(study_test
   study/trial_sampler_test.cpp
   study/distribution_test.cpp
   study/uncertainty_file_test.cpp
+  study/study_runner_test.cpp
   study/paper_study_test.cpp
   study/visited_inertia_test.cpp
   study/control_rate_test.cpp

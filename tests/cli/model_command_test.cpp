@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "stewartlab/nominal/nominal_terms.hpp"
@@ -115,6 +116,32 @@ INSTANTIATE_TEST_SUITE_P(
                                "/nonexistent.toml"},
                       BadInput{"UnknownCommand", "frobnicate", "unknown command 'frobnicate'"}),
     [](const auto& info) { return std::string(info.param.name); });
+
+TEST(ModelCommand, HugeRatesKeepTheTableColumnsApart) {
+  const Result r = run_cli("model --pose 0,0,2,0,0,0 --rate 1e100,1e100,1e100,1e100,1e100,1e100");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::string line;
+  int rows = 0;
+  while (std::getline(lines, line)) {
+    std::istringstream fields(line);
+    int leg;
+    double length, rate;
+    if (line.size() > 3 && line[2] >= '1' && line[2] <= '6' && line[0] == ' ') {
+      ASSERT_TRUE(fields >> leg >> length >> rate) << line;
+      EXPECT_TRUE(length > 2.0 && length < 5.0) << line;
+      ++rows;
+    }
+  }
+  EXPECT_EQ(rows, 6) << r.out;
+}
+
+TEST(ModelCommand, RatesWhoseTermsOverflowAreRefused) {
+  const Result r = run_cli("model --pose 0,0,2,0,0,0 --rate 1e308,0,0,0,1e308,0 --json");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.err.find("--rate"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("null"), std::string::npos) << r.out;
+}
 
 }  // namespace
 }  // namespace stewartlab

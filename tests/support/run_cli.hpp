@@ -1,5 +1,5 @@
 #pragma once
-// Runs the `stewartlab` executable under test with arguments, capturing its output and exit code.
+// Running the `stewartlab` executable from a test: its exit code, stdout and stderr.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -17,13 +17,13 @@ struct Result {
   std::string out, err;
 };
 
-inline Result run_cli(const std::string& args) {
-  // One file per process: ctest runs the cases of this program in parallel.
+// Runs `sh -c "<command>"` with stderr captured; `command` may use the shell.
+inline Result run_shell(const std::string& command) {
+  // One file per process: ctest runs the cases of a program in parallel.
   const std::string err_path =
       ::testing::TempDir() + "stewartlab-cli-stderr-" + std::to_string(getpid()) + ".txt";
-  const std::string command = std::string(STEWARTLAB_CLI) + " " + args + " 2>" + err_path;
   Result r{};
-  FILE* pipe = popen(command.c_str(), "r");
+  FILE* pipe = popen(("(" + command + ") 2>" + err_path).c_str(), "r");
   std::array<char, 4096> buffer;
   while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe))
     r.out.append(buffer.data(), n);
@@ -34,6 +34,11 @@ inline Result run_cli(const std::string& args) {
   err << in.rdbuf();
   r.err = err.str();
   return r;
+}
+
+// Runs `stewartlab <args>`.
+inline Result run_cli(const std::string& args) {
+  return run_shell(std::string(STEWARTLAB_CLI) + " " + args);
 }
 
 }  // namespace stewartlab::testing

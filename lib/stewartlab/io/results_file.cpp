@@ -17,6 +17,7 @@
 #include "stewartlab/io/output_path.hpp"
 #include "stewartlab/io/results_reader.hpp"
 #include "stewartlab/io/writer_lock.hpp"
+#include "stewartlab/io/config_diff.hpp"
 
 namespace stewartlab {
 namespace {
@@ -556,10 +557,10 @@ ResultsFile ResultsFile::resume(const std::string& path, const ResultsHeader& he
     throw InputError(path + ": damaged: " + err.what());
   }
   if (config != header.config) {
-    throw InputError(path +
-                     " was written by a different study configuration (its 'config' "
-                     "attribute differs): --resume needs the same study, model and "
-                     "options; use --overwrite to start again");
+    // Every dataset was read above (verify_results_file): the trial count is there to take.
+    const auto held =
+        static_cast<std::int64_t>(hdf5::rows(hdf5::open_dataset(old.file.get(), "trials/id").get()));
+    throw InputError(resume_refusal(path, config, header.config, held));
   }
   try {
     const auto names = row_datasets(impl->file.get());
