@@ -60,6 +60,9 @@ template <class T>
 std::vector<T> read_rows(hid_t file, const std::string& name, hid_t memtype, hsize_t rows,
                          std::size_t per_row) {
   const Handle ds = hdf5::open_dataset(file, name);
+  // A reader of a running study may hold this dataset's metadata from before the trial count was
+  // read (its cache): refreshed, it has at least the rows of the trials counted.
+  check(H5Drefresh(ds.get()), "refreshing /" + name);
   if (hdf5::rows(ds.get()) < rows) throw std::runtime_error("/" + name + " has too few rows");
   std::vector<T> values(rows * per_row);
   if (rows == 0) return values;
@@ -203,7 +206,11 @@ ResultsSummary read_summary(const std::string& path, bool verify) {
     const std::int64_t kept_planned = hdf5::get_int64(id, "timeseries_trials_planned");
     // A file being written (or left by a kill) may hold part of the next trial: whole trials
     // are those with an id row.
-    const hsize_t trials = hdf5::rows(hdf5::open_dataset(id, "trials/id").get());
+    const hsize_t trials = [&] {
+      const Handle ids = hdf5::open_dataset(id, "trials/id");
+      check(H5Drefresh(ids.get()), "refreshing /trials/id");
+      return hdf5::rows(ids.get());
+    }();
     s.trial_ids = read_rows<std::int64_t>(id, "trials/id", H5T_NATIVE_INT64, trials, 1);
     s.complete = static_cast<std::int64_t>(trials) == s.trials_planned;
     s.timeseries_trials =
