@@ -3,9 +3,10 @@
     stewartlab-report results/paper.h5 --out report/paper
 
 Writes DIR/index.html with PNG figures beside it:
-  errors.png      position/orientation errors of every controller, one panel per axis (the
+  errors.png      the paper's three laws' position/orientation errors, one panel per axis (the
                   paper's Fig. 2) for one trial;
-  forces.png      actuator forces, one panel per leg (the paper's Fig. 3);
+  forces.png      their actuator forces, one row per law with a zoom around the pulse (Fig. 3);
+  errors-baselines.png, forces-baselines.png   the same for the other laws;
   itse.png        ITSE per axis and controller (with the paper's Table 1 for the paper study);
   robustness.png  with several trials: ITSE spread per controller and against each sampled
                   parameter.
@@ -28,11 +29,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-AXES = ["X", "Y", "Z", "alpha", "beta", "gamma"]
-AXIS_UNITS = ["m", "m", "m", "rad", "rad", "rad"]
+from signal_figures import AXES, PAPER_LAWS, label, signal_figures  # noqa: E402
+
 ITSE_UNITS = ["m² s"] * 3 + ["rad² s"] * 3
-PAPER_LAWS = {"tsmc_prototype": "TSMC prototype", "robust_nonlinear": "Robust nonlinear",
-              "ctsmc": "CTSMC"}
 DEFAULT_PAPER_TABLE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
                                    "data", "paper-table1.csv")
 
@@ -118,38 +117,16 @@ def disturbance_window(f, row):
     return float(t[active][0]), float(t[active][-1])
 
 
-def label(controller):
-    return PAPER_LAWS.get(controller, controller)
-
-
-def plot_signals(f, row, trial, signal, title, panel_names, ylabel_units, out_path, window):
-    fig, axes = plt.subplots(3, 2, figsize=(11, 8.5), sharex=True)
-    t = f["timeseries/t"][row]
-    for controller in controllers_of(f):
-        g = f["timeseries"][controller]
-        n = int(g["samples"][row])
-        values = g[signal][row]
-        for k, ax in enumerate(axes.T.flat):
-            ax.plot(t[:n], values[:n, k], label=label(controller), linewidth=1.0)
-    for k, ax in enumerate(axes.T.flat):
-        ax.set_title(panel_names[k])
-        ax.set_ylabel(ylabel_units[k])
-        ax.grid(True, alpha=0.3)
-        if window:
-            ax.axvspan(*window, color="0.85", zorder=0)
-    for ax in axes[-1]:
-        ax.set_xlabel("t (s)")
-    axes[0, 0].legend(fontsize=8)
-    note = " (grey: force pulse)" if window else ""
-    fig.suptitle(f"{title}, trial {trial}{note}")
-    fig.tight_layout()
-    fig.savefig(out_path, dpi=110)
-    plt.close(fig)
-
-
-def controllers_of(f):
-    """The controllers in the study file's order."""
-    return [str(c) for c in f.attrs["controllers"]]
+def controllers_of(f, chosen=None):
+    """The controllers in the study file's order, or those `chosen` (checked) in that order."""
+    present = [str(c) for c in f.attrs["controllers"]]
+    if not chosen:
+        return present
+    unknown = [c for c in chosen if c not in present]
+    if unknown:
+        raise InputError(f"--controllers: no controller {', '.join(unknown)} in the file "
+                         f"(it has: {', '.join(present)})")
+    return list(chosen)
 
 
 def trial_count(f):
@@ -157,11 +134,11 @@ def trial_count(f):
     return f["trials/id"].shape[0]
 
 
-def run_table(f):
+def run_table(f, controllers):
     """controller -> dict of arrays over the whole trials."""
     n = trial_count(f)
     runs = {}
-    for controller in controllers_of(f):
+    for controller in controllers:
         g = f["runs"][controller]
         runs[controller] = {name: g[name][:n] for name in g}
         if runs[controller]["itse"].shape[0] != n:
@@ -190,10 +167,11 @@ def plot_itse(runs, paper, out_path):
         ax.set_ylabel(f"ITSE ({ITSE_UNITS[k]})")
         ax.set_xticks([])
         ax.grid(True, axis="y", alpha=0.3)
-    axes[0].legend(fontsize=7)
+    handles, names = axes[0].get_legend_handles_labels()
+    fig.legend(handles, names, loc="lower center", ncol=min(len(names), 6), frameon=False)
     fig.suptitle("ITSE over the run (median over ok trials; black: the paper's Table 1)"
                  if paper else "ITSE over the run (median over ok trials)")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.08, 1, 1))
     fig.savefig(out_path, dpi=110)
     plt.close(fig)
 
@@ -275,7 +253,7 @@ def prepare_out_dir(out_dir):
         raise InputError(f"--out {out_dir}: cannot write in the folder (read-only)")
 
 
-def write_report(path, out_dir, trial, paper_table_path):
+def write_report(path, out_dir, trial, paper_table_path, chosen=None):
     with open_results(path) as f:
         prepare_out_dir(out_dir)
         ids = [int(i) for i in f["trials/id"][:]]
@@ -289,7 +267,8 @@ def write_report(path, out_dir, trial, paper_table_path):
             raise InputError(f"{path}: no signals of trial {trial} (trials with signals: "
                              f"{kept_ids})")
         row = kept_ids.index(trial) if trial is not None else None
-        runs = run_table(f)
+        controllers = controllers_of(f, chosen)
+        runs = run_table(f, controllers)
         study = f.attrs.get("study", "")
         # Beside the paper's Table 1 like the paper: one simulation with its three laws.
         has_laws = all(law in runs for law in PAPER_LAWS)
@@ -299,20 +278,14 @@ def write_report(path, out_dir, trial, paper_table_path):
         window = disturbance_window(f, row) if row is not None else None
         figures = []
         if trial is not None:
-            plot_signals(f, row, trial, "e", "Tracking errors e = q - q_d", AXES, AXIS_UNITS,
-                         os.path.join(out_dir, "errors.png"), window)
-            plot_signals(f, row, trial, "force", "Actuator forces",
-                         [f"leg {i}" for i in range(1, 7)], ["N"] * 6,
-                         os.path.join(out_dir, "forces.png"), window)
-            figures += [("errors.png", "Tracking errors per axis (the paper's Fig. 2)"),
-                        ("forces.png", "Actuator forces per leg (the paper's Fig. 3)")]
+            figures += signal_figures(f, row, trial, controllers, out_dir, window)
         plot_itse(runs, paper, os.path.join(out_dir, "itse.png"))
         figures.append(("itse.png", "ITSE per axis"))
         if len(ids) > 1:
             plot_robustness(f, runs, os.path.join(out_dir, "robustness.png"))
             figures.append(("robustness.png", "Robustness over the trials"))
 
-        first = controllers_of(f)[0]
+        first = controllers[0]
         mapping = {code: name for name, code in
                    h5py.check_enum_dtype(f["runs"][first]["status"].dtype).items()}
         header = (["controller", "runs"] + [f"ITSE {a} ({u})" for a, u in zip(AXES, ITSE_UNITS)]
@@ -403,13 +376,17 @@ def main(argv=None):
     parser.add_argument("--out", required=True, help="report folder (created if missing)")
     parser.add_argument("--trial", type=int, default=None,
                         help="trial whose signals are plotted (default: the first kept)")
+    parser.add_argument("--controllers", default=None,
+                        help="comma-separated controllers to show, in this order (default: all, "
+                             "in the study file's order)")
     parser.add_argument("--paper-table", default=DEFAULT_PAPER_TABLE,
                         help="the paper's Table 1 (CSV), shown for a one-trial study with the "
                              "paper's three laws")
     args = parser.parse_args(argv)
     try:
         verify_in_child(args.results)
-        index = write_report(args.results, args.out, args.trial, args.paper_table)
+        chosen = [c for c in args.controllers.split(",") if c] if args.controllers else None
+        index = write_report(args.results, args.out, args.trial, args.paper_table, chosen)
     except InputError as err:
         print(f"stewartlab-report: error: {err}", file=sys.stderr)
         return 2

@@ -45,6 +45,29 @@ class ReportTest(unittest.TestCase):
             self.assertIn(text, page)
         self.assertNotIn("Incomplete", page)
 
+    def test_paper_laws_and_baselines_have_figures_of_their_own(self):
+        import matplotlib.image
+        import numpy as np
+        out = os.path.join(self.tmp.name, "split")
+        self.assertEqual(self.report(self.results, "--out", out).returncode, 0)
+        for name in ("errors.png", "forces.png", "errors-baselines.png", "forces-baselines.png"):
+            pixels = matplotlib.image.imread(os.path.join(out, name))
+            # Not a blank canvas: lines in several colours.
+            self.assertGreater(len(np.unique(pixels.reshape(-1, pixels.shape[-1]), axis=0)), 50,
+                               name)
+        only = os.path.join(self.tmp.name, "only")
+        done = self.report(self.results, "--out", only, "--controllers", "computed_torque")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertFalse(os.path.exists(os.path.join(only, "errors-baselines.png")))
+        with open(os.path.join(only, "index.html"), encoding="utf-8") as stream:
+            page = stream.read()
+        self.assertIn("computed_torque", page)
+        self.assertNotIn("TSMC prototype", page)
+        unknown = self.report(self.results, "--out", only, "--controllers", "magic")
+        self.assertEqual(unknown.returncode, 2)
+        self.assertIn("no controller magic in the file (it has: tsmc_prototype, computed_torque)",
+                      unknown.stderr)
+
     def test_incomplete_file_is_flagged(self):
         partial = os.path.join(self.tmp.name, "partial.h5")
         with open(self.results, "rb") as src, open(partial, "wb") as dst:
