@@ -8,9 +8,14 @@ Writes DIR/index.html with PNG figures beside it:
   forces.png      actuator forces, one panel per leg (the paper's Fig. 3);
   itse.png        ITSE per axis and controller (with the paper's Table 1 for the paper study);
   robustness.png  with several trials: ITSE spread per controller and against each sampled
-                  parameter.
+                  parameter;
+  sensitivity.png with several trials: tornado plot of each drawn parameter's PRCC with ITSE;
+  itse-ecdf.png   with several trials: empirical CDFs of ITSE, one panel per axis.
+With several trials the page also holds ITSE's median, IQR, 5th/95th percentiles and failure
+rate (Wilson 95 %) per law and axis, paired comparisons against a reference law (--reference:
+win rate, median ratio with a seeded bootstrap interval, Wilcoxon p) and the sensitivity table.
 Exit codes: 0 written; 2 invalid input (not a stewartlab results file of format version 2, a
-damaged or cut file, an unknown trial, an --out that cannot be a folder); 1 a failure while
+damaged or cut file, an unknown trial or --reference, an --out that cannot be a folder); 1 a failure while
 reading or writing (a checksum failure, a folder that turned unwritable).
 """
 import argparse
@@ -27,6 +32,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+# The stewartlab package from the same checkout (python/ beside apps/), so that the report runs
+# from the source tree without an install.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from statistics_section import statistics_section  # noqa: E402
 
 AXES = ["X", "Y", "Z", "alpha", "beta", "gamma"]
 AXIS_UNITS = ["m", "m", "m", "rad", "rad", "rad"]
@@ -275,7 +285,7 @@ def prepare_out_dir(out_dir):
         raise InputError(f"--out {out_dir}: cannot write in the folder (read-only)")
 
 
-def write_report(path, out_dir, trial, paper_table_path):
+def write_report(path, out_dir, trial, paper_table_path, reference=None):
     with open_results(path) as f:
         prepare_out_dir(out_dir)
         ids = [int(i) for i in f["trials/id"][:]]
@@ -290,6 +300,11 @@ def write_report(path, out_dir, trial, paper_table_path):
                              f"{kept_ids})")
         row = kept_ids.index(trial) if trial is not None else None
         runs = run_table(f)
+        if reference is None:
+            reference = controllers_of(f)[0]
+        elif reference not in runs:
+            raise InputError(f"--reference {reference}: not a controller of {path} (its "
+                             f"controllers: {', '.join(runs)})")
         study = f.attrs.get("study", "")
         # Beside the paper's Table 1 like the paper: one simulation with its three laws.
         has_laws = all(law in runs for law in PAPER_LAWS)
@@ -335,6 +350,15 @@ def write_report(path, out_dir, trial, paper_table_path):
                          html_table(["axis"] + [f"{n} (here)" for n in PAPER_LAWS.values()]
                                     + [f"{n} (paper)" for n in PAPER_LAWS.values()]
                                     + ["RN/TSMC here (paper)"], rows)]
+        if len(ids) > 1:
+            n = trial_count(f)
+            group = f["trials/params"]
+            params = {name: group[name][:n] for name in group}
+            units = {name: str(group[name].attrs.get("units", "")) for name in group}
+            text, more = statistics_section(runs, params, units, reference, label, html_table,
+                                            out_dir)
+            sections.append(text)
+            figures += more
         planned = int(f.attrs["trials_planned"])
         complete = len(ids) == planned
         banner = "" if complete else (
@@ -406,10 +430,14 @@ def main(argv=None):
     parser.add_argument("--paper-table", default=DEFAULT_PAPER_TABLE,
                         help="the paper's Table 1 (CSV), shown for a one-trial study with the "
                              "paper's three laws")
+    parser.add_argument("--reference", default=None, metavar="NAME",
+                        help="controller every other is compared with, trial by trial "
+                             "(default: the first controller in the file)")
     args = parser.parse_args(argv)
     try:
         verify_in_child(args.results)
-        index = write_report(args.results, args.out, args.trial, args.paper_table)
+        index = write_report(args.results, args.out, args.trial, args.paper_table,
+                             args.reference)
     except InputError as err:
         print(f"stewartlab-report: error: {err}", file=sys.stderr)
         return 2

@@ -6,11 +6,15 @@ import tempfile
 import unittest
 
 import h5py
+import matplotlib.image
+import numpy as np
 
 CLI = os.environ["STEWARTLAB_CLI"]
 SOURCE = os.environ["STEWARTLAB_SOURCE_DIR"]
 REPORT = os.path.join(SOURCE, "apps", "report", "stewartlab-report")
 STUDY = os.path.join(SOURCE, "tests", "data", "short-study.toml")
+# Twelve trials on the plate plant (a second): enough for the statistics and the PRCC.
+MANY = os.path.join(SOURCE, "tests", "data", "plate-study.toml")
 
 
 class ReportTest(unittest.TestCase):
@@ -69,6 +73,60 @@ class ReportTest(unittest.TestCase):
         trial = self.report(self.results, "--out", self.tmp.name, "--trial", "3")
         self.assertEqual(trial.returncode, 2)
         self.assertIn("no signals of trial 3", trial.stderr)
+
+
+class ManyTrialsReportTest(unittest.TestCase):
+    """The statistics of a many-trial file: tables, tornado plot and ECDFs, and --reference."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.results = os.path.join(cls.tmp.name, "plate.h5")
+        done = subprocess.run([CLI, "study", MANY, "--out", cls.results],
+                              capture_output=True, text=True, timeout=600)
+        assert done.returncode == 0, done.stderr
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def report(self, *args):
+        return subprocess.run([REPORT, self.results, *args], capture_output=True, text=True,
+                              timeout=600)
+
+    def test_statistics_tables_and_figures(self):
+        out = os.path.join(self.tmp.name, "report")
+        done = self.report("--out", out)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        for name in ("sensitivity.png", "itse-ecdf.png"):
+            pixels = matplotlib.image.imread(os.path.join(out, name))
+            colours = np.unique(pixels.reshape(-1, pixels.shape[-1]), axis=0)
+            self.assertGreater(len(colours), 20, f"{name} looks blank")
+        with open(os.path.join(out, "index.html"), encoding="utf-8") as stream:
+            page = stream.read()
+        for text in ("failure rate [Wilson 95 %]", "IQR", "95th pct",
+                     "Paired against TSMC prototype", "median ratio [bootstrap 95 %]",
+                     "Wilcoxon p", "Spearman ρ", "PRCC", "friction_coeff (N)",
+                     "noise_std_scale (1)", "sensitivity.png", "itse-ecdf.png"):
+            self.assertIn(text, page)
+        # Every law is compared with the reference, never the reference with itself.
+        self.assertNotIn("<td>TSMC prototype</td><td>X</td>", page)
+        self.assertIn("<td>computed_torque</td><td>X</td><td>12</td>", page)
+
+    def test_reference_option(self):
+        out = os.path.join(self.tmp.name, "by-ct")
+        done = self.report("--out", out, "--reference", "computed_torque")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        with open(os.path.join(out, "index.html"), encoding="utf-8") as stream:
+            page = stream.read()
+        self.assertIn("Paired against computed_torque", page)
+        self.assertIn("<td>TSMC prototype</td><td>X</td><td>12</td>", page)
+
+    def test_unknown_reference(self):
+        done = self.report("--out", os.path.join(self.tmp.name, "bad"), "--reference", "pid")
+        self.assertEqual(done.returncode, 2)
+        self.assertIn("--reference pid: not a controller", done.stderr)
+        self.assertIn("tsmc_prototype, computed_torque", done.stderr)
 
 
 if __name__ == "__main__":

@@ -1,0 +1,154 @@
+"""The report's statistics over many trials: ITSE per law and axis, paired comparisons against a
+reference law, sensitivity to the drawn parameters (table and tornado plot) and ITSE's empirical
+CDFs. The numbers come from the stewartlab.stats package; this module only lays them out."""
+import html
+import os
+
+import matplotlib.pyplot as plt
+from matplotlib.ticker import NullFormatter
+import numpy as np
+import pandas as pd
+
+import stewartlab.stats as st
+
+AXES = ["X", "Y", "Z", "alpha", "beta", "gamma"]
+ITSE_UNITS = ["m² s"] * 3 + ["rad² s"] * 3
+BOOTSTRAP_SEED = 0
+
+
+def fmt(value):
+    return "–" if value is None or not np.isfinite(value) else f"{value:.3g}"
+
+
+def interval(value, low, high):
+    return f"{fmt(value)} [{fmt(low)}, {fmt(high)}]"
+
+
+def ok_itse(run):
+    """ITSE (trials, 6) with NaN where the run did not end ok."""
+    itse = np.array(run["itse"], dtype=float)
+    itse[run["status"] != 0] = np.nan
+    return itse
+
+
+def describe_rows(runs, label):
+    rows = []
+    for controller, run in runs.items():
+        itse = ok_itse(run)
+        failed = int(np.sum(run["status"] != 0))
+        failure = st.rate(failed, run["status"].size)
+        for k, axis in enumerate(AXES):
+            d = st.describe(itse[:, k])
+            rows.append([label(controller), f"{axis} ({ITSE_UNITS[k]})", d["n"], fmt(d["median"]),
+                         fmt(d["iqr"]), fmt(d["p05"]), fmt(d["p95"]),
+                         interval(failure.value, failure.low, failure.high)])
+    return rows
+
+
+def paired_rows(runs, reference, label):
+    rows = []
+    base = ok_itse(runs[reference])
+    for controller, run in runs.items():
+        if controller == reference:
+            continue
+        itse = ok_itse(run)
+        for k, axis in enumerate(AXES):
+            p = st.paired_comparison(itse[:, k], base[:, k], seed=BOOTSTRAP_SEED)
+            rows.append([label(controller), axis, p["pairs"],
+                         interval(p["win_rate"], p["win_low"], p["win_high"]),
+                         interval(p["ratio_median"], p["ratio_low"], p["ratio_high"]),
+                         fmt(p["wilcoxon_p"])])
+    return rows
+
+
+def sensitivities(runs, params):
+    """controller -> the ranked sensitivity table of ITSE summed over the six axes."""
+    return {c: st.sensitivity(params, ok_itse(run).sum(axis=1)) for c, run in runs.items()}
+
+
+def sensitivity_rows(tables, units, label):
+    rows = []
+    for controller, table in tables.items():
+        for rank, (name, row) in enumerate(table.iterrows(), start=1):
+            rows.append([label(controller), rank, f"{name} ({units.get(name, '')})",
+                         fmt(row["spearman"]), fmt(row["spearman_p"]), fmt(row["prcc"])])
+    return rows
+
+
+def plot_tornado(tables, label, out_path):
+    count = len(tables)
+    height = max(2.5, 0.45 * max(len(t) for t in tables.values()) + 1.5)
+    fig, axes = plt.subplots(1, count, figsize=(4.5 * count, height), squeeze=False,
+                             sharex=True)
+    for ax, (controller, table) in zip(axes[0], tables.items()):
+        order = table.iloc[::-1]  # largest |PRCC| on top
+        values = order["prcc"].to_numpy()
+        colours = ["tab:red" if v > 0 else "tab:blue" for v in np.nan_to_num(values)]
+        ax.barh(list(order.index), np.nan_to_num(values), color=colours)
+        ax.axvline(0, color="k", linewidth=0.8)
+        ax.set_xlim(-1, 1)
+        ax.set_xlabel("PRCC with ITSE summed over axes (1)")
+        ax.set_title(label(controller))
+        ax.grid(True, axis="x", alpha=0.3)
+        if np.isnan(values).all():  # PRCC needs more ok trials than parameters + 2
+            ax.text(0.5, 0.5, "too few ok trials for PRCC", ha="center", va="center",
+                    transform=ax.transAxes, backgroundcolor="white")
+    fig.suptitle("Sensitivity: partial rank correlation of each drawn parameter "
+                 "(red: raises ITSE, blue: lowers it)")
+    fig.tight_layout()
+    fig.savefig(out_path, dpi=110)
+    plt.close(fig)
+
+
+def plot_ecdf(runs, label, out_path):
+    fig, axes = plt.subplots(2, 3, figsize=(13, 7.5))
+    for k, ax in enumerate(axes.flat):
+        for controller, run in runs.items():
+            x, y = st.ecdf(ok_itse(run)[:, k])
+            if x.size:
+                ax.step(x, y, where="post", label=label(controller))
+        ax.set_xscale("log")
+        ax.xaxis.set_minor_formatter(NullFormatter())  # minor labels overlap on narrow ranges
+        ax.set_ylim(0, 1.02)
+        ax.set_title(AXES[k])
+        ax.set_xlabel(f"ITSE ({ITSE_UNITS[k]})")
+        ax.set_ylabel("fraction of ok runs (1)")
+        ax.grid(True, which="both", alpha=0.3)
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="upper center", ncol=len(labels), bbox_to_anchor=(0.5, 0.955))
+    fig.suptitle("Empirical CDF of ITSE per axis (ok runs)", y=0.99)
+    fig.tight_layout(rect=(0, 0, 1, 0.9))
+    fig.savefig(out_path, dpi=110)
+    plt.close(fig)
+
+
+def statistics_section(runs, params, units, reference, label, html_table, out_dir):
+    """The HTML of the statistics and the figures it wrote, as (html, [(file, title)]).
+
+    params: drawn parameter -> values over the trials (constant ones are left out here)."""
+    varying = {n: v for n, v in params.items() if np.ptp(v) > 0}
+    parts = ["<h2>ITSE over the trials (ok runs) and failure rate</h2>",
+             html_table(["controller", "axis", "ok runs", "median", "IQR", "5th pct", "95th pct",
+                         "failure rate [Wilson 95 %]"], describe_rows(runs, label))]
+    if len(runs) > 1:
+        parts += [f"<h2>Paired against {html.escape(label(reference))} (ITSE per axis, same "
+                  "trials)</h2>",
+                  "<p>Win: the law's ITSE is below the reference's. Ratio: law / reference, "
+                  f"median with a bootstrap 95 % interval (seed {BOOTSTRAP_SEED}). p: two-sided "
+                  "Wilcoxon signed-rank test.</p>",
+                  html_table(["controller", "axis", "pairs", "win rate [Wilson 95 %]",
+                              "median ratio [bootstrap 95 %]", "Wilcoxon p"],
+                             paired_rows(runs, reference, label))]
+    figures = []
+    if varying:
+        tables = sensitivities(runs, pd.DataFrame(varying))
+        parts += ["<h2>Sensitivity of ITSE summed over axes to the drawn parameters</h2>",
+                  "<p>Ranked by |PRCC| (partial rank correlation); Spearman's ρ with its p-value "
+                  "beside it.</p>",
+                  html_table(["controller", "rank", "parameter", "Spearman ρ", "Spearman p",
+                              "PRCC"], sensitivity_rows(tables, units, label))]
+        plot_tornado(tables, label, os.path.join(out_dir, "sensitivity.png"))
+        figures.append(("sensitivity.png", "Sensitivity (tornado plot of PRCC)"))
+    plot_ecdf(runs, label, os.path.join(out_dir, "itse-ecdf.png"))
+    figures.append(("itse-ecdf.png", "Empirical CDFs of ITSE per axis"))
+    return "".join(parts), figures
