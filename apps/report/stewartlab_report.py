@@ -36,11 +36,9 @@ import numpy as np  # noqa: E402
 # The stewartlab package from the same checkout (python/ beside apps/), so that the report runs
 # from the source tree without an install.
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
-from statistics_section import statistics_section  # noqa: E402
+from statistics_section import AXES, ITSE_UNITS, fmt, statistics_section  # noqa: E402
 
-AXES = ["X", "Y", "Z", "alpha", "beta", "gamma"]
 AXIS_UNITS = ["m", "m", "m", "rad", "rad", "rad"]
-ITSE_UNITS = ["m² s"] * 3 + ["rad² s"] * 3
 PAPER_LAWS = {"tsmc_prototype": "TSMC prototype", "robust_nonlinear": "Robust nonlinear",
               "ctsmc": "CTSMC"}
 DEFAULT_PAPER_TABLE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
@@ -240,10 +238,6 @@ def plot_robustness(f, runs, out_path):
     fig.tight_layout()
     fig.savefig(out_path, dpi=110)
     plt.close(fig)
-
-
-def fmt(value):
-    return "–" if value is None or not np.isfinite(value) else f"{value:.3g}"
 
 
 def summary_rows(runs, mapping):
