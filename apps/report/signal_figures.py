@@ -11,7 +11,8 @@ import os
 import matplotlib.pyplot as plt
 import numpy as np
 
-AXES = ["X", "Y", "Z", "alpha", "beta", "gamma"]
+from statistics_section import AXES
+
 AXIS_UNITS = ["m", "m", "m", "rad", "rad", "rad"]
 PAPER_LAWS = {"tsmc_prototype": "TSMC prototype", "robust_nonlinear": "Robust nonlinear",
               "ctsmc": "CTSMC"}

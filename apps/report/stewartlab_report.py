@@ -9,9 +9,14 @@ Writes DIR/index.html with PNG figures beside it:
   errors-baselines.png, forces-baselines.png   the same for the other laws;
   itse.png        ITSE per axis and controller (with the paper's Table 1 for the paper study);
   robustness.png  with several trials: ITSE spread per controller and against each sampled
-                  parameter.
+                  parameter;
+  sensitivity.png with several trials: tornado plot of each drawn parameter's PRCC with ITSE;
+  itse-ecdf.png   with several trials: empirical CDFs of ITSE, one panel per axis.
+With several trials the page also holds ITSE's median, IQR, 5th/95th percentiles and failure
+rate (Wilson 95 %) per law and axis, paired comparisons against a reference law (--reference:
+win rate, median ratio with a seeded bootstrap interval, Wilcoxon p) and the sensitivity table.
 Exit codes: 0 written; 2 invalid input (not a stewartlab results file of format version 2, a
-damaged or cut file, an unknown trial, an --out that cannot be a folder); 1 a failure while
+damaged or cut file, an unknown trial or --reference, an --out that cannot be a folder); 1 a failure while
 reading or writing (a checksum failure, a folder that turned unwritable).
 """
 import argparse
@@ -29,9 +34,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from signal_figures import AXES, PAPER_LAWS, label, signal_figures  # noqa: E402
-
-ITSE_UNITS = ["m² s"] * 3 + ["rad² s"] * 3
+# The stewartlab package from the same checkout (python/ beside apps/), so that the report runs
+# from the source tree without an install.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from signal_figures import PAPER_LAWS, label, signal_figures  # noqa: E402
+from statistics_section import AXES, ITSE_UNITS, fmt, statistics_section  # noqa: E402
 DEFAULT_PAPER_TABLE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
                                    "data", "paper-table1.csv")
 
@@ -203,15 +210,14 @@ def plot_robustness(f, runs, out_path):
                            marker="x", color="red")
         ax.set_yscale("log")
         ax.set_xlabel(f"{name} ({units[name]})")
+        ax.set_ylabel("ITSE X+Y+Z (m² s)")
         ax.set_title(f"against {name} (x: failed)")
-    axes[0, -1].legend(fontsize=7)
-    fig.tight_layout()
+    if varying:
+        handles, names = axes[0, -1].get_legend_handles_labels()
+        fig.legend(handles, names, loc="lower center", ncol=min(len(names), 6), frameon=False)
+    fig.tight_layout(rect=(0, 0.07 if varying else 0, 1, 1))
     fig.savefig(out_path, dpi=110)
     plt.close(fig)
-
-
-def fmt(value):
-    return "–" if value is None or not np.isfinite(value) else f"{value:.3g}"
 
 
 def summary_rows(runs, mapping):
@@ -253,7 +259,7 @@ def prepare_out_dir(out_dir):
         raise InputError(f"--out {out_dir}: cannot write in the folder (read-only)")
 
 
-def write_report(path, out_dir, trial, paper_table_path, chosen=None):
+def write_report(path, out_dir, trial, paper_table_path, chosen=None, reference=None):
     with open_results(path) as f:
         prepare_out_dir(out_dir)
         ids = [int(i) for i in f["trials/id"][:]]
@@ -269,6 +275,11 @@ def write_report(path, out_dir, trial, paper_table_path, chosen=None):
         row = kept_ids.index(trial) if trial is not None else None
         controllers = controllers_of(f, chosen)
         runs = run_table(f, controllers)
+        if reference is None:
+            reference = controllers[0]
+        elif reference not in runs:
+            raise InputError(f"--reference {reference}: not a controller of {path} (its "
+                             f"controllers: {', '.join(runs)})")
         study = f.attrs.get("study", "")
         # Beside the paper's Table 1 like the paper: one simulation with its three laws.
         has_laws = all(law in runs for law in PAPER_LAWS)
@@ -308,6 +319,15 @@ def write_report(path, out_dir, trial, paper_table_path, chosen=None):
                          html_table(["axis"] + [f"{n} (here)" for n in PAPER_LAWS.values()]
                                     + [f"{n} (paper)" for n in PAPER_LAWS.values()]
                                     + ["RN/TSMC here (paper)"], rows)]
+        if len(ids) > 1:
+            n = trial_count(f)
+            group = f["trials/params"]
+            params = {name: group[name][:n] for name in group}
+            units = {name: str(group[name].attrs.get("units", "")) for name in group}
+            text, more = statistics_section(runs, params, units, reference, label, html_table,
+                                            out_dir)
+            sections.append(text)
+            figures += more
         planned = int(f.attrs["trials_planned"])
         complete = len(ids) == planned
         banner = "" if complete else (
@@ -382,11 +402,15 @@ def main(argv=None):
     parser.add_argument("--paper-table", default=DEFAULT_PAPER_TABLE,
                         help="the paper's Table 1 (CSV), shown for a one-trial study with the "
                              "paper's three laws")
+    parser.add_argument("--reference", default=None, metavar="NAME",
+                        help="controller every other is compared with, trial by trial "
+                             "(default: the first controller in the file)")
     args = parser.parse_args(argv)
     try:
         verify_in_child(args.results)
         chosen = [c for c in args.controllers.split(",") if c] if args.controllers else None
-        index = write_report(args.results, args.out, args.trial, args.paper_table, chosen)
+        index = write_report(args.results, args.out, args.trial, args.paper_table, chosen,
+                             args.reference)
     except InputError as err:
         print(f"stewartlab-report: error: {err}", file=sys.stderr)
         return 2
