@@ -46,22 +46,29 @@ TEST(StudyRunner, AStopWaitsForRunningTrialsAtMostStopWait) {
   options.stop_wait = 0.5;
   std::vector<std::int64_t> waited_for;
   options.on_stop = [&](const std::vector<std::int64_t>& running) { waited_for = running; };
+  std::chrono::steady_clock::time_point stopped;
   std::thread signal([&] {
-    std::this_thread::sleep_for(std::chrono::seconds(3));  // the first trials have started
+    // The file appears once the study is prepared, as its workers start: a second later the
+    // first trials run, however loaded the machine.
+    while (!std::filesystem::exists(options.out)) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    stopped = std::chrono::steady_clock::now();
     stop = true;
   });
-  const auto start = std::chrono::steady_clock::now();
   const StudyReport report = run_study(study, options);
-  const double elapsed = seconds_since(start);
+  const auto ended = std::chrono::steady_clock::now();
   signal.join();
+  const double after_stop = std::chrono::duration<double>(ended - stopped).count();
   std::filesystem::remove(options.out);
   EXPECT_TRUE(report.interrupted);
   EXPECT_EQ(report.trials_in_file, 0);  // the running trials were abandoned, not written
   EXPECT_TRUE(report.outcomes.empty());
   ASSERT_FALSE(waited_for.empty());
   EXPECT_EQ(waited_for.front(), 0);
-  // 3 s before the stop, 0.5 s of waiting, and one control step per thread to give up.
-  EXPECT_LT(elapsed, 15.0);
+  // 0.5 s of waiting, and one control step per thread to give up.
+  EXPECT_LT(after_stop, 10.0);
 }
 
 TEST(StudyRunner, AnAbortGivesUpRunningTrialsAtOnce) {

@@ -150,6 +150,9 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
   header.top_points = study.model.top_points;
   header.stroke_min = study.model.stroke_min;
   header.stroke_max = study.model.stroke_max;
+  // Before the file: its preparation (Property 1 over the visited poses) takes a moment, and a
+  // file that exists is one whose trials are under way.
+  const StudyContext context = study_context(study);
   ResultsFile file = options.resume ? ResultsFile::resume(options.out, header)
                                     : ResultsFile::create(options.out, header, options.overwrite);
 
@@ -159,7 +162,6 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
   report.trials_total = header.trials;
   report.trials_in_file = static_cast<std::int64_t>(done.size());
 
-  const StudyContext context = study_context(study);
   // The work: every (trial, controller) run; a trial is written once all its runs are done, in
   // trial order. Trials are prepared as the workers reach them, a bounded window ahead.
   const std::size_t controllers = spec.controllers.size();
