@@ -1,6 +1,7 @@
 add_executable(stewartlab-cli
   stewartlab/main.cpp
   stewartlab/cli_support.cpp
+  stewartlab/crosscheck_output.cpp
   stewartlab/info_command.cpp
   stewartlab/laws_command.cpp
   stewartlab/model_command.cpp

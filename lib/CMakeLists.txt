@@ -40,6 +40,7 @@ add_library(stewartlab
   stewartlab/sim/signal_log.cpp
   stewartlab/sim/trajectory.cpp
   stewartlab/sim/trial.cpp
+  stewartlab/study/crosscheck.cpp
   stewartlab/study/study_runner.cpp
   stewartlab/study/thread_start.cpp
   stewartlab/study/trial_sampler.cpp

@@ -50,6 +50,7 @@ stewartlab_test(study_test
   study/distribution_test.cpp
   study/uncertainty_file_test.cpp
   study/study_runner_test.cpp
+  study/crosscheck_test.cpp
   study/paper_study_test.cpp
   study/visited_inertia_test.cpp
   study/control_rate_test.cpp

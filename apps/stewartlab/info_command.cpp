@@ -7,6 +7,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "crosscheck_output.hpp"
 #include "stewartlab/io/results_file.hpp"
 #include "stewartlab/sim/run_status.hpp"
 
@@ -60,6 +61,13 @@ int info_command(const std::vector<std::string>& args) {
       for (int i = 0; i < 6; ++i) std::cout << std::setw(11) << median(itse[i]);
       std::cout << median(c.wall_time) << "\n";
     }
+    CrosscheckTally tally;
+    for (const auto& c : s.controllers) {
+      for (std::size_t k = 0; k < c.crosscheck_pose_error.size(); ++k) {
+        tally.add(c.crosscheck_pose_error[k], c.crosscheck_force_error[k], s.crosscheck_tolerance);
+      }
+    }
+    print_crosscheck(std::cout, tally, s.crosscheck_tolerance);
     return kExitOk;
   });
 }

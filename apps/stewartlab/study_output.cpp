@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "cli_support.hpp"
+#include "crosscheck_output.hpp"
 #include "stewartlab/error.hpp"
 
 namespace stewartlab::cli {
@@ -100,6 +101,7 @@ StudyReport run_study_with_progress(const LoadedStudy& study, StudyOptions optio
     }
     std::cerr << std::fixed << std::setprecision(1) << "  (" << elapsed << " s elapsed)\n"
               << std::defaultfloat;
+    warn_crosscheck(std::cerr, study.spec, t);
   };
   return run_study(study, options);
 }
@@ -167,6 +169,7 @@ void print_summary(std::ostream& out, const LoadedStudy& study, const StudyRepor
     }
   }
   if (unlisted > 0) out << "(and " << unlisted << " more failed runs)\n";
+  print_crosscheck(out, tally_crosscheck(spec, report), spec.crosscheck.tolerance);
 }
 
 void print_paper_comparison(std::ostream& out, const LoadedStudy& study, const StudyReport& report,

@@ -288,6 +288,15 @@ TEST_P(BadStudyFile, ErrorNamesTheKey) {
 INSTANTIATE_TEST_SUITE_P(
     StudyFile, BadStudyFile,
     ::testing::Values(
+        BadStudy{"NegativeCrosscheckEvery", "type = \"simbody\"",
+                 "type = \"task_space\"\ncrosscheck_every = -1",
+                 "'plant.crosscheck_every': must be >= 0"},
+        BadStudy{"FractionalCrosscheckEvery", "type = \"simbody\"",
+                 "type = \"task_space\"\ncrosscheck_every = 2.5",
+                 "'plant.crosscheck_every': must be an integer"},
+        BadStudy{"ZeroCrosscheckTolerance", "type = \"simbody\"",
+                 "type = \"task_space\"\ncrosscheck_tolerance = 0.0",
+                 "'plant.crosscheck_tolerance': must be a positive number"},
         BadStudy{"UnknownKey", "duration = 5.0", "duration = 5.0\ndurration = 5.0",
                  "unknown key 'run.durration'"},
         BadStudy{"WrongType", "duration = 5.0", "duration = \"long\"",

@@ -165,6 +165,14 @@ const RunDataset kRunDatasets[] = {
      "paper's bound 2 Delta on |e_dot_i|: eq. (31)", BOUND_SCALAR(e_dot_bound)},
     {"theory_t1", Columns::none, "s", "",
      "paper's settling-time estimate t1: eq. (26), or (32) for [10]", BOUND_SCALAR(t1)},
+    {"crosscheck_pose_error", Columns::task, "m", "rad",
+     "task-space plant only: max |q - q_simbody| over the same run repeated on Simbody, on the "
+     "control grid (NaN: not checked; inf: one run ended before the other)",
+     [](const TrialResult& r, const TheoryBounds&) { return r.crosscheck_pose_error.data(); }},
+    {"crosscheck_force_error", Columns::legs, "N", "",
+     "task-space plant only: max |f - f_simbody| over the same run repeated on Simbody (NaN: "
+     "not checked; inf: one run ended before the other)",
+     [](const TrialResult& r, const TheoryBounds&) { return r.crosscheck_force_error.data(); }},
 };
 
 #undef METRIC

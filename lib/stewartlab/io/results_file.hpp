@@ -69,7 +69,11 @@ struct ResultsSummary {
     std::vector<std::int8_t> status;  // per trial
     std::vector<Vec6> itse;           // per trial
     std::vector<double> wall_time;    // s, per trial
+    // Per trial: the check against Simbody of a task-space study (NaN: not checked).
+    std::vector<Vec6> crosscheck_pose_error;   // m, rad
+    std::vector<Vec6> crosscheck_force_error;  // N
   };
+  double crosscheck_tolerance = 0.0;  // m, rad: plant.crosscheck_tolerance of the study
   std::vector<Controller> controllers;  // in the study file's order
 };
 

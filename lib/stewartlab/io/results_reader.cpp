@@ -1,6 +1,7 @@
 #include "stewartlab/io/results_reader.hpp"
 
 #include <sys/wait.h>
+#include <toml++/toml.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 
 #include "stewartlab/error.hpp"
 #include "stewartlab/io/results_file.hpp"
+#include "stewartlab/study/crosscheck.hpp"
 
 namespace stewartlab {
 namespace {
@@ -217,14 +219,22 @@ ResultsSummary read_summary(const std::string& path, bool verify) {
         std::min<std::int64_t>({static_cast<std::int64_t>(trials), kept_planned,
                                 static_cast<std::int64_t>(hdf5::rows(
                                     hdf5::open_dataset(id, "timeseries/trial_id").get()))});
+    const toml::table config = toml::parse(hdf5::get_string(id, "config"));
+    s.crosscheck_tolerance =
+        config["study"]["plant"]["crosscheck_tolerance"].value_or(CrosscheckSpec{}.tolerance);
     for (const std::string& name : hdf5::get_strings(id, "controllers")) {
       ResultsSummary::Controller c;
       c.name = name;
       const std::string group = "runs/" + name + "/";
       c.law = hdf5::get_string(hdf5::open_group(id, "runs/" + name).get(), "law");
       c.status = read_rows<std::int8_t>(id, group + "status", H5T_NATIVE_INT8, trials, 1);
-      const auto itse = read_rows<double>(id, group + "itse", H5T_NATIVE_DOUBLE, trials, 6);
-      for (std::size_t k = 0; k + 6 <= itse.size(); k += 6) c.itse.emplace_back(&itse[k]);
+      auto read_task = [&](const char* dataset, std::vector<Vec6>& out) {
+        const auto v = read_rows<double>(id, group + dataset, H5T_NATIVE_DOUBLE, trials, 6);
+        for (std::size_t k = 0; k + 6 <= v.size(); k += 6) out.emplace_back(&v[k]);
+      };
+      read_task("itse", c.itse);
+      read_task("crosscheck_pose_error", c.crosscheck_pose_error);
+      read_task("crosscheck_force_error", c.crosscheck_force_error);
       c.wall_time = read_rows<double>(id, group + "wall_time", H5T_NATIVE_DOUBLE, trials, 1);
       s.controllers.push_back(std::move(c));
     }

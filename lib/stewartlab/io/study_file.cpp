@@ -162,6 +162,11 @@ void read_plant(TomlReader t, StudySpec& spec) {
   integ.fixed_step = t.non_negative_or("fixed_step", integ.fixed_step);
   integ.accuracy = t.positive_or("accuracy", integ.accuracy);
   integ.constraint_tolerance = t.positive_or("constraint_tolerance", integ.constraint_tolerance);
+  // Read whatever the type: --plant may turn a Simbody study into a task-space one, which then
+  // checks itself; on the other plants they do nothing.
+  spec.crosscheck.every = t.integer_or("crosscheck_every", spec.crosscheck.every);
+  if (spec.crosscheck.every < 0) t.fail("crosscheck_every", "must be >= 0 (0: no check)");
+  spec.crosscheck.tolerance = t.positive_or("crosscheck_tolerance", spec.crosscheck.tolerance);
 
   PlantConditions& c = spec.conditions;
   c.friction.coulomb.setConstant(

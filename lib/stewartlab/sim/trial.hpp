@@ -3,6 +3,7 @@
 // a signal log at the log rate, and the metrics. A run that diverges, turns singular, leaves
 // the stroke or fails in the plant ends with that status and the metrics so far.
 #include <atomic>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -50,6 +51,11 @@ struct TrialResult {
   Metrics metrics;
   SignalLog log;
   double wall_time = 0.0;  // s
+  // A study's check of the task-space plant against Simbody (study/crosscheck.hpp): the largest
+  // discrepancies of the pose (m, rad) and the forces (N) from the same run on Simbody; NaN when
+  // the run was not checked.
+  Vec6 crosscheck_pose_error = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
+  Vec6 crosscheck_force_error = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 // Samples of a run's signal log when it reaches its end (0 when nothing is logged).

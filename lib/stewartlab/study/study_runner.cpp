@@ -16,6 +16,7 @@
 #include "stewartlab/plant/plate_plant.hpp"
 #include "stewartlab/plant/simbody_plant.hpp"
 #include "stewartlab/plant/task_space_plant.hpp"
+#include "stewartlab/study/crosscheck.hpp"
 #include "stewartlab/study/thread_start.hpp"
 #include "stewartlab/study/trial_sampler.hpp"
 #include "stewartlab/study/visited_inertia.hpp"
@@ -37,12 +38,10 @@ StudyContext study_context(const LoadedStudy& study) {
 
 namespace {
 
-std::unique_ptr<Plant> make_plant(const PlatformModel& model, const StudySpec& spec,
+std::unique_ptr<Plant> make_plant(const PlatformModel& model, const StudySpec& spec, PlantKind kind,
                                   const PlantConditions& conditions) {
-  if (spec.plant == PlantKind::plate) return std::make_unique<PlatePlant>(model, conditions);
-  if (spec.plant == PlantKind::task_space) {
-    return std::make_unique<TaskSpacePlant>(model, conditions);
-  }
+  if (kind == PlantKind::plate) return std::make_unique<PlatePlant>(model, conditions);
+  if (kind == PlantKind::task_space) return std::make_unique<TaskSpacePlant>(model, conditions);
   return std::make_unique<SimbodyPlant>(model, conditions, spec.integrator);
 }
 
@@ -70,12 +69,25 @@ std::pair<TrialResult, TheoryBounds> run_controller(const LoadedStudy& study,
   run.start_pose = trial_start_pose(spec, trial.params);
   const ForcePulse& pulse = conditions.disturbance;
   if (pulse.magnitude.any() && pulse.end > pulse.start) run.metrics.disturbance_start = pulse.start;
-  auto plant = make_plant(study.model, spec, conditions);
-  Sensor sensor(trial_noise(spec, trial.params), trial.seed);  // the same for every controller
   const LawSetup& law = *spec.controllers[c].setup;
-  auto controller = law.make(study.model);
-  TrialResult result =
-      run_trial(study.model, *plant, sensor, *controller, *spec.trajectory, run, abandon);
+  // A fresh plant, sensor (the same noise for every controller) and controller per run.
+  auto run_on = [&](PlantKind kind, const TrialSpec& how) {
+    auto plant = make_plant(study.model, spec, kind, conditions);
+    Sensor sensor(trial_noise(spec, trial.params), trial.seed);
+    auto controller = law.make(study.model);
+    return run_trial(study.model, *plant, sensor, *controller, *spec.trajectory, how, abandon);
+  };
+  TrialResult result = run_on(spec.plant, run);
+  if (crosscheck_trial(spec.crosscheck, spec.plant == PlantKind::task_space, trial.id)) {
+    // Both again, logged at every control period (the kept signals may be sparser): the fast
+    // run costs a few percent of the Simbody one, and the result keeps its own log rate.
+    TrialSpec every_period = run;
+    every_period.log_every = 1;
+    const CrosscheckError error = compare_runs(run_on(PlantKind::task_space, every_period).log,
+                                               run_on(PlantKind::simbody, every_period).log);
+    result.crosscheck_pose_error = error.pose;
+    result.crosscheck_force_error = error.force;
+  }
   const TheoryBounds bounds = law.bounds(context.m_low, context.m_high, result.metrics.s_initial);
   return {std::move(result), bounds};
 }

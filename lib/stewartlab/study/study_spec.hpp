@@ -12,6 +12,7 @@
 #include "stewartlab/plant/plant_conditions.hpp"
 #include "stewartlab/plant/sensor.hpp"
 #include "stewartlab/plant/simbody_plant.hpp"
+#include "stewartlab/study/crosscheck.hpp"
 #include "stewartlab/sim/trajectory.hpp"
 #include "stewartlab/sim/trial.hpp"
 #include "stewartlab/study/uncertainty_spec.hpp"
@@ -37,6 +38,7 @@ struct StudySpec {
 
   PlantKind plant = PlantKind::simbody;
   IntegratorSpec integrator;
+  CrosscheckSpec crosscheck;  // only a study on the task-space plant checks itself
   PlantConditions conditions;  // nominal values; the uncertainty below overrides them per trial
   VelocityNoiseSpec noise;
   UncertaintySpec uncertainty;

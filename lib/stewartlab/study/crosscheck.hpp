@@ -1,0 +1,35 @@
+#pragma once
+// The fast task-space plant checks itself against the Simbody closed chain during a study: every
+// Nth trial's runs are repeated on Simbody with the same controller, sensor noise and forces'
+// law, and the two trajectories are compared sample by sample on the control grid.
+#include <cstdint>
+
+#include "stewartlab/sim/signal_log.hpp"
+#include "stewartlab/types.hpp"
+
+namespace stewartlab {
+
+struct CrosscheckSpec {
+  std::int64_t every = 50;  // check trials whose id is a multiple of this (0: none)
+  // m for X, Y, Z and rad for the angles. The Simbody default (RK2 at 1 ms) is itself about
+  // 1e-7 m from a tight reference, so a bound much below that would blame the reference's own
+  // integration error on the fast plant; 1e-6 leaves it a factor ten.
+  double tolerance = 1e-6;
+};
+
+struct CrosscheckError {
+  Vec6 pose;   // max over the run of |q_fast - q_simbody| per axis (m, rad)
+  Vec6 force;  // max over the run of |f_fast - f_simbody| per leg (N)
+};
+
+// Whether trial `id` is checked (only a study on the task-space plant checks itself).
+bool crosscheck_trial(const CrosscheckSpec& spec, bool task_space_plant, std::int64_t id);
+
+// The largest discrepancies between two runs logged at every control period. A run that ends
+// earlier than the other disagrees with it: its discrepancies are infinite.
+CrosscheckError compare_runs(const SignalLog& fast, const SignalLog& reference);
+
+// Whether a checked run's pose discrepancy is above the tolerance (NaN: unchecked, never).
+bool crosscheck_exceeds(const Vec6& pose_error, double tolerance);
+
+}  // namespace stewartlab

@@ -1,0 +1,86 @@
+// A study on the task-space plant checks itself against Simbody: the checked trials' runs are
+// repeated on Simbody and their largest discrepancies stored; the others store NaN.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "stewartlab/io/results_file.hpp"
+#include "stewartlab/study/study_runner.hpp"
+
+namespace stewartlab {
+namespace {
+
+// Three short trials of one law on the fast plant.
+LoadedStudy fast_study() {
+  StudyOverrides o;
+  o.trials = 3;
+  o.timeseries = 0;
+  o.duration = 0.2;
+  o.plant = "task_space";
+  o.controllers = {"computed_torque"};
+  return load_study(STEWARTLAB_SOURCE_DIR "/tests/data/short-study.toml", o);
+}
+
+ResultsSummary run_and_read(const LoadedStudy& study, const char* name) {
+  StudyOptions options;
+  options.out =
+      (std::filesystem::temp_directory_path() /
+       (std::string("stewartlab-crosscheck-") + name + "-" + std::to_string(getpid()) + ".h5"))
+          .string();
+  options.threads = 2;
+  run_study(study, options);
+  const ResultsSummary s = read_results_summary(options.out);
+  std::filesystem::remove(options.out);
+  return s;
+}
+
+TEST(Crosscheck, CheckedRunsStoreTheirDiscrepancyFromATightSimbodyRunOthersNaN) {
+  LoadedStudy study = fast_study();
+  study.spec.crosscheck.every = 2;  // trials 0 and 2
+  // A tight reference: the two plants then agree to well below 1e-8 m (the plant tests show
+  // 1e-10 m), so a comparison of the wrong samples or the wrong signals would show.
+  study.spec.integrator.kind = IntegratorKind::runge_kutta_merson;
+  study.spec.integrator.fixed_step = 0.0;
+  study.spec.integrator.accuracy = 1e-10;
+  study.spec.integrator.constraint_tolerance = 1e-12;
+  const ResultsSummary s = run_and_read(study, "tight");
+  ASSERT_EQ(s.trial_ids.size(), 3u);
+  const auto& c = s.controllers.front();
+  for (std::size_t k = 0; k < 3; ++k) {
+    const Vec6& pose = c.crosscheck_pose_error[k];
+    const Vec6& force = c.crosscheck_force_error[k];
+    if (s.trial_ids[k] % 2 == 0) {
+      EXPECT_TRUE(pose.allFinite() && force.allFinite()) << pose.transpose();
+      EXPECT_LT(pose.maxCoeff(), 1e-8) << pose.transpose();
+      EXPECT_GE(pose.minCoeff(), 0.0);
+      EXPECT_LT(force.maxCoeff(), 1.0) << force.transpose();  // N, of forces near 1e4 N
+    } else {
+      EXPECT_TRUE(pose.array().isNaN().all()) << pose.transpose();
+      EXPECT_TRUE(force.array().isNaN().all()) << force.transpose();
+    }
+  }
+}
+
+TEST(Crosscheck, EveryZeroChecksNothing) {
+  LoadedStudy study = fast_study();
+  study.spec.crosscheck.every = 0;
+  const ResultsSummary s = run_and_read(study, "off");
+  for (const auto& row : s.controllers.front().crosscheck_pose_error) {
+    EXPECT_TRUE(row.array().isNaN().all()) << row.transpose();
+  }
+}
+
+TEST(Crosscheck, OnlyTheTaskSpacePlantIsChecked) {
+  LoadedStudy study = fast_study();
+  study.spec.plant = PlantKind::simbody;  // the reference itself
+  study.spec.crosscheck.every = 1;
+  const ResultsSummary s = run_and_read(study, "simbody");
+  for (const auto& row : s.controllers.front().crosscheck_pose_error) {
+    EXPECT_TRUE(row.array().isNaN().all()) << row.transpose();
+  }
+}
+
+}  // namespace
+}  // namespace stewartlab
