@@ -11,10 +11,14 @@ namespace stewartlab {
 
 struct CrosscheckSpec {
   std::int64_t every = 50;  // check trials whose id is a multiple of this (0: none)
-  // m for X, Y, Z and rad for the angles. The Simbody default (RK2 at 1 ms) is itself about
-  // 1e-7 m from a tight reference, so a bound much below that would blame the reference's own
-  // integration error on the fast plant; 1e-6 leaves it a factor ten.
-  double tolerance = 1e-6;
+  // m for X, Y, Z and rad for the angles. The check runs Simbody with the study's integrator:
+  // the default RK2 at 1 ms is about 1e-7 m from a tight reference in open loop, but in a closed
+  // loop with friction and a switching law both plants' small integration errors grow to about
+  // 1e-4 m (measured: 1.0e-4 m against 2.8e-11 m with a tight Simbody integrator), so a bound
+  // below that would blame Simbody's own error on the fast plant; 1e-3 leaves it a factor ten
+  // and still catches a wrong model (a missing leg mass moves the pose by centimetres). A study
+  // wanting a strict check sets a tight Simbody integrator and a small tolerance.
+  double tolerance = 1e-3;
 };
 
 struct CrosscheckError {
