@@ -87,9 +87,13 @@ endforeach()
 
 # The out-of-tree example against the installed package (tests/install/custom_law_test.cmake);
 # it builds with this build's compiler and launcher (ccache), in a prefix under the build tree.
-add_test(NAME install.custom_law COMMAND ${CMAKE_COMMAND}
-  -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/custom_law_install -DCLI=$<TARGET_FILE:stewartlab-cli>
-  -DCXX=${CMAKE_CXX_COMPILER} -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
-  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/custom_law_test.cmake)
-set_tests_properties(install.custom_law PROPERTIES TIMEOUT 600)
+# Not in the sanitizer build: an installed library built with the sanitizers needs its consumers
+# built with them too, which the example (like any outside project) is not.
+if(NOT STEWARTLAB_SANITIZE)
+  add_test(NAME install.custom_law COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/custom_law_install -DCLI=$<TARGET_FILE:stewartlab-cli>
+    -DCXX=${CMAKE_CXX_COMPILER} -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/custom_law_test.cmake)
+  set_tests_properties(install.custom_law PROPERTIES TIMEOUT 600)
+endif()
