@@ -14,20 +14,11 @@ namespace {
 
 using testing::default_model;
 
-IntegratorSpec tight() {
-  IntegratorSpec spec;
-  spec.kind = IntegratorKind::runge_kutta_merson;
-  spec.fixed_step = 0.0;
-  spec.accuracy = 1e-10;
-  spec.constraint_tolerance = 1e-12;
-  return spec;
-}
-
 // Thrown upwards and spinning slowly, so that it rises and falls back within the stroke in 1 s.
 Vec6 launch_rate() { return (Vec6() << 0.1, -0.05, 1.0, 0.1, -0.05, 0.1).finished(); }
 
 TEST(SimbodyPlant, EnergyIsConservedWithoutFrictionOrActuation) {
-  SimbodyPlant plant(default_model(), PlantConditions{}, tight());
+  SimbodyPlant plant(default_model(), PlantConditions{}, testing::tight_integrator());
   plant.reset(default_model().home_pose, launch_rate());
   const double E0 = plant.state().energy;
   double drift = 0.0;
@@ -45,7 +36,7 @@ TEST(SimbodyPlant, FrictionOnlyRemovesEnergy) {
   PlantConditions c;
   c.friction.coulomb = Vec6::Constant(1000.0);
   c.friction.smoothing_velocity = 1e-3;
-  SimbodyPlant plant(default_model(), c, tight());
+  SimbodyPlant plant(default_model(), c, testing::tight_integrator());
   plant.reset(default_model().home_pose, launch_rate());
   double previous = plant.state().energy;
   const double E0 = previous;
@@ -62,7 +53,7 @@ TEST(SimbodyPlant, MasslessLegsMatchTheNominalPlateModel) {
   // M0 q_ddot + C0 q_dot + G0 = J^T f with Dormand-Prince.
   PlantConditions c;
   c.leg_mass_scale.setZero();
-  SimbodyPlant simbody(default_model(), c, tight());
+  SimbodyPlant simbody(default_model(), c, testing::tight_integrator());
   PlatePlant nominal(default_model(), c);
   const Vec6 q0 = default_model().home_pose;
   const Vec6 rate = (Vec6() << 0.05, -0.02, 0.1, 0.05, 0.02, -0.05).finished();

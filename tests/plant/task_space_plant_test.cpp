@@ -24,15 +24,6 @@ namespace {
 
 using testing::default_model;
 
-IntegratorSpec tight() {
-  IntegratorSpec spec;
-  spec.kind = IntegratorKind::runge_kutta_merson;
-  spec.fixed_step = 0.0;
-  spec.accuracy = 1e-10;
-  spec.constraint_tolerance = 1e-12;
-  return spec;
-}
-
 struct Deviation {
   double position = 0.0;  // m, largest |p_fast - p_simbody|
   double angle = 0.0;     // rad, largest |theta_fast - theta_simbody| on any axis
@@ -51,7 +42,7 @@ Vec6 pose_error(const Vec6& fast, const Vec6& simbody) {
 
 Deviation compare(const PlantConditions& c, const Vec6& q0, const Vec6& q_dot0, double duration,
                   const std::function<Vec6(const PlantState&)>& law) {
-  SimbodyPlant simbody(default_model(), c, tight());
+  SimbodyPlant simbody(default_model(), c, testing::tight_integrator());
   TaskSpacePlant fast(default_model(), c);
   simbody.reset(q0, q_dot0);
   fast.reset(q0, q_dot0);
@@ -142,7 +133,7 @@ Deviation paper_run(const std::string& controller_name, double leg_mass_scale, d
     auto controller = study.spec.controllers[0].setup->make(study.model);
     return run_trial(study.model, plant, sensor, *controller, *study.spec.trajectory, run);
   };
-  SimbodyPlant simbody(study.model, c, tight());
+  SimbodyPlant simbody(study.model, c, testing::tight_integrator());
   TaskSpacePlant fast(study.model, c);
   const TrialResult a = results(simbody), b = results(fast);
   EXPECT_EQ(a.status, RunStatus::ok) << a.message;

@@ -3,6 +3,7 @@
 #include <random>
 
 #include "stewartlab/io/model_file.hpp"
+#include "stewartlab/plant/simbody_plant.hpp"
 
 namespace stewartlab::testing {
 
@@ -26,6 +27,16 @@ inline Vec6 random_vec6(std::mt19937_64& rng, double scale = 1.0) {
   Vec6 v;
   for (int k = 0; k < 6; ++k) v[k] = u(rng);
   return v;
+}
+
+// A tight Simbody reference: error-controlled RK-Merson at 1e-10, constraints to 1e-12 m.
+inline IntegratorSpec tight_integrator() {
+  IntegratorSpec spec;
+  spec.kind = IntegratorKind::runge_kutta_merson;
+  spec.fixed_step = 0.0;
+  spec.accuracy = 1e-10;
+  spec.constraint_tolerance = 1e-12;
+  return spec;
 }
 
 }  // namespace stewartlab::testing
