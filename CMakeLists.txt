@@ -11,6 +11,9 @@ option(STEWARTLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(STEWARTLAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(STEWARTLAB_SANITIZE
   "Instrument stewartlab (not Simbody) with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The Python bindings (python/bindings). Not with the sanitizers: an instrumented extension
+# cannot be loaded into an uninstrumented python3.
+option(STEWARTLAB_BUILD_PYTHON "Build the Python module stewartlab._core (pybind11)" ON)
 option(STEWARTLAB_SIMBODY_NDEBUG
   "The Simbody found was built with NDEBUG (a Release build from source, scripts/build-simbody.sh)"
   OFF)
@@ -62,6 +65,13 @@ endif()
 
 add_subdirectory(lib)
 add_subdirectory(apps)
+if(STEWARTLAB_BUILD_PYTHON AND NOT STEWARTLAB_SANITIZE)
+  # Debian's python3 (h5py, NumPy) rather than another one earlier in PATH (pyenv).
+  if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  add_subdirectory(python/bindings)
+endif()
 
 if(STEWARTLAB_BUILD_TESTS)
   enable_testing()

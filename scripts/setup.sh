@@ -17,6 +17,7 @@ packages=(
   libsimbody-dev libeigen3-dev libboost-program-options-dev libhdf5-dev
   libgtest-dev libgmock-dev libbenchmark-dev libtomlplusplus-dev nlohmann-json3-dev
   python3-h5py python3-numpy python3-matplotlib python3-scipy python3-pandas
+  pybind11-dev python3-dev python3-pytest
 )
 
 missing=()
@@ -57,12 +58,20 @@ cmake --build "$build_dir" -j"$(nproc)"
 echo "setup: built $build_dir/apps/stewartlab"
 
 # The Python package (python/stewartlab) importable by Debian's python3 without pip: a .pth file
-# in its site directory (the user's when not root) naming this checkout's python/ folder.
+# in its site directory (the user's when not root) naming this checkout's python/ folder and the
+# build's, where CMake puts the compiled module stewartlab._core (python/stewartlab/__init__.py
+# joins the two).
 if [[ $(id -u) -eq 0 ]]; then
   site=$(/usr/bin/python3 -c 'import site; print(site.getsitepackages()[0])')
 else
   site=$(/usr/bin/python3 -m site --user-site)
 fi
 mkdir -p "$site"
-echo "$PWD/python" > "$site/stewartlab.pth"
-echo "setup: python3 -c 'import stewartlab' works ($site/stewartlab.pth -> $PWD/python)"
+if [[ ${STEWARTLAB_SANITIZE:-0} == 1 && -f $site/stewartlab.pth ]]; then
+  # The sanitizer build has no Python module: the .pth keeps naming the build that has one.
+  echo "setup: $site/stewartlab.pth left as it was (the sanitizer build has no Python module)"
+else
+  printf '%s\n' "$PWD/python" "$(cd "$build_dir" && pwd)/python" > "$site/stewartlab.pth"
+  echo "setup: python3 -c 'import stewartlab' works ($site/stewartlab.pth -> $PWD/python," \
+    "$build_dir/python)"
+fi

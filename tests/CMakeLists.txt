@@ -85,6 +85,17 @@ foreach(module IN ITEMS results_file report stats uncertainty_designs results_fo
   endif()
 endforeach()
 
+# The bindings (pytest), with the source package and the build's compiled module on the path.
+# Not in the sanitizer build, which builds no bindings (the top-level CMakeLists.txt).
+if(TARGET stewartlab_python)
+  add_test(NAME python.bindings
+    COMMAND ${STEWARTLAB_PYTHON} -m pytest -q -p no:cacheprovider test_bindings.py
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.bindings PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${PROJECT_SOURCE_DIR}/python:${PROJECT_BINARY_DIR}/python;STEWARTLAB_CLI=$<TARGET_FILE:stewartlab-cli>;STEWARTLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    TIMEOUT 900)
+endif()
+
 # The out-of-tree example against the installed package (tests/install/custom_law_test.cmake);
 # it builds with this build's compiler and launcher (ccache), in a prefix under the build tree.
 # Not in the sanitizer build: an installed library built with the sanitizers needs its consumers

@@ -7,3 +7,17 @@ the compiled bindings join this package).
     st.paired_comparison(law, reference)   # win rate, median paired ratio, Wilcoxon p-value
     st.sensitivity(params, metric)         # Spearman and partial rank correlations, ranked
 """
+
+# The compiled bindings (stewartlab._core, built by CMake into <build>/python/stewartlab/, which
+# scripts/setup.sh's .pth or PYTHONPATH puts on the path beside this directory): re-exported here
+# when built, so that `stewartlab.run_trial` etc. work; the analysis modules need none of it.
+import pkgutil as _pkgutil
+
+__path__ = _pkgutil.extend_path(__path__, __name__)
+try:
+    from ._core import *  # noqa: F401,F403 (the bindings' names, each with its docstring)
+    HAVE_BINDINGS = True
+except ModuleNotFoundError as _missing:
+    if _missing.name != __name__ + "._core":
+        raise  # the module is there but needs something missing: say so
+    HAVE_BINDINGS = False

@@ -1,0 +1,16 @@
+#pragma once
+// The compiled module stewartlab._core, bound by topic: one function per file, called by
+// module.cpp in dependency order (a type is bound before a signature names it).
+#include <pybind11/pybind11.h>
+
+namespace stewartlab::python {
+
+void bind_model(pybind11::module_& m);       // model_bindings.cpp: model, kinematics, terms
+void bind_plants(pybind11::module_& m);      // plant_bindings.cpp: plants and the sensor
+// model_bindings.cpp: nominal_terms, full_terms (after the plants: they take PlantConditions)
+void bind_dynamics_terms(pybind11::module_& m);
+void bind_laws(pybind11::module_& m);        // law_bindings.cpp: controllers and the registry
+void bind_trials(pybind11::module_& m);      // trial_bindings.cpp: trajectories and run_trial
+void bind_studies(pybind11::module_& m);     // study_bindings.cpp: study files and the runner
+
+}  // namespace stewartlab::python

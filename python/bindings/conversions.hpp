@@ -1,0 +1,29 @@
+#pragma once
+// The library's fixed arrays as NumPy-friendly Eigen matrices (copies, one row per item).
+#include <Eigen/Core>
+#include <vector>
+
+#include "stewartlab/types.hpp"
+
+namespace stewartlab::python {
+
+using Rows3 = Eigen::Matrix<double, kLegCount, 3, Eigen::RowMajor>;
+using Rows6 = Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor>;
+
+// Six points or axes as a 6 x 3 array, leg by leg.
+inline Rows3 rows(const LegPoints& points) {
+  Rows3 out;
+  for (int i = 0; i < kLegCount; ++i) out.row(i) = points[i].transpose();
+  return out;
+}
+
+// A signal of six-vectors as an n x 6 array, sample by sample.
+inline Rows6 rows(const std::vector<Vec6>& samples) {
+  Rows6 out(static_cast<Eigen::Index>(samples.size()), 6);
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    out.row(static_cast<Eigen::Index>(k)) = samples[k].transpose();
+  }
+  return out;
+}
+
+}  // namespace stewartlab::python

@@ -1,0 +1,163 @@
+// Control laws: the Controller interface, the registry's laws (built-in, C++ registered by the
+// program, or Python), and registering a Python law.
+#include <pybind11/eigen.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "python_law.hpp"
+#include "stewartlab/error.hpp"
+#include "stewartlab/laws/law_registry.hpp"
+
+namespace py = pybind11;
+
+namespace stewartlab::python {
+
+namespace {
+
+// A Python value as a TOML node, for a law's parameters given as a dict.
+toml::table to_toml(const py::dict& values, const std::string& where);
+
+void append_toml(toml::array& out, py::handle value, const std::string& where);
+
+template <class Insert>
+void to_toml_value(py::handle value, const std::string& where, Insert&& insert) {
+  if (py::isinstance<py::bool_>(value)) {
+    insert(value.cast<bool>());
+  } else if (py::isinstance<py::int_>(value)) {
+    insert(value.cast<std::int64_t>());
+  } else if (py::isinstance<py::float_>(value) || py::hasattr(value, "__float__")) {
+    insert(py::reinterpret_borrow<py::object>(value).cast<double>());
+  } else if (py::isinstance<py::str>(value)) {
+    insert(value.cast<std::string>());
+  } else if (py::isinstance<py::dict>(value)) {
+    insert(to_toml(value.cast<py::dict>(), where));
+  } else if (py::hasattr(value, "__iter__")) {
+    toml::array array;
+    for (py::handle item : value) append_toml(array, item, where);
+    insert(std::move(array));
+  } else {
+    throw InputError(where + ": " + py::repr(value).cast<std::string>() +
+                     " is not a number, string, sequence or dict");
+  }
+}
+
+void append_toml(toml::array& out, py::handle value, const std::string& where) {
+  to_toml_value(value, where, [&](auto&& v) { out.push_back(std::forward<decltype(v)>(v)); });
+}
+
+toml::table to_toml(const py::dict& values, const std::string& where) {
+  toml::table out;
+  for (const auto& [key, value] : values) {
+    const std::string name = py::str(key);
+    to_toml_value(value, where + ": key '" + name + "'",
+                  [&](auto&& v) { out.insert(name, std::forward<decltype(v)>(v)); });
+  }
+  return out;
+}
+
+void bind_controller(py::module_& m) {
+  py::class_<Reference>(m, "Reference", "The desired motion q^d at one instant.")
+      .def(py::init<>())
+      .def_readwrite("q", &Reference::q, "m, rad")
+      .def_readwrite("q_dot", &Reference::q_dot, "m/s, rad/s")
+      .def_readwrite("q_ddot", &Reference::q_ddot, "m/s^2, rad/s^2");
+  py::class_<ControlOutput>(m, "ControlOutput", "A law's leg forces and generalized error s.")
+      .def(py::init<>())
+      .def(py::init<const Vec6&, const Vec6&>(), py::arg("force"), py::arg("s"))
+      .def_readwrite("force", &ControlOutput::force, "N, leg forces (positive extends)")
+      .def_readwrite("s", &ControlOutput::s, "the law's sliding error (NaN: none)");
+  py::class_<Controller>(m, "Controller",
+                         "A control law's per-run controller (from Law.make()).")
+      .def("reset", &Controller::reset, py::arg("t0"), "Clears per-run state for a run at t0.")
+      .def("compute", &Controller::compute, py::arg("measurement"), py::arg("reference"),
+           py::arg("dt"), "The ControlOutput to hold for the next control period dt (s).");
+  py::class_<TheoryBounds>(m, "TheoryBounds", "Theorem-1-style bounds of a law, if it has them.")
+      .def_readonly("available", &TheoryBounds::available)
+      .def_readonly("delta", &TheoryBounds::delta, "bound on ||s||")
+      .def_readonly("e_bound", &TheoryBounds::e_bound, "|e_i| (m, rad)")
+      .def_readonly("e_dot_bound", &TheoryBounds::e_dot_bound, "|e_dot_i|")
+      .def_readonly("t1", &TheoryBounds::t1, "s, settling time estimate");
+  py::class_<LawSetup, std::shared_ptr<LawSetup>>(
+      m, "Law", "A control law with its parameters read and validated (from make_law()).")
+      .def("make", &LawSetup::make, py::arg("model"), py::keep_alive<0, 2>(),
+           "A new Controller for one run on `model`.")
+      .def("bounds", &LawSetup::bounds, py::arg("m_low"), py::arg("m_high"),
+           py::arg("s_initial_norm"), "The theory's bounds given ||s(t0)||.");
+}
+
+py::dict law_info(const std::string& name) {
+  const LawEntry& entry = law_registry().find(name);
+  py::list parameters;
+  for (const LawParameter& p : entry.parameters) {
+    parameters.append(py::dict(py::arg("key") = p.key, py::arg("unit") = p.unit,
+                               py::arg("meaning") = p.meaning));
+  }
+  return py::dict(py::arg("name") = entry.name, py::arg("summary") = entry.summary,
+                  py::arg("parameters") = parameters);
+}
+
+std::shared_ptr<LawSetup> make_law(const std::string& name, const PlatformModel& model,
+                                   const py::dict& params) {
+  const std::string where = "law \"" + name + "\" from Python";
+  const LawEntry& entry = law_registry().find(name);
+  const toml::table table = to_toml(params, where);
+  TomlReader reader(table, where, "");
+  auto setup = entry.read(reader, model, where);
+  reader.reject_unknown_keys();
+  return std::const_pointer_cast<LawSetup>(setup);
+}
+
+void register_law(const std::string& name, py::object factory, const py::dict& params,
+                  const std::string& summary) {
+  if (!PyCallable_Check(factory.ptr())) {
+    throw InputError("register_law(\"" + name + "\"): the factory must be callable as "
+                     "factory(model, params)");
+  }
+  std::vector<PythonLawParameter> parameters;
+  for (const auto& [key, value] : params) {
+    PythonLawParameter p;
+    p.doc.key = py::str(key);
+    p.fallback = py::reinterpret_borrow<py::object>(value);
+    if (py::isinstance<py::tuple>(value) && py::len(value) == 3) {
+      const auto entry = value.cast<py::tuple>();
+      p.fallback = entry[0];
+      p.doc.unit = py::str(entry[1]);
+      p.doc.meaning = py::str(entry[2]);
+    }
+    parameters.push_back(std::move(p));
+  }
+  law_registry().add(python_law_entry(name, summary.empty() ? "a law written in Python" : summary,
+                                      std::move(factory), std::move(parameters)));
+}
+
+void bind_registry(py::module_& m) {
+  m.def(
+      "laws", [] { return law_registry().names(); },
+      "The names of the registered control laws (built-in, C++ and Python), sorted.");
+  m.def("law_info", &law_info, py::arg("name"),
+        "A law's name, summary and parameters (key, unit, meaning); an unknown name raises "
+        "InputError listing the registered ones.");
+  m.def("make_law", &make_law, py::arg("name"), py::arg("model"), py::arg("params") = py::dict(),
+        "The law `name` with parameters from a dict (keys as in its study-file table; absent "
+        "ones take their defaults), read and validated as from a study file: a bad value or "
+        "unknown key raises InputError (a ValueError) naming the key.");
+  m.def("register_law", &register_law, py::arg("name"), py::arg("factory"),
+        py::arg("params") = py::dict(), py::arg("summary") = "",
+        "Registers a control law written in Python, for make_law() and study files "
+        "([controllers.X] law = \"name\"). factory(model, params) returns an object with "
+        "compute(measurement, reference, dt) -> six leg forces, a (force, s) pair or a "
+        "ControlOutput, and optionally reset(t0); it is called once per run, params being a "
+        "dict of the parameters' values (floats, or arrays of six). `params` maps each key to "
+        "its default (a number, six numbers, or a callable of the model giving one) or to a "
+        "tuple (default, unit, meaning). A name already registered raises InputError.");
+}
+
+}  // namespace
+
+void bind_laws(py::module_& m) {
+  bind_controller(m);
+  bind_registry(m);
+}
+
+}  // namespace stewartlab::python

@@ -1,0 +1,164 @@
+// Study files and the study runner: load a study (with the command line's overrides), look at
+// what it resolved, run it into a results file. Runs without the GIL; a study's Python laws take
+// it for each call from the worker threads (python_law.hpp).
+#include <pybind11/eigen.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "stewartlab/io/study_file.hpp"
+#include "stewartlab/study/study_runner.hpp"
+#include "stewartlab/study/trial_sampler.hpp"
+
+namespace py = pybind11;
+
+namespace stewartlab::python {
+
+namespace {
+
+const char* plant_name(PlantKind kind) {
+  switch (kind) {
+    case PlantKind::simbody: return "simbody";
+    case PlantKind::task_space: return "task_space";
+    case PlantKind::plate: return "plate";
+  }
+  return "?";
+}
+
+// A copy of the study's trajectory: the study's own is shared by its runs and immutable.
+std::shared_ptr<Trajectory> trajectory_copy(const Trajectory& t) {
+  if (const auto* s = dynamic_cast<const SinusoidTrajectory*>(&t)) {
+    return std::make_shared<SinusoidTrajectory>(*s);
+  }
+  if (const auto* p = dynamic_cast<const PointToPointTrajectory*>(&t)) {
+    return std::make_shared<PointToPointTrajectory>(*p);
+  }
+  throw std::logic_error("a trajectory type the bindings do not know");
+}
+
+void bind_loaded_study(py::module_& m) {
+  py::class_<LoadedStudy>(m, "Study",
+                          "A loaded study file: its model and what it resolved (from "
+                          "load_study()).")
+      .def_readonly("model", &LoadedStudy::model, "its PlatformModel")
+      .def_property_readonly("name", [](const LoadedStudy& s) { return s.spec.name; })
+      .def_property_readonly("description", [](const LoadedStudy& s) { return s.spec.description; })
+      .def_property_readonly("source", [](const LoadedStudy& s) { return s.spec.source; },
+                             "the study file")
+      .def_property_readonly("seed", [](const LoadedStudy& s) { return s.spec.seed; })
+      .def_property_readonly("trials", [](const LoadedStudy& s) { return s.spec.trials; })
+      .def_property_readonly("plant", [](const LoadedStudy& s) { return plant_name(s.spec.plant); },
+                             "simbody, task_space or plate")
+      .def_property_readonly("integrator", [](const LoadedStudy& s) { return s.spec.integrator; })
+      .def_property_readonly("conditions", [](const LoadedStudy& s) { return s.spec.conditions; },
+                             "the nominal PlantConditions (trials draw theirs: "
+                             "trial_conditions())")
+      .def_property_readonly("noise", [](const LoadedStudy& s) { return s.spec.noise; },
+                             "the nominal VelocityNoiseSpec")
+      .def_property_readonly("run", [](const LoadedStudy& s) { return s.spec.trial; },
+                             "its runs' TrialSpec (a trial's start pose: trial_start_pose())")
+      .def_property_readonly("log_rate", [](const LoadedStudy& s) { return s.spec.log_rate; },
+                             "Hz")
+      .def_property_readonly(
+          "trajectory", [](const LoadedStudy& s) { return trajectory_copy(*s.spec.trajectory); },
+          "a copy of its reference Trajectory")
+      .def_property_readonly(
+          "controllers",
+          [](const LoadedStudy& s) {
+            py::list out;
+            for (const ControllerSpec& c : s.spec.controllers) {
+              out.append(py::dict(py::arg("name") = c.name, py::arg("law") = c.law,
+                                  py::arg("setup") = std::const_pointer_cast<LawSetup>(c.setup)));
+            }
+            return out;
+          },
+          "its controllers in order: dicts of name, law and setup (a Law)")
+      .def_property_readonly("resolved_config",
+                             [](const LoadedStudy& s) { return s.spec.resolved_config; },
+                             "the study and model with every default, as TOML text")
+      .def_property_readonly("warnings", [](const LoadedStudy& s) { return s.spec.warnings; })
+      .def(
+          "trial_seed", [](const LoadedStudy& s, std::int64_t id) {
+            return trial_seed(s.spec.seed, id);
+          },
+          py::arg("id"), "The seed of trial `id`'s noise (its Sensor's).")
+      .def(
+          "trial_conditions",
+          [](const LoadedStudy& s, std::int64_t id) {
+            return trial_conditions(s.spec, prepare_trial(s.spec, id).params);
+          },
+          py::arg("id"), "Trial `id`'s PlantConditions (its draws of the uncertainty).")
+      .def(
+          "trial_noise",
+          [](const LoadedStudy& s, std::int64_t id) {
+            return trial_noise(s.spec, prepare_trial(s.spec, id).params);
+          },
+          py::arg("id"), "Trial `id`'s VelocityNoiseSpec.")
+      .def(
+          "trial_start_pose",
+          [](const LoadedStudy& s, std::int64_t id) {
+            return trial_start_pose(s.spec, prepare_trial(s.spec, id).params);
+          },
+          py::arg("id"), "Trial `id`'s start pose (m, rad).");
+}
+
+void bind_runner(py::module_& m) {
+  py::class_<TrialOutcome>(m, "TrialOutcome", "One trial: every controller on one realization.")
+      .def_readonly("id", &TrialOutcome::id)
+      .def_readonly("seed", &TrialOutcome::seed)
+      .def_readonly("runs", &TrialOutcome::runs, "TrialResults in the study's controller order")
+      .def_readonly("bounds", &TrialOutcome::bounds, "TheoryBounds, likewise");
+  py::class_<StudyReport>(m, "StudyReport", "What run_study did.")
+      .def_readonly("trials_total", &StudyReport::trials_total)
+      .def_readonly("trials_in_file", &StudyReport::trials_in_file)
+      .def_readonly("interrupted", &StudyReport::interrupted)
+      .def_readonly("outcomes", &StudyReport::outcomes, "the trials run now, in id order");
+  m.def(
+      "load_study",
+      [](const std::string& path, const std::string& model, std::optional<std::int64_t> trials,
+         std::optional<std::int64_t> seed, std::optional<std::int64_t> timeseries,
+         std::optional<double> duration, std::optional<double> control_rate,
+         const std::string& plant, const std::vector<std::string>& controllers, bool nominal) {
+        StudyOverrides o{model, trials, seed, timeseries, duration, control_rate,
+                         plant, controllers, nominal};
+        py::gil_scoped_release release;  // a Python law's reader takes it back
+        return load_study(path, o);
+      },
+      py::arg("path"), py::kw_only(), py::arg("model") = "", py::arg("trials") = py::none(),
+      py::arg("seed") = py::none(), py::arg("timeseries") = py::none(),
+      py::arg("duration") = py::none(), py::arg("control_rate") = py::none(),
+      py::arg("plant") = "", py::arg("controllers") = std::vector<std::string>{},
+      py::arg("nominal") = false,
+      "Loads a study file (docs/study-file.md), with the command line's overrides (--model, "
+      "--trials, ...; controllers: keep only these, in this order). Its controllers may name "
+      "Python laws registered before. Bad input raises InputError (a ValueError) naming file "
+      "and key.");
+  m.def(
+      "run_study",
+      [](const LoadedStudy& study, const std::string& out, int threads, bool resume,
+         bool overwrite, std::optional<std::int64_t> trial) {
+        StudyOptions options;
+        options.out = out;
+        options.threads = threads;
+        options.resume = resume;
+        options.overwrite = overwrite;
+        options.trial = trial;
+        return run_study(study, options);
+      },
+      py::arg("study"), py::arg("out"), py::kw_only(), py::arg("threads") = 0,
+      py::arg("resume") = false, py::arg("overwrite") = false, py::arg("trial") = py::none(),
+      py::call_guard<py::gil_scoped_release>(),
+      "Runs a Study into the results file `out` (docs/results-format.md), as `stewartlab "
+      "study` does: threads (0: one per core), resume, overwrite, trial (run that trial "
+      "alone). Python laws are called from the worker threads, one at a time under the GIL. "
+      "Returns a StudyReport.");
+}
+
+}  // namespace
+
+void bind_studies(py::module_& m) {
+  bind_loaded_study(m);
+  bind_runner(m);
+}
+
+}  // namespace stewartlab::python

@@ -1,0 +1,140 @@
+// Reference trajectories, one closed-loop run (run_trial) with its log and metrics.
+#include <pybind11/eigen.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <optional>
+
+#include "bindings.hpp"
+#include "conversions.hpp"
+#include "python_law.hpp"
+#include "stewartlab/sim/trial.hpp"
+
+namespace py = pybind11;
+
+namespace stewartlab::python {
+
+namespace {
+
+void bind_trajectories(py::module_& m) {
+  py::class_<Trajectory, std::shared_ptr<Trajectory>>(m, "Trajectory",
+                                                      "A reference q^d(t) with derivatives.")
+      .def("at", &Trajectory::at, py::arg("t"), "The Reference at time t (s).");
+  py::class_<SinusoidTrajectory, Trajectory, std::shared_ptr<SinusoidTrajectory>>(
+      m, "SinusoidTrajectory", "Per axis: offset + amplitude sin(frequency t + phase).")
+      .def(py::init<>())
+      .def_readwrite("offset", &SinusoidTrajectory::offset, "m, rad")
+      .def_readwrite("amplitude", &SinusoidTrajectory::amplitude, "m, rad")
+      .def_readwrite("frequency", &SinusoidTrajectory::frequency, "rad/s")
+      .def_readwrite("phase", &SinusoidTrajectory::phase, "rad");
+  py::class_<PointToPointTrajectory, Trajectory, std::shared_ptr<PointToPointTrajectory>>(
+      m, "PointToPointTrajectory", "A quintic move from start to goal between t0 and t1.")
+      .def(py::init<>())
+      .def_readwrite("start", &PointToPointTrajectory::start, "m, rad")
+      .def_readwrite("goal", &PointToPointTrajectory::goal, "m, rad")
+      .def_readwrite("t0", &PointToPointTrajectory::t0, "s")
+      .def_readwrite("t1", &PointToPointTrajectory::t1, "s");
+}
+
+void bind_specs(py::module_& m) {
+  py::class_<MetricsSpec>(m, "MetricsSpec", "How a run's metrics are taken.")
+      .def(py::init<>())
+      .def_readwrite("duration", &MetricsSpec::duration, "s, T")
+      .def_readwrite("settling_band", &MetricsSpec::settling_band, "m, rad per axis")
+      .def_readwrite("disturbance_start", &MetricsSpec::disturbance_start, "s, NaN if none")
+      .def_readwrite("final_window", &MetricsSpec::final_window, "s, [T - window, T]");
+  py::class_<FaultLimits>(m, "FaultLimits", "Limits that end a run early.")
+      .def(py::init<>())
+      .def_readwrite("max_constraint_error", &FaultLimits::max_constraint_error, "m")
+      .def_readwrite("max_condition_number", &FaultLimits::max_condition_number);
+  py::class_<TrialSpec>(m, "TrialSpec", "One run's duration, control rate, log and start.")
+      .def(py::init<>())
+      .def_readwrite("duration", &TrialSpec::duration, "s")
+      .def_readwrite("control_rate", &TrialSpec::control_rate, "Hz")
+      .def_readwrite("log_every", &TrialSpec::log_every, "control periods per log sample; 0: none")
+      .def_readwrite("start_pose", &TrialSpec::start_pose, "true pose at t = 0 (m, rad)")
+      .def_readwrite("start_rate", &TrialSpec::start_rate, "m/s, rad/s")
+      .def_readwrite("metrics", &TrialSpec::metrics, "MetricsSpec")
+      .def_readwrite("limits", &TrialSpec::limits, "FaultLimits");
+}
+
+void bind_results(py::module_& m) {
+  py::enum_<RunStatus>(m, "RunStatus", "How a run ended (the results file's int8 values).")
+      .value("ok", RunStatus::ok)
+      .value("diverged", RunStatus::diverged)
+      .value("singular", RunStatus::singular)
+      .value("stroke_limit", RunStatus::stroke_limit)
+      .value("error", RunStatus::error);
+  py::class_<Metrics>(m, "Metrics", "A run's metrics (true errors e = q - q^d).")
+      .def_readonly("itse", &Metrics::itse, "int t e^2 dt per axis: m^2 s, rad^2 s")
+      .def_readonly("iae", &Metrics::iae, "int |e| dt: m s, rad s")
+      .def_readonly("rms_error", &Metrics::rms_error, "m, rad")
+      .def_readonly("max_abs_error_final", &Metrics::max_abs_error_final, "over the final window")
+      .def_readonly("settling_time", &Metrics::settling_time, "s (NaN: never)")
+      .def_readonly("recovery_time", &Metrics::recovery_time, "s after the disturbance (NaN)")
+      .def_readonly("rms_force", &Metrics::rms_force, "N per leg")
+      .def_readonly("peak_force", &Metrics::peak_force, "N per leg")
+      .def_readonly("chattering", &Metrics::chattering, "N, total variation per leg")
+      .def_readonly("s_initial", &Metrics::s_initial, "||s(0)||")
+      .def_readonly("s_bound_final", &Metrics::s_bound_final, "max ||s|| over the final window")
+      .def_readonly("e_bound_final", &Metrics::e_bound_final, "max |e'_i| there")
+      .def_readonly("e_dot_bound_final", &Metrics::e_dot_bound_final, "max |e_dot'_i| there")
+      .def_readonly("duration", &Metrics::duration, "s actually simulated");
+  auto samples = [](std::vector<Vec6> SignalLog::*member) {
+    return [member](const SignalLog& log) { return rows(log.*member); };
+  };
+  py::class_<SignalLog>(m, "SignalLog",
+                        "A run's signals at the log rate: n x 6 arrays (n arrays for scalars), "
+                        "named as the results file's datasets.")
+      .def_readonly("t", &SignalLog::t, "s")
+      .def_property_readonly("q", samples(&SignalLog::q), "true pose (m, rad)")
+      .def_property_readonly("q_des", samples(&SignalLog::q_des), "reference pose")
+      .def_property_readonly("e", samples(&SignalLog::e), "true error q - q_des")
+      .def_property_readonly("qdot_meas", samples(&SignalLog::qdot_meas), "measured rates")
+      .def_property_readonly("force", samples(&SignalLog::force), "N, actuator forces")
+      .def_property_readonly("s", samples(&SignalLog::s), "the law's generalized error")
+      .def_property_readonly("leg_length", samples(&SignalLog::leg_length), "m")
+      .def_property_readonly("friction", samples(&SignalLog::friction), "N on the legs")
+      .def_readonly("constraint_error", &SignalLog::constraint_error, "m")
+      .def_readonly("energy", &SignalLog::energy, "J")
+      .def("__len__", &SignalLog::size);
+  py::class_<TrialResult>(m, "TrialResult", "One run's outcome.")
+      .def_readonly("status", &TrialResult::status, "RunStatus")
+      .def_readonly("message", &TrialResult::message, "why the run ended early, if it did")
+      .def_readonly("metrics", &TrialResult::metrics, "Metrics")
+      .def_readonly("log", &TrialResult::log, "SignalLog")
+      .def_readonly("wall_time", &TrialResult::wall_time, "s");
+}
+
+TrialResult run_trial_binding(const PlatformModel& model, Plant& plant, Sensor& sensor,
+                              py::object controller, const Trajectory& trajectory,
+                              const TrialSpec& spec) {
+  // A C++ controller (Law.make()) as it is; any other object as a Python law.
+  std::optional<PythonController> adapter;
+  Controller* law = nullptr;
+  if (py::isinstance<Controller>(controller)) {
+    law = &controller.cast<Controller&>();
+  } else {
+    law = &adapter.emplace(controller, py::str(py::type::of(controller).attr("__name__")));
+  }
+  py::gil_scoped_release release;
+  return run_trial(model, plant, sensor, *law, trajectory, spec);
+}
+
+}  // namespace
+
+void bind_trials(py::module_& m) {
+  bind_trajectories(m);
+  bind_specs(m);
+  bind_results(m);
+  m.def("run_trial", &run_trial_binding, py::arg("model"), py::arg("plant"), py::arg("sensor"),
+        py::arg("controller"), py::arg("trajectory"), py::arg("spec"),
+        "One closed-loop run: plant + sensor + controller (a Controller from Law.make(), or a "
+        "Python object with compute(measurement, reference, dt) and optionally reset(t0)) with "
+        "a zero-order hold at spec.control_rate; returns its TrialResult. Runs without the GIL "
+        "(a Python controller takes it for each call). A run that fails, in the plant or in the "
+        "controller, ends with status error and the message; a spec beyond what a run can do "
+        "raises ValueError.");
+}
+
+}  // namespace stewartlab::python
