@@ -34,13 +34,15 @@ def main():
 
     with h5py.File(args.out, "r") as f:
         t = f["timeseries/t"][0]
-        fig, ax = plt.subplots(figsize=(7, 3.5), constrained_layout=True)
-        for name in f.attrs["controllers"]:
-            ax.plot(t, 1e3 * f[f"timeseries/{name}/e"][0, :, 2], label=name)
+        fig, ax = plt.subplots(figsize=(8, 3.5), constrained_layout=True)
+        # Dashed over solid: the Python leg_pid lies on the C++ one.
+        for name, style in zip(f.attrs["controllers"], ("--", "-", "-")):
+            ax.plot(t, 1e3 * f[f"timeseries/{name}/e"][0, :, 2], style, label=name,
+                    zorder=3 if style == "--" else 2)
         ax.set_xlabel("t (s)")
         ax.set_ylabel("Z error (mm)")
         ax.set_title("Z tracking error, the 15 kN pulse at 2 s")
-        ax.legend()
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0))  # outside the data
         fig.savefig(args.plot, dpi=120)
 
 
