@@ -73,7 +73,7 @@ void bind_controller(py::module_& m) {
       .def("compute", &Controller::compute, py::arg("measurement"), py::arg("reference"),
            py::arg("dt"), "The ControlOutput to hold for the next control period dt (s).");
   py::class_<TheoryBounds>(m, "TheoryBounds", "Theorem-1-style bounds of a law, if it has them.")
-      .def_readonly("available", &TheoryBounds::available)
+      .def_readonly("available", &TheoryBounds::available, "whether the law gives bounds")
       .def_readonly("delta", &TheoryBounds::delta, "bound on ||s||")
       .def_readonly("e_bound", &TheoryBounds::e_bound, "|e_i| (m, rad)")
       .def_readonly("e_dot_bound", &TheoryBounds::e_dot_bound, "|e_dot_i|")

@@ -106,8 +106,9 @@ void bind_plant_kinds(py::module_& m) {
            "The closed chain's 6 x 6 inertia in task coordinates at q (legs included).");
   py::class_<TaskSpacePlantOptions>(m, "TaskSpacePlantOptions", "Per-step error tolerances.")
       .def(py::init<>())
-      .def_readwrite("absolute_tolerance", &TaskSpacePlantOptions::absolute_tolerance)
-      .def_readwrite("relative_tolerance", &TaskSpacePlantOptions::relative_tolerance);
+      .def_readwrite("absolute_tolerance", &TaskSpacePlantOptions::absolute_tolerance,
+                     "m, rad, m/s, rad/s")
+      .def_readwrite("relative_tolerance", &TaskSpacePlantOptions::relative_tolerance, "1");
   py::class_<TaskSpacePlant, Plant>(m, "TaskSpacePlant",
                                     "The fast exact plant: the whole platform in task "
                                     "coordinates (Dormand-Prince 5(4)).")
@@ -116,8 +117,9 @@ void bind_plant_kinds(py::module_& m) {
            py::arg("options") = TaskSpacePlantOptions{}, py::keep_alive<1, 2>());
   py::class_<PlatePlantOptions>(m, "PlatePlantOptions", "Per-step error tolerances.")
       .def(py::init<>())
-      .def_readwrite("absolute_tolerance", &PlatePlantOptions::absolute_tolerance)
-      .def_readwrite("relative_tolerance", &PlatePlantOptions::relative_tolerance);
+      .def_readwrite("absolute_tolerance", &PlatePlantOptions::absolute_tolerance,
+                     "m, rad, m/s, rad/s")
+      .def_readwrite("relative_tolerance", &PlatePlantOptions::relative_tolerance, "1");
   py::class_<PlatePlant, Plant>(m, "PlatePlant",
                                 "The nominal plant: the plate alone (no legs, no payload).")
       .def(py::init<const PlatformModel&, const PlantConditions&, const PlatePlantOptions&>(),

@@ -41,15 +41,18 @@ void bind_loaded_study(py::module_& m) {
                           "A loaded study file: its model and what it resolved (from "
                           "load_study()).")
       .def_readonly("model", &LoadedStudy::model, "its PlatformModel")
-      .def_property_readonly("name", [](const LoadedStudy& s) { return s.spec.name; })
-      .def_property_readonly("description", [](const LoadedStudy& s) { return s.spec.description; })
+      .def_property_readonly("name", [](const LoadedStudy& s) { return s.spec.name; }, "its name")
+      .def_property_readonly("description", [](const LoadedStudy& s) { return s.spec.description; },
+                             "one line")
       .def_property_readonly("source", [](const LoadedStudy& s) { return s.spec.source; },
                              "the study file")
-      .def_property_readonly("seed", [](const LoadedStudy& s) { return s.spec.seed; })
-      .def_property_readonly("trials", [](const LoadedStudy& s) { return s.spec.trials; })
+      .def_property_readonly("seed", [](const LoadedStudy& s) { return s.spec.seed; }, "study seed")
+      .def_property_readonly("trials", [](const LoadedStudy& s) { return s.spec.trials; },
+                             "trials planned")
       .def_property_readonly("plant", [](const LoadedStudy& s) { return plant_name(s.spec.plant); },
                              "simbody, task_space or plate")
-      .def_property_readonly("integrator", [](const LoadedStudy& s) { return s.spec.integrator; })
+      .def_property_readonly("integrator", [](const LoadedStudy& s) { return s.spec.integrator; },
+                             "the Simbody plant's IntegratorSpec")
       .def_property_readonly("conditions", [](const LoadedStudy& s) { return s.spec.conditions; },
                              "the nominal PlantConditions (trials draw theirs: "
                              "trial_conditions())")
@@ -76,7 +79,8 @@ void bind_loaded_study(py::module_& m) {
       .def_property_readonly("resolved_config",
                              [](const LoadedStudy& s) { return s.spec.resolved_config; },
                              "the study and model with every default, as TOML text")
-      .def_property_readonly("warnings", [](const LoadedStudy& s) { return s.spec.warnings; })
+      .def_property_readonly("warnings", [](const LoadedStudy& s) { return s.spec.warnings; },
+                             "what its control period cannot deliver")
       .def(
           "trial_seed", [](const LoadedStudy& s, std::int64_t id) {
             return trial_seed(s.spec.seed, id);
@@ -104,14 +108,14 @@ void bind_loaded_study(py::module_& m) {
 
 void bind_runner(py::module_& m) {
   py::class_<TrialOutcome>(m, "TrialOutcome", "One trial: every controller on one realization.")
-      .def_readonly("id", &TrialOutcome::id)
-      .def_readonly("seed", &TrialOutcome::seed)
+      .def_readonly("id", &TrialOutcome::id, "trial id")
+      .def_readonly("seed", &TrialOutcome::seed, "its noise seed")
       .def_readonly("runs", &TrialOutcome::runs, "TrialResults in the study's controller order")
       .def_readonly("bounds", &TrialOutcome::bounds, "TheoryBounds, likewise");
   py::class_<StudyReport>(m, "StudyReport", "What run_study did.")
-      .def_readonly("trials_total", &StudyReport::trials_total)
-      .def_readonly("trials_in_file", &StudyReport::trials_in_file)
-      .def_readonly("interrupted", &StudyReport::interrupted)
+      .def_readonly("trials_total", &StudyReport::trials_total, "trials the study plans")
+      .def_readonly("trials_in_file", &StudyReport::trials_in_file, "trials written")
+      .def_readonly("interrupted", &StudyReport::interrupted, "whether it was stopped")
       .def_readonly("outcomes", &StudyReport::outcomes, "the trials run now, in id order");
   m.def(
       "load_study",

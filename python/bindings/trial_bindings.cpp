@@ -46,7 +46,8 @@ void bind_specs(py::module_& m) {
   py::class_<FaultLimits>(m, "FaultLimits", "Limits that end a run early.")
       .def(py::init<>())
       .def_readwrite("max_constraint_error", &FaultLimits::max_constraint_error, "m")
-      .def_readwrite("max_condition_number", &FaultLimits::max_condition_number);
+      .def_readwrite("max_condition_number", &FaultLimits::max_condition_number,
+                     "largest condition number of J before a run is singular");
   py::class_<TrialSpec>(m, "TrialSpec", "One run's duration, control rate, log and start.")
       .def(py::init<>())
       .def_readwrite("duration", &TrialSpec::duration, "s")
