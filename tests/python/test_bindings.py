@@ -151,7 +151,7 @@ def test_kinematics_and_terms(model):
     found = sl.forward_kinematics(model, kin.length)
     np.testing.assert_allclose(found.q, q, atol=1e-10)
     nominal = sl.nominal_terms(model, q, np.zeros(6))
-    # At rest the plate's gravity force balances J^T f with f from the C++ plate model alone.
+    # G0's Z component is the plate's weight (the model's gravity is 9.81 m/s^2 down).
     assert nominal.G0[2] == pytest.approx(model.plate.mass * 9.81, rel=1e-12)
     full = sl.full_terms(model, sl.PlantConditions(), q, np.zeros(6))
     assert np.allclose(full.M, full.M.T) and np.all(np.linalg.eigvalsh(full.M) > 0)
