@@ -48,6 +48,7 @@ find_package(tomlplusplus REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 
 set(STEWARTLAB_WARNINGS -Wall -Wextra -Wpedantic)

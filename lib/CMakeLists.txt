@@ -18,6 +18,7 @@ add_library(stewartlab
   stewartlab/io/results_reader.cpp
   stewartlab/io/study_file.cpp
   stewartlab/io/toml_reader.cpp
+  stewartlab/io/trial_journal.cpp
   stewartlab/laws/computed_torque_law.cpp
   stewartlab/laws/ctsmc_law.cpp
   stewartlab/laws/law_registry.cpp
@@ -64,6 +65,9 @@ target_link_libraries(stewartlab
   # Installed, HDF5 is named by its library files, so that a project using the package need not
   # run FindHDF5 (which wants the C language enabled).
   PRIVATE $<BUILD_INTERFACE:hdf5::hdf5> "$<INSTALL_INTERFACE:${HDF5_C_LIBRARIES}>"
+  # The journal of finished trials: CRC-32 from zlib, records in CBOR by nlohmann/json.
+  PRIVATE $<BUILD_INTERFACE:ZLIB::ZLIB> "$<INSTALL_INTERFACE:${ZLIB_LIBRARIES}>"
+  PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
   # Boost.Random and Boost.Math are header-only and used inside the library alone.
   PRIVATE $<BUILD_INTERFACE:Boost::headers>
 )

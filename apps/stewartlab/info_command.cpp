@@ -1,6 +1,7 @@
 // `stewartlab info F.h5`: what a results file holds, and its summary table.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -8,12 +9,39 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "crosscheck_output.hpp"
+#include "stewartlab/error.hpp"
 #include "stewartlab/io/results_file.hpp"
+#include "stewartlab/io/trial_journal.hpp"
 #include "stewartlab/sim/run_status.hpp"
 
 namespace po = boost::program_options;
 
 namespace stewartlab::cli {
+namespace {
+
+// The file's summary; a file that cannot be read but has a journal says what --resume does.
+ResultsSummary summary_or_repair_note(const std::string& path) {
+  try {
+    return read_results_summary(path);
+  } catch (const InputError& err) {
+    const std::string journal = journal_path_for(path);
+    if (!std::filesystem::exists(journal)) throw;
+    std::string note;
+    try {
+      const JournalReader reader(journal);
+      note = "; its journal " + journal + " holds " + std::to_string(journal_trial_count(journal)) +
+             " finished trial(s) of study \"" + reader.header().study +
+             "\": `stewartlab study STUDY.toml --out " + path +
+             " --resume` will rebuild the file from them and continue";
+    } catch (const InputError& journal_err) {
+      note = std::string("; its journal cannot rebuild it: ") + journal_err.what();
+    }
+    throw InputError(err.what() + note);
+  }
+}
+
+}  // namespace
+
 int info_command(const std::vector<std::string>& args) {
   return run_guarded("info", [&] {
     po::options_description options("options");
@@ -29,7 +57,7 @@ int info_command(const std::vector<std::string>& args) {
       return kExitOk;
     }
     const std::string path = vm["file"].as<std::string>();
-    const ResultsSummary s = read_results_summary(path);
+    const ResultsSummary s = summary_or_repair_note(path);
     std::cout << path << ": study \"" << s.study << "\", format version " << s.format_version
               << ", stewartlab " << s.stewartlab_version << " (revision " << s.git_revision
               << "), created " << s.created_utc << ", seed " << s.seed << "\n";
@@ -38,7 +66,8 @@ int info_command(const std::vector<std::string>& args) {
               << "; signals kept for " << s.timeseries_trials << " trial(s)\n\n";
     std::cout << "medians over ok runs; ITSE in m^2 s (X, Y, Z) and rad^2 s (alpha, beta, "
                  "gamma)\n";
-    std::cout << std::left << std::setw(20) << "controller" << std::setw(28) << "runs";
+    std::cout << std::left << std::setw(20) << "controller" << std::setw(20) << "law"
+              << std::setw(28) << "runs";
     for (const char* axis : kTaskAxes) {
       std::cout << std::setw(11) << axis;
     }
@@ -57,7 +86,7 @@ int info_command(const std::vector<std::string>& args) {
                 std::string(run_status_name(static_cast<RunStatus>(code))) + " " +
                 std::to_string(n);
       }
-      std::cout << std::setw(20) << c.name << std::setw(28) << runs << std::setprecision(3);
+      std::cout << std::setw(20) << c.name << std::setw(20) << c.law << std::setw(28) << runs << std::setprecision(3);
       for (int i = 0; i < 6; ++i) std::cout << std::setw(11) << median(itse[i]);
       std::cout << median(c.wall_time) << "\n";
     }

@@ -91,6 +91,7 @@ StudyReport run_study_with_progress(const LoadedStudy& study, StudyOptions optio
               << " worker threads could be started (" << why << "); running with " << created
               << "\n";
   };
+  options.on_repair = [](const std::string& how) { std::cerr << "repaired: " << how << "\n"; };
   options.on_trial = [&](const TrialOutcome& t, std::int64_t done, std::int64_t total) {
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -47,7 +47,6 @@ class KillTest(unittest.TestCase):
     def test_kill_9_at_random_instants_then_resume_equals_an_uninterrupted_run(self):
         rng = random.Random(20261215)
         killed_with_trials = 0
-        torn = 0  # kills that tore an HDF5 metadata flush: resume refuses the file, clearly
         for k in range(KILLS):
             out = os.path.join(self.tmp.name, f"killed{k}.h5")
             proc = start(out)
@@ -65,19 +64,108 @@ class KillTest(unittest.TestCase):
             else:  # killed before its header was in
                 self.assertEqual(finished, 0)
                 again = run("study", PLATE_STUDY, "--out", out)
-            if again.returncode == 2 and "metadata checksum" in again.stderr:
-                # A known gap (README, results file): SWMR orders its writes for live readers, and
-                # a kill inside one of its metadata flushes can leave a block torn. Resume then
-                # refuses the file as damaged (exit 2, never a wrong file); the finished trials
-                # were readable above.
-                torn += 1
-                continue
+            # Also a kill inside one of HDF5's metadata flushes, which can tear a block of the
+            # file: --resume then rebuilds it from its journal of finished trials.
             self.assertEqual(again.returncode, 0, f"kill {k}: {again.stderr}")
             self.assertEqual(differences(out, self.reference), [], f"kill {k}")
-            self.assertFalse(os.path.exists(out + ".tmp"), f"kill {k}")
-            self.assertFalse(os.path.exists(out + ".lock"), f"kill {k}")
+            for left in (".tmp", ".lock", ".journal", ".journal.tmp"):
+                self.assertFalse(os.path.exists(out + left), f"kill {k}: {left}")
         self.assertGreater(killed_with_trials, 0, "no kill landed after a finished trial")
-        self.assertLessEqual(torn, KILLS // 10, "more torn files than the rare flush window gives")
+
+
+
+class JournalTest(unittest.TestCase):
+    """A results file damaged after its study stopped (a torn superblock, a truncation, a
+    deletion) is rebuilt from its journal by --resume, equal to an uninterrupted run."""
+    TRIALS = "40"  # enough that a study is still running when its third trial is reported
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.reference = os.path.join(cls.tmp.name, "reference.h5")
+        done = run("study", PLATE_STUDY, "--out", cls.reference, "--trials", cls.TRIALS)
+        assert done.returncode == 0, done.stderr
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def stopped_study(self, name, *extra):
+        """A study stopped (SIGINT) after at least 3 finished trials: an incomplete file and
+        its journal."""
+        out = os.path.join(self.tmp.name, name)
+        proc = start(out, "--threads", "1", "--trials", self.TRIALS, *extra)
+        while reported_trials(out) < 3 and proc.poll() is None:
+            time.sleep(0.005)
+        proc.send_signal(signal.SIGINT)
+        proc.wait(timeout=120)
+        proc.err_file.close()
+        if proc.returncode == 0:
+            self.skipTest("the study finished before it could be stopped")
+        self.assertEqual(proc.returncode, 130)
+        self.assertTrue(os.path.exists(out + ".journal"))
+        with open_results(out) as f:
+            self.finished = f["trials/id"].shape[0]
+        return out
+
+    def assert_rebuilt(self, out, trials):
+        again = run("study", PLATE_STUDY, "--out", out, "--trials", self.TRIALS, "--resume")
+        self.assertEqual(again.returncode, 0, again.stderr)
+        self.assertIn(f"rebuilt its {trials} finished trial(s) from {out}.journal", again.stderr)
+        self.assertEqual(differences(out, self.reference), [])
+        self.assertFalse(os.path.exists(out + ".journal"))
+        return again
+
+    def test_torn_metadata_is_rebuilt_from_the_journal(self):
+        out = self.stopped_study("torn.h5")
+        with open(out, "r+b") as stream:
+            stream.seek(44)  # the superblock's checksum (version 3: its last 4 of 48 bytes)
+            byte = stream.read(1)
+            stream.seek(44)
+            stream.write(bytes([byte[0] ^ 0xFF]))
+        info = run("info", out)
+        self.assertEqual(info.returncode, 2, info.stderr)
+        self.assertIn(f"holds {self.finished} finished trial(s)", info.stderr)
+        self.assertIn("--resume` will rebuild the file from them", info.stderr)
+        self.assert_rebuilt(out, self.finished)
+
+    def test_truncated_file_is_rebuilt_from_the_journal(self):
+        out = self.stopped_study("truncated.h5")
+        os.truncate(out, os.path.getsize(out) * 2 // 3)
+        self.assert_rebuilt(out, self.finished)
+
+    def test_missing_file_is_rebuilt_from_the_journal(self):
+        out = self.stopped_study("missing.h5")
+        os.remove(out)
+        # A new study would lose the journalled trials: refused.
+        refused = run("study", PLATE_STUDY, "--out", out, "--trials", self.TRIALS)
+        self.assertEqual(refused.returncode, 2, refused.stderr)
+        self.assertIn("--resume rebuilds the file from them", refused.stderr)
+        self.assert_rebuilt(out, self.finished)
+
+    def test_torn_journal_tail_is_ignored(self):
+        out = self.stopped_study("torn_tail.h5")
+        os.truncate(out + ".journal", os.path.getsize(out + ".journal") - 5)
+        os.truncate(out, 1000)
+        again = self.assert_rebuilt(out, self.finished - 1)
+        self.assertIn("torn record", again.stderr)
+
+    def test_journal_of_another_study_is_refused(self):
+        out = self.stopped_study("other.h5", "--seed", "12")
+        os.truncate(out, 1000)
+        again = run("study", PLATE_STUDY, "--out", out, "--trials", self.TRIALS, "--resume")
+        self.assertEqual(again.returncode, 2, again.stderr)
+        self.assertIn("its journal cannot rebuild it", again.stderr)
+        self.assertIn("differing keys: study.seed", again.stderr)
+        self.assertTrue(os.path.exists(out + ".journal"))  # refused: nothing was changed
+
+    def test_overwrite_replaces_the_journal_with_its_file(self):
+        out = self.stopped_study("replaced.h5", "--seed", "12")
+        done = run("study", PLATE_STUDY, "--out", out, "--trials", self.TRIALS, "--overwrite")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertEqual(differences(out, self.reference), [])
+        self.assertFalse(os.path.exists(out + ".journal"))
+
 
 
 class WritersAndReadersTest(unittest.TestCase):

@@ -205,6 +205,27 @@ class ResultsFileTest(unittest.TestCase):
         self.assertEqual(bad.returncode, 2)
         self.assertIn("not a readable HDF5 file", bad.stderr)
 
+    def test_info_names_each_controllers_law(self):
+        # A controller named apart from its law: info's table shows both.
+        with open(STUDY) as stream:
+            text = stream.read()
+        text = text.replace('model = "../../models/',
+                            f'model = "{os.path.join(SOURCE, "models")}/')
+        text = text.replace("[controllers.computed_torque]",
+                            '[controllers.baseline]\nlaw = "computed_torque"')
+        study = os.path.join(self.tmp.name, "named.toml")
+        with open(study, "w") as stream:
+            stream.write(text)
+        out = os.path.join(self.tmp.name, "named.h5")
+        done = subprocess.run([CLI, "study", study, "--out", out, "--trials", "1"],
+                              capture_output=True, text=True, timeout=600)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        info = subprocess.run([CLI, "info", out], capture_output=True, text=True)
+        self.assertEqual(info.returncode, 0, info.stderr)
+        self.assertRegex(info.stdout, r"controller\s+law\s+runs")
+        self.assertRegex(info.stdout, r"baseline\s+computed_torque\s+ok 1")
+        self.assertRegex(info.stdout, r"tsmc_prototype\s+tsmc_prototype\s+ok 1")
+
     def test_refuses_to_replace_or_resume_a_different_study(self):
         again = run_study(self.two_threads)
         self.assertEqual(again.returncode, 2)

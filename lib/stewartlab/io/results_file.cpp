@@ -16,6 +16,7 @@
 #include "stewartlab/io/hdf5_support.hpp"
 #include "stewartlab/io/output_path.hpp"
 #include "stewartlab/io/results_reader.hpp"
+#include "stewartlab/io/trial_journal.hpp"
 #include "stewartlab/io/writer_lock.hpp"
 #include "stewartlab/io/config_diff.hpp"
 
@@ -98,17 +99,25 @@ void write_row(hid_t ds, hsize_t row, hid_t memtype, const void* data, hsize_t c
         "writing a row");
 }
 
-// A signal row: its first `n` samples, the rest left NaN (all of it when n == 0).
-void grow_or_write(hid_t ds, hsize_t row, const double* values, hsize_t n) {
-  if (n > 0) {
-    write_row(ds, row, H5T_NATIVE_DOUBLE, values, n);
-    return;
-  }
+// Grows a dataset to `rows` rows (new rows hold the fill value: NaN for signals).
+void grow(hid_t ds, hsize_t rows) {
   const Handle space(H5Dget_space(ds), H5Sclose, "dataspace");
   hsize_t dims[3] = {0, 0, 0};
   H5Sget_simple_extent_dims(space.get(), dims, nullptr);
-  dims[0] = row + 1;
+  if (dims[0] >= rows) return;
+  dims[0] = rows;
   check(H5Dset_extent(ds, dims), "extending a dataset");
+}
+
+// Bytes of a row of `ds` of elements of `type` (`count` leading elements of the second
+// dimension when not 0), as write_row writes it.
+std::size_t row_bytes(hid_t ds, RowType type, hsize_t count) {
+  const Handle space(H5Dget_space(ds), H5Sclose, "dataspace");
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  hsize_t dims[3] = {0, 1, 1};
+  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  if (rank > 1 && count > 0) dims[1] = count;
+  return row_type_size(type) * (rank > 1 ? dims[1] : 1) * (rank > 2 ? dims[2] : 1);
 }
 
 // The numeric per-run datasets of /runs/<controller>/: one row per trial (6 columns or one
@@ -409,29 +418,138 @@ std::vector<std::string> row_datasets(hid_t file) {
 
 bool is_timeseries(const std::string& name) { return name.rfind("timeseries/", 0) == 0; }
 
-// Copies the first `n` rows of `name` from one file to the other (same layout).
-void copy_rows(hid_t from, hid_t to, const std::string& name, hsize_t n) {
-  if (n == 0) return;
-  const Handle src = hdf5::open_dataset(from, name), dst = hdf5::open_dataset(to, name);
-  const Handle type(H5Dget_type(dst.get()), H5Tclose, "type of " + name);
-  const Handle space(H5Dget_space(dst.get()), H5Sclose, "space of " + name);
-  const int rank = H5Sget_simple_extent_ndims(space.get());
-  hsize_t dims[3] = {0, 1, 1};
-  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
-  const std::size_t row_bytes =
-      H5Tget_size(type.get()) * (rank > 1 ? dims[1] : 1) * (rank > 2 ? dims[2] : 1);
-  std::vector<unsigned char> row(row_bytes);
-  hsize_t count[3] = {1, dims[1], dims[2]};
-  const Handle mem(H5Screate_simple(rank, count, nullptr), H5Sclose, "row space");
-  for (hsize_t r = 0; r < n; ++r) {
-    const Handle src_space(H5Dget_space(src.get()), H5Sclose, "space of " + name);
-    const hsize_t start[3] = {r, 0, 0};
-    check(H5Sselect_hyperslab(src_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr),
-          "selecting a row of " + name);
-    check(H5Dread(src.get(), type.get(), mem.get(), src_space.get(), H5P_DEFAULT, row.data()),
-          "reading " + name);
-    write_row(dst.get(), r, type.get(), row.data());
+// The memory type of each element type a trial's rows have.
+struct RowTypes {
+  Handle status = status_type(), message = message_type();
+  hid_t of(RowType type) const {
+    switch (type) {
+      case RowType::int64:
+        return H5T_NATIVE_INT64;
+      case RowType::uint64:
+        return H5T_NATIVE_UINT64;
+      case RowType::status:
+        return status.get();
+      case RowType::message:
+        return message.get();
+      default:
+        return H5T_NATIVE_DOUBLE;
+    }
   }
+};
+
+// The element type of a dataset of the layout.
+RowType row_type_of(hid_t dataset, const std::string& name) {
+  const Handle type(H5Dget_type(dataset), H5Tclose, "type of " + name);
+  switch (H5Tget_class(type.get())) {
+    case H5T_INTEGER:
+      return H5Tget_sign(type.get()) == H5T_SGN_NONE ? RowType::uint64 : RowType::int64;
+    case H5T_ENUM:
+      return RowType::status;
+    case H5T_STRING:
+      return RowType::message;
+    default:
+      return RowType::float64;
+  }
+}
+
+// One row write of `n` elements at `values`.
+template <class T>
+RowWrite row_of(std::string dataset, RowType type, const T* values, std::size_t n,
+                std::uint64_t count = 0) {
+  RowWrite r{std::move(dataset), type, count, {}};
+  const auto* bytes = reinterpret_cast<const unsigned char*>(values);
+  if (n > 0) r.bytes.assign(bytes, bytes + n * sizeof(T));
+  return r;
+}
+
+// A signal row of `samples` samples of `width` values (none: the row stays NaN).
+RowWrite signal_row(std::string dataset, const double* values, std::size_t samples,
+                    std::size_t width) {
+  return row_of(std::move(dataset), RowType::float64, values, samples * width, samples);
+}
+
+// Every row write of a trial, in the writer's order: what the file gets and the journal keeps.
+JournalTrial trial_rows(const TrialRecord& record, const ResultsHeader& header) {
+  JournalTrial t;
+  t.id = record.id;
+  t.keep_timeseries = record.keep_timeseries;
+  auto& rows = t.rows;
+  for (std::size_t c = 0; c < header.controllers.size(); ++c) {
+    const std::string group = "runs/" + header.controllers[c] + "/";
+    const TrialResult& r = *record.runs[c].result;
+    const TheoryBounds& b = record.runs[c].bounds;
+    rows.push_back(row_of(group + "trial_id", RowType::int64, &record.id, 1));
+    const auto code = static_cast<std::int8_t>(r.status);
+    rows.push_back(row_of(group + "status", RowType::status, &code, 1));
+    const auto text = fixed_message(r.message);
+    rows.push_back(row_of(group + "message", RowType::message, text.data(), text.size()));
+    for (const auto& d : kRunDatasets) {
+      rows.push_back(row_of(group + d.name, RowType::float64, d.value(r, b),
+                            d.columns == Columns::none ? 1 : 6));
+    }
+  }
+  if (record.keep_timeseries) {
+    const auto capacity = static_cast<std::size_t>(std::max<std::int64_t>(header.samples, 1));
+    const SignalLog* longest = nullptr;
+    for (const auto& run : record.runs) {
+      if (!longest || run.result->log.size() > longest->size()) longest = &run.result->log;
+    }
+    rows.push_back(row_of("timeseries/trial_id", RowType::int64, &record.id, 1));
+    const std::size_t n = std::min(longest->size(), capacity);
+    std::vector<Vec6> disturbance;
+    for (std::size_t k = 0; k < n; ++k) disturbance.push_back(record.disturbance.force(longest->t[k]));
+    rows.push_back(signal_row("timeseries/t", longest->t.data(), n, 1));
+    rows.push_back(signal_row("timeseries/q_des", flat(longest->q_des), n, 6));
+    rows.push_back(signal_row("timeseries/disturbance", flat(disturbance), n, 6));
+    for (std::size_t c = 0; c < header.controllers.size(); ++c) {
+      const std::string group = "timeseries/" + header.controllers[c] + "/";
+      const SignalLog& log = record.runs[c].result->log;
+      const auto samples = static_cast<std::int64_t>(std::min(log.size(), capacity));
+      rows.push_back(row_of(group + "samples", RowType::int64, &samples, 1));
+      for (const auto& s : kRunSignals) {
+        rows.push_back(signal_row(group + s.name, s.values(log), static_cast<std::size_t>(samples),
+                                  s.columns == Columns::none ? 1 : 6));
+      }
+    }
+  }
+  for (std::size_t k = 0; k < header.params.size(); ++k) {
+    rows.push_back(row_of("trials/params/" + header.params[k].name, RowType::float64,
+                          &record.params.recorded.at(k), 1));
+  }
+  rows.push_back(row_of("trials/seed", RowType::uint64, &record.seed, 1));
+  rows.push_back(row_of("trials/id", RowType::int64, &record.id, 1));  // last: it makes it count
+  return t;
+}
+
+// Trial `row` of a verified file of the same layout, as the writer's row writes.
+JournalTrial file_trial(hid_t from, const std::vector<std::string>& names, hsize_t row,
+                        bool keep_timeseries, const RowTypes& types) {
+  JournalTrial t;
+  t.keep_timeseries = keep_timeseries;
+  auto read = [&](const std::string& name) {
+    const Handle src = hdf5::open_dataset(from, name);
+    const Handle space(H5Dget_space(src.get()), H5Sclose, "space of " + name);
+    const int rank = H5Sget_simple_extent_ndims(space.get());
+    hsize_t dims[3] = {0, 1, 1};
+    H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+    RowWrite r{name, row_type_of(src.get(), name), 0, {}};
+    r.bytes.resize(row_type_size(r.type) * (rank > 1 ? dims[1] : 1) * (rank > 2 ? dims[2] : 1));
+    hsize_t start[3] = {row, 0, 0}, count[3] = {1, dims[1], dims[2]};
+    check(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr),
+          "selecting a row of " + name);
+    const Handle mem(H5Screate_simple(rank, count, nullptr), H5Sclose, "row space");
+    check(H5Dread(src.get(), types.of(r.type), mem.get(), space.get(), H5P_DEFAULT,
+                  r.bytes.data()),
+          "reading " + name);
+    return r;
+  };
+  for (const auto& name : names) {
+    if (name == "trials/id" || (is_timeseries(name) && !keep_timeseries)) continue;
+    t.rows.push_back(read(name));
+  }
+  t.rows.push_back(read("trials/id"));
+  std::memcpy(&t.id, t.rows.back().bytes.data(), sizeof t.id);
+  return t;
 }
 
 }  // namespace
@@ -440,10 +558,16 @@ struct ResultsFile::Impl {
   WriterLock lock;  // first in, last out
   Handle file;
   std::string path, temp_path;
-  bool on_path = false;  // temp_path renamed onto path
+  // The journal of this file's finished trials: written as journal_temp beside temp_path and
+  // renamed with it.
+  JournalWriter journal;
+  std::string journal_path, journal_temp;
+  bool on_path = false;  // temp_path renamed onto path (and journal_temp onto journal_path)
   ResultsHeader header;
   hsize_t trials = 0, timeseries = 0;  // rows written
   std::int64_t last_id = -1;           // the last trial's id
+  std::string repair;                  // how a resume rebuilt a damaged file (empty: it did not)
+  RowTypes types;
   // Datasets stay open while the file is: their chunk caches are written by H5Fflush, which
   // reports a failed write (closing a dataset would write them and swallow the error).
   std::map<std::string, Handle> datasets;
@@ -461,15 +585,50 @@ struct ResultsFile::Impl {
     datasets.clear();
     const bool closed = file.close();
     if (!on_path && !temp_path.empty()) std::remove(temp_path.c_str());
+    if (!on_path && !journal_temp.empty()) std::remove(journal_temp.c_str());
     (void)closed;  // a failure was reported by append; the trials before it are whole
   }
 
+  // The file first, then its journal: between the two renames the file on the path is whole
+  // and the journal beside it holds a subset of its trials (or another file's, which a resume
+  // of a whole file does not read).
   void move_onto_path() {
-    if (std::rename(temp_path.c_str(), path.c_str()) != 0) {
-      throw std::runtime_error(path + ": replacing it with " + temp_path +
-                               " failed: " + std::strerror(errno));
+    for (const auto& [from, to] : {std::pair{&temp_path, &path}, {&journal_temp, &journal_path}}) {
+      if (std::rename(from->c_str(), to->c_str()) != 0) {
+        throw std::runtime_error(*to + ": replacing it with " + *from +
+                                 " failed: " + std::strerror(errno));
+      }
     }
     on_path = true;
+  }
+
+  // Writes a trial's rows (its /trials/id row after a flush of the others), flushes, then
+  // journals it.
+  void write(const JournalTrial& t) {
+    // Rows are in trial order (a study writes trial ids 0, 1, ...; `simulate --trial ID` one).
+    if (trials > 0 && t.id <= last_id) {
+      throw std::logic_error("trials must be appended in increasing id order");
+    }
+    for (const RowWrite& r : t.rows) {
+      const hid_t ds = dataset(r.dataset);
+      const hsize_t row = is_timeseries(r.dataset) ? timeseries : trials;
+      if (r.dataset == "trials/id") check(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), "flush");
+      if (r.bytes.empty()) {
+        grow(ds, row + 1);
+        continue;
+      }
+      if (r.bytes.size() != row_bytes(ds, r.type, r.count)) {
+        throw std::runtime_error("a row of " + std::to_string(r.bytes.size()) + " bytes for /" +
+                                 r.dataset + ", whose rows have " +
+                                 std::to_string(row_bytes(ds, r.type, r.count)));
+      }
+      write_row(ds, row, types.of(r.type), r.bytes.data(), r.count);
+    }
+    check(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), "flush");
+    journal.append(t);
+    ++trials;
+    last_id = t.id;
+    if (t.keep_timeseries) ++timeseries;
   }
 
   [[noreturn]] void fail(const std::string& what, const std::exception& err) const {
@@ -480,7 +639,7 @@ struct ResultsFile::Impl {
 namespace {
 
 // Validates the output, takes the writer's lock and creates the temporary file with the whole
-// layout, ready to append (SWMR).
+// layout, ready to append (SWMR), and its journal.
 std::unique_ptr<ResultsFile::Impl> start(const std::string& path, const ResultsHeader& header) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported as exceptions
   validate_output_path(path);
@@ -488,14 +647,20 @@ std::unique_ptr<ResultsFile::Impl> start(const std::string& path, const ResultsH
   auto impl = std::make_unique<ResultsFile::Impl>(WriterLock::acquire(path));
   impl->path = path;
   impl->temp_path = path + ".tmp";
+  impl->journal_path = journal_path_for(path);
+  impl->journal_temp = impl->journal_path + ".tmp";
   impl->header = header;
-  std::remove(impl->temp_path.c_str());  // left by a writer that was killed (we hold the lock)
+  // Left by a writer that was killed (we hold the lock).
+  std::remove(impl->temp_path.c_str());
+  std::remove(impl->journal_temp.c_str());
   try {
     const Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "file access properties");
     check(H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_LATEST, H5F_LIBVER_LATEST), "format bounds");
     impl->file = Handle(H5Fcreate(impl->temp_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()),
                         H5Fclose, "creating " + impl->temp_path);
     write_layout(impl->file.get(), header);
+    impl->journal =
+        JournalWriter::create(impl->journal_temp, {header.study, header.config, header.seed});
   } catch (const std::exception& err) {
     impl->fail("creating the results file", err);
   }
@@ -509,6 +674,45 @@ void start_appending(ResultsFile::Impl& impl) {
   } catch (const std::exception& err) {
     impl.fail("creating the results file", err);
   }
+}
+
+// Copies the whole trials of a verified file of the same study (its config was compared).
+void copy_trials(ResultsFile::Impl& impl, hid_t old) {
+  const auto names = row_datasets(impl.file.get());
+  // Whole trials: those with a /trials/id row and a row in every other row dataset.
+  hsize_t trials = hdf5::rows(hdf5::open_dataset(old, "trials/id").get());
+  const auto kept = static_cast<hsize_t>(impl.header.timeseries_trials);
+  for (const auto& name : names) {
+    const hsize_t n = hdf5::rows(hdf5::open_dataset(old, name).get());
+    if (!is_timeseries(name)) {
+      trials = std::min(trials, n);
+    } else if (n < std::min(trials, kept)) {
+      trials = n;
+    }
+  }
+  for (hsize_t r = 0; r < trials; ++r) impl.write(file_trial(old, names, r, r < kept, impl.types));
+}
+
+// Writes the journalled trials into the new file; `damage` says why the file was not copied.
+void rebuild_from_journal(ResultsFile::Impl& impl, const std::string& damage) {
+  JournalReader reader(impl.journal_path);
+  const JournalHeader& stored = reader.header();
+  if (stored.config != impl.header.config || stored.seed != impl.header.seed) {
+    throw InputError(damage + "; its journal cannot rebuild it: " +
+                     resume_refusal(impl.journal_path, stored.config, impl.header.config,
+                                    journal_trial_count(impl.journal_path)));
+  }
+  try {
+    for (JournalTrial t; reader.next(t);) impl.write(t);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& err) {
+    throw InputError(impl.journal_path + ": rebuilding " + impl.path + " from it failed: " +
+                     err.what());
+  }
+  impl.repair = damage + "; rebuilt its " + std::to_string(impl.trials) +
+                " finished trial(s) from " + impl.journal_path +
+                (reader.torn().empty() ? "" : " (which ended in " + reader.torn() + ")");
 }
 
 }  // namespace
@@ -527,6 +731,15 @@ ResultsFile ResultsFile::create(const std::string& path, const ResultsHeader& he
                      " exists: pass --overwrite to replace it or --resume to add the "
                      "missing trials");
   }
+  const std::string journal = journal_path_for(path);
+  if (!overwrite && std::filesystem::exists(journal)) {
+    validate_output_path(path);
+    WriterLock::acquire(path);
+    throw InputError(journal + " holds " + std::to_string(journal_trial_count(journal)) +
+                     " finished trial(s) of a study whose file " + path +
+                     " is missing: --resume rebuilds the file from them, --overwrite discards "
+                     "them");
+  }
   auto impl = start(path, header);
   if (!overwrite && std::filesystem::exists(path)) {
     throw InputError(path + " appeared while this study started; it was not replaced");
@@ -540,65 +753,61 @@ ResultsFile ResultsFile::create(const std::string& path, const ResultsHeader& he
 
 ResultsFile ResultsFile::resume(const std::string& path, const ResultsHeader& header) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  if (!std::filesystem::exists(path)) {
+  const std::string journal = journal_path_for(path);
+  const bool exists = std::filesystem::exists(path);
+  if (!exists && !std::filesystem::exists(journal)) {
     validate_output_path(path);
     throw InputError(path + " does not exist: nothing to resume (drop --resume to start it)");
   }
   auto impl = start(path, header);
-  try {
-    verify_results_file(path);
-  } catch (const InputError& err) {
-    throw InputError(std::string(err.what()) +
-                     "; it cannot be resumed (use --overwrite to start again)");
-  }
-  // The old file, as a reader sees it (also one whose writer was killed).
-  const OpenedResults old = open_results_for_reading(path);
-  if (old.format_version != kResultsFormatVersion) {
-    throw InputError(path + ": format version " + std::to_string(old.format_version) +
-                     ", --resume continues version " + std::to_string(kResultsFormatVersion) +
-                     " files only; use --overwrite to start again");
-  }
-  std::string config;
-  try {
-    config = hdf5::get_string(old.file.get(), "config");
-  } catch (const std::exception& err) {
-    throw InputError(path + ": damaged: " + err.what());
-  }
-  if (config != header.config) {
-    // Every dataset was read above (verify_results_file): the trial count is there to take.
-    const auto held =
-        static_cast<std::int64_t>(hdf5::rows(hdf5::open_dataset(old.file.get(), "trials/id").get()));
-    throw InputError(resume_refusal(path, config, header.config, held));
-  }
-  try {
-    const auto names = row_datasets(impl->file.get());
-    // Whole trials: those with a /trials/id row and a row in every other row dataset.
-    hsize_t trials = hdf5::rows(hdf5::open_dataset(old.file.get(), "trials/id").get());
-    const auto kept = static_cast<hsize_t>(header.timeseries_trials);
-    for (const auto& name : names) {
-      const hsize_t n = hdf5::rows(hdf5::open_dataset(old.file.get(), name).get());
-      if (!is_timeseries(name)) {
-        trials = std::min(trials, n);
-      } else if (n < std::min(trials, kept)) {
-        trials = n;
-      }
+  // Why the old file cannot be copied (empty: it can); then the journal rebuilds it.
+  std::string damage = exists ? "" : path + " does not exist";
+  if (exists) {
+    try {
+      verify_results_file(path);
+    } catch (const InputError& err) {
+      damage = err.what();
     }
-    for (const auto& name : names) {
-      copy_rows(old.file.get(), impl->file.get(), name,
-                is_timeseries(name) ? std::min(trials, kept) : trials);
+  }
+  if (damage.empty()) {
+    // The old file, as a reader sees it (also one whose writer was killed).
+    const OpenedResults old = open_results_for_reading(path);
+    if (old.format_version != kResultsFormatVersion) {
+      throw InputError(path + ": format version " + std::to_string(old.format_version) +
+                       ", --resume continues version " + std::to_string(kResultsFormatVersion) +
+                       " files only; use --overwrite to start again");
     }
-    impl->trials = trials;
-    impl->timeseries = std::min(trials, kept);
-  } catch (const std::exception& err) {
-    throw InputError(path + " is damaged and cannot be resumed (" + err.what() +
-                     "); use --overwrite to start again");
+    std::string config;
+    try {
+      config = hdf5::get_string(old.file.get(), "config");
+    } catch (const std::exception& err) {
+      throw InputError(path + ": damaged: " + err.what());
+    }
+    if (config != header.config) {
+      // Every dataset was read above (verify_results_file): the trial count is there to take.
+      const auto held = static_cast<std::int64_t>(
+          hdf5::rows(hdf5::open_dataset(old.file.get(), "trials/id").get()));
+      throw InputError(resume_refusal(path, config, header.config, held));
+    }
+    try {
+      copy_trials(*impl, old.file.get());
+    } catch (const std::exception& err) {
+      damage = path + " is damaged (" + err.what() + ")";
+    }
+  }
+  if (!damage.empty()) {
+    if (!std::filesystem::exists(journal)) {
+      throw InputError(damage + "; it cannot be resumed (use --overwrite to start again)");
+    }
+    if (impl->trials > 0) {  // a copy that failed part way: start the new file again
+      impl.reset();
+      impl = start(path, header);
+    }
+    rebuild_from_journal(*impl, damage);
   }
   start_appending(*impl);
   impl->move_onto_path();
-  ResultsFile results(std::move(impl));
-  const auto ids = results.trial_ids();
-  if (!ids.empty()) results.impl_->last_id = ids.back();
-  return results;
+  return ResultsFile(std::move(impl));
 }
 
 std::vector<std::int64_t> ResultsFile::trial_ids() const {
@@ -611,80 +820,30 @@ std::vector<std::int64_t> ResultsFile::trial_ids() const {
   return ids;
 }
 
+const std::string& ResultsFile::repair() const { return impl_->repair; }
+
 void ResultsFile::append(const TrialRecord& record) {
   Impl& impl = *impl_;
-  const hid_t file = impl.file.get();
-  const ResultsHeader& header = impl.header;
   try {
-    // Rows are in trial order (a study writes trial ids 0, 1, ...; `simulate --trial ID` one).
-    if (impl.trials > 0 && record.id <= impl.last_id) {
-      throw std::logic_error("trials must be appended in increasing id order");
-    }
-    const hsize_t row = impl.trials;
-    const Handle status = status_type(), message = message_type();
-    for (std::size_t c = 0; c < header.controllers.size(); ++c) {
-      const std::string group = "runs/" + header.controllers[c] + "/";
-      const TrialResult& r = *record.runs[c].result;
-      const TheoryBounds& b = record.runs[c].bounds;
-      write_row(impl.dataset(group + "trial_id"), row, H5T_NATIVE_INT64, &record.id);
-      const auto code = static_cast<std::int8_t>(r.status);
-      write_row(impl.dataset(group + "status"), row, status.get(), &code);
-      const auto text = fixed_message(r.message);
-      write_row(impl.dataset(group + "message"), row, message.get(), text.data());
-      for (const auto& d : kRunDatasets) {
-        write_row(impl.dataset(group + d.name), row, H5T_NATIVE_DOUBLE, d.value(r, b));
-      }
-    }
-    if (record.keep_timeseries) {
-      const hsize_t ts_row = impl.timeseries;
-      const auto capacity = static_cast<std::size_t>(std::max<std::int64_t>(header.samples, 1));
-      const SignalLog* longest = nullptr;
-      for (const auto& run : record.runs) {
-        if (!longest || run.result->log.size() > longest->size()) longest = &run.result->log;
-      }
-      write_row(impl.dataset("timeseries/trial_id"), ts_row, H5T_NATIVE_INT64, &record.id);
-      const hsize_t n = std::min(longest->size(), capacity);
-      std::vector<Vec6> disturbance;
-      for (hsize_t k = 0; k < n; ++k)
-        disturbance.push_back(record.disturbance.force(longest->t[k]));
-      for (const auto& [name, values] :
-           {std::pair{"t", longest->t.data()}, std::pair{"q_des", flat(longest->q_des)},
-            std::pair{"disturbance", flat(disturbance)}}) {
-        grow_or_write(impl.dataset(std::string("timeseries/") + name), ts_row, values, n);
-      }
-      for (std::size_t c = 0; c < header.controllers.size(); ++c) {
-        const std::string group = "timeseries/" + header.controllers[c] + "/";
-        const SignalLog& log = record.runs[c].result->log;
-        const auto samples = static_cast<std::int64_t>(std::min(log.size(), capacity));
-        write_row(impl.dataset(group + "samples"), ts_row, H5T_NATIVE_INT64, &samples);
-        for (const auto& s : kRunSignals) {
-          grow_or_write(impl.dataset(group + s.name), ts_row, s.values(log),
-                        static_cast<hsize_t>(samples));
-        }
-      }
-    }
-    for (std::size_t k = 0; k < header.params.size(); ++k) {
-      write_row(impl.dataset("trials/params/" + header.params[k].name), row, H5T_NATIVE_DOUBLE,
-                &record.params.recorded.at(k));
-    }
-    write_row(impl.dataset("trials/seed"), row, H5T_NATIVE_UINT64, &record.seed);
-    // Everything else is in the file before the trial's id row makes it count.
-    check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush");
-    write_row(impl.dataset("trials/id"), row, H5T_NATIVE_INT64, &record.id);
-    check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush");
+    impl.write(trial_rows(record, impl.header));
+  } catch (const std::logic_error&) {
+    throw;
   } catch (const std::exception& err) {
     impl.fail("writing trial " + std::to_string(record.id) + " failed", err);
   }
-  ++impl.trials;
-  impl.last_id = record.id;
-  if (record.keep_timeseries) ++impl.timeseries;
   if (!impl.on_path) impl.move_onto_path();  // --overwrite: the first trial is in
 }
 
 void ResultsFile::close() {
-  impl_->datasets.clear();
-  if (!impl_->file.close()) {
-    throw std::runtime_error(impl_->path + ": closing failed: " + hdf5::error_detail());
+  Impl& impl = *impl_;
+  impl.datasets.clear();
+  if (!impl.file.close()) {
+    throw std::runtime_error(impl.path + ": closing failed: " + hdf5::error_detail());
+  }
+  // A complete file closed cleanly needs no journal (and a plain HDF5 open reads it).
+  if (impl.on_path && static_cast<std::int64_t>(impl.trials) == impl.header.trials) {
+    impl.journal = JournalWriter();
+    std::remove(impl.journal_path.c_str());
   }
 }
 

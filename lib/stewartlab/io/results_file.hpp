@@ -10,6 +10,11 @@
 // a resumed one are written as "F.h5.tmp" and renamed onto F.h5: a new one when its header is
 // in, a replaced one when its first trial is in (the old file stays whole until then), a
 // resumed one when the old file's whole trials are copied into it.
+//
+// Beside the file, a journal of its finished trials (trial_journal.hpp, "F.h5.journal") gets
+// each trial once it is flushed: a kill inside one of HDF5's metadata flushes can tear the file,
+// never the journal's earlier records, and resume() rebuilds a damaged file from it. A complete
+// file closed cleanly has no journal.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -86,7 +91,8 @@ class ResultsFile {
   // Starts a new file; refuses to replace an existing one unless `overwrite`.
   static ResultsFile create(const std::string& path, const ResultsHeader& header, bool overwrite);
   // Continues a file (also one left by a kill): its config must equal `header`'s. Its whole
-  // trials are copied into a fresh file that replaces it; a trial cut short runs again.
+  // trials are copied into a fresh file that replaces it; a trial cut short runs again. A file
+  // that is damaged (or missing) is rebuilt from its journal, whose config must equal too.
   static ResultsFile resume(const std::string& path, const ResultsHeader& header);
 
   ResultsFile(ResultsFile&&) noexcept;
@@ -95,6 +101,8 @@ class ResultsFile {
 
   // Ids of the trials in the file.
   std::vector<std::int64_t> trial_ids() const;
+  // After resume(): how a damaged file was rebuilt from its journal (empty when it was not).
+  const std::string& repair() const;
 
   // Appends a trial (ids in order). A failure (full disk) throws naming the file and the
   // system's reason; the trials before it stay readable.

@@ -167,6 +167,7 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
   const StudyContext context = study_context(study);
   ResultsFile file = options.resume ? ResultsFile::resume(options.out, header)
                                     : ResultsFile::create(options.out, header, options.overwrite);
+  if (!file.repair().empty() && options.on_repair) options.on_repair(file.repair());
 
   const auto present = file.trial_ids();
   const std::set<std::int64_t> done(present.begin(), present.end());

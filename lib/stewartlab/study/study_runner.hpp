@@ -73,6 +73,8 @@ struct StudyOptions {
   std::function<void(const std::vector<std::int64_t>& running)> on_stop;
   // Called when fewer worker threads than asked for could be created (at least one was).
   std::function<void(int created, int wanted, const std::string& why)> on_thread_shortage;
+  // Called when --resume rebuilt a damaged results file from its journal, saying how.
+  std::function<void(const std::string& how)> on_repair;
 };
 
 struct StudyReport {

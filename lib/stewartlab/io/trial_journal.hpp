@@ -1,0 +1,100 @@
+#pragma once
+// The journal of finished trials beside a results file, "F.h5.journal" (docs/results-format.md,
+// "The journal of finished trials"). HDF5 cannot be appended to safely by a process that may be
+// killed inside a metadata flush; this file can: each finished trial is one record appended with
+// a single write(2), framed by its length and a CRC-32, so that a record torn by a kill is
+// detected and ignored. `--resume` rebuilds a damaged results file from it.
+//
+// A record holds the trial's row writes exactly as the results writer makes them (dataset path,
+// element type, bytes), so every dataset the writer has, including ones added later, is
+// journalled without a list of fields here.
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace stewartlab {
+
+constexpr int kJournalFormatVersion = 1;
+
+// Element types of the results file's row datasets.
+enum class RowType : std::uint8_t { int64 = 0, uint64 = 1, float64 = 2, status = 3, message = 4 };
+
+// Bytes of one element of a type (status: an int8 enumeration; message: a 256-byte string).
+std::size_t row_type_size(RowType type);
+
+// One row of one dataset. `count` is how many leading elements of the row's second dimension
+// `bytes` holds (0: the whole row); empty `bytes` only grows the dataset by a row (left NaN).
+struct RowWrite {
+  std::string dataset;  // path in the results file, e.g. "runs/tsmc/itse"
+  RowType type = RowType::float64;
+  std::uint64_t count = 0;
+  std::vector<unsigned char> bytes;  // native (little-endian) layout of `type`
+};
+
+// Every row write of one trial, in the order the writer makes them (/trials/id last).
+struct JournalTrial {
+  std::int64_t id = 0;
+  bool keep_timeseries = false;
+  std::vector<RowWrite> rows;
+};
+
+// What the journal belongs to: a resume checks it against the study it continues.
+struct JournalHeader {
+  std::string study;
+  std::string config;  // the resolved study and model, as the results file's `config`
+  std::uint64_t seed = 0;
+};
+
+std::string journal_path_for(const std::string& results_path);  // "F.h5.journal"
+
+// Appends records to a new journal. Every failure throws std::runtime_error naming the file and
+// the system's reason.
+class JournalWriter {
+ public:
+  // Creates (truncates) `path` and writes its header record.
+  static JournalWriter create(const std::string& path, const JournalHeader& header);
+
+  JournalWriter() = default;
+  JournalWriter(JournalWriter&& other) noexcept;
+  JournalWriter& operator=(JournalWriter&& other) noexcept;
+  JournalWriter(const JournalWriter&) = delete;
+  JournalWriter& operator=(const JournalWriter&) = delete;
+  ~JournalWriter();
+
+  void append(const JournalTrial& trial);
+
+ private:
+  JournalWriter(int fd, std::string path) : fd_(fd), path_(std::move(path)) {}
+  void write_record(const std::vector<std::uint8_t>& payload);
+  int fd_ = -1;
+  std::string path_;
+};
+
+// The one reader of the format: the header, then the trials one at a time. A torn or damaged
+// record ends the journal there (a kill during its write); the records before it are whole.
+class JournalReader {
+ public:
+  // Throws InputError when `path` is missing or not a stewartlab journal of this version.
+  explicit JournalReader(const std::string& path);
+  JournalReader(JournalReader&&) noexcept;
+  ~JournalReader();
+
+  const JournalHeader& header() const { return header_; }
+  // The next whole trial; false at the end (or at a torn record: see torn()).
+  bool next(JournalTrial& trial);
+  // Why reading stopped before the end of the file (empty: it did not).
+  const std::string& torn() const { return torn_; }
+
+ private:
+  bool next_payload(std::vector<std::uint8_t>& payload);
+  std::string path_;
+  std::FILE* stream_ = nullptr;
+  JournalHeader header_;
+  std::string torn_;
+};
+
+// Whole trials in a journal (0 when there is none or it is not one).
+std::int64_t journal_trial_count(const std::string& path);
+
+}  // namespace stewartlab
