@@ -19,7 +19,7 @@ stewartlab_test(geometry_test
 stewartlab_test(nominal_test
   nominal/nominal_terms_test.cpp
   nominal/inertia_bounds_test.cpp)
-stewartlab_test(io_test io/model_file_test.cpp io/config_diff_test.cpp)
+stewartlab_test(io_test io/model_file_test.cpp io/config_diff_test.cpp io/trial_journal_test.cpp)
 stewartlab_test(fuzz_test io/toml_fuzz_test.cpp)
 stewartlab_test(cli_test cli/model_command_test.cpp cli/laws_command_test.cpp cli/study_command_test.cpp)
 add_dependencies(cli_test stewartlab-cli)

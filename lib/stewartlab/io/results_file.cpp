@@ -826,8 +826,6 @@ void ResultsFile::append(const TrialRecord& record) {
   Impl& impl = *impl_;
   try {
     impl.write(trial_rows(record, impl.header));
-  } catch (const std::logic_error&) {
-    throw;
   } catch (const std::exception& err) {
     impl.fail("writing trial " + std::to_string(record.id) + " failed", err);
   }

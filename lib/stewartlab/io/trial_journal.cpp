@@ -4,6 +4,7 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cstring>
@@ -19,7 +20,6 @@ using nlohmann::json;
 
 constexpr const char* kJournalFormatName = "stewartlab-journal";
 constexpr std::size_t kFrameBytes = 8;             // payload length, then its CRC-32
-constexpr std::uint32_t kLargestRecord = 1u << 30;  // a longer length is a damaged frame
 
 std::uint32_t crc32_of(const std::vector<std::uint8_t>& payload) {
   return static_cast<std::uint32_t>(
@@ -123,6 +123,8 @@ void JournalWriter::write_record(const std::vector<std::uint8_t>& payload) {
 JournalReader::JournalReader(const std::string& path) : path_(path) {
   stream_ = std::fopen(path.c_str(), "rb");
   if (!stream_) throw InputError(path + ": cannot open the journal: " + std::strerror(errno));
+  std::error_code ec;
+  size_ = std::filesystem::file_size(path, ec);
   std::vector<std::uint8_t> payload;
   json head;
   if (next_payload(payload)) head = json::from_cbor(payload, true, false);
@@ -147,6 +149,7 @@ JournalReader::JournalReader(const std::string& path) : path_(path) {
 JournalReader::JournalReader(JournalReader&& other) noexcept
     : path_(std::move(other.path_)),
       stream_(other.stream_),
+      size_(other.size_),
       header_(std::move(other.header_)),
       torn_(std::move(other.torn_)) {
   other.stream_ = nullptr;
@@ -162,7 +165,10 @@ bool JournalReader::next_payload(std::vector<std::uint8_t>& payload) {
   const std::size_t got = std::fread(frame.data(), 1, frame.size(), stream_);
   if (got == 0) return false;  // the end
   const std::uint32_t length = got == frame.size() ? get_u32(frame.data()) : 0;
-  if (got < frame.size() || length > kLargestRecord) {
+  // A length past the end of the file is a torn (or damaged) frame, not a reason to allocate it.
+  const long at = std::ftell(stream_);
+  const std::uintmax_t left = at < 0 ? 0 : size_ - std::min<std::uintmax_t>(size_, at);
+  if (got < frame.size() || length > left) {
     torn_ = "a torn record frame at its end";
     return false;
   }
@@ -213,14 +219,14 @@ bool JournalReader::next(JournalTrial& trial) {
 std::int64_t journal_trial_count(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return 0;
+  std::int64_t n = 0;
   try {
     JournalReader reader(path);
-    std::int64_t n = 0;
     for (JournalTrial t; reader.next(t);) ++n;
-    return n;
   } catch (const InputError&) {
-    return 0;
+    // Not a journal (0), or a record that does not decode: the trials before it.
   }
+  return n;
 }
 
 }  // namespace stewartlab

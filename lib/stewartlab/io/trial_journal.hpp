@@ -90,11 +90,12 @@ class JournalReader {
   bool next_payload(std::vector<std::uint8_t>& payload);
   std::string path_;
   std::FILE* stream_ = nullptr;
+  std::uintmax_t size_ = 0;  // bytes: a record longer than what is left is torn
   JournalHeader header_;
   std::string torn_;
 };
 
-// Whole trials in a journal (0 when there is none or it is not one).
+// Whole trials in a journal: those a rebuild would read (0 when there is none or it is not one).
 std::int64_t journal_trial_count(const std::string& path);
 
 }  // namespace stewartlab
