@@ -40,10 +40,12 @@ def styles(controllers):
     return {c: PAPER_STYLES[c] if c in PAPER_STYLES else next(others) for c in controllers}
 
 
-def signal(f, controller, name, row):
-    """(t, values) of a kept trial's signal up to the run's end."""
-    n = int(f["timeseries"][controller]["samples"][row])
-    return f["timeseries/t"][row][:n], f["timeseries"][controller][name][row][:n]
+def signal(signals, controller, name):
+    """(t, values (samples, 6)) of one controller's signal in a trial's frame (from
+    stewartlab.results' timeseries), up to the run's end."""
+    run = signals[signals["controller"] == controller]
+    columns = [c for c in run.columns if c.startswith(name + "_")]
+    return run["t"].to_numpy(), run[columns].to_numpy()
 
 
 def shade(ax, window):
@@ -51,12 +53,12 @@ def shade(ax, window):
         ax.axvspan(*window, color="0.85", zorder=0)
 
 
-def plot_errors(f, row, trial, controllers, title, out_path, window):
+def plot_errors(signals, trial, controllers, title, out_path, window):
     """Tracking errors, one panel per axis, every controller on each."""
     fig, axes = plt.subplots(3, 2, figsize=(11, 8.5), sharex=True)
     look = styles(controllers)
     for controller in controllers:
-        t, e = signal(f, controller, "e", row)
+        t, e = signal(signals, controller, "e")
         colour, line = look[controller]
         for k, ax in enumerate(axes.T.flat):
             ax.plot(t, e[:, k], color=colour, linestyle=line, linewidth=1.1,
@@ -76,14 +78,14 @@ def plot_errors(f, row, trial, controllers, title, out_path, window):
     plt.close(fig)
 
 
-def plot_forces(f, row, trial, controllers, title, out_path, window):
+def plot_forces(signals, trial, controllers, title, out_path, window):
     """One row per controller: its six leg forces over the run (its own scale), and a zoom
     around the force pulse when the trial has one."""
     columns = 2 if window else 1
     fig, axes = plt.subplots(len(controllers), columns, figsize=(11, 2.6 * len(controllers) + 1),
                              squeeze=False, sharex="col")
     for r, controller in enumerate(controllers):
-        t, force = signal(f, controller, "force", row)
+        t, force = signal(signals, controller, "force")
         panels = [(axes[r, 0], np.ones_like(t, dtype=bool))]
         if window:
             near = (t >= window[0] - PULSE_MARGIN) & (t <= window[1] + PULSE_MARGIN)
@@ -108,8 +110,9 @@ def plot_forces(f, row, trial, controllers, title, out_path, window):
     plt.close(fig)
 
 
-def signal_figures(f, row, trial, controllers, out_dir, window):
-    """Writes the signal figures of a kept trial; returns [(file name, caption)]."""
+def signal_figures(signals, trial, controllers, out_dir, window):
+    """Writes the signal figures of a kept trial (its stewartlab.results timeseries frame);
+    returns [(file name, caption)]."""
     paper, others = split_paper_and_others(controllers)
     figures = []
     groups = [(paper, "", "the paper's laws"), (others, "-baselines", "the other laws")]
@@ -120,9 +123,9 @@ def signal_figures(f, row, trial, controllers, out_dir, window):
             continue
         fig2 = f"errors{suffix}.png"
         fig3 = f"forces{suffix}.png"
-        plot_errors(f, row, trial, group, f"Tracking errors e = q - q_d, {who}",
+        plot_errors(signals, trial, group, f"Tracking errors e = q - q_d, {who}",
                     os.path.join(out_dir, fig2), window)
-        plot_forces(f, row, trial, group, f"Actuator forces, {who}",
+        plot_forces(signals, trial, group, f"Actuator forces, {who}",
                     os.path.join(out_dir, fig3), window)
         form = " (the paper's Fig. 2)" if group is paper else ""
         figures.append((fig2, f"Tracking errors per axis, {who}{form}"))

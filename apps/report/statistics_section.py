@@ -27,7 +27,7 @@ def interval(value, low, high):
 def ok_itse(run):
     """ITSE (trials, 6) with NaN where the run did not end ok."""
     itse = np.array(run["itse"], dtype=float)
-    itse[run["status"] != 0] = np.nan
+    itse[run["status"] != "ok"] = np.nan
     return itse
 
 
@@ -35,7 +35,7 @@ def describe_rows(runs, label):
     rows = []
     for controller, run in runs.items():
         itse = ok_itse(run)
-        failed = int(np.sum(run["status"] != 0))
+        failed = int(np.sum(run["status"] != "ok"))
         failure = st.rate(failed, run["status"].size)
         for k, axis in enumerate(AXES):
             d = st.describe(itse[:, k])

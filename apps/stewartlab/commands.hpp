@@ -6,6 +6,7 @@
 
 namespace stewartlab::cli {
 
+int export_command(const std::vector<std::string>& args);
 int info_command(const std::vector<std::string>& args);
 int laws_command(const std::vector<std::string>& args);
 int model_command(const std::vector<std::string>& args);

@@ -23,6 +23,8 @@ const Subcommand kSubcommands[] = {
     {"study", "a study (the paper's comparison, Monte Carlo robustness) on all cores, to HDF5",
      stewartlab::cli::study_command},
     {"info", "what a results file holds, and its summary table", stewartlab::cli::info_command},
+    {"export", "a results file's tidy tables as CSV (Python: stewartlab.export)",
+     stewartlab::cli::export_command},
     {"laws", "the control laws a study can name, with their parameters, defaults and units",
      stewartlab::cli::laws_command},
 };

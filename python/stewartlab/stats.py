@@ -165,3 +165,17 @@ def ecdf(values):
     """The empirical CDF of the finite values: (sorted values, cumulative fraction)."""
     v = np.sort(_finite(values))
     return v, np.arange(1, v.size + 1) / max(v.size, 1)
+
+
+def pareto_front(cost_a, cost_b):
+    """Which points are Pareto-optimal when both costs are to be minimised: a boolean mask,
+    True where no other point is at least as good on both costs and better on one. Points with
+    a non-finite cost are never on the front."""
+    a = np.asarray(cost_a, dtype=float)
+    b = np.asarray(cost_b, dtype=float)
+    finite = np.isfinite(a) & np.isfinite(b)
+    front = np.zeros(a.shape, dtype=bool)
+    for i in np.flatnonzero(finite):
+        dominated = finite & (a <= a[i]) & (b <= b[i]) & ((a < a[i]) | (b < b[i]))
+        front[i] = not dominated.any()
+    return front

@@ -1,0 +1,156 @@
+"""The report's sweep section: each metric against each swept value (one figure per base
+controller), and the Pareto fronts of ITSE against peak force and against chattering.
+
+Sweep variants are the controllers whose /runs group names a base_controller with its swept
+keys and values (stewartlab.results' `sweeps`). A variant's point is its median over the ok
+runs, with the interquartile range as error bar; the failure rate carries its Wilson 95 %
+interval. With several swept keys, a key's panel draws one line per combination of the others.
+"""
+import os
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+import stewartlab.stats as st
+from statistics_section import fmt
+
+# (name, label with units, per-run value from the run's metrics)
+SWEEP_METRICS = [
+    ("itse_position", "ITSE X+Y+Z (m² s)", lambda r: r["itse"][:, :3].sum(axis=1)),
+    ("itse_orientation", "ITSE α+β+γ (rad² s)", lambda r: r["itse"][:, 3:].sum(axis=1)),
+    ("final_error", "final max |e| X,Y,Z (m)", lambda r: r["max_abs_error_final"][:, :3].max(axis=1)),
+    ("peak_force", "peak force, max over legs (N)", lambda r: r["peak_force"].max(axis=1)),
+    ("chattering", "chattering, sum over legs (N)", lambda r: r["chattering"].sum(axis=1)),
+    ("settling_time", "settling time, max over axes (s)",
+     lambda r: r["settling_time"].max(axis=1)),
+]
+
+
+def summaries(runs):
+    """controller -> metric -> (median, q25, q75) over ok runs, plus failure (rate, low, high)."""
+    out = {}
+    for controller, run in runs.items():
+        ok = run["status"] == "ok"
+        row = {}
+        for name, _, value in SWEEP_METRICS:
+            d = st.describe(np.where(ok, value(run), np.nan))
+            row[name] = (d["median"], d["q25"], d["q75"])
+        failure = st.rate(int((~ok).sum()), ok.size)
+        row["failure"] = (failure.value, failure.low, failure.high)
+        out[controller] = row
+    return out
+
+
+def log_scale_suits(values):
+    values = np.asarray(values, dtype=float)
+    return values.size > 1 and np.all(values > 0) and values.max() / values.min() > 20
+
+
+def plot_base(base, variants, stats, out_path, label):
+    """variants: controller -> {key: value}. One column per swept key, one row per metric."""
+    keys = sorted({k for v in variants.values() for k in v})
+    rows = SWEEP_METRICS + [("failure", "failure rate (1)", None)]
+    fig, axes = plt.subplots(len(rows), len(keys), figsize=(4.6 * len(keys) + 2.2,
+                                                            2.1 * len(rows) + 1),
+                             squeeze=False, sharex="col")
+    for j, key in enumerate(keys):
+        others = [k for k in keys if k != key]
+        groups = {}
+        for controller, values in variants.items():
+            if key in values:
+                rest = tuple((k, values.get(k)) for k in others)
+                groups.setdefault(rest, []).append((values[key], controller))
+        for g, (rest, points) in enumerate(sorted(groups.items(), key=lambda x: str(x[0]))):
+            points.sort()
+            x = np.array([p[0] for p in points])
+            name = ", ".join(f"{k}={fmt(v)}" for k, v in rest if v is not None) or None
+            for i, (metric, ylabel, _) in enumerate(rows):
+                ax = axes[i, j]
+                y = np.array([stats[c][metric] for _, c in points])
+                ax.errorbar(x, y[:, 0], yerr=np.abs(y[:, 1:].T - y[:, 0]), marker="o",
+                            capsize=3, color=plt.cm.tab10(g % 10), label=name if i == 0 else None)
+                ax.set_ylabel(ylabel, fontsize=8)
+                ax.grid(True, alpha=0.3)
+                if metric != "failure" and log_scale_suits(y[:, 0][np.isfinite(y[:, 0])]):
+                    ax.set_yscale("log")
+            if log_scale_suits(x):
+                axes[-1, j].set_xscale("log")
+        axes[-1, j].set_xlabel(f"{key} (swept)")
+        axes[0, j].set_title(f"against {key}")
+        if any(rest for rest in groups):
+            axes[0, j].legend(loc="lower left", bbox_to_anchor=(0, 1.12), fontsize=7,
+                              frameon=False, ncol=2)
+    fig.suptitle(f"Sweep of {label(base)}: medians of ok runs, bars the IQR (failure rate: "
+                 "Wilson 95 %)")
+    fig.tight_layout()
+    fig.savefig(out_path, dpi=100)
+    plt.close(fig)
+
+
+def short_name(controller, variants):
+    values = variants.get(controller)
+    return controller if not values else ", ".join(f"{k}={fmt(v)}" for k, v in values.items())
+
+
+def plot_pareto(runs, stats, bases, variants, out_path, label):
+    controllers = list(runs)
+    itse = np.array([stats[c]["itse_position"][0] for c in controllers])
+    fig, axes = plt.subplots(1, 2, figsize=(13, 5.2))
+    families = sorted(set(bases.get(c, c) for c in controllers))
+    colour = {b: plt.cm.tab10(k % 10) for k, b in enumerate(families)}
+    for ax, (metric, xlabel) in zip(axes, [("peak_force", "peak force, max over legs (N)"),
+                                           ("chattering", "chattering, sum over legs (N)")]):
+        cost = np.array([stats[c][metric][0] for c in controllers])
+        front = st.pareto_front(cost, itse)
+        for b in families:
+            mine = np.array([bases.get(c, c) == b for c in controllers])
+            ax.scatter(cost[mine], itse[mine], color=colour[b], s=28,
+                       label=label(b) + ("" if b in bases.values() else " (not swept)"))
+        order = np.flatnonzero(front)[np.argsort(cost[front])]
+        ax.step(cost[order], itse[order], where="post", color="k", linewidth=1,
+                label="Pareto front")
+        ax.scatter(cost[order], itse[order], facecolors="none", edgecolors="k", s=80)
+        for k in order:
+            ax.annotate(short_name(controllers[k], variants), (cost[k], itse[k]), fontsize=7,
+                        xytext=(4, 4), textcoords="offset points")
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel("ITSE X+Y+Z (m² s)")
+        for axis, values in (("x", cost), ("y", itse)):
+            if log_scale_suits(values[np.isfinite(values)]):
+                getattr(ax, f"set_{axis}scale")("log")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.set_title(f"ITSE against {metric.replace('_', ' ')} (medians of ok runs)")
+    handles, names = axes[0].get_legend_handles_labels()
+    fig.legend(handles, names, loc="lower center", ncol=min(len(names), 5), frameon=False)
+    fig.tight_layout(rect=(0, 0.1, 1, 1))
+    fig.savefig(out_path, dpi=110)
+    plt.close(fig)
+
+
+def sweep_section(results, runs, out_dir, html_table, label):
+    """The HTML and figures of a sweep file's section, as (html, [(file, title)])."""
+    sweeps = results.sweeps[results.sweeps["controller"].isin(list(runs))]
+    variants, bases = {}, {}
+    for row in sweeps.itertuples():
+        variants.setdefault(row.controller, {})[row.key] = row.value
+        bases[row.controller] = row.base_controller
+    stats = summaries(runs)
+    figures = []
+    for base in dict.fromkeys(bases.values()):
+        mine = {c: v for c, v in variants.items() if bases[c] == base}
+        name = f"sweep-{''.join(ch if ch.isalnum() or ch in '-_' else '_' for ch in base)}.png"
+        plot_base(base, mine, stats, os.path.join(out_dir, name), label)
+        figures.append((name, f"Sweep of {label(base)}: each metric against each swept value"))
+    plot_pareto(runs, stats, bases, variants, os.path.join(out_dir, "pareto.png"), label)
+    figures.append(("pareto.png", "Pareto fronts: ITSE against peak force and chattering"))
+    header = (["controller", "base", "swept values"] + [t for _, t, _ in SWEEP_METRICS]
+              + ["failure rate [Wilson 95 %]"])
+    rows = []
+    for c in runs:
+        s = stats[c]
+        rows.append([c, label(bases.get(c, "–")), short_name(c, variants) if c in variants
+                     else "–"] + [fmt(s[m][0]) for m, _, _ in SWEEP_METRICS]
+                    + [f"{fmt(s['failure'][0])} [{fmt(s['failure'][1])}, "
+                       f"{fmt(s['failure'][2])}]"])
+    return ("<h2>Sweep: medians of ok runs per controller</h2>" + html_table(header, rows),
+            figures)

@@ -1,0 +1,66 @@
+"""The report's worst cases: per controller, the five worst trials with their draws and the
+exact command that replays one.
+
+Worst means a failed run first (diverged, singular, ...: no ITSE), then the largest ITSE summed
+over the six axes (m² s + rad² s: a ranking, not a physical quantity; the per-axis values are in
+the file). The replay runs `stewartlab simulate` on study.toml, the file's own resolved study
+(every default filled in) written beside the report, so it needs nothing but the results file
+and gives the same numbers."""
+import os
+import shlex
+
+import numpy as np
+import tomli_w
+
+from statistics_section import fmt
+
+WORST_COUNT = 5
+REPLAY_STUDY = "study.toml"
+
+
+def write_replay_study(results, out_dir):
+    """The file's resolved study as a study file; returns its absolute path."""
+    path = os.path.abspath(os.path.join(out_dir, REPLAY_STUDY))
+    with open(path, "wb") as stream:
+        stream.write(("# The resolved study of " + os.path.abspath(results.path) +
+                      " (written by stewartlab-report)\n").encode())
+        tomli_w.dump(results.config["study"], stream)
+    return path
+
+
+def worst_trials(run, count=WORST_COUNT):
+    """Row indices of the worst trials: failed runs first, then by ITSE summed over axes."""
+    itse_sum = np.asarray(run["itse"], dtype=float).sum(axis=1)
+    failed = run["status"] != "ok"
+    badness = np.where(failed | ~np.isfinite(itse_sum), np.inf, itse_sum)
+    # Stable on ties (several failures): the earlier trial first.
+    order = np.argsort(-badness, kind="stable")
+    return order[:count]
+
+
+def replay_command(study_path, controller, trial_id):
+    return " ".join(shlex.quote(p) for p in [
+        "stewartlab", "simulate", "--study", study_path, "--controller", controller,
+        "--trial", str(trial_id), "--out", f"replay-{trial_id}.h5"])
+
+
+def worst_cases_section(results, runs, out_dir, html_table, label):
+    study_path = write_replay_study(results, out_dir)
+    params = [c for c in results.trials.columns if c not in ("trial_id", "seed")]
+    header = (["controller", "rank", "trial", "status", "ITSE summed over axes"]
+              + [f"{p} ({results.trial_units[p]})" for p in params] + ["seed", "replay"])
+    rows = []
+    for controller, run in runs.items():
+        for rank, k in enumerate(worst_trials(run), start=1):
+            trial = results.trials.iloc[k]
+            trial_id = int(results.trial_ids[k])
+            status = run["status"][k]
+            rows.append([label(controller), rank, trial_id, status,
+                         fmt(float(np.sum(run["itse"][k]))) if status == "ok" else "–"]
+                        + [fmt(float(trial[p])) for p in params]
+                        + [int(results.trials["seed"].iloc[k]),
+                           replay_command(study_path, controller, trial_id)])
+    return (f"<h2>Worst trials per controller (at most {WORST_COUNT})</h2>"
+            "<p>Failed runs first, then the largest ITSE summed over the six axes. Each replay "
+            f"command runs the trial again, signals kept, from {REPLAY_STUDY} (this file's "
+            "resolved study, beside this page).</p>" + html_table(header, rows))
