@@ -127,6 +127,8 @@ def plot_robustness(params, units, runs, out_path):
     fig, axes = plt.subplots(1, columns, figsize=(4.2 * columns, 4), squeeze=False)
     controllers = list(runs)
     position_itse = {c: runs[c]["itse"][:, :3].sum(axis=1) for c in controllers}
+    finite = np.concatenate([v[np.isfinite(v)] for v in position_itse.values()])
+    top = finite.max() if finite.size else 1.0
     ax = axes[0, 0]
     ax.boxplot([position_itse[c][runs[c]["status"] == "ok"] for c in controllers],
                labels=[label(c) for c in controllers])
@@ -140,9 +142,8 @@ def plot_robustness(params, units, runs, out_path):
             ok = runs[c]["status"] == "ok"
             ax.scatter(values[ok], position_itse[c][ok], s=10, label=label(c))
             failed = ~ok
-            if failed.any():
-                ax.scatter(values[failed], np.full(failed.sum(), np.nanmax(position_itse[c])),
-                           marker="x", color="red")
+            if failed.any():  # drawn at the top of the finite values
+                ax.scatter(values[failed], np.full(failed.sum(), top), marker="x", color="red")
         ax.set_yscale("log")
         ax.set_xlabel(f"{name} ({units[name]})")
         ax.set_ylabel("ITSE X+Y+Z (m² s)")

@@ -78,11 +78,11 @@ def plot_base(base, variants, stats, out_path, label):
         axes[-1, j].set_xlabel(f"{key} (swept)")
         axes[0, j].set_title(f"against {key}")
         if any(rest for rest in groups):
-            axes[0, j].legend(loc="lower left", bbox_to_anchor=(0, 1.12), fontsize=7,
+            axes[0, j].legend(loc="lower left", bbox_to_anchor=(0, 1.1), fontsize=7,
                               frameon=False, ncol=2)
     fig.suptitle(f"Sweep of {label(base)}: medians of ok runs, bars the IQR (failure rate: "
-                 "Wilson 95 %)")
-    fig.tight_layout()
+                 "Wilson 95 %)", y=0.995)
+    fig.tight_layout(rect=(0, 0, 1, 0.955))  # room above for the lines' legends
     fig.savefig(out_path, dpi=100)
     plt.close(fig)
 

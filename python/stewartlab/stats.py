@@ -150,7 +150,7 @@ def sensitivity(params, metric):
     prcc = partial_rank_correlation(frame, y) if len(y) > frame.shape[1] + 2 else {}
     for c in frame.columns:
         x = frame[c].to_numpy()
-        if np.ptp(x) > 0 and len(y) >= 3:
+        if len(y) >= 3 and np.ptp(x) > 0:  # (no finite metric at all: NaN, not an error)
             rho, p = sps.spearmanr(x, y)
         else:
             rho, p = float("nan"), float("nan")

@@ -1,7 +1,12 @@
 """stewartlab-report on a results file: the page and its figures are written and name what they
-show; bad input is a clear error with exit code 2."""
+show; bad input is a clear error with exit code 2. Files: a short study, a many-trial study, a
+one-trial simulate, a sweep (hand-written variants made a sweep by the attributes a sweep
+writes) and incomplete ones."""
+import html
 import os
+import re
 import subprocess
+import sys
 import tempfile
 import unittest
 
@@ -15,14 +20,31 @@ REPORT = os.path.join(SOURCE, "apps", "report", "stewartlab-report")
 STUDY = os.path.join(SOURCE, "tests", "data", "short-study.toml")
 # Twelve trials on the plate plant (a second): enough for the statistics and the PRCC.
 MANY = os.path.join(SOURCE, "tests", "data", "plate-study.toml")
+SWEEP = os.path.join(SOURCE, "tests", "data", "sweep-study.toml")
 
 
-class ReportTest(unittest.TestCase):
+def assert_not_blank(case, path, colours=20):
+    """A PNG (or a GIF frame) with lines in several colours, not an empty canvas."""
+    pixels = matplotlib.image.imread(path)
+    found = np.unique(pixels.reshape(-1, pixels.shape[-1]), axis=0)
+    case.assertGreater(len(found), colours, f"{path} looks blank")
+
+
+def page(out):
+    with open(os.path.join(out, "index.html"), encoding="utf-8") as stream:
+        return stream.read()
+
+
+class StudyCase(unittest.TestCase):
+    """Runs STUDY once into a temporary folder (cls.results); `report` runs the report."""
+    STUDY = STUDY
+    NAME = "short.h5"
+
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory()
-        cls.results = os.path.join(cls.tmp.name, "short.h5")
-        done = subprocess.run([CLI, "study", STUDY, "--out", cls.results],
+        cls.results = os.path.join(cls.tmp.name, cls.NAME)
+        done = subprocess.run([CLI, "study", cls.STUDY, "--out", cls.results],
                               capture_output=True, text=True, timeout=600)
         assert done.returncode == 0, done.stderr
 
@@ -32,6 +54,9 @@ class ReportTest(unittest.TestCase):
 
     def report(self, *args):
         return subprocess.run([REPORT, *args], capture_output=True, text=True, timeout=600)
+
+
+class ReportTest(StudyCase):
 
     def test_page_and_figures(self):
         out = os.path.join(self.tmp.name, "report")
@@ -50,15 +75,10 @@ class ReportTest(unittest.TestCase):
         self.assertNotIn("Incomplete", page)
 
     def test_paper_laws_and_baselines_have_figures_of_their_own(self):
-        import matplotlib.image
-        import numpy as np
         out = os.path.join(self.tmp.name, "split")
         self.assertEqual(self.report(self.results, "--out", out).returncode, 0)
         for name in ("errors.png", "forces.png", "errors-baselines.png", "forces-baselines.png"):
-            pixels = matplotlib.image.imread(os.path.join(out, name))
-            # Not a blank canvas: lines in several colours.
-            self.assertGreater(len(np.unique(pixels.reshape(-1, pixels.shape[-1]), axis=0)), 50,
-                               name)
+            assert_not_blank(self, os.path.join(out, name), colours=50)
         only = os.path.join(self.tmp.name, "only")
         done = self.report(self.results, "--out", only, "--controllers", "computed_torque")
         self.assertEqual(done.returncode, 0, done.stderr)
@@ -98,33 +118,20 @@ class ReportTest(unittest.TestCase):
         self.assertIn("no signals of trial 3", trial.stderr)
 
 
-class ManyTrialsReportTest(unittest.TestCase):
+class ManyTrialsReportTest(StudyCase):
     """The statistics of a many-trial file: tables, tornado plot and ECDFs, and --reference."""
-
-    @classmethod
-    def setUpClass(cls):
-        cls.tmp = tempfile.TemporaryDirectory()
-        cls.results = os.path.join(cls.tmp.name, "plate.h5")
-        done = subprocess.run([CLI, "study", MANY, "--out", cls.results],
-                              capture_output=True, text=True, timeout=600)
-        assert done.returncode == 0, done.stderr
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.tmp.cleanup()
+    STUDY = MANY
+    NAME = "plate.h5"
 
     def report(self, *args):
-        return subprocess.run([REPORT, self.results, *args], capture_output=True, text=True,
-                              timeout=600)
+        return super().report(self.results, *args)
 
     def test_statistics_tables_and_figures(self):
         out = os.path.join(self.tmp.name, "report")
         done = self.report("--out", out)
         self.assertEqual(done.returncode, 0, done.stderr)
         for name in ("sensitivity.png", "itse-ecdf.png"):
-            pixels = matplotlib.image.imread(os.path.join(out, name))
-            colours = np.unique(pixels.reshape(-1, pixels.shape[-1]), axis=0)
-            self.assertGreater(len(colours), 20, f"{name} looks blank")
+            assert_not_blank(self, os.path.join(out, name))
         with open(os.path.join(out, "index.html"), encoding="utf-8") as stream:
             page = stream.read()
         for text in ("failure rate [Wilson 95 %]", "IQR", "95th pct",
@@ -150,6 +157,136 @@ class ManyTrialsReportTest(unittest.TestCase):
         self.assertEqual(done.returncode, 2)
         self.assertIn("--reference pid: not a controller", done.stderr)
         self.assertIn("tsmc_prototype, computed_torque", done.stderr)
+
+
+    def test_worst_cases_replay_exactly(self):
+        out = os.path.join(self.tmp.name, "worst")
+        self.assertEqual(self.report("--out", out).returncode, 0)
+        text = page(out)
+        self.assertIn("Worst trials per controller (at most 5)", text)
+        commands = re.findall(r"stewartlab simulate --study \S+ --controller computed_torque "
+                              r"--trial (\d+) --out replay-\d+.h5", text)
+        self.assertEqual(len(commands), 5)
+        # The worst computed_torque trial first: the largest ITSE summed over axes.
+        sys.path.insert(0, os.path.join(SOURCE, "python"))
+        import stewartlab.results as sr
+        r = sr.open(self.results)
+        itse = r.metric("computed_torque", "itse").sum(axis=1)
+        self.assertEqual(int(commands[0]), int(r.trial_ids[np.argmax(itse)]))
+        # The command, run as printed (from the report's study.toml), gives the same numbers.
+        worst = int(commands[0])
+        replay = os.path.join(self.tmp.name, "replay.h5")
+        done = subprocess.run([CLI, "simulate", "--study", os.path.join(out, "study.toml"),
+                               "--controller", "computed_torque", "--trial", str(worst),
+                               "--out", replay], capture_output=True, text=True, timeout=600)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        again = sr.open(replay)
+        np.testing.assert_allclose(again.metric("computed_torque", "itse")[0],
+                                   r.metric("computed_torque", "itse")[list(r.trial_ids)
+                                                                      .index(worst)],
+                                   rtol=1e-12)
+
+
+class OneTrialReportTest(unittest.TestCase):
+    """A file of one trial (simulate): signals and tables, no statistics over trials."""
+
+    def test_one_trial(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "one.h5")
+            done = subprocess.run([CLI, "simulate", "--study", MANY, "--controller",
+                                   "tsmc_prototype", "--trial", "3", "--out", path],
+                                  capture_output=True, text=True, timeout=600)
+            self.assertEqual(done.returncode, 0, done.stderr)
+            out = os.path.join(tmp, "report")
+            done = subprocess.run([REPORT, path, "--out", out], capture_output=True, text=True,
+                                  timeout=600)
+            self.assertEqual(done.returncode, 0, done.stderr)
+            for name in ("errors.png", "forces.png", "itse.png"):
+                assert_not_blank(self, os.path.join(out, name))
+            self.assertFalse(os.path.exists(os.path.join(out, "robustness.png")))
+            text = page(out)
+            self.assertIn("Summary over 1 trial(s)", text)
+            self.assertIn("--trial 3 --out replay-3.h5", text)
+
+
+def make_sweep(path):
+    """Names the sweep study's variants k1_<K>_beta_0p<B> as a sweep names them,
+    tsmc_prototype[k1=<K>,beta=0.<B>], and gives their groups the sweep's attributes."""
+    with h5py.File(path, "r+") as f:
+        names = []
+        for c in [str(c) for c in f.attrs["controllers"]]:
+            m = re.fullmatch(r"k1_([0-9e]+)_beta_0p([0-9])", c)
+            if not m:
+                names.append(c)
+                continue
+            k1, beta = float(m.group(1)), float("0." + m.group(2))
+            new = f"tsmc_prototype[k1={m.group(1)},beta={beta}]"
+            for group in ("runs", "timeseries"):
+                f.move(f"{group}/{c}", f"{group}/{new}")
+            g = f["runs"][new]
+            g.attrs["base_controller"] = "tsmc_prototype"
+            g.attrs["sweep_keys"] = np.array(["k1", "beta"], dtype=h5py.string_dtype())
+            g.attrs["sweep_values"] = np.array([k1, beta])
+            names.append(new)
+        f.attrs["controllers"] = np.array(names, dtype=h5py.string_dtype())
+
+
+class SweepReportTest(StudyCase):
+    """A sweep file: each metric against each swept value, Pareto fronts, failed variants."""
+    STUDY = SWEEP
+    NAME = "sweep.h5"
+
+    @classmethod
+    def setUpClass(cls):
+        super().setUpClass()
+        make_sweep(cls.results)
+
+    def test_sweep_figures_and_table(self):
+        sys.path.insert(0, os.path.join(SOURCE, "python"))
+        import stewartlab.results as sr
+        sweeps = sr.open(self.results).sweeps
+        self.assertEqual(len(sweeps), 7 * 2)
+        self.assertEqual(set(sweeps.base_controller), {"tsmc_prototype"})
+        out = os.path.join(self.tmp.name, "report")
+        done = self.report(self.results, "--out", out)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        for name in ("sweep-tsmc_prototype.png", "pareto.png"):
+            assert_not_blank(self, os.path.join(out, name))
+        text = page(out)
+        self.assertIn("Sweep: medians of ok runs per controller", text)
+        self.assertIn("k1=1e+12, beta=0.7", text)
+        # The diverging variant: failure rate 1, and its runs head the worst cases.
+        self.assertIn("<td>1 [0.61, 1]</td>", text)
+        self.assertIn("stroke_limit", text)
+        self.assertIn("--controller 'tsmc_prototype[k1=1e12,beta=0.7]' --trial 0",
+                      html.unescape(text))
+
+
+class AnimationTest(StudyCase):
+    def test_animation_from_the_file(self):
+        out = os.path.join(self.tmp.name, "animated")
+        done = self.report(self.results, "--out", out, "--animate", "1")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        movies = [n for n in os.listdir(out) if n.startswith("animation-trial1.")]
+        self.assertEqual(len(movies), 1, os.listdir(out))
+        movie = os.path.join(out, movies[0])
+        with open(movie, "rb") as stream:
+            head = stream.read(12)
+        if movie.endswith(".gif"):
+            self.assertEqual(head[:6], b"GIF89a")
+            from PIL import Image
+            with Image.open(movie) as gif:
+                self.assertGreaterEqual(gif.n_frames, 40)
+                gif.seek(gif.n_frames // 2)
+                frame = os.path.join(self.tmp.name, "frame.png")
+                gif.convert("RGB").save(frame)
+            assert_not_blank(self, frame)
+        else:
+            self.assertEqual(head[4:8], b"ftyp")
+        self.assertIn(movies[0], page(out))
+        bad = self.report(self.results, "--out", out, "--animate", "3")
+        self.assertEqual(bad.returncode, 2)
+        self.assertIn("--animate 3: no signals of trial 3", bad.stderr)
 
 
 if __name__ == "__main__":

@@ -105,5 +105,27 @@ class EcdfTest(unittest.TestCase):
         self.assertEqual(list(p), [1 / 3, 2 / 3, 1.0])
 
 
+class ParetoFrontTest(unittest.TestCase):
+    def test_non_dominated_points(self):
+        # (1, 5) (2, 3) (4, 1) trade off; (3, 4) is beaten by (2, 3); a tie on both costs keeps
+        # both; a NaN is never on the front.
+        a = [1.0, 2.0, 3.0, 4.0, 2.0, np.nan]
+        b = [5.0, 3.0, 4.0, 1.0, 3.0, 0.0]
+        self.assertEqual(list(stats.pareto_front(a, b)), [True, True, False, True, True, False])
+
+    def test_against_brute_force_on_random_points(self):
+        rng = np.random.default_rng(3)
+        a, b = rng.random(40), rng.random(40)
+        front = stats.pareto_front(a, b)
+        for i in range(40):
+            beaten = any(a[j] <= a[i] and b[j] <= b[i] and (a[j] < a[i] or b[j] < b[i])
+                         for j in range(40))
+            self.assertEqual(front[i], not beaten)
+
+    def test_sensitivity_without_finite_metric(self):
+        table = stats.sensitivity(pd.DataFrame({"x": [1.0, 2.0, 3.0, 4.0]}), [np.nan] * 4)
+        self.assertTrue(math.isnan(table.loc["x", "spearman"]))
+
+
 if __name__ == "__main__":
     unittest.main()
