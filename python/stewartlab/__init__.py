@@ -1,9 +1,12 @@
-"""stewartlab's Python side: analysis of results files (statistics now; the results reader and
-the compiled bindings join this package).
+"""stewartlab's Python side: analysis of results files (the compiled bindings join this package).
 
+    import stewartlab.results as sr
+    r = sr.open("results/paper.h5")        # tidy runs, trials, timeseries(trial), config, model
     import stewartlab.stats as st
     st.describe(values)                    # median, IQR, 5th/95th percentiles
     st.wilson_interval(failures, runs)     # a rate with its Wilson 95 % interval
     st.paired_comparison(law, reference)   # win rate, median paired ratio, Wilcoxon p-value
     st.sensitivity(params, metric)         # Spearman and partial rank correlations, ranked
+    st.pareto_front(cost_a, cost_b)        # the non-dominated points of two costs
+    python3 -m stewartlab.export F.h5 --csv DIR   # the tidy tables as CSV (stewartlab export)
 """
