@@ -29,6 +29,7 @@ import argparse
 import csv
 import html
 import os
+import re
 import sys
 
 import matplotlib
@@ -83,6 +84,12 @@ def controllers_of(results, chosen=None):
         raise InputError(f"--controllers: no controller {', '.join(unknown)} in the file "
                          f"(it has: {', '.join(present)})")
     return list(chosen)
+
+
+def split_controllers(text):
+    """--controllers a,b: split at the commas outside brackets, since a sweep variant's name
+    holds its own (tsmc_prototype[k1=1000,epsilon=0.001])."""
+    return [c for c in re.split(r",(?![^\[]*\])", text) if c]
 
 
 def run_table(results, controllers):
@@ -322,7 +329,7 @@ def main(argv=None):
     args = parser.parse_args(argv)
     try:
         sr.verify_in_child(args.results)
-        chosen = [c for c in args.controllers.split(",") if c] if args.controllers else None
+        chosen = split_controllers(args.controllers) if args.controllers else None
         index = write_report(args.results, args.out, args.trial, args.paper_table, chosen,
                              args.reference, args.animate)
     except InputError as err:

@@ -260,6 +260,12 @@ class SweepReportTest(StudyCase):
         self.assertIn("stroke_limit", text)
         self.assertIn("--controller 'tsmc_prototype[k1=1e12,beta=0.7]' --trial 0",
                       html.unescape(text))
+        # --controllers splits at the commas between names, not inside a variant's brackets.
+        two = os.path.join(self.tmp.name, "two")
+        done = self.report(self.results, "--out", two, "--controllers",
+                           "tsmc_prototype[k1=2000,beta=0.5],computed_torque")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertNotIn("k1=5000", page(two))
 
 
 class AnimationTest(StudyCase):
