@@ -150,7 +150,7 @@ def sensitivity(params, metric):
     prcc = partial_rank_correlation(frame, y) if len(y) > frame.shape[1] + 2 else {}
     for c in frame.columns:
         x = frame[c].to_numpy()
-        if np.ptp(x) > 0 and len(y) >= 3:
+        if len(y) >= 3 and np.ptp(x) > 0:  # (no finite metric at all: NaN, not an error)
             rho, p = sps.spearmanr(x, y)
         else:
             rho, p = float("nan"), float("nan")
@@ -165,3 +165,17 @@ def ecdf(values):
     """The empirical CDF of the finite values: (sorted values, cumulative fraction)."""
     v = np.sort(_finite(values))
     return v, np.arange(1, v.size + 1) / max(v.size, 1)
+
+
+def pareto_front(cost_a, cost_b):
+    """Which points are Pareto-optimal when both costs are to be minimised: a boolean mask,
+    True where no other point is at least as good on both costs and better on one. Points with
+    a non-finite cost are never on the front."""
+    a = np.asarray(cost_a, dtype=float)
+    b = np.asarray(cost_b, dtype=float)
+    finite = np.isfinite(a) & np.isfinite(b)
+    front = np.zeros(a.shape, dtype=bool)
+    for i in np.flatnonzero(finite):
+        dominated = finite & (a <= a[i]) & (b <= b[i]) & ((a < a[i]) | (b < b[i]))
+        front[i] = not dominated.any()
+    return front
