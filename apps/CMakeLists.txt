@@ -5,6 +5,7 @@ add_executable(stewartlab-cli
   stewartlab/info_command.cpp
   stewartlab/laws_command.cpp
   stewartlab/model_command.cpp
+  stewartlab/progress_display.cpp
   stewartlab/simulate_command.cpp
   stewartlab/study_command.cpp
   stewartlab/study_output.cpp

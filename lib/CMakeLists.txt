@@ -11,12 +11,14 @@ add_library(stewartlab
   stewartlab/geometry/leg_kinematics.cpp
   stewartlab/geometry/workspace.cpp
   stewartlab/io/hdf5_support.cpp
+  stewartlab/io/key_override.cpp
   stewartlab/io/config_diff.cpp
   stewartlab/io/model_file.cpp
   stewartlab/io/output_path.cpp
   stewartlab/io/results_file.cpp
   stewartlab/io/results_reader.cpp
   stewartlab/io/study_file.cpp
+  stewartlab/io/study_sweep.cpp
   stewartlab/io/toml_reader.cpp
   stewartlab/laws/computed_torque_law.cpp
   stewartlab/laws/ctsmc_law.cpp

@@ -20,15 +20,24 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-Vec6 parse_vec6(const std::string& option, const std::string& text) {
+namespace {
+
+// The comma-separated items of an option's value ("a,,b": three, one empty).
+std::vector<std::string> split_commas(const std::string& text) {
   std::vector<std::string> items;
   std::string::size_type start = 0;
   while (true) {
     const auto comma = text.find(',', start);
     items.push_back(text.substr(start, comma - start));
-    if (comma == std::string::npos) break;
+    if (comma == std::string::npos) return items;
     start = comma + 1;
   }
+}
+
+}  // namespace
+
+Vec6 parse_vec6(const std::string& option, const std::string& text) {
+  const std::vector<std::string> items = split_commas(text);
   if (items.size() != 6) {
     throw InputError("--" + option + " '" + text + "': expected 6 comma-separated numbers, got " +
                      std::to_string(items.size()));
@@ -47,6 +56,16 @@ Vec6 parse_vec6(const std::string& option, const std::string& text) {
     v[i] = value;
   }
   return v;
+}
+
+std::vector<std::string> controller_list(const std::string& text) {
+  const std::vector<std::string> names = split_commas(text);
+  for (const std::string& name : names) {
+    if (name.empty()) {
+      throw InputError("--controllers '" + text + "': expected names separated by commas (a,b)");
+    }
+  }
+  return names;
 }
 
 nlohmann::json vector_json(const Eigen::VectorXd& v) {

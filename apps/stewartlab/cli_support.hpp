@@ -24,6 +24,9 @@ double median(std::vector<double> values);
 // Parses "v1,v2,...,v6" given to `option`; throws InputError naming the option and the item.
 Vec6 parse_vec6(const std::string& option, const std::string& text);
 
+// "a,b,c" given to --controllers: the names; throws InputError on an empty one.
+std::vector<std::string> controller_list(const std::string& text);
+
 nlohmann::json vector_json(const Eigen::VectorXd& v);
 nlohmann::json points_json(const LegPoints& points);
 // A matrix as a list of rows.

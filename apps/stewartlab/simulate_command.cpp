@@ -27,6 +27,9 @@ int simulate_command(const std::vector<std::string>& args) {
         ("plant", po::value<std::string>(),
          "simbody, task_space or plate, replacing the study's 'plant.type'")
         ("duration", po::value<double>(), "simulated time (s), replacing the study's")
+        ("set", po::value<std::vector<std::string>>()->composing(),
+         "KEY=VALUE: replace one study key (dotted, e.g. plant.friction=500; VALUE in TOML "
+         "syntax); repeatable")
         ("seed", po::value<std::int64_t>(), "study seed (the trials' draws and noise), "
          "replacing the study's")
         ("trial", po::value<std::int64_t>(), "run this trial of the study: its draws of the "
@@ -52,6 +55,7 @@ int simulate_command(const std::vector<std::string>& args) {
     if (!vm.count("trial")) overrides.trials = 1;  // the trial's id must stay within the study's
     overrides.timeseries = -1;
     overrides.nominal = vm.count("nominal") > 0;
+    if (vm.count("set")) overrides.settings = vm["set"].as<std::vector<std::string>>();
     if (vm.count("model")) overrides.model = vm["model"].as<std::string>();
     if (vm.count("plant")) overrides.plant = vm["plant"].as<std::string>();
     if (vm.count("seed")) overrides.seed = vm["seed"].as<std::int64_t>();

@@ -25,11 +25,22 @@ int study_command(const std::vector<std::string>& args) {
         ("seed", po::value<std::int64_t>(), "study seed, replacing the study's")
         ("timeseries", po::value<std::int64_t>(),
          "keep the signals of the first K trials (-1: all), replacing the study's")
+        ("set", po::value<std::vector<std::string>>()->composing(),
+         "KEY=VALUE: replace one study key (dotted, e.g. plant.friction=500 or "
+         "'run.start_pose=[0,0,2,0,0,0]'; VALUE in TOML syntax); repeatable")
+        ("controllers", po::value<std::string>(),
+         "a,b: run only these controllers of the study, in this order")
+        ("only-trial", po::value<std::int64_t>(),
+         "replay this trial of the study alone, every signal kept (its numbers as in the study)")
         ("threads", po::value<int>()->default_value(0), "worker threads (0: one per core)")
         ("stop-wait", po::value<double>()->default_value(30.0),
          "after Ctrl-C or SIGTERM, wait at most this long (s) for the running trials")
-        ("resume", "add the missing trials to an existing results file of the same study")
-        ("overwrite", "replace an existing results file");
+        ("resume", "add the missing trials to an existing results file of the same study "
+         "(with a larger --trials: grow it)")
+        ("overwrite", "replace an existing results file")
+        ("quiet", "no progress on stderr (warnings and errors only)")
+        ("log-trials", "instead of the progress bar or lines: one line per trial as it is "
+         "written, \"[done/total] trial ID: NAME STATUS ...\"");
     // clang-format on
     po::positional_options_description positional;
     positional.add("study", 1);
@@ -40,6 +51,9 @@ int study_command(const std::vector<std::string>& args) {
                       "table beside the paper's Table 1 when the study has its three laws.\n"
                       "Ctrl-C stops after the running trials (a second one abandons them); --resume "
                       "continues.\n"
+                      "A [sweep] table runs each grid point of controller, plant or sensor keys "
+                      "as a controller of its own\n(a variant, e.g. tsmc_prototype[k1=1000]) on "
+                      "the same trials.\n"
                       "Every study file key, with its unit, default and range: "
                       "docs/study-file.md. Loading warns on stderr (and\nrecords it in the "
                       "controller's resolved table) when a law's boundary layer is narrower than "
@@ -50,12 +64,26 @@ int study_command(const std::vector<std::string>& args) {
     if (vm.count("resume") && vm.count("overwrite")) {
       throw InputError("--resume and --overwrite exclude each other");
     }
+    if (vm.count("only-trial") && vm.count("resume")) {
+      throw InputError("--only-trial writes a file of its own: it takes no --resume");
+    }
+    if (vm.count("quiet") && vm.count("log-trials")) {
+      throw InputError("--quiet and --log-trials exclude each other");
+    }
     StudyOverrides overrides;
+    if (vm.count("set")) overrides.settings = vm["set"].as<std::vector<std::string>>();
+    if (vm.count("controllers")) {
+      overrides.controllers = controller_list(vm["controllers"].as<std::string>());
+    }
+    if (vm.count("only-trial")) overrides.timeseries = -1;  // the replay keeps every signal
     if (vm.count("model")) overrides.model = vm["model"].as<std::string>();
     if (vm.count("plant")) overrides.plant = vm["plant"].as<std::string>();
     if (vm.count("trials")) overrides.trials = vm["trials"].as<std::int64_t>();
     if (vm.count("seed")) overrides.seed = vm["seed"].as<std::int64_t>();
-    if (vm.count("timeseries")) overrides.timeseries = vm["timeseries"].as<std::int64_t>();
+    if (vm.count("timeseries")) {
+      if (vm.count("only-trial")) throw InputError("--only-trial keeps every signal: no --timeseries");
+      overrides.timeseries = vm["timeseries"].as<std::int64_t>();
+    }
     const int threads = vm["threads"].as<int>();
     if (threads < 0) throw InputError("--threads must be >= 0");
     const double stop_wait = vm["stop-wait"].as<double>();
@@ -70,8 +98,12 @@ int study_command(const std::vector<std::string>& args) {
     run.stop_wait = stop_wait;
     run.resume = vm.count("resume") > 0;
     run.overwrite = vm.count("overwrite") > 0;
+    if (vm.count("only-trial")) run.trial = vm["only-trial"].as<std::int64_t>();
     install_stop_handler(run);
-    const StudyReport report = run_study_with_progress(study, run);
+    const ProgressStyle style = vm.count("quiet")        ? ProgressStyle::quiet
+                                : vm.count("log-trials") ? ProgressStyle::trial_lines
+                                                         : ProgressStyle::automatic;
+    const StudyReport report = run_study_with_progress(study, run, style);
     print_summary(std::cout, study, report);
     print_paper_comparison(std::cout, study, report, STEWARTLAB_PAPER_TABLE);
     return finish_study(report, run.out);

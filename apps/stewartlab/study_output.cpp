@@ -1,5 +1,7 @@
 #include "study_output.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -8,16 +10,21 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include "cli_support.hpp"
 #include "crosscheck_output.hpp"
+#include "progress_display.hpp"
 #include "stewartlab/error.hpp"
 
 namespace stewartlab::cli {
 namespace {
 
 std::atomic<bool> g_stop{false}, g_abort{false};
+
+// Failed runs listed on stderr one by one while a study runs; the rest are counted.
+constexpr std::int64_t kFailuresListedLive = 20;
 
 // The first signal stops, the second aborts the running trials, a third ends the process.
 extern "C" void on_stop_signal(int signal) {
@@ -71,39 +78,85 @@ void install_stop_handler(StudyOptions& options) {
   options.abort = &g_abort;
 }
 
-StudyReport run_study_with_progress(const LoadedStudy& study, StudyOptions options) {
+StudyReport run_study_with_progress(const LoadedStudy& study, StudyOptions options,
+                                    ProgressStyle style) {
   for (const std::string& warning : study.spec.warnings)
     std::cerr << "warning: " << warning << "\n";
+  std::unique_ptr<ProgressDisplay> display;
+  if (style == ProgressStyle::automatic) {
+    display = std::make_unique<ProgressDisplay>(std::cerr, isatty(STDERR_FILENO) == 1);
+  }
+  // Lines of their own, above the bar when there is one.
+  auto say = [&](const std::string& text) {
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+      if (display) {
+        display->say(line);
+      } else {
+        std::cerr << line << "\n";
+      }
+    }
+  };
   const auto start = std::chrono::steady_clock::now();
-  options.on_stop = [wait = options.stop_wait](const std::vector<std::int64_t>& running) {
-    std::cerr << "stopping: waiting at most " << wait << " s for " << running.size()
-              << " running trial(s)";
+  options.on_stop = [&, wait = options.stop_wait](const std::vector<std::int64_t>& running) {
+    std::ostringstream msg;
+    msg << "stopping: waiting at most " << wait << " s for " << running.size()
+        << " running trial(s)";
     if (!running.empty()) {
-      std::cerr << " (" << running.front();
-      if (running.size() > 1) std::cerr << ".." << running.back();
-      std::cerr << ")";
+      msg << " (" << running.front();
+      if (running.size() > 1) msg << ".." << running.back();
+      msg << ")";
     }
-    std::cerr << " to finish; a second signal abandons them at once (finished trials stay in "
-                 "the file)\n";
+    msg << " to finish; a second signal abandons them at once (finished trials stay in the "
+           "file)";
+    say(msg.str());
   };
-  options.on_thread_shortage = [](int created, int wanted, const std::string& why) {
-    std::cerr << "warning: only " << created << " of " << wanted
-              << " worker threads could be started (" << why << "); running with " << created
-              << "\n";
+  options.on_thread_shortage = [&](int created, int wanted, const std::string& why) {
+    say("warning: only " + std::to_string(created) + " of " + std::to_string(wanted) +
+        " worker threads could be started (" + why + "); running with " +
+        std::to_string(created));
   };
+  if (display) {
+    options.on_run = [&](const TrialResult& run, std::int64_t done, std::int64_t total) {
+      display->run_done(run.status != RunStatus::ok, done, total);
+    };
+  }
+  std::int64_t failures_listed = 0;
   options.on_trial = [&](const TrialOutcome& t, std::int64_t done, std::int64_t total) {
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cerr << "[" << done << "/" << total << "] trial " << t.id << ":";
-    for (std::size_t c = 0; c < t.runs.size(); ++c) {
-      std::cerr << " " << study.spec.controllers[c].name << " "
-                << run_status_name(t.runs[c].status);
+    if (style == ProgressStyle::trial_lines) {
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::cerr << "[" << done << "/" << total << "] trial " << t.id << ":";
+      for (std::size_t c = 0; c < t.runs.size(); ++c) {
+        std::cerr << " " << study.spec.controllers[c].name << " "
+                  << run_status_name(t.runs[c].status);
+      }
+      std::cerr << std::fixed << std::setprecision(1) << "  (" << elapsed << " s elapsed)\n"
+                << std::defaultfloat;
+    } else if (display) {
+      for (std::size_t c = 0; c < t.runs.size(); ++c) {
+        if (t.runs[c].status == RunStatus::ok) continue;
+        if (++failures_listed > kFailuresListedLive) continue;
+        say("failed: trial " + std::to_string(t.id) + ", " + study.spec.controllers[c].name +
+            ": " + run_status_name(t.runs[c].status) + ": " + t.runs[c].message);
+        if (failures_listed == kFailuresListedLive) {
+          say("(further failed runs are counted in the progress line; the summary lists the "
+              "first ten)");
+        }
+      }
     }
-    std::cerr << std::fixed << std::setprecision(1) << "  (" << elapsed << " s elapsed)\n"
-              << std::defaultfloat;
-    warn_crosscheck(std::cerr, study.spec, t);
+    std::ostringstream warnings;
+    warn_crosscheck(warnings, study.spec, t);
+    say(warnings.str());
   };
-  return run_study(study, options);
+  try {
+    StudyReport report = run_study(study, options);
+    if (display) display->finish();
+    return report;
+  } catch (...) {
+    if (display) display->finish();  // ends the bar's line before the error message
+    throw;
+  }
 }
 
 void print_summary(std::ostream& out, const LoadedStudy& study, const StudyReport& report) {
@@ -114,7 +167,12 @@ void print_summary(std::ostream& out, const LoadedStudy& study, const StudyRepor
   out << "medians over the ok runs of the trials run now (ITSE in m^2 s for X,Y,Z and rad^2 s "
          "for angles; final error: max |e| over the last "
       << spec.trial.metrics.final_window << " s, m and rad; force in N); '-': no ok run\n";
-  out << std::left << std::setw(20) << "controller" << std::setw(10) << "ok/runs";
+  // Wide enough for sweep variants' names (io/study_sweep.hpp), which list their values.
+  int name_width = 20;
+  for (const ControllerSpec& c : spec.controllers) {
+    name_width = std::max(name_width, static_cast<int>(c.name.size()) + 2);
+  }
+  out << std::left << std::setw(name_width) << "controller" << std::setw(10) << "ok/runs";
   for (const char* axis : kTaskAxes) out << std::setw(12) << (std::string("itse ") + axis);
   out << std::setw(14) << "final |e|max" << std::setw(12) << "peak force"
       << "failed runs\n";
@@ -146,7 +204,7 @@ void print_summary(std::ostream& out, const LoadedStudy& study, const StudyRepor
       }
       out << std::setw(width) << text.str();
     };
-    out << std::setw(20) << spec.controllers[c].name << std::setw(10) << runs.str();
+    out << std::setw(name_width) << spec.controllers[c].name << std::setw(10) << runs.str();
     for (int i = 0; i < 6; ++i) cell(12, itse[i]);
     cell(14, final_error);
     cell(12, peak);

@@ -14,8 +14,18 @@ namespace stewartlab::cli {
 // running trials, a third ends the process.
 void install_stop_handler(StudyOptions& options);
 
-// Runs the study with progress lines on stderr; returns the report.
-StudyReport run_study_with_progress(const LoadedStudy& study, StudyOptions options);
+// How a running study reports on stderr (warnings and errors are always said).
+enum class ProgressStyle {
+  automatic,    // progress_display.hpp: a live bar on a terminal, else a line every few seconds;
+                // and each failed run (the first ones) as its trial is written
+  trial_lines,  // one line per trial as it is written, "[done/total] trial ID: NAME STATUS ..."
+                // (a machine-readable record of the finished trials)
+  quiet,        // no progress
+};
+
+// Runs the study with its progress on stderr; returns the report.
+StudyReport run_study_with_progress(const LoadedStudy& study, StudyOptions options,
+                                    ProgressStyle style = ProgressStyle::automatic);
 
 // Per controller: status counts, and the median over trials of ITSE, max final error and
 // peak force, with units.

@@ -33,16 +33,19 @@ void validate_output_path(const std::string& path) {
 
 void validate_group_names(const std::vector<std::string>& names) {
   for (const std::string& name : names) {
-    bool valid = !name.empty() && name.front() != '.' && name.size() <= 64;
+    // Longer than a hand-written name may be: a sweep variant's name lists its values
+    // (io/study_sweep.hpp), with '[', ']', '=', ',' and the '+' of an exponent.
+    bool valid = !name.empty() && name.front() != '.' && name.size() <= 255;
     for (char ch : name) {
       const bool allowed = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') ||
-                           (ch >= '0' && ch <= '9') || ch == '_' || ch == '-' || ch == '.';
+                           (ch >= '0' && ch <= '9') || ch == '_' || ch == '-' || ch == '.' ||
+                           ch == '[' || ch == ']' || ch == '=' || ch == ',' || ch == '+';
       valid = valid && allowed;
     }
     if (!valid) {
       throw InputError("controller name \"" + name +
-                       "\" cannot name a results group: use 1 to 64 letters, digits, '_', '-' "
-                       "or '.' (not first)");
+                       "\" cannot name a results group: use 1 to 255 letters, digits, '_', '-', "
+                       "'.' (not first), '[', ']', '=', ',' or '+'");
     }
   }
 }

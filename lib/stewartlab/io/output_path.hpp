@@ -9,7 +9,8 @@ namespace stewartlab {
 // The path is not empty, not a directory, and its directory exists and is writable.
 void validate_output_path(const std::string& path);
 
-// Controller names become HDF5 group names: letters, digits, '_', '-' and '.' (not first).
+// Controller names become HDF5 group names: letters, digits, '_', '-', '.' (not first) and the
+// '[', ']', '=', ',' and '+' of sweep variant names; at most 255 characters.
 void validate_group_names(const std::vector<std::string>& names);
 
 }  // namespace stewartlab

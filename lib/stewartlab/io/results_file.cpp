@@ -564,7 +564,7 @@ ResultsFile ResultsFile::resume(const std::string& path, const ResultsHeader& he
   } catch (const std::exception& err) {
     throw InputError(path + ": damaged: " + err.what());
   }
-  if (config != header.config) {
+  if (config != header.config && !grows_study(config, header.config)) {
     // Every dataset was read above (verify_results_file): the trial count is there to take.
     const auto held =
         static_cast<std::int64_t>(hdf5::rows(hdf5::open_dataset(old.file.get(), "trials/id").get()));

@@ -7,7 +7,9 @@
 
 #include "stewartlab/error.hpp"
 #include "stewartlab/geometry/workspace.hpp"
+#include "stewartlab/io/key_override.hpp"
 #include "stewartlab/io/model_file.hpp"
+#include "stewartlab/io/study_sweep.hpp"
 #include "stewartlab/io/toml_reader.hpp"
 #include "stewartlab/io/toml_vec6.hpp"
 #include "stewartlab/sim/sampled_loop.hpp"
@@ -323,11 +325,18 @@ toml::table parse_study_table(const std::string& path, int depth) {
   return merged;
 }
 
+// One pass of the reader over the study's table, overrides applied (a StudyTableReader).
+LoadedStudy read_study_table(const toml::table& table, const std::string& path,
+                             const std::string& model_override,
+                             const std::vector<std::string>& controller_names,
+                             toml::table& config);
+
 }  // namespace
 
 LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides) {
   toml::table table = parse_study_table(path, 0);
   // Overrides go into the table itself, so that they are validated and recorded like the rest.
+  for (const std::string& setting : overrides.settings) apply_setting(table, setting);
   if (overrides.trials) table.insert_or_assign("trials", *overrides.trials);
   if (overrides.seed) table.insert_or_assign("seed", *overrides.seed);
   if (overrides.timeseries) table.insert_or_assign("timeseries", *overrides.timeseries);
@@ -355,16 +364,52 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
       if (!all || !all->contains(name)) {
         std::string known;
         if (all) {
-          for (const auto& [key, node] : *all)
-            known += (known.empty() ? "" : ", ") + std::string(key.str());
+          for (const std::string& key : TomlReader(*all, path).keys())
+            known += (known.empty() ? "" : ", ") + key;
         }
         throw InputError(path + ": no controller '" + name +
                          "' in [controllers] (the study has: " + known + ")");
       }
       kept.insert(name, *all->get(name));
     }
+    // The sweep of a controller left out goes with it.
+    if (auto* sweep = table["sweep"].as_table()) {
+      std::vector<std::string> dropped;
+      for (const auto& [key, node] : *sweep) {
+        const std::string c = swept_controller(std::string(key.str()), path + ": [sweep]");
+        if (all->contains(c) && !kept.contains(c)) dropped.emplace_back(key.str());
+      }
+      for (const std::string& key : dropped) sweep->erase(key);
+    }
     table.insert_or_assign("controllers", std::move(kept));
   }
+  toml::table sweep;
+  if (const toml::node* node = table.get("sweep")) {
+    if (!node->is_table()) {
+      throw InputError(path + ": key 'sweep': must be a table of grids (\"KEY\" = [v1, v2, ...])");
+    }
+    sweep = std::move(*table["sweep"].as_table());  // moved: its keys keep their file order
+    table.erase("sweep");
+  }
+  const StudyTableReader read = [&](const toml::table& t, const std::vector<std::string>& names,
+                                    toml::table& config) {
+    return read_study_table(t, path, overrides.model, names, config);
+  };
+  toml::table config;
+  LoadedStudy study = read(table, overrides.controllers, config);
+  if (!sweep.empty()) apply_sweep(table, sweep, path, read, study, config);
+  std::ostringstream text;
+  text << config;
+  study.spec.resolved_config = text.str();
+  return study;
+}
+
+namespace {
+
+LoadedStudy read_study_table(const toml::table& table, const std::string& path,
+                             const std::string& model_override,
+                             const std::vector<std::string>& controller_names,
+                             toml::table& config) {
   toml::table resolved;
   TomlReader root(table, path, "", &resolved);
   StudySpec spec;
@@ -374,7 +419,7 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
 
   // The model (already absolute: parse_study_table).
   const std::string model_key = root.string("model");
-  spec.model_path = overrides.model.empty() ? model_key : absolute_path(overrides.model);
+  spec.model_path = model_override.empty() ? model_key : absolute_path(model_override);
   toml::table resolved_model;
   PlatformModel model = platform_model_from_toml(TomlReader::parse_file(spec.model_path),
                                                  spec.model_path, &resolved_model);
@@ -410,7 +455,7 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
     TomlReader controllers = root.table("controllers");
     // The file's order; --controller gives its own.
     const std::vector<std::string> names =
-        overrides.controllers.empty() ? controllers.keys() : overrides.controllers;
+        controller_names.empty() ? controllers.keys() : controller_names;
     for (const std::string& name : names) {
       TomlReader c = controllers.table(name);
       const std::string law = c.string_or("law", name);
@@ -422,7 +467,11 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
       }
       auto setup = entry->read(c, model, path + ": [controllers." + name + "]");
       c.reject_unknown_keys();
-      spec.controllers.push_back({name, law, std::move(setup)});
+      ControllerSpec controller;
+      controller.name = name;
+      controller.law = law;
+      controller.setup = std::move(setup);
+      spec.controllers.push_back(std::move(controller));
     }
     if (spec.controllers.empty()) controllers.fail("controllers", "names no controller");
   }
@@ -443,13 +492,12 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
   }
 
   resolved.insert_or_assign("model", spec.model_path);
-  toml::table config;
+  config = toml::table{};
   config.insert("study", std::move(resolved));
   config.insert("platform_model", std::move(resolved_model));
-  std::ostringstream text;
-  text << config;
-  spec.resolved_config = text.str();
   return {std::move(model), std::move(spec)};
 }
+
+}  // namespace
 
 }  // namespace stewartlab

@@ -23,17 +23,37 @@
 
 namespace stewartlab {
 
-StudyContext study_context(const LoadedStudy& study) {
+namespace {
+
+StudyContext plant_context(const PlatformModel& model, const StudySpec& spec) {
   StudyContext c;
-  const PoseRange visited = visited_poses(study.spec);
-  c.nominal = nominal_inertia_bounds(study.model, visited);
+  const PoseRange visited = visited_poses(spec);
+  c.nominal = nominal_inertia_bounds(model, visited);
   // The task-space plant's M is the closed chain's (checked to 1e-9), so both take its bounds.
-  c.full = study.spec.plant != PlantKind::plate
-               ? full_inertia_bounds(study.model, study.spec, visited)
-               : c.nominal;
+  c.full = spec.plant != PlantKind::plate ? full_inertia_bounds(model, spec, visited) : c.nominal;
   c.m_low = c.full.m_low;
   c.m_high = c.full.m_high;
   return c;
+}
+
+}  // namespace
+
+StudyContext study_context(const LoadedStudy& study) {
+  StudyContext c = plant_context(study.model, study.spec);
+  for (const ControllerSpec& controller : study.spec.controllers) {
+    const StudySpec* setting = controller.setting.get();
+    if (setting && !c.settings.count(setting)) {
+      c.settings[setting] =
+          std::make_shared<const StudyContext>(plant_context(study.model, *setting));
+    }
+  }
+  return c;
+}
+
+const StudyContext& controller_context(const StudyContext& context, const StudySpec& spec,
+                                       std::size_t c) {
+  const StudySpec* setting = spec.controllers[c].setting.get();
+  return setting ? *context.settings.at(setting) : context;
 }
 
 namespace {
@@ -62,18 +82,25 @@ std::pair<TrialResult, TheoryBounds> run_controller(const LoadedStudy& study,
                                                     const StudyContext& context,
                                                     const TrialOutcome& trial, std::size_t c,
                                                     const std::atomic<bool>* abandon) {
-  const StudySpec& spec = study.spec;
-  const PlantConditions conditions = trial_conditions(spec, trial.params);
+  // A variant of swept plant or sensor keys runs on its own plant and sensor: its setting, whose
+  // draws are the trial's (same point of the design) around its own nominal values.
+  const StudySpec& spec = study.spec.controllers[c].setting ? *study.spec.controllers[c].setting
+                                                            : study.spec;
+  const TrialParams params = &spec == &study.spec
+                                 ? trial.params
+                                 : sample_trial(spec.uncertainty, study.spec.seed, trial.id,
+                                                study.spec.trials);
+  const PlantConditions conditions = trial_conditions(spec, params);
   TrialSpec run = spec.trial;
   run.log_every = trial.keep_timeseries ? spec.trial.log_every : 0;
-  run.start_pose = trial_start_pose(spec, trial.params);
+  run.start_pose = trial_start_pose(spec, params);
   const ForcePulse& pulse = conditions.disturbance;
   if (pulse.magnitude.any() && pulse.end > pulse.start) run.metrics.disturbance_start = pulse.start;
-  const LawSetup& law = *spec.controllers[c].setup;
+  const LawSetup& law = *study.spec.controllers[c].setup;
   // A fresh plant, sensor (the same noise for every controller) and controller per run.
   auto run_on = [&](PlantKind kind, const TrialSpec& how) {
     auto plant = make_plant(study.model, spec, kind, conditions);
-    Sensor sensor(trial_noise(spec, trial.params), trial.seed);
+    Sensor sensor(trial_noise(spec, params), trial.seed);
     auto controller = law.make(study.model);
     return run_trial(study.model, *plant, sensor, *controller, *spec.trajectory, how, abandon);
   };
@@ -88,7 +115,8 @@ std::pair<TrialResult, TheoryBounds> run_controller(const LoadedStudy& study,
     result.crosscheck_pose_error = error.pose;
     result.crosscheck_force_error = error.force;
   }
-  const TheoryBounds bounds = law.bounds(context.m_low, context.m_high, result.metrics.s_initial);
+  const StudyContext& plant = controller_context(context, study.spec, c);
+  const TheoryBounds bounds = law.bounds(plant.m_low, plant.m_high, result.metrics.s_initial);
   return {std::move(result), bounds};
 }
 
@@ -180,6 +208,8 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
   // At most max_trials_in_memory trials of a few controllers: the product cannot overflow.
   const std::int64_t runs_to_do =
       (header.trials - report.trials_in_file) * static_cast<std::int64_t>(controllers);
+  const std::int64_t runs_total = header.trials * static_cast<std::int64_t>(controllers);
+  std::int64_t runs_done = report.trials_in_file * static_cast<std::int64_t>(controllers);
   const std::int64_t wanted =
       options.threads > 0 ? options.threads : std::thread::hardware_concurrency();
   const int threads = static_cast<int>(std::max<std::int64_t>(1, std::min(wanted, runs_to_do)));
@@ -227,6 +257,8 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
         trial.runs[c] = std::move(result);
         trial.bounds[c] = bounds;
         ++slot->done;
+        ++runs_done;
+        if (options.on_run && !abandon) options.on_run(trial.runs[c], runs_done, runs_total);
       } catch (const std::exception& err) {
         lock.lock();
         failure = "trial " + std::to_string(trial.id) + ", controller " + spec.controllers[c].name +

@@ -7,6 +7,8 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,9 +39,16 @@ struct StudyContext {
   double m_high = 0.0;
   InertiaBounds nominal{};  // M0 over the visited poses
   InertiaBounds full{};     // the Simbody plant's task inertia there (= nominal for the plate)
+  // The contexts of the sweep variants that run on a plant of their own (payload, leg masses),
+  // by their ControllerSpec::setting.
+  std::map<const StudySpec*, std::shared_ptr<const StudyContext>> settings;
 };
 
 StudyContext study_context(const LoadedStudy& study);
+
+// The context controller `c`'s runs take: the study's, or its plant variant's.
+const StudyContext& controller_context(const StudyContext& context, const StudySpec& spec,
+                                       std::size_t c);
 
 // Trial `id`'s realization: its seed, parameters and whether its signals are kept (no runs).
 TrialOutcome prepare_trial(const StudySpec& spec, std::int64_t id);
@@ -67,6 +76,10 @@ struct StudyOptions {
   double stop_wait = 30.0;  // s
   // Set (e.g. by a second SIGINT) to abandon the running trials at once.
   const std::atomic<bool>* abort = nullptr;
+  // Called after each run (from a worker thread, under the runner's lock: keep it short) with
+  // the runs done so far, those already in the file included, and the runs planned.
+  std::function<void(const TrialResult& run, std::int64_t runs_done, std::int64_t runs_total)>
+      on_run;
   // Called in trial order after each trial is written (for progress output).
   std::function<void(const TrialOutcome&, std::int64_t done, std::int64_t total)> on_trial;
   // Called once when a stop is seen, with the ids of the trials it waits for.

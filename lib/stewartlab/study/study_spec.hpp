@@ -19,10 +19,21 @@
 
 namespace stewartlab {
 
+struct StudySpec;
+
 struct ControllerSpec {
   std::string name;                       // the study's name for it (a section name; HDF5 group)
   std::string law;                        // its law's name in the registry (laws/law_registry.hpp)
   std::shared_ptr<const LawSetup> setup;  // the law with its parameters, read and validated
+  // A variant of a [sweep] (io/study_sweep.hpp): the study's controller it varies, and the swept
+  // keys as written in [sweep] with this variant's values. Empty for a controller not swept.
+  std::string base_controller;
+  std::vector<std::string> sweep_keys;
+  std::vector<double> sweep_values;
+  // A variant of swept plant or sensor keys runs on its own plant and sensor: the study as read
+  // with its values (conditions, noise, integrator, the nominals of [uncertainty]); null: the
+  // study's own.
+  std::shared_ptr<const StudySpec> setting;
 };
 
 enum class PlantKind { simbody, task_space, plate };
