@@ -70,7 +70,7 @@ if(NOT STEWARTLAB_PYTHON)
   endforeach()
 endif()
 foreach(module IN ITEMS results_file report stats uncertainty_designs results_format_doc
-    crash_safety damaged_files output_paths)
+    crash_safety damaged_files output_paths study_sweeps)
   if(STEWARTLAB_PYTHON)
     add_test(NAME python.${module}
       COMMAND ${STEWARTLAB_PYTHON} -m unittest -v test_${module}

@@ -19,7 +19,9 @@ KILLS = 30
 
 def start(out, *extra):
     err = open(out + ".stderr", "w")
-    proc = subprocess.Popen([CLI, "study", PLATE_STUDY, "--out", out, *extra],
+    # --log-trials: one "[done/total] trial ..." line per trial written, the record of which
+    # trials finished before a kill.
+    proc = subprocess.Popen([CLI, "study", PLATE_STUDY, "--out", out, "--log-trials", *extra],
                             stdout=subprocess.DEVNULL, stderr=err)
     proc.err_file = err
     return proc
@@ -182,7 +184,8 @@ class FullDiskTest(unittest.TestCase):
 
     def test_full_disk_is_an_error_and_keeps_the_finished_trials(self):
         out = os.path.join(self.mount, "full.h5")
-        done = run("study", PLATE_STUDY, "--out", out, "--trials", "200", "--timeseries", "-1")
+        done = run("study", PLATE_STUDY, "--out", out, "--trials", "200", "--timeseries", "-1",
+                   "--log-trials")
         self.assertEqual(done.returncode, 1, done.stderr)
         self.assertIn(out, done.stderr)
         self.assertIn("No space left on device", done.stderr)

@@ -150,7 +150,7 @@ class ResultsFileTest(unittest.TestCase):
     def test_stop_keeps_whole_trials_and_resume_completes(self):
         out = os.path.join(self.tmp.name, "stopped.h5")
         proc = subprocess.Popen([CLI, "study", STUDY, "--out", out, "--threads", "1",
-                                 "--trials", "12"],
+                                 "--trials", "12", "--log-trials"],
                                 stderr=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
         for line in proc.stderr:
             if line.startswith("[1/12]"):

@@ -15,7 +15,11 @@ namespace {
 ControllerSpec controller(const std::string& name, const std::string& law,
                           const toml::table& table = {}) {
   TomlReader t(table, "test", "controllers." + name);
-  return {name, law, law_registry().find(law).read(t, testing::default_model(), "test")};
+  ControllerSpec c;
+  c.name = name;
+  c.law = law;
+  c.setup = law_registry().find(law).read(t, testing::default_model(), "test");
+  return c;
 }
 
 constexpr double kMass = 300.0, kPeriod = 1e-3;

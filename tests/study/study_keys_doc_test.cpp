@@ -36,7 +36,9 @@ void collect(const toml::table& table, const std::string& prefix, const std::str
              std::set<std::pair<std::string, std::string>>& keys) {
   for (const auto& [key, node] : table) {
     const std::string name = std::string(key.str());
-    if (const auto* sub = node.as_table()) {
+    if (prefix.empty() && name == "sweep") {  // its keys are other keys' paths
+      keys.insert({"[sweep]", ""});
+    } else if (const auto* sub = node.as_table()) {
       const std::string inner_law = prefix == "controllers." ? (*sub)["law"].value_or(name) : law;
       collect(*sub, prefix + name + ".", inner_law, keys);
     } else {
@@ -57,7 +59,8 @@ TEST(StudyKeysDoc, EveryKeyTheReaderAcceptsIsDocumented) {
       << "[uncertainty]\nfriction_coeff = [900.0, 1100.0]\n"
       << "[controllers.bl]\nlaw = \"tsmc_prototype\"\n"
       << "switching = \"boundary_layer\"\nphi = 0.05\n"
-      << "[controllers.lit]\nlaw = \"robust_nonlinear\"\nswitching = \"literal\"\n";
+      << "[controllers.lit]\nlaw = \"robust_nonlinear\"\nswitching = \"literal\"\n"
+      << "[sweep]\n\"controllers.bl.k1\" = [4000.0, 5000.0]\n";
   std::set<std::pair<std::string, std::string>> keys;
   for (const std::string& path :
        {std::string(STEWARTLAB_SOURCE_DIR "/studies/paper.toml"), child}) {
@@ -67,9 +70,12 @@ TEST(StudyKeysDoc, EveryKeyTheReaderAcceptsIsDocumented) {
   std::filesystem::remove(child);
   ASSERT_GT(keys.size(), 60u);
   for (const auto& [key, law] : keys) {
-    // A controller's `law` and `warnings` (written by the loader, not read) belong to every law.
-    if (law.empty() || key == "law" || key == "warnings") {
-      EXPECT_NE(doc.find("`" + key + "`"), std::string::npos) << key << " is not documented";
+    // A controller's `law`, `warnings` and a sweep variant's attributes (written by the loader,
+    // not read) belong to every law.
+    if (law.empty() || key == "law" || key == "warnings" || key == "base_controller" ||
+        key == "sweep_keys" || key == "sweep_values") {
+      const std::string quoted = key.front() == '[' ? key : "`" + key + "`";
+      EXPECT_NE(doc.find(quoted), std::string::npos) << key << " is not documented";
     } else {
       EXPECT_NE(section(doc, "### Law `" + law + "`").find("`" + key + "`"), std::string::npos)
           << key << " of law " << law << " is not in its section";
