@@ -697,7 +697,8 @@ void copy_trials(ResultsFile::Impl& impl, hid_t old) {
 void rebuild_from_journal(ResultsFile::Impl& impl, const std::string& damage) {
   JournalReader reader(impl.journal_path);
   const JournalHeader& stored = reader.header();
-  if (stored.config != impl.header.config || stored.seed != impl.header.seed) {
+  if ((stored.config != impl.header.config && !grows_study(stored.config, impl.header.config)) ||
+      stored.seed != impl.header.seed) {
     throw InputError(damage + "; its journal cannot rebuild it: " +
                      resume_refusal(impl.journal_path, stored.config, impl.header.config,
                                     journal_trial_count(impl.journal_path)));
@@ -783,7 +784,7 @@ ResultsFile ResultsFile::resume(const std::string& path, const ResultsHeader& he
     } catch (const std::exception& err) {
       throw InputError(path + ": damaged: " + err.what());
     }
-    if (config != header.config) {
+    if (config != header.config && !grows_study(config, header.config)) {
       // Every dataset was read above (verify_results_file): the trial count is there to take.
       const auto held = static_cast<std::int64_t>(
           hdf5::rows(hdf5::open_dataset(old.file.get(), "trials/id").get()));
