@@ -15,6 +15,7 @@ add_library(stewartlab
   stewartlab/io/model_file.cpp
   stewartlab/io/output_path.cpp
   stewartlab/io/results_file.cpp
+  stewartlab/io/results_merge.cpp
   stewartlab/io/results_reader.cpp
   stewartlab/io/study_file.cpp
   stewartlab/io/toml_reader.cpp
@@ -46,6 +47,7 @@ add_library(stewartlab
   stewartlab/study/trial_sampler.cpp
   stewartlab/study/distribution.cpp
   stewartlab/study/sampling_design.cpp
+  stewartlab/study/shard.cpp
   stewartlab/study/uncertainty_spec.cpp
   stewartlab/study/visited_inertia.cpp
 )

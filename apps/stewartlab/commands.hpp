@@ -8,6 +8,7 @@ namespace stewartlab::cli {
 
 int info_command(const std::vector<std::string>& args);
 int laws_command(const std::vector<std::string>& args);
+int merge_command(const std::vector<std::string>& args);
 int model_command(const std::vector<std::string>& args);
 int simulate_command(const std::vector<std::string>& args);
 int study_command(const std::vector<std::string>& args);

@@ -86,8 +86,17 @@ class FormatDocTest(unittest.TestCase):
                     self.assertTrue(meaning, path)
                 for name in written.values():
                     self.assertTrue(name.fletcher32, name.name)
-                self.assertEqual(set(f.attrs) - attributes, set(), "root attributes not documented")
-                self.assertEqual(attributes - set(f.attrs), set(), "documented, not written")
+                written_attributes = set(f.attrs)
+            # A shard's file (study --shard I/N) adds the attributes that say which shard.
+            shard = os.path.join(tmp, "shard.h5")
+            done = run("study", PLATE_STUDY, "--out", shard, "--trials", "2", "--shard", "2/2")
+            self.assertEqual(done.returncode, 0, done.stderr)
+            with h5py.File(shard, "r") as f:
+                shard_attributes = set(f.attrs) - written_attributes
+                self.assertEqual(shard_attributes, {"shard_index", "shard_count"})
+                written_attributes |= shard_attributes
+            self.assertEqual(written_attributes - attributes, set(), "root attributes not documented")
+            self.assertEqual(attributes - written_attributes, set(), "documented, not written")
 
 
 if __name__ == "__main__":

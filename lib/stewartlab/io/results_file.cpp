@@ -315,6 +315,10 @@ void write_layout(hid_t root, const ResultsHeader& header) {
   hdf5::set_int64(root, "timeseries_trials_planned", header.timeseries_trials);
   hdf5::set_strings(root, "controllers", header.controllers);
   hdf5::set_string(root, "created_utc", utc_now());
+  if (header.shard.count > 0) {
+    hdf5::set_int64(root, "shard_index", header.shard.index);
+    hdf5::set_int64(root, "shard_count", header.shard.count);
+  }
 
   const Handle model = hdf5::create_group(root, "model");
   hdf5::set_string(model.get(), "name", header.model_name);
@@ -409,12 +413,10 @@ std::vector<std::string> row_datasets(hid_t file) {
 
 bool is_timeseries(const std::string& name) { return name.rfind("timeseries/", 0) == 0; }
 
-// Copies the first `n` rows of `name` from one file to the other (same layout).
-void copy_rows(hid_t from, hid_t to, const std::string& name, hsize_t n) {
-  if (n == 0) return;
-  const Handle src = hdf5::open_dataset(from, name), dst = hdf5::open_dataset(to, name);
-  const Handle type(H5Dget_type(dst.get()), H5Tclose, "type of " + name);
-  const Handle space(H5Dget_space(dst.get()), H5Sclose, "space of " + name);
+// Copies row `from_row` of dataset `src` to row `to_row` of `dst` (same layout), named `name`.
+void copy_row(hid_t src, hid_t dst, const std::string& name, hsize_t from_row, hsize_t to_row) {
+  const Handle type(H5Dget_type(dst), H5Tclose, "type of " + name);
+  const Handle space(H5Dget_space(dst), H5Sclose, "space of " + name);
   const int rank = H5Sget_simple_extent_ndims(space.get());
   hsize_t dims[3] = {0, 1, 1};
   H5Sget_simple_extent_dims(space.get(), dims, nullptr);
@@ -423,15 +425,20 @@ void copy_rows(hid_t from, hid_t to, const std::string& name, hsize_t n) {
   std::vector<unsigned char> row(row_bytes);
   hsize_t count[3] = {1, dims[1], dims[2]};
   const Handle mem(H5Screate_simple(rank, count, nullptr), H5Sclose, "row space");
-  for (hsize_t r = 0; r < n; ++r) {
-    const Handle src_space(H5Dget_space(src.get()), H5Sclose, "space of " + name);
-    const hsize_t start[3] = {r, 0, 0};
-    check(H5Sselect_hyperslab(src_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr),
-          "selecting a row of " + name);
-    check(H5Dread(src.get(), type.get(), mem.get(), src_space.get(), H5P_DEFAULT, row.data()),
-          "reading " + name);
-    write_row(dst.get(), r, type.get(), row.data());
-  }
+  const Handle src_space(H5Dget_space(src), H5Sclose, "space of " + name);
+  const hsize_t start[3] = {from_row, 0, 0};
+  check(H5Sselect_hyperslab(src_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr),
+        "selecting a row of " + name);
+  check(H5Dread(src, type.get(), mem.get(), src_space.get(), H5P_DEFAULT, row.data()),
+        "reading " + name);
+  write_row(dst, to_row, type.get(), row.data());
+}
+
+// Copies the first `n` rows of `name` from one file to the other (same layout).
+void copy_rows(hid_t from, hid_t to, const std::string& name, hsize_t n) {
+  if (n == 0) return;
+  const Handle src = hdf5::open_dataset(from, name), dst = hdf5::open_dataset(to, name);
+  for (hsize_t r = 0; r < n; ++r) copy_row(src.get(), dst.get(), name, r, r);
 }
 
 }  // namespace
@@ -679,6 +686,34 @@ void ResultsFile::append(const TrialRecord& record) {
   impl.last_id = record.id;
   if (record.keep_timeseries) ++impl.timeseries;
   if (!impl.on_path) impl.move_onto_path();  // --overwrite: the first trial is in
+}
+
+void ResultsFile::append_copy(const OpenedResults& source, std::int64_t id, std::int64_t row,
+                              std::int64_t timeseries_row) {
+  Impl& impl = *impl_;
+  const bool signals = timeseries_row >= 0;
+  try {
+    if (impl.trials > 0 && id <= impl.last_id) {
+      throw std::logic_error("trials must be appended in increasing id order");
+    }
+    // As append: every row but the trial's id row, a flush, then the id row.
+    for (const auto& name : row_datasets(impl.file.get())) {
+      if (name == "trials/id" || (is_timeseries(name) && !signals)) continue;
+      const Handle src = hdf5::open_dataset(source.file.get(), name);
+      copy_row(src.get(), impl.dataset(name), name,
+               static_cast<hsize_t>(is_timeseries(name) ? timeseries_row : row),
+               is_timeseries(name) ? impl.timeseries : impl.trials);
+    }
+    check(H5Fflush(impl.file.get(), H5F_SCOPE_GLOBAL), "flush");
+    write_row(impl.dataset("trials/id"), impl.trials, H5T_NATIVE_INT64, &id);
+    check(H5Fflush(impl.file.get(), H5F_SCOPE_GLOBAL), "flush");
+  } catch (const std::exception& err) {
+    impl.fail("copying trial " + std::to_string(id) + " failed", err);
+  }
+  ++impl.trials;
+  impl.last_id = id;
+  if (signals) ++impl.timeseries;
+  if (!impl.on_path) impl.move_onto_path();
 }
 
 void ResultsFile::close() {

@@ -24,6 +24,15 @@ namespace stewartlab {
 
 constexpr int kResultsFormatVersion = 2;
 
+// Which shard of a study a file holds (study --shard I/N; study/shard.hpp): root attributes
+// shard_index (I) and shard_count (N), absent (count 0 here) in a file of the whole study.
+struct ShardRecord {
+  std::int64_t index = 0;
+  std::int64_t count = 0;
+};
+
+struct OpenedResults;
+
 struct ResultsHeader {
   std::string study;
   std::string config;  // resolved study and model, TOML ([study.controllers.<name>] tables)
@@ -38,6 +47,7 @@ struct ResultsHeader {
   LegPoints top_points{};
   double stroke_min = 0.0, stroke_max = 0.0;  // m
   std::vector<ParameterInfo> params;  // the columns of /trials/params
+  ShardRecord shard;                  // the trials' shard (a shard's file: trials of it only)
 };
 
 struct RunRecord {
@@ -99,6 +109,10 @@ class ResultsFile {
   // Appends a trial (ids in order). A failure (full disk) throws naming the file and the
   // system's reason; the trials before it stay readable.
   void append(const TrialRecord& record);
+  // Appends trial `id` copied from another results file of the same layout (`stewartlab
+  // merge`): its rows `row` and, when it keeps signals, `timeseries_row` (else negative).
+  void append_copy(const OpenedResults& source, std::int64_t id, std::int64_t row,
+                   std::int64_t timeseries_row);
   // Closes the file, reporting a failure.
   void close();
 

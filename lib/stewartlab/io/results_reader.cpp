@@ -246,4 +246,64 @@ ResultsSummary read_summary(const std::string& path, bool verify) {
 
 }  // namespace
 
+ShardRecord read_shard_record(hid_t file) {
+  ShardRecord r;
+  if (hdf5::has_attribute(file, "shard_count")) {
+    r.index = hdf5::get_int64(file, "shard_index");
+    r.count = hdf5::get_int64(file, "shard_count");
+  }
+  return r;
+}
+
+namespace {
+
+herr_t collect_name(hid_t, const char* name, const H5L_info_t*, void* data) {
+  static_cast<std::vector<std::string>*>(data)->push_back(name);
+  return 0;
+}
+
+LegPoints read_points(hid_t file, const std::string& name) {
+  const auto v = read_rows<double>(file, name, H5T_NATIVE_DOUBLE, kLegCount, 3);
+  LegPoints points{};
+  for (int i = 0; i < kLegCount; ++i) points[i] = Vec3(&v[3 * i]);
+  return points;
+}
+
+}  // namespace
+
+ResultsHeader read_results_header(const OpenedResults& opened, const std::string& path) {
+  const hid_t id = opened.file.get();
+  try {
+    ResultsHeader h;
+    h.study = hdf5::get_string(id, "study");
+    h.config = hdf5::get_string(id, "config");
+    h.seed = hdf5::get_uint64(id, "seed");
+    h.trials = hdf5::get_int64(id, "trials_planned");
+    h.controllers = hdf5::get_strings(id, "controllers");
+    h.timeseries_trials = hdf5::get_int64(id, "timeseries_trials_planned");
+    h.samples = hdf5::get_int64(hdf5::open_group(id, "timeseries").get(), "samples");
+    h.model_name = hdf5::get_string(hdf5::open_group(id, "model").get(), "name");
+    h.base_points = read_points(id, "model/base_points");
+    h.top_points = read_points(id, "model/top_points");
+    const auto stroke = read_rows<double>(id, "model/stroke", H5T_NATIVE_DOUBLE, 2, 1);
+    h.stroke_min = stroke[0];
+    h.stroke_max = stroke[1];
+    const Handle params = hdf5::open_group(id, "trials/params");
+    std::vector<std::string> names;
+    check(H5Literate(params.get(), H5_INDEX_NAME, H5_ITER_INC, nullptr, collect_name, &names),
+          "listing /trials/params");
+    for (const std::string& name : names) {
+      const Handle ds = hdf5::open_dataset(params.get(), name);
+      h.params.push_back({name, hdf5::get_string(ds.get(), "units"),
+                          hdf5::get_string(ds.get(), "description"),
+                          hdf5::get_string(ds.get(), "distribution")});
+    }
+    h.shard = read_shard_record(id);
+    return h;
+  } catch (const std::exception& err) {
+    throw InputError(path + ": damaged or incomplete results file: " + err.what());
+  }
+}
+
 }  // namespace stewartlab
+

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "stewartlab/io/hdf5_support.hpp"
+#include "stewartlab/io/results_file.hpp"
 
 namespace stewartlab {
 
@@ -21,5 +22,12 @@ OpenedResults open_results_for_reading(const std::string& path);
 // Reads every dataset (verifying its checksums) in a child process, so that damage HDF5 does
 // not catch ends as an InputError naming the file, never as a crash of this process.
 void verify_results_file(const std::string& path);
+
+// The shard a file holds (count 0: the whole study), from its root attributes.
+ShardRecord read_shard_record(hid_t file);
+
+// The header a file was created with (what ResultsFile::create wrote), read back so that
+// `stewartlab merge` can create the file of the whole study with the shards' layout.
+ResultsHeader read_results_header(const OpenedResults& opened, const std::string& path);
 
 }  // namespace stewartlab

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <deque>
+#include <filesystem>
 #include <mutex>
 #include <set>
 #include <thread>
@@ -150,12 +151,15 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
                      std::to_string(spec.trials) + " trials (0 .. " +
                      std::to_string(spec.trials - 1) + ")");
   }
-  // A single trial makes a file of one planned trial, complete once it is in.
-  header.trials = options.trial ? 1 : spec.trials;
+  // A single trial makes a file of one planned trial, complete once it is in; a shard one of
+  // its trials.
+  const Shard shard = options.shard.value_or(Shard{});
+  header.trials = options.trial ? 1 : shard.trials_among(spec.trials);
+  if (options.shard) header.shard = {shard.index, shard.count};
   for (const auto& c : spec.controllers) header.controllers.push_back(c.name);
   header.params = recorded_parameters(spec.uncertainty);
-  header.timeseries_trials =
-      spec.timeseries < 0 ? spec.trials : std::min<std::int64_t>(spec.timeseries, spec.trials);
+  header.timeseries_trials = shard.trials_among(
+      spec.timeseries < 0 ? spec.trials : std::min<std::int64_t>(spec.timeseries, spec.trials));
   header.samples = static_cast<std::int64_t>(log_samples(spec.trial));
   header.model_name = study.model.name;
   header.base_points = study.model.base_points;
@@ -165,6 +169,9 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
   // Before the file: its preparation (Property 1 over the visited poses) takes a moment, and a
   // file that exists is one whose trials are under way.
   const StudyContext context = study_context(study);
+  if (options.resume && std::filesystem::exists(options.out)) {
+    check_resume_shard(options.out, options.shard);
+  }
   ResultsFile file = options.resume ? ResultsFile::resume(options.out, header)
                                     : ResultsFile::create(options.out, header, options.overwrite);
 
@@ -182,7 +189,8 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
       (header.trials - report.trials_in_file) * static_cast<std::int64_t>(controllers);
   const std::int64_t wanted =
       options.threads > 0 ? options.threads : std::thread::hardware_concurrency();
-  const int threads = static_cast<int>(std::max<std::int64_t>(1, std::min(wanted, runs_to_do)));
+  const int threads = static_cast<int>(std::max<std::int64_t>(
+      1, std::min<std::int64_t>(options.executor ? options.executor->slots : wanted, runs_to_do)));
   const std::size_t window_limit = kTrialsAheadPerThread * static_cast<std::size_t>(threads);
 
   std::mutex mutex;
@@ -192,7 +200,8 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
   // The trials to run: those not in the file yet (only options.trial, if given).
   auto skip_done = [&] {
     while (next_id < spec.trials &&
-           (done.count(next_id) || (options.trial && next_id != *options.trial))) {
+           (done.count(next_id) || (options.trial && next_id != *options.trial) ||
+            !shard.holds(next_id))) {
       ++next_id;
     }
   };
@@ -201,7 +210,9 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
   std::atomic<bool> abandon{false};  // running trials are given up
   bool quit = false;                 // the writer has finished: workers start nothing more
   auto stopping = [&] { return options.stop && options.stop->load(); };
+  std::atomic<int> next_slot{0};
   auto worker = [&] {
+    const int executor_slot = next_slot++;  // the executor slot this thread drives
     std::unique_lock<std::mutex> lock(mutex);
     while (true) {
       if (quit || !failure.empty() || abandon) return;
@@ -222,7 +233,9 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
       TrialOutcome& trial = slot->outcome;
       lock.unlock();
       try {
-        auto [result, bounds] = run_controller(study, context, trial, c, &abandon);
+        auto [result, bounds] = options.executor
+                                    ? options.executor->run(executor_slot, trial, c, &abandon)
+                                    : run_controller(study, context, trial, c, &abandon);
         lock.lock();
         trial.runs[c] = std::move(result);
         trial.bounds[c] = bounds;

@@ -15,6 +15,7 @@
 #include "stewartlab/nominal/inertia_bounds.hpp"
 #include "stewartlab/sim/theorem1.hpp"
 #include "stewartlab/sim/trial.hpp"
+#include "stewartlab/study/shard.hpp"
 
 namespace stewartlab {
 
@@ -55,12 +56,25 @@ std::pair<TrialResult, TheoryBounds> run_controller(const LoadedStudy& study,
 TrialOutcome run_study_trial(const LoadedStudy& study, const StudyContext& context,
                              std::int64_t id);
 
+// Where a study's runs execute, when not on this process's threads alone (MPI: on other
+// processes too, apps/stewartlab/mpi_study.cpp): run_study starts `slots` threads, and slot k's
+// thread has run(k, trial, c, abandon) do run_controller's job.
+struct RunExecutor {
+  int slots = 1;
+  std::function<std::pair<TrialResult, TheoryBounds>(int slot, const TrialOutcome& trial,
+                                                     std::size_t c,
+                                                     const std::atomic<bool>* abandon)>
+      run;
+};
+
 struct StudyOptions {
   std::string out;
   int threads = 0;  // 0: one per core
   bool resume = false;
   bool overwrite = false;
   std::optional<std::int64_t> trial;        // run this trial alone (its draws and noise), not all
+  std::optional<Shard> shard;               // run this shard's trials alone (not with `trial`)
+  std::optional<RunExecutor> executor;      // unset: run_controller on `threads` threads
   // Set (e.g. by SIGINT) to start no new trial: the running ones finish, for at most
   // `stop_wait` seconds, after which they are abandoned (not written).
   const std::atomic<bool>* stop = nullptr;
