@@ -11,6 +11,7 @@ option(STEWARTLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(STEWARTLAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(STEWARTLAB_SANITIZE
   "Instrument stewartlab (not Simbody) with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(STEWARTLAB_MPI "Spread studies over MPI ranks under mpirun (if MPI is found)" ON)
 option(STEWARTLAB_SIMBODY_NDEBUG
   "The Simbody found was built with NDEBUG (a Release build from source, scripts/build-simbody.sh)"
   OFF)
@@ -49,6 +50,9 @@ find_package(nlohmann_json 3 REQUIRED CONFIG)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Threads REQUIRED)
+if(STEWARTLAB_MPI)
+  find_package(MPI COMPONENTS C)  # optional: without it the build has no MPI (apps/CMakeLists.txt)
+endif()
 
 set(STEWARTLAB_WARNINGS -Wall -Wextra -Wpedantic)
 include(GNUInstallDirs)

@@ -70,7 +70,10 @@ if(NOT STEWARTLAB_PYTHON)
   endforeach()
 endif()
 foreach(module IN ITEMS results_file report stats uncertainty_designs results_format_doc
-    crash_safety damaged_files output_paths)
+    crash_safety damaged_files output_paths shards mpi)
+  if(module STREQUAL "mpi" AND NOT (STEWARTLAB_MPI AND MPI_C_FOUND))
+    continue()  # a build without MPI (configure said so)
+  endif()
   if(STEWARTLAB_PYTHON)
     add_test(NAME python.${module}
       COMMAND ${STEWARTLAB_PYTHON} -m unittest -v test_${module}
@@ -84,6 +87,17 @@ foreach(module IN ITEMS results_file report stats uncertainty_designs results_fo
       "echo 'no Python interpreter with h5py, numpy, scipy and pandas (install python3-h5py python3-numpy python3-scipy python3-pandas)' >&2; exit 1")
   endif()
 endforeach()
+
+# mpirun as CI's root, on 2 cores (--oversubscribe in the test). Under the sanitizers, OpenMPI's
+# own allocations that it never frees (MPI_Finalize keeps them for the process's life) would be
+# reported as leaks at exit: leak detection is off for this test alone; memory errors still fail.
+if(TEST python.mpi)
+  set_property(TEST python.mpi APPEND PROPERTY ENVIRONMENT
+    "STEWARTLAB_MPIEXEC=${MPIEXEC_EXECUTABLE};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;STEWARTLAB_RANK_TIMEOUT=10")
+  if(STEWARTLAB_SANITIZE)
+    set_property(TEST python.mpi APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  endif()
+endif()
 
 # The out-of-tree example against the installed package (tests/install/custom_law_test.cmake);
 # it builds with this build's compiler and launcher (ccache), in a prefix under the build tree.

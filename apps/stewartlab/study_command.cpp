@@ -3,6 +3,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "mpi_study.hpp"
 #include "stewartlab/error.hpp"
 #include "study_output.hpp"
 
@@ -11,7 +12,10 @@ namespace po = boost::program_options;
 namespace stewartlab::cli {
 
 int study_command(const std::vector<std::string>& args) {
+  // Under mpirun: every rank runs this command; rank 0 writes, the others serve it (mpi_study.hpp).
+  std::unique_ptr<MpiStudy> mpi;
   return run_guarded("study", [&] {
+    mpi = std::make_unique<MpiStudy>();
     po::options_description options("options");
     // One option per line, as Boost.Program_options reads best.
     // clang-format off
@@ -28,6 +32,8 @@ int study_command(const std::vector<std::string>& args) {
         ("threads", po::value<int>()->default_value(0), "worker threads (0: one per core)")
         ("stop-wait", po::value<double>()->default_value(30.0),
          "after Ctrl-C or SIGTERM, wait at most this long (s) for the running trials")
+        ("shard", po::value<std::string>(),
+         "I/N: run shard I of N alone (trials with id % N == I-1), for `stewartlab merge`")
         ("resume", "add the missing trials to an existing results file of the same study")
         ("overwrite", "replace an existing results file");
     // clang-format on
@@ -64,12 +70,15 @@ int study_command(const std::vector<std::string>& args) {
     }
     const LoadedStudy study = load_study(vm["study"].as<std::string>(), overrides);
 
+    if (mpi->is_worker()) return mpi->serve(study, threads);
     StudyOptions run;
+    mpi->attach(study, run, threads);
     run.out = vm["out"].as<std::string>();
     run.threads = threads;
     run.stop_wait = stop_wait;
     run.resume = vm.count("resume") > 0;
     run.overwrite = vm.count("overwrite") > 0;
+    if (vm.count("shard")) run.shard = parse_shard(vm["shard"].as<std::string>());
     install_stop_handler(run);
     const StudyReport report = run_study_with_progress(study, run);
     print_summary(std::cout, study, report);

@@ -1,0 +1,393 @@
+#include "mpi_study.hpp"
+
+#include <mpi.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <deque>
+#include <map>
+#include <mutex>
+#include <set>
+#include <string>
+#include <thread>
+
+#include "cli_support.hpp"
+#include "run_message.hpp"
+#include "stewartlab/error.hpp"
+
+namespace stewartlab::cli {
+namespace {
+
+enum Tag : int { kHello = 1, kJob, kResult, kAlive, kStop, kBye };
+
+// A run handed to a rank (kJob), and the head of its answer (kResult, then the packed run, or
+// the error's text when failed).
+struct JobMessage {
+  std::int64_t slot = 0, trial = 0, controller = 0, failed = 0;
+};
+
+constexpr auto kHeartbeat = std::chrono::seconds(1);
+constexpr auto kIdle = std::chrono::milliseconds(1);  // polling period when nothing arrives
+
+using Clock = std::chrono::steady_clock;
+
+bool launched_as_ranks() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}) {
+    if (const char* v = std::getenv(name)) return std::atoi(v) > 1;
+  }
+  return std::getenv("PMIX_RANK") != nullptr;  // srun with PMIx: the size is known after init
+}
+
+double rank_timeout() {
+  const char* text = std::getenv("STEWARTLAB_RANK_TIMEOUT");
+  if (!text) return 60.0;
+  char* end = nullptr;
+  const double t = std::strtod(text, &end);
+  if (end == text || *end || !(t > 0.0 && t <= 1e6)) {
+    throw InputError(std::string("STEWARTLAB_RANK_TIMEOUT='") + text +
+                     "': expected seconds between 0 and 1e6");
+  }
+  return t;
+}
+
+// 0: this node's cores shared by the ranks on it.
+int threads_per_rank(int threads) {
+  if (threads > 0) return threads;
+  const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+  const int ranks = local ? std::max(1, std::atoi(local)) : 1;
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / ranks);
+}
+
+void send(const void* data, int bytes, int to, int tag) {
+  if (MPI_Send(data, bytes, MPI_BYTE, to, tag, MPI_COMM_WORLD) != MPI_SUCCESS) {
+    throw std::runtime_error("sending to MPI rank " + std::to_string(to) + " failed");
+  }
+}
+
+// The next message from `from` (MPI_ANY_SOURCE: anyone), if one is there.
+bool receive(int from, int& source, int& tag, std::vector<char>& bytes) {
+  int flag = 0;
+  MPI_Status status;
+  if (MPI_Iprobe(from, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status) != MPI_SUCCESS || !flag) {
+    return false;
+  }
+  int count = 0;
+  MPI_Get_count(&status, MPI_BYTE, &count);
+  bytes.resize(static_cast<std::size_t>(count));
+  MPI_Recv(bytes.data(), count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD,
+           MPI_STATUS_IGNORE);
+  source = status.MPI_SOURCE;
+  tag = status.MPI_TAG;
+  return true;
+}
+
+}  // namespace
+
+struct MpiStudy::Impl {
+  bool started = false;
+  int rank = 0, size = 1;
+  bool served = false;
+  double timeout = 60.0;
+
+  // Rank 0.
+  const LoadedStudy* study = nullptr;
+  StudyContext context;
+  std::vector<int> slot_rank;  // the rank running each slot (0: a thread of this one)
+  struct Pending {
+    JobMessage job;
+    int rank = 0;
+    bool sent = false, done = false;
+    std::string error;
+    std::pair<TrialResult, TheoryBounds> result;
+  };
+  std::mutex mutex;
+  std::condition_variable answered;
+  std::map<std::int64_t, Pending> pending;  // by slot
+  std::vector<Clock::time_point> last_heard;
+  std::set<int> lost;
+  std::atomic<bool> quit{false};
+  std::thread comm;
+
+  std::pair<TrialResult, TheoryBounds> run(int slot, const TrialOutcome& trial, std::size_t c,
+                                           const std::atomic<bool>* abandon);
+  void communicate();
+  void end_rank0();
+  void end_worker();
+};
+
+MpiStudy::MpiStudy() : impl_(std::make_unique<Impl>()) {
+  if (!launched_as_ranks()) return;
+  impl_->timeout = rank_timeout();
+  int provided = 0;
+  // One thread at a time calls MPI: rank 0's communication thread, a worker's main thread.
+  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided);
+  if (provided < MPI_THREAD_SERIALIZED) {
+    MPI_Finalize();
+    throw std::runtime_error("this MPI library cannot be used from a thread other than main");
+  }
+  // Errors are returned (a lost rank is then reported), not fatal.
+  MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
+  MPI_Comm_rank(MPI_COMM_WORLD, &impl_->rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &impl_->size);
+  impl_->started = true;
+  if (impl_->rank > 0) {
+    // Rank 0 decides when to stop (its Ctrl-C handling); a worker ends when it says so.
+    std::signal(SIGINT, SIG_IGN);
+    std::signal(SIGTERM, SIG_IGN);
+  }
+}
+
+MpiStudy::~MpiStudy() {
+  if (!impl_->started) return;
+  if (impl_->rank == 0) {
+    impl_->end_rank0();
+  } else {
+    impl_->end_worker();
+  }
+}
+
+bool MpiStudy::is_worker() const { return impl_->started && impl_->rank > 0; }
+
+void MpiStudy::attach(const LoadedStudy& study, StudyOptions& options, int threads) {
+  Impl& m = *impl_;
+  if (!m.started || m.size < 2) return;
+  m.study = &study;
+  m.context = study_context(study);
+  m.slot_rank.assign(static_cast<std::size_t>(threads_per_rank(threads)), 0);
+  m.last_heard.assign(static_cast<std::size_t>(m.size), Clock::now());
+  for (int r = 1; r < m.size; ++r) {
+    std::int64_t worker_threads = 0;  // 0: the worker could not load the study
+    MPI_Recv(&worker_threads, sizeof worker_threads, MPI_BYTE, r, kHello, MPI_COMM_WORLD,
+             MPI_STATUS_IGNORE);
+    m.slot_rank.insert(m.slot_rank.end(), static_cast<std::size_t>(worker_threads), r);
+  }
+  options.executor = RunExecutor{
+      static_cast<int>(m.slot_rank.size()),
+      [&m](int slot, const TrialOutcome& trial, std::size_t c, const std::atomic<bool>* abandon) {
+        return m.run(slot, trial, c, abandon);
+      }};
+  m.comm = std::thread([&m] { m.communicate(); });
+}
+
+std::pair<TrialResult, TheoryBounds> MpiStudy::Impl::run(int slot, const TrialOutcome& trial,
+                                                         std::size_t c,
+                                                         const std::atomic<bool>* abandon) {
+  const int to = slot_rank.at(static_cast<std::size_t>(slot));
+  if (to == 0) return run_controller(*study, context, trial, c, abandon);
+  std::unique_lock<std::mutex> lock(mutex);
+  Pending& p = pending[slot];
+  p = Pending{};
+  p.job = {slot, trial.id, static_cast<std::int64_t>(c), 0};
+  p.rank = to;
+  while (!p.done && p.error.empty()) {
+    if (abandon && abandon->load()) {
+      pending.erase(slot);  // its answer, if it comes, is dropped
+      return {};
+    }
+    answered.wait_for(lock, std::chrono::milliseconds(100));
+  }
+  if (!p.error.empty()) {
+    const std::string error = p.error;
+    pending.erase(slot);
+    throw std::runtime_error(error);
+  }
+  auto result = std::move(p.result);
+  pending.erase(slot);
+  return result;
+}
+
+// Rank 0's communication thread: sends the slots' runs, takes the answers, watches for lost
+// ranks.
+void MpiStudy::Impl::communicate() {
+  std::vector<char> bytes;
+  while (!quit) {
+    bool busy = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      for (auto& [slot, p] : pending) {
+        if (p.sent || lost.count(p.rank)) continue;
+        p.sent = true;
+        busy = true;
+        if (MPI_Send(&p.job, sizeof p.job, MPI_BYTE, p.rank, kJob, MPI_COMM_WORLD) !=
+            MPI_SUCCESS) {
+          lost.insert(p.rank);
+        }
+      }
+    }
+    int source = 0, tag = 0;
+    if (receive(MPI_ANY_SOURCE, source, tag, bytes)) {
+      busy = true;
+      last_heard[static_cast<std::size_t>(source)] = Clock::now();
+      if (tag == kResult && bytes.size() >= sizeof(JobMessage)) {
+        JobMessage head;
+        std::memcpy(&head, bytes.data(), sizeof head);
+        std::vector<char> body(bytes.begin() + sizeof head, bytes.end());
+        std::lock_guard<std::mutex> lock(mutex);
+        auto it = pending.find(head.slot);
+        if (it != pending.end() && it->second.sent && it->second.job.trial == head.trial &&
+            it->second.job.controller == head.controller) {
+          if (head.failed) {
+            it->second.error = std::string(body.begin(), body.end());
+          } else {
+            it->second.result = unpack_run(body);
+            it->second.done = true;
+          }
+          answered.notify_all();
+        }
+      }
+    }
+    {
+      // A rank holding a run that has sent nothing (not even its heartbeat) for `timeout`.
+      std::lock_guard<std::mutex> lock(mutex);
+      const auto now = Clock::now();
+      for (auto& [slot, p] : pending) {
+        const double silent =
+            std::chrono::duration<double>(now - last_heard[static_cast<std::size_t>(p.rank)])
+                .count();
+        if (p.done || !p.error.empty()) continue;
+        if (lost.count(p.rank) || (p.sent && silent > timeout)) {
+          lost.insert(p.rank);
+          p.error = "MPI rank " + std::to_string(p.rank) + " was lost (nothing heard from it for " +
+                    std::to_string(static_cast<int>(silent)) +
+                    " s, STEWARTLAB_RANK_TIMEOUT): its runs are lost; the file keeps every whole "
+                    "trial before them and --resume completes it";
+          answered.notify_all();
+        }
+      }
+    }
+    if (!busy) std::this_thread::sleep_for(kIdle);
+  }
+}
+
+void MpiStudy::Impl::end_rank0() {
+  quit = true;
+  if (comm.joinable()) comm.join();
+  if (!lost.empty()) {
+    // MPI cannot end normally with a lost rank; the file is closed already.
+    MPI_Abort(MPI_COMM_WORLD, 1);
+  }
+  std::set<int> waiting;
+  for (int r = 1; r < size; ++r) {
+    waiting.insert(r);
+    if (MPI_Send(nullptr, 0, MPI_BYTE, r, kStop, MPI_COMM_WORLD) != MPI_SUCCESS) {
+      MPI_Abort(MPI_COMM_WORLD, 1);
+    }
+  }
+  // Every worker answers kStop with kBye, after what it was sending (dropped here).
+  std::vector<char> bytes;
+  auto heard = Clock::now();
+  while (!waiting.empty()) {
+    int source = 0, tag = 0;
+    if (receive(MPI_ANY_SOURCE, source, tag, bytes)) {
+      heard = Clock::now();
+      if (tag == kBye) waiting.erase(source);
+    } else if (std::chrono::duration<double>(Clock::now() - heard).count() > timeout) {
+      MPI_Abort(MPI_COMM_WORLD, 1);
+    } else {
+      std::this_thread::sleep_for(kIdle);
+    }
+  }
+  MPI_Finalize();
+}
+
+void MpiStudy::Impl::end_worker() {
+  if (!served) {
+    // Could not serve (its study did not load): no slots for it, then the same ending.
+    const std::int64_t none = 0;
+    MPI_Send(&none, sizeof none, MPI_BYTE, 0, kHello, MPI_COMM_WORLD);
+    std::vector<char> bytes;
+    int source = 0, tag = 0;
+    while (!(receive(0, source, tag, bytes) && tag == kStop)) std::this_thread::sleep_for(kIdle);
+  }
+  MPI_Send(nullptr, 0, MPI_BYTE, 0, kBye, MPI_COMM_WORLD);
+  MPI_Finalize();
+}
+
+int MpiStudy::serve(const LoadedStudy& study, int threads) {
+  Impl& m = *impl_;
+  const std::int64_t count = threads_per_rank(threads);
+  const StudyContext context = study_context(study);
+  send(&count, sizeof count, 0, kHello);
+  m.served = true;
+
+  std::mutex mutex;
+  std::condition_variable wake;
+  std::deque<JobMessage> jobs;
+  std::deque<std::vector<char>> answers;  // JobMessage head, then the run or the error
+  std::atomic<bool> abandon{false};
+  bool quit = false;
+  auto compute = [&] {
+    std::unique_lock<std::mutex> lock(mutex);
+    while (true) {
+      wake.wait(lock, [&] { return quit || !jobs.empty(); });
+      if (quit) return;
+      JobMessage job = jobs.front();
+      jobs.pop_front();
+      lock.unlock();
+      std::vector<char> body;
+      try {
+        const TrialOutcome trial = prepare_trial(study.spec, job.trial);
+        const auto [result, bounds] = run_controller(study, context, trial,
+                                                     static_cast<std::size_t>(job.controller),
+                                                     &abandon);
+        body = pack_run(result, bounds);
+      } catch (const std::exception& err) {
+        job.failed = 1;
+        const std::string text = err.what();
+        body.assign(text.begin(), text.end());
+      }
+      std::vector<char> answer(sizeof job);
+      std::memcpy(answer.data(), &job, sizeof job);
+      answer.insert(answer.end(), body.begin(), body.end());
+      lock.lock();
+      answers.push_back(std::move(answer));
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::int64_t k = 0; k < count; ++k) pool.emplace_back(compute);
+
+  std::vector<char> bytes;
+  auto beat = Clock::now();
+  while (true) {
+    bool busy = false;
+    int source = 0, tag = 0;
+    if (receive(0, source, tag, bytes)) {
+      busy = true;
+      if (tag == kStop) break;
+      if (tag == kJob && bytes.size() == sizeof(JobMessage)) {
+        JobMessage job;
+        std::memcpy(&job, bytes.data(), sizeof job);
+        std::lock_guard<std::mutex> lock(mutex);
+        jobs.push_back(job);
+        wake.notify_one();
+      }
+    }
+    std::deque<std::vector<char>> ready;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      ready.swap(answers);
+    }
+    for (const auto& answer : ready) {
+      send(answer.data(), static_cast<int>(answer.size()), 0, kResult);
+      busy = true;
+    }
+    if (Clock::now() - beat >= kHeartbeat) {
+      send(nullptr, 0, 0, kAlive);
+      beat = Clock::now();
+    }
+    if (!busy) std::this_thread::sleep_for(kIdle);
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    quit = true;
+    abandon = true;
+  }
+  wake.notify_all();
+  for (auto& t : pool) t.join();
+  return kExitOk;
+}
+
+}  // namespace stewartlab::cli

@@ -1,0 +1,25 @@
+// MpiStudy in a build without MPI (STEWARTLAB_MPI off, or no MPI found at configure time): a
+// plain process; under mpirun each rank would run the whole study, so that is refused.
+#include <cstdlib>
+
+#include "mpi_study.hpp"
+#include "stewartlab/error.hpp"
+
+namespace stewartlab::cli {
+
+struct MpiStudy::Impl {};
+
+MpiStudy::MpiStudy() {
+  const char* size = std::getenv("OMPI_COMM_WORLD_SIZE");
+  if (size && std::atoi(size) > 1) {
+    throw InputError("this stewartlab was built without MPI (STEWARTLAB_MPI off or no MPI found "
+                     "when it was configured): run it without mpirun, or split the study with "
+                     "--shard I/N and `stewartlab merge`");
+  }
+}
+MpiStudy::~MpiStudy() = default;
+bool MpiStudy::is_worker() const { return false; }
+void MpiStudy::attach(const LoadedStudy&, StudyOptions&, int) {}
+int MpiStudy::serve(const LoadedStudy&, int) { return 0; }
+
+}  // namespace stewartlab::cli

@@ -1,0 +1,15 @@
+#pragma once
+// One run's result as bytes, for sending between MPI ranks (mpi_study.cpp): every process of a
+// job is the same binary, so plain-data parts travel as their bytes.
+#include <utility>
+#include <vector>
+
+#include "stewartlab/sim/theorem1.hpp"
+#include "stewartlab/sim/trial.hpp"
+
+namespace stewartlab::cli {
+
+std::vector<char> pack_run(const TrialResult& result, const TheoryBounds& bounds);
+std::pair<TrialResult, TheoryBounds> unpack_run(const std::vector<char>& bytes);
+
+}  // namespace stewartlab::cli

@@ -1,0 +1,129 @@
+"""A study under mpirun (rank 0 writes, every rank runs (trial, controller) runs handed out one at
+a time): the file is the single-process file dataset for dataset (wall times aside) whatever
+the rank and thread counts; Ctrl-C on mpirun, or a worker rank killed with kill -9, leaves a
+valid file that --resume completes to the same numbers.
+
+Run by ctest with STEWARTLAB_CLI, STEWARTLAB_SOURCE_DIR and STEWARTLAB_MPIEXEC (mpirun) set, and
+OMPI_ALLOW_RUN_AS_ROOT(_CONFIRM) for CI's root.
+"""
+import os
+import signal
+import subprocess
+import tempfile
+import time
+import unittest
+
+import h5py
+
+from results_support import CLI, PLATE_STUDY, differences, run
+
+MPIEXEC = os.environ["STEWARTLAB_MPIEXEC"]
+LONG = ("--trials", "300")  # long enough to interrupt (about 10 s on one core)
+
+
+def mpirun(ranks, *args, **popen):
+    command = [MPIEXEC, "-n", str(ranks), "--oversubscribe", CLI, *args]
+    if popen:
+        return subprocess.Popen(command, **popen)
+    return subprocess.run(command, capture_output=True, text=True, timeout=600)
+
+
+def children(pid):
+    found = []
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                with open(f"/proc/{entry}/stat") as f:
+                    if int(f.read().rsplit(")", 1)[1].split()[1]) == pid:
+                        found.append(int(entry))
+            except (OSError, IndexError, ValueError):
+                pass
+    return found
+
+
+def rank_of(pid):
+    try:
+        with open(f"/proc/{pid}/environ", "rb") as f:
+            for item in f.read().split(b"\0"):
+                if item.startswith(b"OMPI_COMM_WORLD_RANK="):
+                    return int(item.split(b"=")[1])
+    except OSError:
+        pass
+    return None
+
+
+def trials_in(path):
+    try:
+        with h5py.File(path, "r", swmr=True) as f:
+            return f["trials/id"].shape[0]
+    except (OSError, KeyError):
+        return 0
+
+
+class MpiStudyTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.reference = cls.path("one-thread.h5")
+        result = run("study", PLATE_STUDY, "--out", cls.reference, "--threads", "1")
+        assert result.returncode == 0, result.stderr
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    @classmethod
+    def path(cls, name):
+        return os.path.join(cls.tmp.name, name)
+
+    def test_same_file_whatever_the_ranks_and_threads(self):
+        two_threads = self.path("two-threads.h5")
+        result = run("study", PLATE_STUDY, "--out", two_threads, "--threads", "2")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertEqual(differences(self.reference, two_threads), [])
+        for ranks, threads in ((2, 1), (2, 2), (3, 1)):
+            out = self.path(f"mpi-{ranks}x{threads}.h5")
+            result = mpirun(ranks, "study", PLATE_STUDY, "--out", out, "--threads", str(threads))
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertEqual(differences(self.reference, out), [], (ranks, threads))
+            # Rank 0 alone prints.
+            self.assertEqual(result.stdout.count("medians"), 1, result.stdout)
+
+    def interrupted_then_resumed(self, name, interrupt):
+        out = self.path(name)
+        proc = mpirun(3, "study", PLATE_STUDY, "--out", out, "--threads", "1", *LONG,
+                      stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        deadline = time.time() + 300
+        while trials_in(out) < 5 and proc.poll() is None and time.time() < deadline:
+            time.sleep(0.05)
+        self.assertIsNone(proc.poll(), "the study ended before it could be interrupted")
+        interrupt(proc)
+        _, err = proc.communicate(timeout=300)  # never hangs: a lost rank ends the job
+        self.assertNotEqual(proc.returncode, 0, err)
+        info = run("info", out)
+        self.assertEqual(info.returncode, 0, info.stderr)  # valid: every checksum verified
+        held = trials_in(out)
+        self.assertGreaterEqual(held, 5)
+        self.assertLess(held, 300)
+        resumed = run("study", PLATE_STUDY, "--out", out, "--threads", "2", "--resume", *LONG)
+        self.assertEqual(resumed.returncode, 0, resumed.stderr)
+        whole = self.path(name + ".whole.h5")
+        result = run("study", PLATE_STUDY, "--out", whole, "--threads", "2", *LONG)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertEqual(differences(whole, out), [])
+        return err
+
+    def test_ctrl_c_on_mpirun_leaves_a_file_resume_completes(self):
+        self.interrupted_then_resumed("sigint.h5", lambda proc: proc.send_signal(signal.SIGINT))
+
+    def test_a_killed_worker_rank_leaves_a_file_resume_completes(self):
+        def kill_worker(proc):
+            workers = [p for p in children(proc.pid) if rank_of(p) == 1]
+            self.assertEqual(len(workers), 1, children(proc.pid))
+            os.kill(workers[0], signal.SIGKILL)
+
+        self.interrupted_then_resumed("killed.h5", kill_worker)
+
+
+if __name__ == "__main__":
+    unittest.main()
