@@ -21,8 +21,8 @@ MPIEXEC = os.environ["STEWARTLAB_MPIEXEC"]
 LONG = ("--trials", "300")  # long enough to interrupt (about 10 s on one core)
 
 
-def mpirun(ranks, *args, **popen):
-    command = [MPIEXEC, "-n", str(ranks), "--oversubscribe", CLI, *args]
+def mpirun(ranks, *args, launcher=(), **popen):
+    command = [MPIEXEC, "-n", str(ranks), "--oversubscribe", *launcher, CLI, *args]
     if popen:
         return subprocess.Popen(command, **popen)
     return subprocess.run(command, capture_output=True, text=True, timeout=600)
@@ -89,17 +89,19 @@ class MpiStudyTest(unittest.TestCase):
             # Rank 0 alone prints.
             self.assertEqual(result.stdout.count("medians"), 1, result.stdout)
 
-    def interrupted_then_resumed(self, name, interrupt):
+    def interrupted_then_resumed(self, name, interrupt, launcher=()):
         out = self.path(name)
         proc = mpirun(3, "study", PLATE_STUDY, "--out", out, "--threads", "1", *LONG,
-                      stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+                      launcher=launcher, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                      text=True)
         deadline = time.time() + 300
         while trials_in(out) < 5 and proc.poll() is None and time.time() < deadline:
             time.sleep(0.05)
         self.assertIsNone(proc.poll(), "the study ended before it could be interrupted")
         interrupt(proc)
         _, err = proc.communicate(timeout=300)  # never hangs: a lost rank ends the job
-        self.assertNotEqual(proc.returncode, 0, err)
+        if not launcher:
+            self.assertNotEqual(proc.returncode, 0, err)
         info = run("info", out)
         self.assertEqual(info.returncode, 0, info.stderr)  # valid: every checksum verified
         held = trials_in(out)
@@ -123,6 +125,17 @@ class MpiStudyTest(unittest.TestCase):
             os.kill(workers[0], signal.SIGKILL)
 
         self.interrupted_then_resumed("killed.h5", kill_worker)
+
+    def test_rank_0_gives_up_on_a_lost_rank_when_mpirun_keeps_the_job(self):
+        # With --enable-recovery mpirun does not end the job when a rank dies: rank 0 notices
+        # the silence (STEWARTLAB_RANK_TIMEOUT, 10 s here) and ends it.
+        def kill_worker(proc):
+            workers = [p for p in children(proc.pid) if rank_of(p) == 2]
+            os.kill(workers[0], signal.SIGKILL)
+
+        err = self.interrupted_then_resumed("lost.h5", kill_worker,
+                                            launcher=("--enable-recovery",))
+        self.assertIn("MPI rank 2 was lost", err)
 
 
 if __name__ == "__main__":
