@@ -16,6 +16,7 @@ packages=(
   build-essential cmake pkg-config dpkg-dev liblapack-dev libblas-dev
   libsimbody-dev libeigen3-dev libboost-program-options-dev libhdf5-dev
   libgtest-dev libgmock-dev libbenchmark-dev libtomlplusplus-dev nlohmann-json3-dev
+  libopenmpi-dev openmpi-bin
   python3-h5py python3-numpy python3-matplotlib python3-scipy python3-pandas
 )
 
