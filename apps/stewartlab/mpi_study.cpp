@@ -30,7 +30,23 @@ struct JobMessage {
 };
 
 constexpr auto kHeartbeat = std::chrono::seconds(1);
-constexpr auto kIdle = std::chrono::milliseconds(1);  // polling period when nothing arrives
+// Rank 0 keeps this many runs per worker thread handed out, so that a worker has its next run
+// queued when one ends and never waits for rank 0 between runs.
+constexpr int kSlotsPerWorkerThread = 2;
+
+// Polling for messages: quick after one, backing off to at most 2 ms when none comes, so that
+// an idle loop costs little CPU (every poll drives MPI's progress engine).
+class Backoff {
+ public:
+  void reset() { wait_ = std::chrono::microseconds(50); }
+  void idle() {
+    std::this_thread::sleep_for(wait_);
+    wait_ = std::min(wait_ * 2, std::chrono::microseconds(2000));
+  }
+
+ private:
+  std::chrono::microseconds wait_{50};
+};
 
 using Clock = std::chrono::steady_clock;
 
@@ -162,7 +178,8 @@ void MpiStudy::attach(const LoadedStudy& study, StudyOptions& options, int threa
     std::int64_t worker_threads = 0;  // 0: the worker could not load the study
     MPI_Recv(&worker_threads, sizeof worker_threads, MPI_BYTE, r, kHello, MPI_COMM_WORLD,
              MPI_STATUS_IGNORE);
-    m.slot_rank.insert(m.slot_rank.end(), static_cast<std::size_t>(worker_threads), r);
+    m.slot_rank.insert(m.slot_rank.end(),
+                       static_cast<std::size_t>(kSlotsPerWorkerThread * worker_threads), r);
   }
   options.executor = RunExecutor{
       static_cast<int>(m.slot_rank.size()),
@@ -203,6 +220,7 @@ std::pair<TrialResult, TheoryBounds> MpiStudy::Impl::run(int slot, const TrialOu
 // ranks.
 void MpiStudy::Impl::communicate() {
   std::vector<char> bytes;
+  Backoff backoff;
   while (!quit) {
     bool busy = false;
     {
@@ -258,7 +276,11 @@ void MpiStudy::Impl::communicate() {
         }
       }
     }
-    if (!busy) std::this_thread::sleep_for(kIdle);
+    if (busy) {
+      backoff.reset();
+    } else {
+      backoff.idle();
+    }
   }
 }
 
@@ -287,7 +309,7 @@ void MpiStudy::Impl::end_rank0() {
     } else if (std::chrono::duration<double>(Clock::now() - heard).count() > timeout) {
       MPI_Abort(MPI_COMM_WORLD, 1);
     } else {
-      std::this_thread::sleep_for(kIdle);
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
   }
   MPI_Finalize();
@@ -300,7 +322,9 @@ void MpiStudy::Impl::end_worker() {
     MPI_Send(&none, sizeof none, MPI_BYTE, 0, kHello, MPI_COMM_WORLD);
     std::vector<char> bytes;
     int source = 0, tag = 0;
-    while (!(receive(0, source, tag, bytes) && tag == kStop)) std::this_thread::sleep_for(kIdle);
+    while (!(receive(0, source, tag, bytes) && tag == kStop)) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
   }
   MPI_Send(nullptr, 0, MPI_BYTE, 0, kBye, MPI_COMM_WORLD);
   MPI_Finalize();
@@ -351,6 +375,7 @@ int MpiStudy::serve(const LoadedStudy& study, int threads) {
 
   std::vector<char> bytes;
   auto beat = Clock::now();
+  Backoff backoff;
   while (true) {
     bool busy = false;
     int source = 0, tag = 0;
@@ -378,7 +403,11 @@ int MpiStudy::serve(const LoadedStudy& study, int threads) {
       send(nullptr, 0, 0, kAlive);
       beat = Clock::now();
     }
-    if (!busy) std::this_thread::sleep_for(kIdle);
+    if (busy) {
+      backoff.reset();
+    } else {
+      backoff.idle();
+    }
   }
   {
     std::lock_guard<std::mutex> lock(mutex);

@@ -32,7 +32,8 @@ class MpiStudy {
   // node's cores shared by its ranks) and every worker's. Otherwise leaves `options` alone.
   void attach(const LoadedStudy& study, StudyOptions& options, int threads);
 
-  // A worker: runs what rank 0 sends on `threads` threads (0: as attach) until it says stop;
+  // A worker: runs what rank 0 sends on `threads` threads (0: as attach; rank 0 keeps two runs
+  // per thread handed out, so that the next is queued when one ends) until it says stop;
   // returns the exit code.
   int serve(const LoadedStudy& study, int threads);
 
