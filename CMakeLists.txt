@@ -14,6 +14,7 @@ option(STEWARTLAB_SANITIZE
 # The Python bindings (python/bindings). Not with the sanitizers: an instrumented extension
 # cannot be loaded into an uninstrumented python3.
 option(STEWARTLAB_BUILD_PYTHON "Build the Python module stewartlab._core (pybind11)" ON)
+option(STEWARTLAB_MPI "Spread studies over MPI ranks under mpirun (if MPI is found)" ON)
 option(STEWARTLAB_SIMBODY_NDEBUG
   "The Simbody found was built with NDEBUG (a Release build from source, scripts/build-simbody.sh)"
   OFF)
@@ -53,6 +54,9 @@ find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+if(STEWARTLAB_MPI)
+  find_package(MPI COMPONENTS C)  # optional: without it the build has no MPI (apps/CMakeLists.txt)
+endif()
 
 set(STEWARTLAB_WARNINGS -Wall -Wextra -Wpedantic)
 include(GNUInstallDirs)

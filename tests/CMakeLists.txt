@@ -70,7 +70,10 @@ if(NOT STEWARTLAB_PYTHON)
   endforeach()
 endif()
 foreach(module IN ITEMS results_file report stats uncertainty_designs results_format_doc
-    crash_safety damaged_files output_paths results_reader study_sweeps)
+    crash_safety damaged_files output_paths results_reader study_sweeps shards mpi)
+  if(module STREQUAL "mpi" AND NOT (STEWARTLAB_MPI AND MPI_C_FOUND))
+    continue()  # a build without MPI (configure said so)
+  endif()
   if(STEWARTLAB_PYTHON)
     add_test(NAME python.${module}
       COMMAND ${STEWARTLAB_PYTHON} -m unittest -v test_${module}
@@ -94,6 +97,17 @@ if(TARGET stewartlab_python)
   set_tests_properties(python.bindings PROPERTIES ENVIRONMENT
     "PYTHONPATH=${PROJECT_SOURCE_DIR}/python:${PROJECT_BINARY_DIR}/python;STEWARTLAB_CLI=$<TARGET_FILE:stewartlab-cli>;STEWARTLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     TIMEOUT 900)
+endif()
+
+# mpirun as CI's root, on 2 cores (--oversubscribe in the test). Under the sanitizers, OpenMPI's
+# own allocations that it never frees (MPI_Finalize keeps them for the process's life) would be
+# reported as leaks at exit: leak detection is off for this test alone; memory errors still fail.
+if(TEST python.mpi)
+  set_property(TEST python.mpi APPEND PROPERTY ENVIRONMENT
+    "STEWARTLAB_MPIEXEC=${MPIEXEC_EXECUTABLE};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;STEWARTLAB_RANK_TIMEOUT=10")
+  if(STEWARTLAB_SANITIZE)
+    set_property(TEST python.mpi APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  endif()
 endif()
 
 # The out-of-tree example against the installed package (tests/install/custom_law_test.cmake);

@@ -324,6 +324,10 @@ void write_layout(hid_t root, const ResultsHeader& header) {
   hdf5::set_int64(root, "timeseries_trials_planned", header.timeseries_trials);
   hdf5::set_strings(root, "controllers", header.controllers);
   hdf5::set_string(root, "created_utc", utc_now());
+  if (header.shard.count > 0) {
+    hdf5::set_int64(root, "shard_index", header.shard.index);
+    hdf5::set_int64(root, "shard_count", header.shard.count);
+  }
 
   const Handle model = hdf5::create_group(root, "model");
   hdf5::set_string(model.get(), "name", header.model_name);
@@ -521,10 +525,12 @@ JournalTrial trial_rows(const TrialRecord& record, const ResultsHeader& header) 
   return t;
 }
 
-// Trial `row` of a verified file of the same layout, as the writer's row writes.
+// The trial in row `row` of a verified file of the same layout (its signals in row
+// `timeseries_row` of /timeseries; none if negative), as the writer's row writes.
 JournalTrial file_trial(hid_t from, const std::vector<std::string>& names, hsize_t row,
-                        bool keep_timeseries, const RowTypes& types) {
+                        std::int64_t timeseries_row, const RowTypes& types) {
   JournalTrial t;
+  const bool keep_timeseries = timeseries_row >= 0;
   t.keep_timeseries = keep_timeseries;
   auto read = [&](const std::string& name) {
     const Handle src = hdf5::open_dataset(from, name);
@@ -534,7 +540,8 @@ JournalTrial file_trial(hid_t from, const std::vector<std::string>& names, hsize
     H5Sget_simple_extent_dims(space.get(), dims, nullptr);
     RowWrite r{name, row_type_of(src.get(), name), 0, {}};
     r.bytes.resize(row_type_size(r.type) * (rank > 1 ? dims[1] : 1) * (rank > 2 ? dims[2] : 1));
-    hsize_t start[3] = {row, 0, 0}, count[3] = {1, dims[1], dims[2]};
+    const hsize_t at = is_timeseries(name) ? static_cast<hsize_t>(timeseries_row) : row;
+    hsize_t start[3] = {at, 0, 0}, count[3] = {1, dims[1], dims[2]};
     check(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr),
           "selecting a row of " + name);
     const Handle mem(H5Screate_simple(rank, count, nullptr), H5Sclose, "row space");
@@ -690,7 +697,9 @@ void copy_trials(ResultsFile::Impl& impl, hid_t old) {
       trials = n;
     }
   }
-  for (hsize_t r = 0; r < trials; ++r) impl.write(file_trial(old, names, r, r < kept, impl.types));
+  for (hsize_t r = 0; r < trials; ++r) {
+    impl.write(file_trial(old, names, r, r < kept ? static_cast<std::int64_t>(r) : -1, impl.types));
+  }
 }
 
 // Writes the journalled trials into the new file; `damage` says why the file was not copied.
@@ -831,6 +840,23 @@ void ResultsFile::append(const TrialRecord& record) {
     impl.fail("writing trial " + std::to_string(record.id) + " failed", err);
   }
   if (!impl.on_path) impl.move_onto_path();  // --overwrite: the first trial is in
+}
+
+void ResultsFile::append_copy(const OpenedResults& source, std::int64_t id, std::int64_t row,
+                              std::int64_t timeseries_row) {
+  Impl& impl = *impl_;
+  try {
+    const JournalTrial t = file_trial(source.file.get(), row_datasets(impl.file.get()),
+                                      static_cast<hsize_t>(row), timeseries_row, impl.types);
+    if (t.id != id) {
+      throw std::logic_error("row " + std::to_string(row) + " holds trial " +
+                             std::to_string(t.id) + ", not " + std::to_string(id));
+    }
+    impl.write(t);  // journalled too, like every trial the writer takes
+  } catch (const std::exception& err) {
+    impl.fail("copying trial " + std::to_string(id) + " failed", err);
+  }
+  if (!impl.on_path) impl.move_onto_path();
 }
 
 void ResultsFile::close() {
