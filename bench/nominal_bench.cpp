@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/LU>
+#include <type_traits>
 
 #include "allocation_counter.hpp"
 #include "stewartlab/geometry/universal_joint.hpp"
@@ -46,7 +47,10 @@ void BM_NominalTerms(benchmark::State& state) {
 }
 BENCHMARK(BM_NominalTerms);
 
-void BM_FullTerms(benchmark::State& state) {
+// The whole platform's terms (Terms: FullTerms or FullDynamics) with the model's legs and a
+// payload, at one state.
+template <class Terms>
+void BM_WholePlatform(benchmark::State& state) {
   const PlatformModel& m = model();
   PlantConditions conditions;
   conditions.payload.mass = 300.0;
@@ -54,33 +58,20 @@ void BM_FullTerms(benchmark::State& state) {
   conditions.payload.inertia = Vec3(20.0, 30.0, 40.0).asDiagonal();
   const LegPoints axes = universal_first_axes(m);
   Vec6 q = pose(), q_dot = rate();
-  FullTerms terms;
+  Terms terms;
   LegKinematics kin;
   run_counting_allocations(state, [&] {
     benchmark::DoNotOptimize(q);
-    full_terms(m, conditions, axes, q, q_dot, terms, kin);
+    if constexpr (std::is_same_v<Terms, FullTerms>) {
+      full_terms(m, conditions, axes, q, q_dot, terms, kin);
+    } else {
+      full_dynamics(m, conditions, axes, q, q_dot, terms, kin);
+    }
     benchmark::DoNotOptimize(terms);
   });
 }
-BENCHMARK(BM_FullTerms);
-
-void BM_FullDynamics(benchmark::State& state) {
-  const PlatformModel& m = model();
-  PlantConditions conditions;
-  conditions.payload.mass = 300.0;
-  conditions.payload.com_offset = Vec3(0.2, -0.1, 0.15);
-  conditions.payload.inertia = Vec3(20.0, 30.0, 40.0).asDiagonal();
-  const LegPoints axes = universal_first_axes(m);
-  Vec6 q = pose(), q_dot = rate();
-  FullDynamics terms;
-  LegKinematics kin;
-  run_counting_allocations(state, [&] {
-    benchmark::DoNotOptimize(q);
-    full_dynamics(m, conditions, axes, q, q_dot, terms, kin);
-    benchmark::DoNotOptimize(terms);
-  });
-}
-BENCHMARK(BM_FullDynamics);
+BENCHMARK_TEMPLATE(BM_WholePlatform, FullTerms)->Name("BM_FullTerms");
+BENCHMARK_TEMPLATE(BM_WholePlatform, FullDynamics)->Name("BM_FullDynamics");
 
 void BM_SolveJTranspose(benchmark::State& state) {
   const Mat6 J = jacobian(model(), pose());

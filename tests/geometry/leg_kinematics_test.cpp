@@ -3,6 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/QR>
+#include <cmath>
+#include <limits>
+#include <random>
+
 #include "stewartlab/geometry/rotation.hpp"
 #include "stewartlab/geometry/workspace.hpp"
 #include "support/test_model.hpp"
@@ -77,6 +82,35 @@ TEST(ConditionNumber, FiniteAtHomeInfiniteWhenSingular) {
   Mat6 singular = Mat6::Identity();
   singular(5, 5) = 0.0;
   EXPECT_FALSE(condition_number(singular) < 1e300);
+}
+
+// The fast check decides as the SVD does: for matrices of condition numbers from 1 to 1e12
+// (singular values set by hand), at bounds just below, at and just above each, and for singular
+// and non-finite J.
+TEST(ConditionNumber, FastCheckDecidesAsTheSvd) {
+  std::mt19937_64 rng(5);
+  auto random_orthogonal = [&] {
+    Mat6 A;
+    for (int j = 0; j < 6; ++j) A.col(j) = testing::random_vec6(rng);
+    return Mat6(Eigen::HouseholderQR<Mat6>(A).householderQ());
+  };
+  for (double exponent = 0.0; exponent <= 12.0; exponent += 0.5) {
+    const Mat6 U = random_orthogonal(), V = random_orthogonal();
+    Vec6 sigma;
+    sigma << 1.0, 0.7, 0.5, 0.3, 0.2, std::pow(10.0, -exponent);
+    const Mat6 J = 3.0 * U * sigma.asDiagonal() * V;
+    const double cond = condition_number(J);
+    for (double bound : {0.5 * cond, 0.999 * cond, 1.001 * cond, 2.0 * cond, 1e6}) {
+      EXPECT_EQ(condition_number_at_most(J, bound), cond <= bound)
+          << "cond " << cond << ", bound " << bound;
+    }
+  }
+  Mat6 singular = Mat6::Identity();
+  singular(5, 5) = 0.0;
+  EXPECT_FALSE(condition_number_at_most(singular, 1e300));
+  Mat6 not_finite = Mat6::Identity();
+  not_finite(2, 3) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(condition_number_at_most(not_finite, 1e300));
 }
 
 TEST(Workspace, ReportsLegOutsideStroke) {

@@ -97,7 +97,9 @@ TEST(TaskSpacePlant, HeldStaticForcesWithAPerturbationMatchSimbody) {
       compare(c, default_model().home_pose, q_dot0, 5.0, [&](const PlantState&) { return held; });
   EXPECT_GT(d.duration, 2.0);
   EXPECT_LT(d.position, 1e-7);
-  EXPECT_LT(d.angle, 1e-7);
+  // The tumble is unstable: it grows any integration error, either plant's, with the motion
+  // (2.2 rad here); 1.3e-7 rad with the third-order default, 9e-8 with a fifth-order method.
+  EXPECT_LT(d.angle, 3e-7);
 }
 
 TEST(TaskSpacePlant, LegSpacePdLoopMatchesSimbody) {

@@ -1,5 +1,6 @@
 #include "stewartlab/geometry/leg_kinematics.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/SVD>
 #include <limits>
 
@@ -39,6 +40,22 @@ double condition_number(const Mat6& J) {
   const double smallest = svd.singularValues()[kLegCount - 1];
   if (!(smallest > 0.0)) return std::numeric_limits<double>::infinity();
   return svd.singularValues()[0] / smallest;
+}
+
+bool condition_number_at_most(const Mat6& J, double bound) {
+  // cond_2(J) = sigma_max / sigma_min with sigma_max <= ||J||_F. If J^T J - f^2 I, f =
+  // 2 ||J||_F / bound, has a Cholesky factor, sigma_min > f, so cond_2(J) < bound / 2: the factor
+  // 2 and the shift's floor of 1e-13 ||J||_F^2 (bounds up to about 6e6) keep the shift far above
+  // the rounding of J^T J and of the factorization (about 1e-15 ||J||_F^2). Otherwise, and for a
+  // J that is not finite, the SVD decides.
+  const double norm_squared = J.squaredNorm();
+  const double floor_squared = 4.0 * norm_squared / (bound * bound);
+  if (floor_squared >= 1e-13 * norm_squared && norm_squared > 0.0) {
+    Mat6 shifted = J.transpose() * J;
+    shifted.diagonal().array() -= floor_squared;
+    if (Eigen::LLT<Mat6>(shifted).info() == Eigen::Success) return true;
+  }
+  return condition_number(J) <= bound;
 }
 
 }  // namespace stewartlab

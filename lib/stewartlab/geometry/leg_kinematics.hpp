@@ -25,4 +25,9 @@ Mat6 jacobian(const PlatformModel& model, const Vec6& q);
 // Singularity measure: the 2-norm condition number of J (infinity when J is singular).
 double condition_number(const Mat6& J);
 
+// Whether condition_number(J) <= bound: the same decision at a fraction of the SVD's cost when J
+// is well inside a bound up to about 6e6 (a Cholesky test proves it), the SVD otherwise. For checks made every
+// control period.
+bool condition_number_at_most(const Mat6& J, double bound);
+
 }  // namespace stewartlab

@@ -66,8 +66,33 @@ void TaskSpacePlant::advance_to(double t) {
   update_state(t_);
 }
 
+namespace {
+
+namespace odeint = boost::numeric::odeint;
+
+// Bogacki-Shampine 3(2) (Bogacki & Shampine 1989, MATLAB's ode23) on Boost.Odeint's generic
+// error-controlled Runge-Kutta: a third-order solution with a second-order error estimate from
+// four stages, the fourth at the step's end. That stage's state is the solution itself (its row
+// of a equals b), so the next step's first stage is the cached evaluation there
+// (evaluation_at): three new evaluations per step, against Dormand-Prince's six. At the 1 kHz
+// control period the third order is far inside the plant's accuracy target (README).
+using BogackiShampineBase = odeint::explicit_error_generic_rk<4, 3, 3, 2, std::array<double, 12>>;
+
+struct BogackiShampine32 : BogackiShampineBase {
+  BogackiShampine32()
+      : BogackiShampineBase(
+            boost::fusion::make_vector(boost::array<double, 1>{{1.0 / 2.0}},
+                                       boost::array<double, 2>{{0.0, 3.0 / 4.0}},
+                                       boost::array<double, 3>{{2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0}}),
+            {{2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0, 0.0}},
+            // b minus the second-order weights (7/24, 1/4, 1/3, 1/8): the error estimate
+            {{2.0 / 9.0 - 7.0 / 24.0, 1.0 / 3.0 - 1.0 / 4.0, 4.0 / 9.0 - 1.0 / 3.0, -1.0 / 8.0}},
+            {{0.0, 1.0 / 2.0, 3.0 / 4.0, 1.0}}) {}
+};
+
+}  // namespace
+
 void TaskSpacePlant::integrate(double t_end) {
-  namespace odeint = boost::numeric::odeint;
   // Between edges the pulse is constant: its value just after the start of the interval.
   const Vec6 disturbance = conditions_.disturbance.force(t_);
   auto rhs = [&](const OdeState& x, OdeState& dxdt, double) {
@@ -75,12 +100,14 @@ void TaskSpacePlant::integrate(double t_end) {
     std::copy(x.begin() + 6, x.end(), dxdt.begin());
     Eigen::Map<Vec6>(dxdt.data() + 6) = acceleration_under(e, disturbance);
   };
-  auto stepper = odeint::make_controlled(options_.absolute_tolerance, options_.relative_tolerance,
-                                         odeint::runge_kutta_dopri5<OdeState>());
-  // The first stage under the new force, from the last step's last evaluation when it is here.
-  OdeState dxdt;
-  rhs(x_, dxdt, t_);
-  stepper.initialize(dxdt);
+  // The controller copies the stepper with its scratch stages unset (odeint fills them before
+  // any read); GCC warns about copying them.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+  odeint::controlled_runge_kutta<BogackiShampine32> stepper(
+      odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>(
+          options_.absolute_tolerance, options_.relative_tolerance));
+#pragma GCC diagnostic pop
   double dt = step_ > 0.0 ? step_ : t_end - t_;
   constexpr int kMaxAttempts = 100000;
   for (int attempt = 0; t_ < t_end; ++attempt) {

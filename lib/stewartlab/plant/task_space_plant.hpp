@@ -2,9 +2,9 @@
 // The fast exact plant: the whole platform's dynamics in task coordinates (task_space_terms.hpp),
 //   M(q) q_ddot + C(q, q_dot) q_dot + G(q) = J^T (f + f_friction + f_d),
 // with the same model, friction, pulse, payload and leg-mass scaling as the Simbody closed chain
-// and no constraints to drift. It is integrated with an error-controlled Dormand-Prince 5(4)
-// method (Boost.Odeint): a violent transient shortens the steps, a quiet one takes the control
-// period whole. Steps end on control instants and on the pulse's edges, so that every step sees
+// and no constraints to drift. It is integrated with the error-controlled Bogacki-Shampine 3(2)
+// method on Boost.Odeint (task_space_plant.cpp): a violent transient shortens the steps, a
+// quiet one takes the control period whole. Steps end on control instants and on the pulse's edges, so that every step sees
 // smooth forces.
 #include <Eigen/Cholesky>
 #include <array>
@@ -18,9 +18,10 @@ namespace stewartlab {
 
 struct TaskSpacePlantOptions {
   // Per-step error tolerances (m, rad, m/s, rad/s). The defaults keep a 5 s closed-loop run
-  // within 1e-7 m of a tight Simbody reference (bench/plant_bench.cpp; figures in the README).
-  double absolute_tolerance = 1e-9;
-  double relative_tolerance = 1e-9;
+  // within 1e-8 m of a tight Simbody reference, one step per 1 ms control period when quiet
+  // (bench/plant_bench.cpp; figures in the README).
+  double absolute_tolerance = 1e-8;
+  double relative_tolerance = 1e-8;
 };
 
 class TaskSpacePlant final : public Plant {

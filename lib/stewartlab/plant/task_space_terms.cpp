@@ -1,8 +1,8 @@
 #include "stewartlab/plant/task_space_terms.hpp"
 
+#include "stewartlab/geometry/leg_kinematics.hpp"
 #include "stewartlab/geometry/rotation.hpp"
 #include "stewartlab/geometry/universal_joint.hpp"
-#include "stewartlab/nominal/nominal_terms.hpp"
 
 namespace stewartlab {
 namespace {
@@ -35,17 +35,15 @@ struct VelocityForceSink {
   Vec6* C_q_dot = nullptr;
 };
 
-// Adds J_t^T K J_t to M and the body's velocity force to the sink, for J_t = [I, P],
-// J_t_dot = [0, P_dot]: C += J_t^T (D J_t + K J_t_dot), or C q_dot += J_t^T (D v_t + K P_dot
-// theta_dot) with D v_t given.
-void add_through_top_joint(const Mat3& K, const Mat3& P, Mat6& M) {
-  const Mat3 KP = K * P;
-  M.topLeftCorner<3, 3>() += K;
-  M.topRightCorner<3, 3>() += KP;
-  M.bottomLeftCorner<3, 3>() += KP.transpose();
-  M.bottomRightCorner<3, 3>().noalias() += P.transpose() * KP;
+// skew(r) A, column by column (r x a_j): 18 products instead of a 3x3 product's 27.
+Mat3 cross_columns(const Vec3& r, const Mat3& A) {
+  Mat3 out;
+  for (int j = 0; j < 3; ++j) out.col(j) = r.cross(A.col(j));
+  return out;
 }
 
+// Adds the velocity force of a body through the point t = p + r, J_t = [I, P] with
+// P = -skew(r) Q, J_t_dot = [0, P_dot], to the matrix C: C += J_t^T (D J_t + K J_t_dot).
 void add_velocity_force(const Mat3& K, const Mat3& D, const Mat3& P, const Mat3& P_dot, Mat6& C) {
   const Mat3 right = D * P + K * P_dot;
   C.topLeftCorner<3, 3>() += D;
@@ -54,54 +52,93 @@ void add_velocity_force(const Mat3& K, const Mat3& D, const Mat3& P, const Mat3&
   C.bottomRightCorner<3, 3>().noalias() += P.transpose() * right;
 }
 
-void add_velocity_force(const Vec3& force, const Mat3& P, Vec6& C_q_dot) {
-  C_q_dot.head<3>() += force;
-  C_q_dot.tail<3>().noalias() += P.transpose() * force;
+// The sums over the bodies, in the world twist V = [p_dot; w] = T q_dot with T = diag(I, Q):
+// a point t = p + r moves with v_t = p_dot + w x r, so M = T^T [tt, tr; tr^T, rr] T, and the
+// forces on q are [f; Q^T tau] for a force f and a torque tau about the plate centre. Q is
+// applied once, at the end, instead of per body (J_t's P = -skew(r) Q).
+struct TwistSums {
+  Mat3 tt = Mat3::Zero(), tr = Mat3::Zero(), rr = Mat3::Zero();
+  Vec3 velocity_force = Vec3::Zero(), velocity_torque = Vec3::Zero();  // C q_dot's
+  Vec3 weight = Vec3::Zero(), weight_torque = Vec3::Zero();            // -G's
+  double potential = 0.0;                                              // J
+
+  // A body whose velocity through the point t is K-weighted: adds J_t^T K J_t.
+  void add_inertia_at(const Mat3& K, const Vec3& r) {
+    const Mat3 SK = cross_columns(r, K);  // skew(r) K; K skew(r) = -SK^T (K symmetric)
+    tt += K;
+    tr += SK.transpose();
+    rr += cross_columns(r, SK.transpose());  // skew(r)^T K skew(r)
+  }
+  void add_velocity_force_at(const Vec3& f, const Vec3& r) {
+    velocity_force += f;
+    velocity_torque += r.cross(f);
+  }
+  void add_weight_at(const Vec3& f, const Vec3& r) {
+    weight += f;
+    weight_torque += r.cross(f);
+  }
+};
+
+// What every body needs of the plate's motion at (q, q_dot).
+struct PlateMotion {
+  Mat3 Q, Q_dot;
+  Vec3 p_dot, theta_dot, w, Q_dot_theta_dot;
+
+  // P_dot theta_dot for the point at r: d/dt (w x r) less w_dot x r's Q theta_ddot part,
+  // w x (w x r) - r x (Q_dot theta_dot).
+  Vec3 point_rate_term(const Vec3& r) const { return w.cross(w.cross(r)) - r.cross(Q_dot_theta_dot); }
+  Mat3 P(const Vec3& r) const { return -skew(r) * Q; }
+  Mat3 P_dot(const Vec3& r) const { return -skew(w.cross(r)) * Q - skew(r) * Q_dot; }
+};
+
+// A rigid body fixed to the plate (the plate itself, the payload): its mass centre at
+// r = R c from the plate centre, its inertia (plate axes, about its mass centre) turned to world
+// axes Iw, adding Q^T Iw Q to M and Q^T (Iw Q_dot + skew(w) Iw Q) to C (nominal_terms.cpp).
+void add_rigid_body(double mass, const Vec3& com, const Mat3& inertia, const Vec3& g,
+                    const Vec6& q, const Mat3& R, const PlateMotion& motion,
+                    const VelocityForceSink& sink, TwistSums& sums) {
+  const Vec3 r = R * com;
+  const Mat3 K = mass * Mat3::Identity();
+  sums.add_inertia_at(K, r);
+  const Mat3 Iw = R * inertia * R.transpose();
+  sums.rr += Iw;
+  if (sink.C) {
+    const Mat3& Q = motion.Q;
+    add_velocity_force(K, Mat3::Zero(), motion.P(r), motion.P_dot(r), *sink.C);
+    sink.C->bottomRightCorner<3, 3>().noalias() +=
+        Q.transpose() * (Iw * motion.Q_dot + skew(motion.w) * (Iw * Q));
+  } else {
+    sums.add_velocity_force_at(mass * motion.point_rate_term(r), r);
+    sums.velocity_torque += Iw * motion.Q_dot_theta_dot + motion.w.cross(Iw * motion.w);
+  }
+  sums.add_weight_at(mass * g, r);
+  sums.potential -= mass * g.dot(q.head<3>() + r);
 }
 
 void evaluate(const PlatformModel& model, const PlantConditions& conditions, const LegPoints& axes,
               const Vec6& q, const Vec6& q_dot, LegKinematics& kin, Mat6& M,
               const VelocityForceSink& sink, Vec6& G, Mat6& J, double& energy) {
-  NominalTerms plate;
-  nominal_terms(model, q, q_dot, plate, kin);
-  M = plate.M0;
-  if (sink.C) *sink.C = plate.C0;
-  if (sink.C_q_dot) sink.C_q_dot->noalias() = plate.C0 * q_dot;
-  G = plate.G0;
-  J = plate.J;
+  leg_kinematics(model, q, kin);
+  J = kin.J;
+  PlateMotion motion;
+  motion.Q = euler_rate_map(q[3], q[4]);
+  motion.Q_dot = euler_rate_map_derivative(q[3], q[4], q_dot[3], q_dot[4]);
+  motion.p_dot = q_dot.head<3>();
+  motion.theta_dot = q_dot.tail<3>();
+  motion.w = motion.Q * motion.theta_dot;
+  motion.Q_dot_theta_dot = motion.Q_dot * motion.theta_dot;
+  const Mat3& Q = motion.Q;
+  const Vec3& w = motion.w;
   const Vec3& g = model.gravity;
-  double potential = -model.plate.mass * g.dot(q.head<3>());
+  if (sink.C) sink.C->setZero();
+  TwistSums sums;
 
-  const Mat3 Q = euler_rate_map(q[3], q[4]);
-  const Mat3 Q_dot = euler_rate_map_derivative(q[3], q[4], q_dot[3], q_dot[4]);
-  const Vec3 p_dot = q_dot.head<3>();
-  const Vec3 theta_dot = q_dot.tail<3>();
-  const Vec3 w = Q * theta_dot;
-  const Vec3 Q_dot_theta_dot = Q_dot * theta_dot;
-
-  // The payload: a rigid body on the plate, its mass centre at t = p + R c like a top joint.
+  add_rigid_body(model.plate.mass, Vec3::Zero(), model.plate.inertia, g, q, kin.R, motion, sink,
+                 sums);
   const Payload& payload = conditions.payload;
   if (payload.mass != 0.0 || !payload.inertia.isZero()) {
-    const Vec3 r = kin.R * payload.com_offset;
-    const Mat3 P = -skew(r) * Q;
-    const Mat3 K = payload.mass * Mat3::Identity();
-    add_through_top_joint(K, P, M);
-    const Mat3 Iw = kin.R * payload.inertia * kin.R.transpose();
-    M.bottomRightCorner<3, 3>().noalias() += Q.transpose() * Iw * Q;
-    if (sink.C) {
-      const Mat3 P_dot = -skew(w.cross(r)) * Q - skew(r) * Q_dot;
-      add_velocity_force(K, Mat3::Zero(), P, P_dot, *sink.C);
-      sink.C->bottomRightCorner<3, 3>().noalias() +=
-          Q.transpose() * (Iw * Q_dot + skew(w) * Iw * Q);
-    } else {
-      // P_dot theta_dot = w x (w x r) - r x (Q_dot theta_dot)
-      const Vec3 P_dot_theta_dot = w.cross(w.cross(r)) - r.cross(Q_dot_theta_dot);
-      add_velocity_force(payload.mass * P_dot_theta_dot, P, *sink.C_q_dot);
-      sink.C_q_dot->tail<3>().noalias() += Q.transpose() * (Iw * Q_dot_theta_dot + w.cross(Iw * w));
-    }
-    G.head<3>() -= payload.mass * g;
-    G.tail<3>().noalias() -= payload.mass * (P.transpose() * g);
-    potential -= payload.mass * g.dot(q.head<3>() + r);
+    add_rigid_body(payload.mass, payload.com_offset, payload.inertia, g, q, kin.R, motion, sink,
+                   sums);
   }
 
   const double c_l = model.lower_leg.com_from_joint;
@@ -117,8 +154,7 @@ void evaluate(const PlatformModel& model, const PlantConditions& conditions, con
     const Vec3& n = kin.axis[i];
     const Vec3& r = kin.top_world[i];
     const double l = kin.length[i];
-    const Mat3 P = -skew(r) * Q;
-    const Vec3 v = p_dot + P * theta_dot;
+    const Vec3 v = motion.p_dot + w.cross(r);  // v_t = p_dot + P theta_dot
     const double l_dot = n.dot(v);
     const double rate = l_dot / l;
     const Vec3 n_dot = (v - l_dot * n) / l;
@@ -134,44 +170,58 @@ void evaluate(const PlatformModel& model, const PlantConditions& conditions, con
     const double s = e.dot(n), s_dot = e.dot(n_dot);
     const double k = s / (1.0 - s * s);
     const double k_dot = s_dot * (1.0 + s * s) / ((1.0 - s * s) * (1.0 - s * s));
-    const Mat3 W = (skew(n) + k * n * u.transpose()) / l;
-    const Mat3 Iw = I_t * I3 + (I_a - I_t) * nn;
 
     const Mat3 K = (m_l * a_l * a_l + m_u * a_u * a_u + I_t / (l * l)) * across + m_u * nn +
                    (k * k * I_a / (l * l)) * u * u.transpose();
-    add_through_top_joint(K, P, M);
+    sums.add_inertia_at(K, r);
     const double d_across = m_u * (1.0 - a_u) * a_u - m_l * a_l * a_l;
     const double d_up = m_u * (1.0 - a_u);
     if (sink.C) {
+      const Mat3 W = (skew(n) + k * n * u.transpose()) / l;
+      const Mat3 Iw = I_t * I3 + (I_a - I_t) * nn;
       const Mat3 W_dot =
           -rate * W +
           (skew(n_dot) + (k_dot * n + k * n_dot) * u.transpose() + k * n * u_dot.transpose()) / l;
       const Mat3 IwW = (I_t * skew(n) + (k * I_a) * n * u.transpose()) / l;
       Mat3 D = d_across * (rate * across + n_dot * n.transpose()) + d_up * n * n_dot.transpose();
       D.noalias() += W.transpose() * (Iw * W_dot + skew(W * v) * IwW);
-      const Mat3 P_dot = -skew(w.cross(r)) * Q - skew(r) * Q_dot;
-      add_velocity_force(K, D, P, P_dot, *sink.C);
+      add_velocity_force(K, D, motion.P(r), motion.P_dot(r), *sink.C);
     } else {
-      // D v_t + K P_dot theta_dot, with W_dot v_t and w_leg = W v_t as vectors.
-      const Vec3 w_leg = W * v;
-      const Vec3 W_dot_v = -rate * w_leg + (n_dot.cross(v) + (k_dot * u.dot(v)) * n +
-                                            (k * u.dot(v)) * n_dot + (k * u_dot.dot(v)) * n) /
-                                               l;
-      const Vec3 P_dot_theta_dot = w.cross(w.cross(r)) - r.cross(Q_dot_theta_dot);
-      const Vec3 force =
-          d_across * (rate * (v - n.dot(v) * n) + n.dot(v) * n_dot) + (d_up * n_dot.dot(v)) * n +
-          W.transpose() * (Iw * W_dot_v + w_leg.cross(Iw * w_leg)) + K * P_dot_theta_dot;
-      add_velocity_force(force, P, *sink.C_q_dot);
+      // D v_t + K P_dot theta_dot, with the products by W, W_dot and I_w written out as vectors:
+      // W y = (n x y + k (u . y) n) / l, W^T y = (y x n + k (n . y) u) / l and
+      // I_w y = I_t y + (I_a - I_t) (n . y) n.
+      auto Iw_times = [&](const Vec3& y) -> Vec3 { return I_t * y + ((I_a - I_t) * n.dot(y)) * n; };
+      const double u_v = u.dot(v);
+      const Vec3 w_leg = (n.cross(v) + (k * u_v) * n) / l;
+      const Vec3 W_dot_v =
+          -rate * w_leg + (n_dot.cross(v) + (k_dot * u_v) * n + (k * u_v) * n_dot +
+                           (k * u_dot.dot(v)) * n) /
+                              l;
+      const Vec3 y = Iw_times(W_dot_v) + w_leg.cross(Iw_times(w_leg));
+      const Vec3 force = d_across * (rate * (v - l_dot * n) + l_dot * n_dot) +
+                         (d_up * n_dot.dot(v)) * n + (y.cross(n) + (k * n.dot(y)) * u) / l +
+                         K * motion.point_rate_term(r);
+      sums.add_velocity_force_at(force, r);
     }
 
     const double g_n = n.dot(g);
-    const Vec3 weight = (m_l * a_l + m_u * a_u) * (g - g_n * n) + (m_u * g_n) * n;
-    G.head<3>() -= weight;
-    G.tail<3>().noalias() -= P.transpose() * weight;
+    sums.add_weight_at((m_l * a_l + m_u * a_u) * (g - g_n * n) + (m_u * g_n) * n, r);
     const Vec3& b = model.base_points[i];
-    potential -= g.dot(m_l * (b + c_l * n) + m_u * (b + (l - c_u) * n));
+    sums.potential -= g.dot(m_l * (b + c_l * n) + m_u * (b + (l - c_u) * n));
   }
-  energy = 0.5 * q_dot.dot(M * q_dot) + potential;
+
+  const Mat3 trQ = sums.tr * Q;
+  M.topLeftCorner<3, 3>() = sums.tt;
+  M.topRightCorner<3, 3>() = trQ;
+  M.bottomLeftCorner<3, 3>() = trQ.transpose();
+  M.bottomRightCorner<3, 3>().noalias() = Q.transpose() * (sums.rr * Q);
+  if (sink.C_q_dot) {
+    sink.C_q_dot->head<3>() = sums.velocity_force;
+    sink.C_q_dot->tail<3>().noalias() = Q.transpose() * sums.velocity_torque;
+  }
+  G.head<3>() = Vec3::Zero() - sums.weight;  // (0 - x: no "-0" in outputs)
+  G.tail<3>().noalias() = Q.transpose() * (Vec3::Zero() - sums.weight_torque);
+  energy = 0.5 * q_dot.dot(M * q_dot) + sums.potential;
 }
 
 }  // namespace

@@ -34,25 +34,27 @@ std::string run_status_mapping() {
 
 std::optional<Fault> detect_fault(const PlatformModel& model, const PlantState& state,
                                   const FaultLimits& limits) {
-  std::ostringstream msg;
-  msg << "t = " << state.t << " s: ";
+  // Called every control period: the message is built only for a fault.
+  auto fault = [&](RunStatus status, auto&&... what) {
+    std::ostringstream msg;
+    msg << "t = " << state.t << " s: ";
+    (msg << ... << what);
+    return Fault{status, msg.str()};
+  };
   if (!state.q.allFinite() || !state.q_dot.allFinite()) {
-    msg << "the plant state is not finite";
-    return Fault{RunStatus::diverged, msg.str()};
+    return fault(RunStatus::diverged, "the plant state is not finite");
   }
   if (!(state.constraint_error <= limits.max_constraint_error)) {
-    msg << "constraint error " << state.constraint_error << " m above the bound "
-        << limits.max_constraint_error << " m";
-    return Fault{RunStatus::diverged, msg.str()};
+    return fault(RunStatus::diverged, "constraint error ", state.constraint_error,
+                 " m above the bound ", limits.max_constraint_error, " m");
   }
   if (auto stroke = stroke_violation(model, state.leg_length)) {
-    msg << *stroke;
-    return Fault{RunStatus::stroke_limit, msg.str()};
+    return fault(RunStatus::stroke_limit, *stroke);
   }
-  const double cond = condition_number(jacobian(model, state.q));
-  if (!(cond <= limits.max_condition_number)) {
-    msg << "J is ill-conditioned (condition number " << cond << ")";
-    return Fault{RunStatus::singular, msg.str()};
+  const Mat6 J = jacobian(model, state.q);
+  if (!condition_number_at_most(J, limits.max_condition_number)) {
+    return fault(RunStatus::singular, "J is ill-conditioned (condition number ",
+                 condition_number(J), ")");
   }
   return std::nullopt;
 }
