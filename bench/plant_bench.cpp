@@ -97,10 +97,9 @@ int main(int argc, char** argv) {
       simbody("semi_explicit_euler2, h = 1 ms",
               spec(IntegratorKind::semi_explicit_euler_2, 1e-3, 1e-3, 1e-8)),
       simbody("verlet adaptive 1e-3", spec(IntegratorKind::verlet, 0.0, 1e-3, 1e-8)),
-      task_space("task_space, BS 3(2) tol 1e-6 (default)",
+      task_space("task_space, BS 3(2) tol 1e-8 (default)",
                  TaskSpacePlantOptions{}.absolute_tolerance),
       task_space("task_space, BS 3(2) tol 1e-5", 1e-5),
-      task_space("task_space, BS 3(2) tol 1e-8", 1e-8),
   };
   // CPU time beside wall time: on a shared machine the wall time includes waiting for a core.
   std::printf("%-38s %14s %14s %16s %16s\n", "setting", "wall s / 5 s", "cpu s / 5 s", "max |dp| m",

@@ -92,5 +92,25 @@ TEST(LawRegistry, ListedParametersAreTheKeysTheReaderResolves) {
   }
 }
 
+// Every model-based law takes model = "plate" | "full"; another value is an input error that
+// names the key and the allowed values.
+TEST(LawRegistry, ControlModelIsPlateOrFull) {
+  for (const char* name : {"tsmc_prototype", "robust_nonlinear", "ctsmc", "computed_torque"}) {
+    const LawEntry& law = law_registry().find(name);
+    for (const char* model : {"plate", "full"}) {
+      const toml::table table{{"model", model}};
+      TomlReader t(table, "test", std::string("controllers.") + name, nullptr);
+      EXPECT_TRUE(law.read(t, testing::default_model(), name)) << name << " " << model;
+    }
+    const toml::table bad{{"model", "legs"}};
+    const std::string message = error_of([&] {
+      TomlReader t(bad, "test", std::string("controllers.") + name, nullptr);
+      law.read(t, testing::default_model(), name);
+    });
+    EXPECT_NE(message.find("model"), std::string::npos) << message;
+    EXPECT_NE(message.find("\"full\""), std::string::npos) << message;
+  }
+}
+
 }  // namespace
 }  // namespace stewartlab

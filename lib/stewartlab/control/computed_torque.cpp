@@ -11,7 +11,7 @@ void ComputedTorqueParams::validate(const std::string& where) const {
 }
 
 ComputedTorque::ComputedTorque(const PlatformModel& model, const ComputedTorqueParams& params)
-    : p_(params), feedforward_(model) {}
+    : p_(params), feedforward_(model, params.model) {}
 
 ControlOutput ComputedTorque::compute(const Measurement& m, const Reference& ref, double) {
   const Vec6 e = m.q - ref.q;

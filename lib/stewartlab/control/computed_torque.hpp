@@ -14,6 +14,7 @@ struct ComputedTorqueParams {
   Vec6 kp = Vec6::Constant(900.0);  // 1/s^2 (natural frequency 30 rad/s)
   Vec6 kd = Vec6::Constant(60.0);   // 1/s (critically damped)
   Vec6 friction_hat = Vec6::Constant(900.0);
+  ControlModel model = ControlModel::plate;  // M0, C0, G0 or the full platform (legs included)
 
   void validate(const std::string& where) const;
 };

@@ -10,7 +10,7 @@ void CtsmcParams::validate(const std::string& where) const {
 }
 
 Ctsmc::Ctsmc(const PlatformModel& model, const CtsmcParams& params)
-    : p_(params), feedforward_(model) {}
+    : p_(params), feedforward_(model, params.model) {}
 
 ControlOutput Ctsmc::compute(const Measurement& m, const Reference& ref, double) {
   const TsmError t = tsm_error(m, ref, p_.tsm);

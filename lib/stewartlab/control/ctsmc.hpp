@@ -16,6 +16,7 @@ namespace stewartlab {
 struct CtsmcParams {
   TsmGains tsm;  // K1, K2 are K_CTSMC1, K_CTSMC2
   Vec6 friction_hat = Vec6::Constant(900.0);
+  ControlModel model = ControlModel::plate;  // M0, C0, G0 (the paper's) or the full platform
 
   void validate(const std::string& where) const;
 };

@@ -1,9 +1,24 @@
 #include "stewartlab/control/nominal_feedforward.hpp"
 
+#include "stewartlab/geometry/universal_joint.hpp"
+
 namespace stewartlab {
 
+NominalFeedforward::NominalFeedforward(const PlatformModel& model, ControlModel control_model)
+    : model_(&model), control_model_(control_model) {
+  if (control_model_ == ControlModel::full) universal_axes_ = universal_first_axes(model);
+}
+
 void NominalFeedforward::evaluate(const Measurement& m) {
-  nominal_terms(*model_, m.q, m.q_dot, terms_);
+  if (control_model_ == ControlModel::full) {
+    full_terms(*model_, PlantConditions{}, universal_axes_, m.q, m.q_dot, full_, kin_);
+    terms_.M0 = full_.M;
+    terms_.C0 = full_.C;
+    terms_.G0 = full_.G;
+    terms_.J = full_.J;
+  } else {
+    nominal_terms(*model_, m.q, m.q_dot, terms_);
+  }
   leg_rate_.noalias() = terms_.J * m.q_dot;
   JT_lu_.compute(terms_.J.transpose());
 }

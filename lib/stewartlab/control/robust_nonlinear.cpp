@@ -12,7 +12,7 @@ void RobustNonlinearParams::validate(const std::string& where) const {
 }
 
 RobustNonlinear::RobustNonlinear(const PlatformModel& model, const RobustNonlinearParams& params)
-    : p_(params), feedforward_(model) {}
+    : p_(params), feedforward_(model, params.model) {}
 
 ControlOutput RobustNonlinear::compute(const Measurement& m, const Reference& ref, double) {
   const Vec6 e = m.q - ref.q;

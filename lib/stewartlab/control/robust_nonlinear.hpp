@@ -16,6 +16,7 @@ struct RobustNonlinearParams {
   Vec6 K = Vec6::Constant(10000.0);           // diag of K~
   RobustTermParams robust;                    // v~: rho(e, e_dot), k, epsilon
   Vec6 friction_hat = Vec6::Constant(900.0);  // N, a_hat_f per leg
+  ControlModel model = ControlModel::plate;   // M0, C0, G0 (the paper's) or the full platform
 
   void validate(const std::string& where) const;
 };

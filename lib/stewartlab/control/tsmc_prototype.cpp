@@ -11,7 +11,7 @@ void TsmcPrototypeParams::validate(const std::string& where) const {
 }
 
 TsmcPrototype::TsmcPrototype(const PlatformModel& model, const TsmcPrototypeParams& params)
-    : p_(params), feedforward_(model) {}
+    : p_(params), feedforward_(model, params.model) {}
 
 ControlOutput TsmcPrototype::compute(const Measurement& m, const Reference& ref, double) {
   const TsmError t = tsm_error(m, ref, p_.tsm);

@@ -10,11 +10,13 @@ namespace stewartlab {
 LawEntry ctsmc_law() {
   std::vector<LawParameter> parameters = tsm_gains_parameters();
   parameters.push_back(friction_hat_parameter());
+  parameters.push_back(control_model_parameter());
   return {"ctsmc", "the continuous TSMC of [15], eq. (13): eq. (11) without the robust term",
           std::move(parameters), [](TomlReader& t, const PlatformModel&, const std::string& where) {
             CtsmcParams p;
             p.tsm = read_tsm_gains(t);
             p.friction_hat = vec6_or_scalar(t, "friction_hat", p.friction_hat);
+            p.model = read_control_model(t);
             p.validate(where);
             return std::make_shared<const ControllerSetup<Ctsmc, CtsmcParams>>(p);
           }};

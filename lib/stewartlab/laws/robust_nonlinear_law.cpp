@@ -38,6 +38,7 @@ LawEntry robust_nonlinear_law() {
   };
   for (const LawParameter& p : robust_term_parameters()) parameters.push_back(p);
   parameters.push_back(friction_hat_parameter());
+  parameters.push_back(control_model_parameter());
   return {"robust_nonlinear",
           "the robust nonlinear law of [10], eq. (12): linear surface + the same robust term v",
           std::move(parameters), [](TomlReader& t, const PlatformModel&, const std::string& where) {
@@ -46,6 +47,7 @@ LawEntry robust_nonlinear_law() {
             p.K = vec6_or_scalar(t, "k_gain", p.K);
             p.robust = read_robust_term(t);
             p.friction_hat = vec6_or_scalar(t, "friction_hat", p.friction_hat);
+            p.model = read_control_model(t);
             p.validate(where);
             return std::make_shared<const RobustNonlinearSetup>(p);
           }};

@@ -63,6 +63,21 @@ std::vector<LawParameter> robust_term_parameters() {
   };
 }
 
+ControlModel read_control_model(TomlReader& t) {
+  const std::string model = t.string_or("model", "plate");
+  if (model == "plate") return ControlModel::plate;
+  if (model == "full") return ControlModel::full;
+  t.fail("model",
+         "must be \"plate\" (the top plate alone: M0, C0, G0) or \"full\" (the whole platform, "
+         "legs included), got \"" + model + "\"");
+}
+
+LawParameter control_model_parameter() {
+  return {"model", "",
+          "\"plate\" (M0, C0, G0 of the plate alone, the paper's) or \"full\" (the whole "
+          "platform's M, C, G, legs included)"};
+}
+
 LawParameter friction_hat_parameter() {
   return {"friction_hat", "N", "nominal Coulomb friction a_hat_f per leg (six numbers or one)"};
 }

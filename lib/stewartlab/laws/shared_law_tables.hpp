@@ -4,6 +4,7 @@
 // robust_nonlinear). Defaults are the parameter structs' own.
 #include <vector>
 
+#include "stewartlab/control/nominal_feedforward.hpp"
 #include "stewartlab/control/robust_term.hpp"
 #include "stewartlab/control/tsm_error.hpp"
 #include "stewartlab/io/toml_reader.hpp"
@@ -19,5 +20,10 @@ std::vector<LawParameter> tsm_gains_parameters();
 std::vector<LawParameter> robust_term_parameters();
 // friction_hat, which every model-based law has.
 LawParameter friction_hat_parameter();
+
+// `model`, which every model-based law has: "plate" (the paper's M0, C0, G0, the default) or
+// "full" (the whole platform's M, C, G, legs included: full_terms).
+ControlModel read_control_model(TomlReader& t);
+LawParameter control_model_parameter();
 
 }  // namespace stewartlab

@@ -50,12 +50,14 @@ LawEntry tsmc_prototype_law() {
   std::vector<LawParameter> parameters = tsm_gains_parameters();
   for (const LawParameter& p : robust_term_parameters()) parameters.push_back(p);
   parameters.push_back(friction_hat_parameter());
+  parameters.push_back(control_model_parameter());
   return {"tsmc_prototype", "the paper's TSMC prototype, eq. (11): TSM feedback + robust term v",
           std::move(parameters), [](TomlReader& t, const PlatformModel&, const std::string& where) {
             TsmcPrototypeParams p;
             p.tsm = read_tsm_gains(t);
             p.robust = read_robust_term(t);
             p.friction_hat = vec6_or_scalar(t, "friction_hat", p.friction_hat);
+            p.model = read_control_model(t);
             p.validate(where);
             return std::make_shared<const TsmcPrototypeSetup>(p);
           }};
