@@ -122,9 +122,10 @@ void bind_runner(py::module_& m) {
       [](const std::string& path, const std::string& model, std::optional<std::int64_t> trials,
          std::optional<std::int64_t> seed, std::optional<std::int64_t> timeseries,
          std::optional<double> duration, std::optional<double> control_rate,
-         const std::string& plant, const std::vector<std::string>& controllers, bool nominal) {
-        StudyOverrides o{model, trials, seed, timeseries, duration, control_rate,
-                         plant, controllers, nominal};
+         const std::string& plant, const std::vector<std::string>& controllers,
+         const std::vector<std::string>& settings, bool nominal) {
+        StudyOverrides o{model, trials,     seed,     timeseries, duration,
+                         control_rate, plant, controllers, settings, nominal};
         py::gil_scoped_release release;  // a Python law's reader takes it back
         return load_study(path, o);
       },
@@ -132,9 +133,10 @@ void bind_runner(py::module_& m) {
       py::arg("seed") = py::none(), py::arg("timeseries") = py::none(),
       py::arg("duration") = py::none(), py::arg("control_rate") = py::none(),
       py::arg("plant") = "", py::arg("controllers") = std::vector<std::string>{},
-      py::arg("nominal") = false,
+      py::arg("settings") = std::vector<std::string>{}, py::arg("nominal") = false,
       "Loads a study file (docs/study-file.md), with the command line's overrides (--model, "
-      "--trials, ...; controllers: keep only these, in this order). Its controllers may name "
+      "--trials, ...; controllers: keep only these, in this order; settings: --set KEY=VALUE "
+      "texts). Its controllers may name "
       "Python laws registered before. Bad input raises InputError (a ValueError) naming file "
       "and key.");
   m.def(
