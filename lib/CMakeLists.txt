@@ -28,6 +28,7 @@ add_library(stewartlab
   stewartlab/io/writer_lock.cpp
   stewartlab/nominal/inertia_bounds.cpp
   stewartlab/nominal/nominal_terms.cpp
+  stewartlab/plant/actuator_stage.cpp
   stewartlab/plant/closed_chain.cpp
   stewartlab/plant/plate_plant.cpp
   stewartlab/plant/simbody_plant.cpp

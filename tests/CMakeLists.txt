@@ -31,6 +31,7 @@ stewartlab_test(control_test
   control/convergence_test.cpp)
 stewartlab_test(plant_test
   plant/sensor_test.cpp
+  plant/actuator_stage_test.cpp
   plant/actuator_friction_test.cpp
   plant/closed_chain_test.cpp
   plant/simbody_plant_test.cpp
@@ -40,7 +41,8 @@ stewartlab_test(sim_test
   sim/metrics_test.cpp
   sim/sampled_loop_test.cpp
   sim/trajectory_test.cpp
-  sim/trial_test.cpp)
+  sim/trial_test.cpp
+  sim/actuator_trial_test.cpp)
 stewartlab_test(laws_test
   laws/law_registry_test.cpp
   laws/theory_bounds_test.cpp)
@@ -49,6 +51,7 @@ stewartlab_test(study_test
   study/trial_sampler_test.cpp
   study/distribution_test.cpp
   study/uncertainty_file_test.cpp
+  study/plant_sources_test.cpp
   study/study_runner_test.cpp
   study/crosscheck_test.cpp
   study/paper_study_test.cpp
@@ -70,7 +73,7 @@ if(NOT STEWARTLAB_PYTHON)
   endforeach()
 endif()
 foreach(module IN ITEMS results_file report stats uncertainty_designs results_format_doc
-    crash_safety damaged_files output_paths)
+    crash_safety damaged_files output_paths actuators)
   if(STEWARTLAB_PYTHON)
     add_test(NAME python.${module}
       COMMAND ${STEWARTLAB_PYTHON} -m unittest -v test_${module}

@@ -54,7 +54,9 @@ TEST(StudyKeysDoc, EveryKeyTheReaderAcceptsIsDocumented) {
       << "extends = \"paper.toml\"\nname = \"keys\"\n"
       << "[trajectory]\ntype = \"point_to_point\"\n"
       << "[plant.payload]\nmass = 10.0\n"
+      << "[plant]\nforce_limit = 50000.0\ncontrol_delay = 1\n"
       << "[uncertainty]\nfriction_coeff = [900.0, 1100.0]\n"
+      << "friction_hat_scale = [0.8, 1.2]\ncontrol_delay = [0, 2]\npose_noise_scale = [0.5, 2]\n"
       << "[controllers.bl]\nlaw = \"tsmc_prototype\"\n"
       << "switching = \"boundary_layer\"\nphi = 0.05\n"
       << "[controllers.lit]\nlaw = \"robust_nonlinear\"\nswitching = \"literal\"\n";

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -40,11 +41,16 @@ noise_std_scale = [0.5, 2.0]
 leg_mass_scale = { dist = "log_uniform", low = 0.8, high = 1.25 }
 pulse_start = { dist = "uniform", low = 1.0, high = 3.0 }
 start_position_error = { dist = "normal", mean = 0.0, std = 0.01 }
+friction_hat_scale = { dist = "uniform", low = 0.8, high = 1.2, shared = false }
+control_delay = [0, 3]
+pose_noise_scale = [0.5, 2.0]
 [sensor]
 rate_bias = [0.001, 0, 0, 0, 0, 0]
 pose_noise_std = 1e-4
 [plant]
 viscous_friction = 20.0
+force_limit = [-20000.0, 30000.0]
+control_delay = 2
 )",
                           &s),
             "");
@@ -62,6 +68,28 @@ viscous_friction = 20.0
   EXPECT_EQ(s.spec.noise.rate_bias[0], 0.001);
   EXPECT_EQ(s.spec.noise.pose_noise_std, Vec6::Constant(1e-4));
   EXPECT_EQ(s.spec.conditions.friction.viscous, Vec6::Constant(20.0));
+  EXPECT_EQ(s.spec.trial.actuators.force_min, -20000.0);
+  EXPECT_EQ(s.spec.trial.actuators.force_max, 30000.0);
+  EXPECT_EQ(s.spec.trial.actuators.delay, 2);
+  EXPECT_FALSE(u[Quantity::friction_hat_scale].shared);
+  // [0, 3] of a whole-number quantity draws 0, 1, 2, 3 equally often.
+  EXPECT_EQ(u[Quantity::control_delay].distribution.text(), "uniform(low=-0.5, high=3.5)");
+  EXPECT_EQ(u[Quantity::pose_noise_scale].distribution.high, 2.0);
+}
+
+TEST(UncertaintyFile, OneForceLimitIsSymmetricAndTheActuatorsAreOffByDefault) {
+  LoadedStudy s;
+  ASSERT_EQ(load_extended("[plant]\nforce_limit = 25000.0\n", &s), "");
+  EXPECT_EQ(s.spec.trial.actuators.force_min, -25000.0);
+  EXPECT_EQ(s.spec.trial.actuators.force_max, 25000.0);
+  EXPECT_EQ(s.spec.trial.actuators.delay, 0);
+  // Absent, they are neither applied nor written into the resolved configuration (so that a
+  // study's configuration, and a file it started, are as before they existed).
+  const LoadedStudy paper = load_study(STEWARTLAB_SOURCE_DIR "/studies/paper.toml");
+  EXPECT_TRUE(std::isinf(paper.spec.trial.actuators.force_max));
+  EXPECT_EQ(paper.spec.trial.actuators.delay, 0);
+  EXPECT_EQ(paper.spec.resolved_config.find("force_limit"), std::string::npos);
+  EXPECT_EQ(paper.spec.resolved_config.find("control_delay"), std::string::npos);
 }
 
 TEST(UncertaintyFile, ExtendedRobustnessStudyDrawsPerLegAndPerAxis) {
@@ -148,7 +176,46 @@ INSTANTIATE_TEST_SUITE_P(
         BadUncertainty{"PoseNoise", "[sensor]\npose_noise_std = -1.0\n",
                        "'sensor.pose_noise_std': must be >= 0"},
         BadUncertainty{"ViscousFriction", "[plant]\nviscous_friction = -1.0\n",
-                       "'plant.viscous_friction': must be >= 0"}),
+                       "'plant.viscous_friction': must be >= 0"},
+        BadUncertainty{"ForceLimitNegative", "[plant]\nforce_limit = -100.0\n",
+                       "'plant.force_limit': must be one force L > 0 (N: the limits -L .. L) or "
+                       "[min, max] with min < max, got -100"},
+        BadUncertainty{"ForceLimitInverted", "[plant]\nforce_limit = [5000.0, -5000.0]\n",
+                       "'plant.force_limit': must be one force L > 0 (N: the limits -L .. L) or "
+                       "[min, max] with min < max, got [5000, -5000]"},
+        BadUncertainty{"ForceLimitThreeNumbers", "[plant]\nforce_limit = [1.0, 2.0, 3.0]\n",
+                       "'plant.force_limit': must have 2 numbers, got 3"},
+        BadUncertainty{"ForceLimitText", "[plant]\nforce_limit = \"tight\"\n",
+                       "'plant.force_limit': must be a number"},
+        BadUncertainty{"ControlDelayNegative", "[plant]\ncontrol_delay = -1\n",
+                       "'plant.control_delay': must be a whole number of control periods, 0 .. "
+                       "10000, got -1"},
+        BadUncertainty{"ControlDelayTooLong", "[plant]\ncontrol_delay = 20000\n",
+                       "'plant.control_delay': must be a whole number of control periods, 0 .. "
+                       "10000, got 20000"},
+        BadUncertainty{"ControlDelayFraction", "[plant]\ncontrol_delay = 1.5\n",
+                       "'plant.control_delay': must be an integer"},
+        BadUncertainty{"DrawnDelayFraction", "[uncertainty]\ncontrol_delay = [0.5, 2]\n",
+                       "'uncertainty.control_delay': must be a whole number of control periods "
+                       "or [low, high] of whole numbers, got [0.5, 2]"},
+        BadUncertainty{"DrawnDelayNegative", "[uncertainty]\ncontrol_delay = [-1, 2]\n",
+                       "'uncertainty.control_delay': draws must round to 0 .. 10000 control "
+                       "periods, got uniform(low=-1.5, high=2.5)"},
+        BadUncertainty{"DrawnDelayNormal",
+                       "[uncertainty]\ncontrol_delay = { dist = \"normal\", mean = 2, std = 1 }\n",
+                       "'uncertainty.control_delay': draws must round to 0 .. 10000 control "
+                       "periods, got normal(mean=2, std=1) (a normal is unbounded: use "
+                       "truncated_normal with low >= -0.5)"},
+        BadUncertainty{"DrawnDelayShared",
+                       "[uncertainty]\ncontrol_delay = { dist = \"fixed\", value = 1, shared = "
+                       "true }\n",
+                       "unknown key 'uncertainty.control_delay.shared'"},
+        BadUncertainty{"FrictionHatScaleNegative",
+                       "[uncertainty]\nfriction_hat_scale = { dist = \"normal\", mean = 1, std = "
+                       "0.1 }\n",
+                       "'uncertainty.friction_hat_scale': must not go below 0"},
+        BadUncertainty{"PoseNoiseScaleNegative", "[uncertainty]\npose_noise_scale = [-1.0, 1.0]\n",
+                       "'uncertainty.pose_noise_scale': must not go below 0"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

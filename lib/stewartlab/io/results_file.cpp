@@ -173,6 +173,13 @@ const RunDataset kRunDatasets[] = {
      "task-space plant only: max |f - f_simbody| over the same run repeated on Simbody (NaN: "
      "not checked; inf: one run ended before the other)",
      [](const TrialResult& r, const TheoryBounds&) { return r.crosscheck_force_error.data(); }},
+    // The actuators (plant.force_limit, plant.control_delay): peak_force above is the delivered.
+    {"saturation_time", Columns::legs, "s", "",
+     "time the actuator force was held at its limit, plant.force_limit (0 without one)",
+     METRIC(saturation_time)},
+    {"peak_demanded_force", Columns::legs, "N", "",
+     "max |force the controller commanded|, before plant.control_delay and plant.force_limit",
+     METRIC(peak_demanded_force)},
 };
 
 #undef METRIC
@@ -205,6 +212,10 @@ const Signal kRunSignals[] = {
      LOG6(qdot_meas)},
     {"force", Columns::legs, "N", "", "actuator forces held over the next control period",
      LOG6(force)},
+    {"force_command", Columns::legs, "N", "",
+     "the controller's command, before plant.control_delay and plant.force_limit (force is what "
+     "the actuators held)",
+     LOG6(force_command)},
     {"s", Columns::task, "m/s", "rad/s",
      "the law's generalized (sliding) error s (NaN for laws without one)", LOG6(s)},
     {"leg_length", Columns::legs, "m", "", "leg lengths", LOG6(leg_length)},

@@ -56,6 +56,30 @@ Distribution read_distribution_table(TomlReader& d) {
          "unknown distribution \"" + kind + "\" (allowed: " + joined(kDistributionNames) + ")");
 }
 
+// An integer quantity (control_delay, in control periods): a number or [low, high] of whole
+// numbers, the range drawing each of low .. high equally often (as uniform(low - 0.5, high + 0.5),
+// rounded: the sampler rounds halves up); a table form's draws are rounded to the nearest whole
+// number. Either way every draw must round into 0 .. kMaxControlDelay.
+void read_whole_number_draws(TomlReader& u, const char* key, Distribution& d) {
+  if (!u.is_table(key)) {
+    const bool range = d.kind == Distribution::Kind::uniform;
+    const double low = range ? d.low : d.value, high = range ? d.high : d.value;
+    if (low != std::floor(low) || high != std::floor(high)) {
+      std::ostringstream got;
+      got << (range ? "[" : "") << low;
+      if (range) got << ", " << high << "]";
+      u.fail(key, "must be a whole number of control periods or [low, high] of whole numbers, got " +
+                      got.str());
+    }
+    if (range) d = Distribution::uniform(low - 0.5, high + 0.5);
+  }
+  if (!(d.lower_bound() >= -0.5 && d.quantile(1.0) <= kMaxControlDelay + 0.5)) {
+    u.fail(key, "draws must round to 0 .. " + std::to_string(kMaxControlDelay) +
+                    " control periods, got " + d.text() +
+                    " (a normal is unbounded: use truncated_normal with low >= -0.5)");
+  }
+}
+
 // One quantity of [uncertainty]: a number (fixed), [low, high] (uniform) or a distribution
 // table, which may also say `shared` for quantities with a value per leg or axis.
 void read_quantity(TomlReader& u, Quantity q, double nominal, UncertainQuantity& out) {
@@ -79,6 +103,7 @@ void read_quantity(TomlReader& u, Quantity q, double nominal, UncertainQuantity&
   } catch (const InputError& err) {
     u.fail(info.key, err.what());
   }
+  if (info.integer) read_whole_number_draws(u, info.key, out.distribution);
   if (info.non_negative && out.distribution.lower_bound() < 0.0) {
     u.fail(info.key, "must not go below 0, got " + out.distribution.text() +
                          " (a normal is unbounded: use truncated_normal with low >= 0, or "
@@ -138,6 +163,41 @@ std::shared_ptr<const Trajectory> read_trajectory(TomlReader t, const PlatformMo
   t.fail("type", "must be \"sinusoid\" or \"point_to_point\", got \"" + type + "\"");
 }
 
+// The actuators between the controllers and the plant (plant/actuator_stage.hpp): read only when
+// given, so that a study without them resolves to the configuration it had before they existed
+// (and a file it started can be resumed).
+void read_actuators(TomlReader& t, ActuatorSpec& actuators) {
+  if (t.has("force_limit")) {
+    const char* allowed = "one force L > 0 (N: the limits -L .. L) or [min, max] with min < max";
+    std::ostringstream got;
+    if (t.is_array("force_limit")) {
+      const auto range = t.numbers("force_limit", 2);
+      actuators.force_min = range[0];
+      actuators.force_max = range[1];
+      got << "[" << range[0] << ", " << range[1] << "]";
+    } else {
+      actuators.force_max = t.number("force_limit");
+      actuators.force_min = -actuators.force_max;
+      got << actuators.force_max;
+    }
+    if (!(actuators.force_min < actuators.force_max)) {
+      t.fail("force_limit", std::string("must be ") + allowed + ", got " + got.str());
+    }
+    for (double f : {actuators.force_min, actuators.force_max}) {
+      t.bounded("force_limit", f, kMaxForce, "N");
+    }
+  }
+  if (t.has("control_delay")) {
+    const std::int64_t delay = t.integer_or("control_delay", 0);
+    if (delay < 0 || delay > kMaxControlDelay) {
+      t.fail("control_delay", "must be a whole number of control periods, 0 .. " +
+                                  std::to_string(kMaxControlDelay) + ", got " +
+                                  std::to_string(delay));
+    }
+    actuators.delay = static_cast<int>(delay);
+  }
+}
+
 void read_plant(TomlReader t, StudySpec& spec) {
   const std::string type = t.string_or("type", "simbody");
   if (type == "simbody") {
@@ -175,6 +235,7 @@ void read_plant(TomlReader t, StudySpec& spec) {
   c.friction.viscous = vec6_or_scalar(t, "viscous_friction", Vec6::Zero());
   if (!(c.friction.viscous.minCoeff() >= 0.0)) t.fail("viscous_friction", "must be >= 0");
   c.leg_mass_scale.setConstant(t.non_negative_or("leg_mass_scale", 1.0));
+  read_actuators(t, spec.trial.actuators);
   {
     TomlReader d = t.section("disturbance");
     c.disturbance.magnitude = vec6_or_scalar(d, "magnitude", Vec6::Zero());

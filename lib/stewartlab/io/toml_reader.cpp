@@ -81,6 +81,11 @@ bool TomlReader::is_table(std::string_view key) const {
   return node && node->is_table();
 }
 
+bool TomlReader::is_array(std::string_view key) const {
+  const toml::node* node = table_->get(key);
+  return node && node->is_array();
+}
+
 const toml::node* TomlReader::find(std::string_view key) {
   const toml::node* node = table_->get(key);
   if (node && std::find(read_.begin(), read_.end(), key) == read_.end()) {

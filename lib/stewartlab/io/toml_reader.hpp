@@ -25,6 +25,8 @@ class TomlReader {
   bool has(std::string_view key) const;
   // Whether the key holds a table (e.g. an inline table { dist = "normal", ... }).
   bool is_table(std::string_view key) const;
+  // Whether the key holds an array (e.g. [min, max] rather than one number).
+  bool is_array(std::string_view key) const;
 
   // A number (TOML integer or float), required.
   double number(std::string_view key);

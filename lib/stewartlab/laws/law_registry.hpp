@@ -17,6 +17,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "stewartlab/control/controller.hpp"
@@ -27,12 +28,24 @@
 
 namespace stewartlab {
 
+// What a trial changes in the laws' own parameters (uncertainty.friction_hat_scale): by default
+// nothing. The same for every controller of the trial (paired comparison).
+struct LawVariation {
+  Vec6 friction_hat_scale = Vec6::Ones();  // multiplies a_hat_f, per leg
+};
+
 // One controller's law with its parameters read and validated: immutable, shared by the runs of
 // a study (each run makes its own Controller, which owns the per-run state).
 class LawSetup {
  public:
   virtual ~LawSetup() = default;
   virtual std::unique_ptr<Controller> make(const PlatformModel& model) const = 0;
+  // The controller of a run under a trial's `variation`. A law whose parameter struct has a
+  // Vec6 `friction_hat` (through ControllerSetup) takes its scale; any other is make()'s.
+  virtual std::unique_ptr<Controller> make_varied(const PlatformModel& model,
+                                                  const LawVariation& /*variation*/) const {
+    return make(model);
+  }
   // The theory's bounds given ||s(t0)||; not available unless the law overrides this.
   virtual TheoryBounds bounds(double /*m_low*/, double /*m_high*/,
                               double /*s_initial_norm*/) const {
@@ -51,6 +64,13 @@ class LawSetupOf : public LawSetup {
   const Params params;
 };
 
+// Whether a parameter struct has the friction estimate a_hat_f, `Vec6 friction_hat`.
+template <class Params, class = void>
+struct has_friction_hat : std::false_type {};
+template <class Params>
+struct has_friction_hat<Params, std::void_t<decltype(Params::friction_hat)>>
+    : std::is_same<decltype(Params::friction_hat), Vec6> {};
+
 // The usual one: a Controller class built from (model, params); derive to add bounds().
 template <class Law, class Params>
 class ControllerSetup : public LawSetupOf<Params> {
@@ -58,6 +78,16 @@ class ControllerSetup : public LawSetupOf<Params> {
   using LawSetupOf<Params>::LawSetupOf;
   std::unique_ptr<Controller> make(const PlatformModel& model) const override {
     return std::make_unique<Law>(model, this->params);
+  }
+  std::unique_ptr<Controller> make_varied(const PlatformModel& model,
+                                          const LawVariation& variation) const override {
+    if constexpr (has_friction_hat<Params>::value) {
+      Params varied = this->params;
+      varied.friction_hat = varied.friction_hat.cwiseProduct(variation.friction_hat_scale);
+      return std::make_unique<Law>(model, varied);
+    } else {
+      return make(model);
+    }
   }
 };
 

@@ -36,6 +36,12 @@ void MetricsAccumulator::add(double t, const Vec6& e, const Vec6& e_meas, const 
   first_ = false;
 }
 
+void MetricsAccumulator::add_actuation(const Vec6& demanded,
+                                       const Eigen::Array<bool, 6, 1>& saturated, double held) {
+  m_.peak_demanded_force = m_.peak_demanded_force.cwiseMax(demanded.cwiseAbs());
+  m_.saturation_time += held * saturated.cast<double>().matrix();
+}
+
 Metrics MetricsAccumulator::finish() const {
   Metrics out = m_;
   const double T = m_.duration > 0.0 ? m_.duration : 1.0;
@@ -75,7 +81,8 @@ Metrics MetricsAccumulator::finish_cut_short() const {
   out.recovery_time.setConstant(nan);
   if (!(m_.duration > 0.0)) {
     for (Vec6* v :
-         {&out.itse, &out.iae, &out.rms_error, &out.rms_force, &out.peak_force, &out.chattering}) {
+         {&out.itse, &out.iae, &out.rms_error, &out.rms_force, &out.peak_force, &out.chattering,
+          &out.saturation_time, &out.peak_demanded_force}) {
       v->setConstant(nan);
     }
   }

@@ -25,6 +25,9 @@ struct Metrics {
   Vec6 rms_force = Vec6::Zero();            // N, per leg
   Vec6 peak_force = Vec6::Zero();           // N, per leg, max |f|
   Vec6 chattering = Vec6::Zero();           // N, total variation sum |f_k - f_k-1| per leg
+  // The actuators (plant/actuator_stage.hpp): the forces above are the delivered ones.
+  Vec6 saturation_time = Vec6::Zero();      // s per leg, held at a force limit
+  Vec6 peak_demanded_force = Vec6::Zero();  // N per leg, max |command| (before delay and limit)
   // Theorem 1 diagnostics, measured over the final window (measured errors e', as the theorem).
   double s_initial = 0.0;                 // ||s(0)||, for the settling-time estimate
   double s_bound_final = 0.0;             // max ||s||
@@ -37,9 +40,14 @@ class MetricsAccumulator {
  public:
   explicit MetricsAccumulator(const MetricsSpec& spec) : spec_(spec) {}
 
-  // One control-grid sample: time, true error, measured error and rate error, force, s.
+  // One control-grid sample: time, true error, measured error and rate error, the delivered
+  // force, s.
   void add(double t, const Vec6& e, const Vec6& e_meas, const Vec6& e_dot_meas, const Vec6& force,
            const Vec6& s);
+
+  // The actuators at the same sample: the controller's command (demanded force), and which legs'
+  // delivered forces are clipped at a limit for the `held` seconds to come (0 at the last sample).
+  void add_actuation(const Vec6& demanded, const Eigen::Array<bool, 6, 1>& saturated, double held);
 
   // The metrics of a run that ended as planned. Final-window values are NaN if no sample fell
   // into the window.

@@ -13,7 +13,8 @@ struct SignalLog {
   std::vector<Vec6> q_des;               // reference pose
   std::vector<Vec6> e;                   // true error q - q_des
   std::vector<Vec6> qdot_meas;           // measured task rates (with noise)
-  std::vector<Vec6> force;               // N, actuator forces (held command)
+  std::vector<Vec6> force;               // N, actuator forces (held: delayed and limited)
+  std::vector<Vec6> force_command;       // N, the controller's command (before delay, limit)
   std::vector<Vec6> s;                   // the law's generalized error
   std::vector<Vec6> leg_length;          // m
   std::vector<Vec6> friction;            // N, friction force on the legs

@@ -53,6 +53,7 @@ TrialResult run_trial(const PlatformModel& model, Plant& plant, Sensor& sensor,
   const auto steps = static_cast<long>(control_steps(spec));
   result.log.reserve(log_samples(spec));
   MetricsAccumulator metrics(spec.metrics);
+  ActuatorStage actuators(spec.actuators);  // the plant holds what it delivers
 
   try {
     plant.reset(spec.start_pose, spec.start_rate);
@@ -78,9 +79,11 @@ TrialResult run_trial(const PlatformModel& model, Plant& plant, Sensor& sensor,
         result.message = "t = " + std::to_string(t) + " s: the controller's force is not finite";
         break;
       }
-      plant.set_actuator_forces(out.force);
+      const Vec6& force = actuators.deliver(out.force);
+      plant.set_actuator_forces(force);
       const Vec6 e = state.q - ref.q;
-      metrics.add(t, e, measurement.q - ref.q, measurement.q_dot - ref.q_dot, out.force, out.s);
+      metrics.add(t, e, measurement.q - ref.q, measurement.q_dot - ref.q_dot, force, out.s);
+      metrics.add_actuation(out.force, actuators.saturated(), k < steps ? dt : 0.0);
       if (spec.log_every > 0 && k % spec.log_every == 0) {
         SignalLog& log = result.log;
         log.t.push_back(t);
@@ -88,7 +91,8 @@ TrialResult run_trial(const PlatformModel& model, Plant& plant, Sensor& sensor,
         log.q_des.push_back(ref.q);
         log.e.push_back(e);
         log.qdot_meas.push_back(measurement.q_dot);
-        log.force.push_back(out.force);
+        log.force.push_back(force);
+        log.force_command.push_back(out.force);
         log.s.push_back(out.s);
         log.leg_length.push_back(state.leg_length);
         log.friction.push_back(state.friction_force);

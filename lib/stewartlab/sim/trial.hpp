@@ -8,6 +8,7 @@
 #include <string>
 
 #include "stewartlab/control/controller.hpp"
+#include "stewartlab/plant/actuator_stage.hpp"
 #include "stewartlab/plant/plant.hpp"
 #include "stewartlab/plant/sensor.hpp"
 #include "stewartlab/sim/metrics.hpp"
@@ -25,6 +26,7 @@ struct TrialSpec {
   Vec6 start_rate = Vec6::Zero();
   MetricsSpec metrics;
   FaultLimits limits;
+  ActuatorSpec actuators;  // delay and force limits between the controller and the plant
 };
 
 // What one run can do. A run has at least one control period and at most kMaxControlSteps (at

@@ -67,6 +67,8 @@ std::pair<TrialResult, TheoryBounds> run_controller(const LoadedStudy& study,
   TrialSpec run = spec.trial;
   run.log_every = trial.keep_timeseries ? spec.trial.log_every : 0;
   run.start_pose = trial_start_pose(spec, trial.params);
+  run.actuators = trial_actuators(spec, trial.params);
+  const LawVariation variation = trial_law_variation(spec, trial.params);
   const ForcePulse& pulse = conditions.disturbance;
   if (pulse.magnitude.any() && pulse.end > pulse.start) run.metrics.disturbance_start = pulse.start;
   const LawSetup& law = *spec.controllers[c].setup;
@@ -74,7 +76,7 @@ std::pair<TrialResult, TheoryBounds> run_controller(const LoadedStudy& study,
   auto run_on = [&](PlantKind kind, const TrialSpec& how) {
     auto plant = make_plant(study.model, spec, kind, conditions);
     Sensor sensor(trial_noise(spec, trial.params), trial.seed);
-    auto controller = law.make(study.model);
+    auto controller = law.make_varied(study.model, variation);
     return run_trial(study.model, *plant, sensor, *controller, *spec.trajectory, how, abandon);
   };
   TrialResult result = run_on(spec.plant, run);

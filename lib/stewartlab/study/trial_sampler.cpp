@@ -1,5 +1,7 @@
 #include "stewartlab/study/trial_sampler.hpp"
 
+#include <cmath>
+
 namespace stewartlab {
 namespace {
 
@@ -43,7 +45,9 @@ TrialParams sample_trial(const UncertaintySpec& u, std::uint64_t study_seed, std
     const int draws = draw_count(uq, kQuantities[q]);
     const int components = component_count(kQuantities[q].components);
     for (int k = 0; k < draws; ++k) {
-      const double v = uq.distribution.quantile(uq.distribution.varies() ? point[next++] : 0.5);
+      const double drawn = uq.distribution.quantile(uq.distribution.varies() ? point[next++] : 0.5);
+      // Halves round up: uniform(low - 0.5, high + 0.5) draws low .. high equally often.
+      const double v = kQuantities[q].integer ? std::floor(drawn + 0.5) : drawn;
       p.recorded.push_back(v);
       if (draws == 1) {
         p.values[q].head(components).setConstant(v);
@@ -97,11 +101,30 @@ Vec6 trial_start_pose(const StudySpec& study, const TrialParams& p) {
 
 VelocityNoiseSpec trial_noise(const StudySpec& study, const TrialParams& p) {
   VelocityNoiseSpec noise = study.noise;
+  if (study.uncertainty[Quantity::pose_noise_scale].given) {
+    noise.pose_noise_std *= p[Quantity::pose_noise_scale][0];
+  }
   const double scale = p[Quantity::noise_std_scale][0];
   noise.power *= scale * scale;
   noise.rate_bias.head<3>() += p[Quantity::rate_bias_linear].head<3>();
   noise.rate_bias.tail<3>() += p[Quantity::rate_bias_angular].head<3>();
   return noise;
+}
+
+ActuatorSpec trial_actuators(const StudySpec& study, const TrialParams& p) {
+  ActuatorSpec actuators = study.trial.actuators;
+  if (study.uncertainty[Quantity::control_delay].given) {
+    actuators.delay = static_cast<int>(p[Quantity::control_delay][0]);
+  }
+  return actuators;
+}
+
+LawVariation trial_law_variation(const StudySpec& study, const TrialParams& p) {
+  LawVariation variation;
+  if (study.uncertainty[Quantity::friction_hat_scale].given) {
+    variation.friction_hat_scale = p[Quantity::friction_hat_scale];
+  }
+  return variation;
 }
 
 }  // namespace stewartlab

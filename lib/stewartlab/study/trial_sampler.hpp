@@ -21,5 +21,9 @@ TrialParams sample_trial(const UncertaintySpec& uncertainty, std::uint64_t study
 PlantConditions trial_conditions(const StudySpec& study, const TrialParams& params);
 Vec6 trial_start_pose(const StudySpec& study, const TrialParams& params);
 VelocityNoiseSpec trial_noise(const StudySpec& study, const TrialParams& params);
+// The delay and force limits between a trial's controllers and its plant.
+ActuatorSpec trial_actuators(const StudySpec& study, const TrialParams& params);
+// What the trial changes in every controller's own parameters (its friction estimate).
+LawVariation trial_law_variation(const StudySpec& study, const TrialParams& params);
 
 }  // namespace stewartlab

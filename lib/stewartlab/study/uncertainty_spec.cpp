@@ -20,7 +20,8 @@ std::vector<ParameterInfo> recorded_parameters(const UncertaintySpec& u) {
     const QuantityInfo& info = kQuantities[q];
     const UncertainQuantity& uq = u.quantities[q];
     if (!uq.given && !info.always_recorded) continue;
-    const std::string distribution = uq.distribution.text();
+    const std::string distribution =
+        uq.distribution.text() + (info.integer ? ", rounded to the nearest whole number" : "");
     if (info.components == Components::one || uq.shared) {
       const char* every = info.components == Components::legs   ? ", every leg"
                           : info.components == Components::axes ? ", every axis"

@@ -31,8 +31,11 @@ enum class Quantity {
   start_angle_error,      // rad per angle, added to run.start_pose
   rate_bias_linear,       // m/s per axis, added to sensor.rate_bias
   rate_bias_angular,      // rad/s per angle, added to sensor.rate_bias
+  friction_hat_scale,     // 1 per leg, multiplies every controller's friction_hat a_hat_f
+  control_delay,          // control periods, a whole number (replaces plant.control_delay)
+  pose_noise_scale,       // 1, multiplies sensor.pose_noise_std
 };
-constexpr int kQuantityCount = 14;
+constexpr int kQuantityCount = 17;
 
 enum class Components { one, legs, axes };
 
@@ -43,6 +46,8 @@ struct QuantityInfo {
   Components components;
   bool non_negative;     // draws below 0 are refused at load time
   bool always_recorded;  // stored even when not drawn (the first four: files as before)
+  // Drawn values are rounded to the nearest whole number (see study_file.cpp, read_quantity).
+  bool integer = false;
 };
 
 constexpr QuantityInfo kQuantities[kQuantityCount] = {
@@ -69,6 +74,13 @@ constexpr QuantityInfo kQuantities[kQuantityCount] = {
      false, false},
     {"rate_bias_angular", "rad/s", "constant bias of the measured angular rates", Components::axes,
      false, false},
+    {"friction_hat_scale", "1", "multiplier of every controller's friction estimate a_hat_f",
+     Components::legs, true, false},
+    {"control_delay", "control periods",
+     "transport delay from the controller's command to the actuators' force, a whole number",
+     Components::one, false, false, true},
+    {"pose_noise_scale", "1", "multiplier of the pose noise's standard deviation", Components::one,
+     true, false},
 };
 
 struct UncertainQuantity {
