@@ -46,7 +46,8 @@ struct QuantityInfo {
   Components components;
   bool non_negative;     // draws below 0 are refused at load time
   bool always_recorded;  // stored even when not drawn (the first four: files as before)
-  // Drawn values are rounded to the nearest whole number (see study_file.cpp, read_quantity).
+  // Drawn values are rounded to the nearest whole number, halves up (trial_sampler.cpp; what a
+  // study file may give: study_file.cpp, read_whole_number_draws).
   bool integer = false;
 };
 
