@@ -10,11 +10,11 @@ namespace stewartlab::cli {
 namespace {
 
 // A field added to these structs must be added here too: the sizes catch one that is not.
-// Metrics: 11 Vec6 and 3 doubles, padded to Eigen's 16-byte alignment; it travels whole.
+// Metrics: 13 Vec6 and 3 doubles, padded to Eigen's 16-byte alignment; it travels whole.
 static_assert(std::is_standard_layout_v<Metrics> &&
-                  sizeof(Metrics) == ((11 * 6 + 3) * sizeof(double) + 15) / 16 * 16,
+                  sizeof(Metrics) == ((13 * 6 + 3) * sizeof(double) + 15) / 16 * 16,
               "Metrics changed: update pack_run");
-static_assert(sizeof(SignalLog) == 11 * sizeof(std::vector<double>),
+static_assert(sizeof(SignalLog) == 12 * sizeof(std::vector<double>),
               "SignalLog changed: update pack_run");
 static_assert(std::is_standard_layout_v<TheoryBounds>, "TheoryBounds must stay plain data");
 
@@ -76,6 +76,7 @@ void fields(Io& io, Result& r, Bounds& b) {
   io.vector(log.e);
   io.vector(log.qdot_meas);
   io.vector(log.force);
+  io.vector(log.force_command);
   io.vector(log.s);
   io.vector(log.leg_length);
   io.vector(log.friction);
