@@ -1,6 +1,11 @@
 // Study files and the study runner: load a study (with the command line's overrides), look at
 // what it resolved, run it into a results file. Runs without the GIL; a study's Python laws take
 // it for each call from the worker threads (python_law.hpp).
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <thread>
+
 #include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -106,6 +111,46 @@ void bind_loaded_study(py::module_& m) {
           py::arg("id"), "Trial `id`'s start pose (m, rad).");
 }
 
+// Runs the study on a thread of its own while this one, without the GIL but for a moment every
+// 100 ms, asks Python whether a signal came (PyErr_CheckSignals runs the handlers, hence
+// KeyboardInterrupt): a signal sets the study's stop flag, as SIGINT does on the command line,
+// and is raised once the study has ended with its finished trials written.
+StudyReport run_study_until_interrupted(const LoadedStudy& study, StudyOptions options) {
+  std::atomic<bool> stop{false};
+  options.stop = &stop;
+  StudyReport report;
+  std::exception_ptr failure;
+  bool signalled = false;
+  {
+    py::gil_scoped_release release;
+    std::atomic<bool> done{false};
+    std::thread runner([&] {
+      try {
+        report = run_study(study, options);
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      done = true;
+    });
+    while (!done) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      if (signalled) continue;
+      py::gil_scoped_acquire acquire;
+      if (PyErr_CheckSignals() != 0) {  // the exception stays set until it is raised below
+        signalled = true;
+        stop = true;
+      }
+    }
+    runner.join();
+  }
+  if (signalled) {
+    if (failure) PyErr_Clear();  // the study's own error is the one to raise
+    else throw py::error_already_set();
+  }
+  if (failure) std::rethrow_exception(failure);
+  return report;
+}
+
 void bind_runner(py::module_& m) {
   py::class_<TrialOutcome>(m, "TrialOutcome", "One trial: every controller on one realization.")
       .def_readonly("id", &TrialOutcome::id, "trial id")
@@ -142,22 +187,25 @@ void bind_runner(py::module_& m) {
   m.def(
       "run_study",
       [](const LoadedStudy& study, const std::string& out, int threads, bool resume,
-         bool overwrite, std::optional<std::int64_t> trial) {
+         bool overwrite, std::optional<std::int64_t> trial, double stop_wait) {
         StudyOptions options;
         options.out = out;
         options.threads = threads;
         options.resume = resume;
         options.overwrite = overwrite;
         options.trial = trial;
-        return run_study(study, options);
+        options.stop_wait = stop_wait;
+        return run_study_until_interrupted(study, options);
       },
       py::arg("study"), py::arg("out"), py::kw_only(), py::arg("threads") = 0,
       py::arg("resume") = false, py::arg("overwrite") = false, py::arg("trial") = py::none(),
-      py::call_guard<py::gil_scoped_release>(),
+      py::arg("stop_wait") = 30.0,
       "Runs a Study into the results file `out` (docs/results-format.md), as `stewartlab "
       "study` does: threads (0: one per core), resume, overwrite, trial (run that trial "
       "alone). Python laws are called from the worker threads, one at a time under the GIL. "
-      "Returns a StudyReport.");
+      "Ctrl-C (KeyboardInterrupt) stops it as on the command line: no new trial starts, the "
+      "running ones get at most stop_wait seconds, the finished ones stay in the file (resume "
+      "completes it), and the KeyboardInterrupt is raised. Returns a StudyReport.");
 }
 
 }  // namespace

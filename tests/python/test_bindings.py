@@ -2,8 +2,11 @@
 line, a Python law against the same law in C++, the GIL with a study's threads, and errors as
 exceptions. Run by ctest as python.bindings (python3 -m pytest)."""
 import os
+import signal
+import subprocess
 import sys
 import textwrap
+import time
 
 import h5py
 import numpy as np
@@ -164,3 +167,40 @@ def test_kinematics_and_terms(model):
     np.testing.assert_allclose(plant.task_inertia(q), full.M, rtol=1e-6, atol=1e-6)
     with pytest.raises(sl.KinematicsError):
         sl.forward_kinematics(model, np.full(6, 100.0))
+
+
+def test_ctrl_c_stops_run_study_keeping_its_finished_trials(tmp_path):
+    """SIGINT to a Python process inside run_study: KeyboardInterrupt once the running trials
+    are done, and the file holds the finished trials, which --resume completes."""
+    out = tmp_path / "stopped.h5"
+    path = tmp_path / "long.toml"  # trials of about 0.1 s: a stop lands mid-study
+    path.write_text(f'extends = "{PLATE_STUDY}"\ntrials = 40\ntimeseries = 0\n'
+                    '[run]\nduration = 5.0\n')
+    script = textwrap.dedent(f"""
+        import stewartlab as sl
+        sl.run_study(sl.load_study({str(path)!r}), {str(out)!r}, threads=1)
+    """)
+    proc = subprocess.Popen([sys.executable, "-c", script], stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and trials_in(out) < 2:
+        assert proc.poll() is None, proc.stderr.read()
+        time.sleep(0.2)
+    proc.send_signal(signal.SIGINT)
+    _, stderr = proc.communicate(timeout=120)
+    assert proc.returncode != 0 and "KeyboardInterrupt" in stderr, stderr
+    finished = trials_in(out)
+    assert 2 <= finished < 40
+    done = run("study", str(path), "--out", str(out), "--resume", "--quiet")
+    assert done.returncode == 0, done.stderr
+    assert trials_in(out) == 40
+
+
+def trials_in(path):
+    """Whole trials in a results file that may be growing (0 before it exists)."""
+    if not path.exists():
+        return 0
+    try:
+        with h5py.File(path, "r", swmr=True) as f:
+            return len(f["trials/id"])
+    except OSError:  # still being created
+        return 0
