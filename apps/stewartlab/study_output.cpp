@@ -13,6 +13,8 @@
 #include <memory>
 #include <sstream>
 
+#include <boost/math/distributions/binomial.hpp>
+
 #include "cli_support.hpp"
 #include "crosscheck_output.hpp"
 #include "progress_display.hpp"
@@ -160,6 +162,24 @@ StudyReport run_study_with_progress(const LoadedStudy& study, StudyOptions optio
   }
 }
 
+namespace {
+
+// "k/n as a percentage (its exact 95 % interval)": Clopper-Pearson, from Boost.Math's binomial
+// bounds, valid for any n (the report's Wilson interval is close to it for n above about 30).
+std::string failure_rate_text(std::int64_t failures, std::int64_t runs) {
+  using Binomial = boost::math::binomial_distribution<double>;
+  const auto n = static_cast<double>(runs), k = static_cast<double>(failures);
+  const double alpha = 0.05;
+  const double low = Binomial::find_lower_bound_on_p(n, k, alpha / 2);
+  const double high = Binomial::find_upper_bound_on_p(n, k, alpha / 2);
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(k == 0 || k == n ? 0 : 1) << 100.0 * k / n << " ("
+       << std::setprecision(1) << 100.0 * low << "-" << 100.0 * high << ")";
+  return text.str();
+}
+
+}  // namespace
+
 void print_summary(std::ostream& out, const LoadedStudy& study, const StudyReport& report) {
   const StudySpec& spec = study.spec;
   out << "study " << spec.name << ": " << report.outcomes.size() << " trial(s) run now, "
@@ -175,7 +195,8 @@ void print_summary(std::ostream& out, const LoadedStudy& study, const StudyRepor
   }
   out << std::left << std::setw(name_width) << "controller" << std::setw(10) << "ok/runs";
   for (const char* axis : kTaskAxes) out << std::setw(12) << (std::string("itse ") + axis);
-  out << std::setw(14) << "final |e|max" << std::setw(12) << "peak force"
+  out << std::setw(14) << "final |e|max" << std::setw(12) << "peak force" << std::setw(19)
+      << "failed % (95% CI)"
       << "failed runs\n";
   for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
     std::map<RunStatus, std::int64_t> failed;
@@ -209,7 +230,10 @@ void print_summary(std::ostream& out, const LoadedStudy& study, const StudyRepor
     for (int i = 0; i < 6; ++i) cell(12, itse[i]);
     cell(14, final_error);
     cell(12, peak);
-    out << (failed.empty() ? "none" : failures.str()) << "\n";
+    const auto runs_done = static_cast<std::int64_t>(report.outcomes.size());
+    out << std::setw(19) << failure_rate_text(runs_done - static_cast<std::int64_t>(final_error.size()),
+                                              runs_done)
+        << (failed.empty() ? "none" : failures.str()) << "\n";
   }
   out << std::right;
   // Why runs failed, the first few of them.

@@ -92,6 +92,9 @@ TEST(StudyCommand, AFailedRunIsCountedNotShownAsNumbers) {
     EXPECT_EQ(cell, "-") << row;
   }
   EXPECT_NE(row.find("1 diverged"), std::string::npos) << row;
+  // 1 of 1 failed: 100 %, and the exact (Clopper-Pearson) 95 % interval's lower end is the p
+  // with p^1 = 0.025.
+  EXPECT_NE(row.find("100 (2.5-100.0)"), std::string::npos) << row;
 }
 
 // A study whose runs take far longer than the test (1e4 s simulated each).
