@@ -165,7 +165,7 @@ StudyReport run_study_with_progress(const LoadedStudy& study, StudyOptions optio
 namespace {
 
 // "k/n as a percentage (its exact 95 % interval)": Clopper-Pearson, from Boost.Math's binomial
-// bounds, valid for any n (the report's Wilson interval is close to it for n above about 30).
+// bounds: it covers at least 95 % for any n, a little wider than the report's Wilson interval.
 std::string failure_rate_text(std::int64_t failures, std::int64_t runs) {
   using Binomial = boost::math::binomial_distribution<double>;
   const auto n = static_cast<double>(runs), k = static_cast<double>(failures);
