@@ -11,6 +11,7 @@ import os
 import matplotlib.pyplot as plt
 import numpy as np
 
+from figure_layout import legend_below
 from statistics_section import AXES
 
 AXIS_UNITS = ["m", "m", "m", "rad", "rad", "rad"]
@@ -72,8 +73,8 @@ def plot_errors(signals, trial, controllers, title, out_path, window):
         ax.set_xlabel("t (s)")
     note = " (grey: force pulse)" if window else ""
     fig.suptitle(f"{title}, trial {trial}{note}")
-    fig.legend(loc="lower center", ncol=min(len(controllers), 5), frameon=False)
-    fig.tight_layout(rect=(0, 0.05, 1, 1))
+    bottom = legend_below(fig, *axes.flat[0].get_legend_handles_labels())
+    fig.tight_layout(rect=(0, bottom, 1, 1))
     fig.savefig(out_path, dpi=110)
     plt.close(fig)
 

@@ -43,6 +43,7 @@ import numpy as np  # noqa: E402
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
 import stewartlab.results as sr  # noqa: E402
 from stewartlab.results import DamagedError, InputError  # noqa: E402
+from figure_layout import legend_below  # noqa: E402
 from signal_figures import PAPER_LAWS, label, signal_figures  # noqa: E402
 from statistics_section import AXES, ITSE_UNITS, fmt, statistics_section  # noqa: E402
 from worst_cases import worst_cases_section  # noqa: E402
@@ -119,11 +120,10 @@ def plot_itse(runs, paper, out_path):
         ax.set_ylabel(f"ITSE ({ITSE_UNITS[k]})")
         ax.set_xticks([])
         ax.grid(True, axis="y", alpha=0.3)
-    handles, names = axes[0].get_legend_handles_labels()
-    fig.legend(handles, names, loc="lower center", ncol=min(len(names), 6), frameon=False)
+    bottom = legend_below(fig, *axes[0].get_legend_handles_labels())
     fig.suptitle("ITSE over the run (median over ok trials; black: the paper's Table 1)"
                  if paper else "ITSE over the run (median over ok trials)")
-    fig.tight_layout(rect=(0, 0.08, 1, 1))
+    fig.tight_layout(rect=(0, bottom, 1, 1))
     fig.savefig(out_path, dpi=110)
     plt.close(fig)
 
@@ -155,10 +155,8 @@ def plot_robustness(params, units, runs, out_path):
         ax.set_xlabel(f"{name} ({units[name]})")
         ax.set_ylabel("ITSE X+Y+Z (m² s)")
         ax.set_title(f"against {name} (x: failed)")
-    if varying:
-        handles, names = axes[0, -1].get_legend_handles_labels()
-        fig.legend(handles, names, loc="lower center", ncol=min(len(names), 6), frameon=False)
-    fig.tight_layout(rect=(0, 0.07 if varying else 0, 1, 1))
+    bottom = legend_below(fig, *axes[0, -1].get_legend_handles_labels()) if varying else 0.0
+    fig.tight_layout(rect=(0, bottom, 1, 1))
     fig.savefig(out_path, dpi=110)
     plt.close(fig)
 

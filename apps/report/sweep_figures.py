@@ -12,6 +12,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import stewartlab.stats as st
+from figure_layout import legend_below
 from statistics_section import fmt
 
 # (name, label with units, per-run value from the run's metrics)
@@ -60,7 +61,10 @@ def plot_base(base, variants, stats, out_path, label):
             if key in values:
                 rest = tuple((k, values.get(k)) for k in others)
                 groups.setdefault(rest, []).append((values[key], controller))
-        for g, (rest, points) in enumerate(sorted(groups.items(), key=lambda x: str(x[0]))):
+        # Lines in numeric order of the other keys' values (so colours follow the values).
+        by_values = sorted(groups.items(),
+                           key=lambda x: [(k, -np.inf if v is None else v) for k, v in x[0]])
+        for g, (rest, points) in enumerate(by_values):
             points.sort()
             x = np.array([p[0] for p in points])
             name = ", ".join(f"{k}={fmt(v)}" for k, v in rest if v is not None) or None
@@ -76,10 +80,9 @@ def plot_base(base, variants, stats, out_path, label):
             if log_scale_suits(x):
                 axes[-1, j].set_xscale("log")
         axes[-1, j].set_xlabel(f"{key} (swept)")
-        axes[0, j].set_title(f"against {key}")
-        if any(rest for rest in groups):
-            axes[0, j].legend(loc="lower left", bbox_to_anchor=(0, 1.1), fontsize=7,
-                              frameon=False, ncol=2)
+        if any(rest for rest in groups):  # the lines: the other keys' values
+            axes[0, j].legend(loc="lower left", bbox_to_anchor=(0, 1.02), fontsize=8,
+                              frameon=False, ncol=3)
     fig.suptitle(f"Sweep of {label(base)}: medians of ok runs, bars the IQR (failure rate: "
                  "Wilson 95 %)", y=0.995)
     fig.tight_layout(rect=(0, 0, 1, 0.955))  # room above for the lines' legends
@@ -90,6 +93,34 @@ def plot_base(base, variants, stats, out_path, label):
 def short_name(controller, variants):
     values = variants.get(controller)
     return controller if not values else ", ".join(f"{k}={fmt(v)}" for k, v in values.items())
+
+
+def set_scales(ax, x, y):
+    for axis, values in (("x", x), ("y", y)):
+        if log_scale_suits(values[np.isfinite(values)]):
+            getattr(ax, f"set_{axis}scale")("log")
+
+
+def label_front(ax, x, y, names, near_px=30):
+    """Names the points of a Pareto front: points closer than `near_px` on the page share one
+    label (a list), each label leans towards the middle of the axes so that it stays inside,
+    and labels are left out of tight_layout (they must not shrink the panels)."""
+    ax.autoscale_view()
+    page = ax.transData.transform(np.column_stack([x, y]))
+    groups = []  # [anchor point on the page, its data point, names]
+    for k in np.argsort(-page[:, 1]):
+        for g in groups:
+            if np.hypot(*(page[k] - g[0])) < near_px:
+                g[2].append(names[k])
+                break
+        else:
+            groups.append([page[k], (x[k], y[k]), [names[k]]])
+    for anchor, point, members in groups:
+        right = ax.transAxes.inverted().transform(anchor)[0] > 0.6
+        note = ax.annotate("\n".join(members), point, fontsize=7, va="bottom",
+                           ha="right" if right else "left",
+                           xytext=(-6 if right else 6, 6), textcoords="offset points")
+        note.set_in_layout(False)
 
 
 def plot_pareto(runs, stats, bases, variants, out_path, label):
@@ -110,19 +141,15 @@ def plot_pareto(runs, stats, bases, variants, out_path, label):
         ax.step(cost[order], itse[order], where="post", color="k", linewidth=1,
                 label="Pareto front")
         ax.scatter(cost[order], itse[order], facecolors="none", edgecolors="k", s=80)
-        for k in order:
-            ax.annotate(short_name(controllers[k], variants), (cost[k], itse[k]), fontsize=7,
-                        xytext=(4, 4), textcoords="offset points")
+        set_scales(ax, cost, itse)
+        label_front(ax, cost[order], itse[order],
+                    [short_name(controllers[k], variants) for k in order])
         ax.set_xlabel(xlabel)
         ax.set_ylabel("ITSE X+Y+Z (m² s)")
-        for axis, values in (("x", cost), ("y", itse)):
-            if log_scale_suits(values[np.isfinite(values)]):
-                getattr(ax, f"set_{axis}scale")("log")
         ax.grid(True, which="both", alpha=0.3)
         ax.set_title(f"ITSE against {metric.replace('_', ' ')} (medians of ok runs)")
-    handles, names = axes[0].get_legend_handles_labels()
-    fig.legend(handles, names, loc="lower center", ncol=min(len(names), 5), frameon=False)
-    fig.tight_layout(rect=(0, 0.1, 1, 1))
+    bottom = legend_below(fig, *axes[0].get_legend_handles_labels())
+    fig.tight_layout(rect=(0, bottom, 1, 1))
     fig.savefig(out_path, dpi=110)
     plt.close(fig)
 
@@ -132,7 +159,9 @@ def sweep_section(results, runs, out_dir, html_table, label):
     sweeps = results.sweeps[results.sweeps["controller"].isin(list(runs))]
     variants, bases = {}, {}
     for row in sweeps.itertuples():
-        variants.setdefault(row.controller, {})[row.key] = row.value
+        own = f"controllers.{row.base_controller}."
+        key = row.key[len(own):] if row.key.startswith(own) else row.key
+        variants.setdefault(row.controller, {})[key] = row.value
         bases[row.controller] = row.base_controller
     stats = summaries(runs)
     figures = []
