@@ -2,6 +2,8 @@
 results files dataset for dataset."""
 import os
 import subprocess
+import tempfile
+import unittest
 
 import h5py
 import numpy as np
@@ -13,6 +15,23 @@ PLATE_STUDY = os.path.join(SOURCE, "tests", "data", "plate-study.toml")
 # Values that differ between two runs of the same study: when and how fast it ran.
 VOLATILE_DATASETS = ("wall_time",)
 VOLATILE_ATTRIBUTES = ("created_utc",)
+
+
+class TempDirTest(unittest.TestCase):
+    """A test class with a temporary folder of its own (cls.tmp), removed after its tests;
+    subclasses that extend setUpClass call super().setUpClass() first."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    @classmethod
+    def path(cls, name):
+        return os.path.join(cls.tmp.name, name)
 
 
 def run(*args, timeout=600):

@@ -9,13 +9,12 @@ OMPI_ALLOW_RUN_AS_ROOT(_CONFIRM) for CI's root.
 import os
 import signal
 import subprocess
-import tempfile
 import time
 import unittest
 
 import h5py
 
-from results_support import CLI, PLATE_STUDY, differences, run
+from results_support import CLI, PLATE_STUDY, TempDirTest, differences, run
 
 MPIEXEC = os.environ["STEWARTLAB_MPIEXEC"]
 LONG = ("--trials", "300")  # long enough to interrupt (about 10 s on one core)
@@ -60,21 +59,13 @@ def trials_in(path):
         return 0
 
 
-class MpiStudyTest(unittest.TestCase):
+class MpiStudyTest(TempDirTest):
     @classmethod
     def setUpClass(cls):
-        cls.tmp = tempfile.TemporaryDirectory()
+        super().setUpClass()
         cls.reference = cls.path("one-thread.h5")
         result = run("study", PLATE_STUDY, "--out", cls.reference, "--threads", "1")
         assert result.returncode == 0, result.stderr
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.tmp.cleanup()
-
-    @classmethod
-    def path(cls, name):
-        return os.path.join(cls.tmp.name, name)
 
     def test_same_file_whatever_the_ranks_and_threads(self):
         two_threads = self.path("two-threads.h5")

@@ -18,14 +18,24 @@ sys.path.insert(0, os.path.join(SOURCE, "python"))
 import stewartlab.results as sr  # noqa: E402
 from stewartlab.kinematics import leg_lengths  # noqa: E402
 
+SHARED = tempfile.TemporaryDirectory()  # the plate study's file, which both classes read
+PLATE_FILE = os.path.join(SHARED.name, "plate.h5")
+
+
+def setUpModule():
+    done = run("study", PLATE_STUDY, "--out", PLATE_FILE)
+    assert done.returncode == 0, done.stderr
+
+
+def tearDownModule():
+    SHARED.cleanup()
+
 
 class ReaderTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory()
-        cls.path = os.path.join(cls.tmp.name, "plate.h5")
-        done = run("study", PLATE_STUDY, "--out", cls.path)
-        assert done.returncode == 0, done.stderr
+        cls.path = PLATE_FILE
         cls.r = sr.open(cls.path)
 
     @classmethod
@@ -135,9 +145,7 @@ class ExportTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory()
-        cls.path = os.path.join(cls.tmp.name, "plate.h5")
-        done = run("study", PLATE_STUDY, "--out", cls.path)
-        assert done.returncode == 0, done.stderr
+        cls.path = PLATE_FILE
 
     @classmethod
     def tearDownClass(cls):

@@ -8,13 +8,12 @@ Run by ctest with STEWARTLAB_CLI and STEWARTLAB_SOURCE_DIR set.
 import os
 import random
 import shutil
-import tempfile
 import unittest
 
 import h5py
 import numpy as np
 
-from results_support import PLATE_STUDY, differences, run
+from results_support import PLATE_STUDY, TempDirTest, differences, run
 
 TRIALS = 12  # the plate study's
 
@@ -29,10 +28,10 @@ def truncate_to(path, trials):
         f["trials/id"].resize(trials, axis=0)
 
 
-class ShardTest(unittest.TestCase):
+class ShardTest(TempDirTest):
     @classmethod
     def setUpClass(cls):
-        cls.tmp = tempfile.TemporaryDirectory()
+        super().setUpClass()
         cls.whole = cls.path("whole.h5")
         result = study(cls.whole, "--threads", "1")
         assert result.returncode == 0, result.stderr
@@ -42,14 +41,6 @@ class ShardTest(unittest.TestCase):
             result = study(out, "--shard", f"{i}/2", "--threads", "2")
             assert result.returncode == 0, result.stderr
             cls.halves.append(out)
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.tmp.cleanup()
-
-    @classmethod
-    def path(cls, name):
-        return os.path.join(cls.tmp.name, name)
 
     def test_a_shard_file_holds_its_interleaved_trials_and_records_the_shard(self):
         with h5py.File(self.halves[1], "r") as f:

@@ -6,13 +6,11 @@ Run by ctest with STEWARTLAB_CLI and STEWARTLAB_SOURCE_DIR set."""
 import os
 import pty
 import subprocess
-import tempfile
 import unittest
 
-import h5py
 import numpy as np
 
-from results_support import CLI, PLATE_STUDY, differences, open_results, run
+from results_support import CLI, PLATE_STUDY, TempDirTest, differences, open_results, run
 
 SWEEP_ATTRIBUTES = ("base_controller", "sweep_keys", "sweep_values")
 
@@ -35,18 +33,7 @@ def run_datasets(path, group):
     return found
 
 
-class SweepTest(unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        cls.tmp = tempfile.TemporaryDirectory()
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.tmp.cleanup()
-
-    def path(self, name):
-        return os.path.join(self.tmp.name, name)
-
+class SweepTest(TempDirTest):
     def study(self, name, body, trials=3):
         return write(self.path(name + ".toml"),
                      f'extends = "{PLATE_STUDY}"\nname = "sweep"\ntrials = {trials}\n{body}')
@@ -240,18 +227,14 @@ class SweepTest(unittest.TestCase):
                 self.assertTrue(np.isfinite(b["timeseries"][c]["e"][0, 0]).all())
 
 
-class ProgressTest(unittest.TestCase):
+class ProgressTest(TempDirTest):
     @classmethod
     def setUpClass(cls):
-        cls.tmp = tempfile.TemporaryDirectory()
-        cls.wild = write(os.path.join(cls.tmp.name, "wild.toml"),
+        super().setUpClass()
+        cls.wild = write(cls.path("wild.toml"),
                          f'extends = "{PLATE_STUDY}"\nname = "wild"\ntrials = 3\n'
                          '[controllers.computed_torque]\n'
                          '[controllers.wild]\nlaw = "tsmc_prototype"\nk1 = 1e12\n')
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.tmp.cleanup()
 
     def out(self):
         path = os.path.join(self.tmp.name, "p.h5")
