@@ -42,7 +42,7 @@ import numpy as np  # noqa: E402
 # from the source tree without an install.
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
 import stewartlab.results as sr  # noqa: E402
-from stewartlab.results import DamagedError, InputError  # noqa: E402
+from stewartlab.results import InputError  # noqa: E402
 from figure_layout import legend_below  # noqa: E402
 from signal_figures import PAPER_LAWS, label, signal_figures  # noqa: E402
 from statistics_section import AXES, ITSE_UNITS, fmt, statistics_section  # noqa: E402
@@ -325,25 +325,18 @@ def main(argv=None):
                         help="also write an animation of this kept trial's platform under the "
                              "first controller shown (MP4 with ffmpeg, else GIF)")
     args = parser.parse_args(argv)
-    try:
-        sr.verify_in_child(args.results)
+    written = []
+
+    def report():
         chosen = split_controllers(args.controllers) if args.controllers else None
-        index = write_report(args.results, args.out, args.trial, args.paper_table, chosen,
-                             args.reference, args.animate)
-    except InputError as err:
-        print(f"stewartlab-report: error: {err}", file=sys.stderr)
-        return 2
-    except (DamagedError, KeyError, IndexError, ValueError, TypeError, RuntimeError) as err:
-        print(f"stewartlab-report: error: {args.results}: damaged or incomplete results file "
-              f"({type(err).__name__}: {err})", file=sys.stderr)
-        return 2
-    except OSError as err:
-        # h5py reports damaged data (a failed checksum or inflate) as OSError; writing a figure
-        # into a folder that turned unwritable too.
-        print(f"stewartlab-report: error: {err}", file=sys.stderr)
-        return 1
-    print(f"wrote {index}")
-    return 0
+        written.append(write_report(args.results, args.out, args.trial, args.paper_table, chosen,
+                                    args.reference, args.animate))
+
+    # The report also takes a RuntimeError for a damaged or incomplete file.
+    code = sr.run_on_file("stewartlab-report", args.results, report, damaged=(RuntimeError,))
+    if code == 0:
+        print(f"wrote {written[0]}")
+    return code
 
 
 if __name__ == "__main__":

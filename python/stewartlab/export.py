@@ -77,21 +77,13 @@ def main(argv=None):
     parser.add_argument("--timeseries", action="store_true",
                         help="also write the signals of every trial that kept them")
     args = parser.parse_args(argv)
-    try:
-        sr.verify_in_child(args.results)
-        written = export_csv(args.results, args.csv, args.timeseries)
-    except sr.InputError as err:
-        print(f"stewartlab export: error: {err}", file=sys.stderr)
-        return 2
-    except (sr.DamagedError, KeyError, IndexError, ValueError, TypeError) as err:
-        print(f"stewartlab export: error: {args.results}: damaged or incomplete results file "
-              f"({type(err).__name__}: {err})", file=sys.stderr)
-        return 2
-    except OSError as err:
-        print(f"stewartlab export: error: {err}", file=sys.stderr)
-        return 1
-    print(f"wrote {len(written)} files into {args.csv}")
-    return 0
+    written = []
+    code = sr.run_on_file("stewartlab export", args.results,
+                          lambda: written.extend(export_csv(args.results, args.csv,
+                                                            args.timeseries)))
+    if code == 0:
+        print(f"wrote {len(written)} files into {args.csv}")
+    return code
 
 
 if __name__ == "__main__":

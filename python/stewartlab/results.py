@@ -389,6 +389,27 @@ def verify_in_child(path):
         raise InputError(done.stderr.strip().removeprefix("error: ") or f"{path}: damaged")
 
 
+def run_on_file(program, path, action, damaged=()):
+    """A command's work on a results file, `action()` (verified first), as its exit code: 0
+    done; 2 for bad input or a damaged or incomplete file (also the `damaged` exception types a
+    command adds); 1 for a system error (h5py reports unreadable data as OSError too; writing
+    into a folder that turned unwritable). Errors go to stderr, prefixed with `program`."""
+    try:
+        verify_in_child(path)
+        action()
+    except InputError as err:
+        print(f"{program}: error: {err}", file=sys.stderr)
+        return 2
+    except (DamagedError, KeyError, IndexError, ValueError, TypeError, *damaged) as err:
+        print(f"{program}: error: {path}: damaged or incomplete results file "
+              f"({type(err).__name__}: {err})", file=sys.stderr)
+        return 2
+    except OSError as err:
+        print(f"{program}: error: {err}", file=sys.stderr)
+        return 1
+    return 0
+
+
 def _main(argv):
     if len(argv) != 2 or argv[0] != "--verify":
         print("usage: python3 -m stewartlab.results --verify F.h5   (reads every dataset; exit "
