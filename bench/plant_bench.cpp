@@ -33,9 +33,10 @@ Setting simbody(const char* label, const IntegratorSpec& spec) {
           }};
 }
 
-Setting task_space(const char* label, double tolerance) {
+Setting task_space(const char* label, double absolute_tolerance, double relative_tolerance) {
   TaskSpacePlantOptions options;
-  options.absolute_tolerance = options.relative_tolerance = tolerance;
+  options.absolute_tolerance = absolute_tolerance;
+  options.relative_tolerance = relative_tolerance;
   return {label, [options](const PlatformModel& model, const PlantConditions& conditions) {
             return std::unique_ptr<Plant>(new TaskSpacePlant(model, conditions, options));
           }};
@@ -50,7 +51,9 @@ IntegratorSpec spec(IntegratorKind kind, double step, double accuracy, double ct
   return s;
 }
 
-TrialResult run(const PlatformModel& model, const Setting& setting) {
+// With `logged`, every control period's signals are kept (for the deviations); the timed runs
+// keep none, as a study's runs do, so that the log's allocation is not counted as plant time.
+TrialResult run(const PlatformModel& model, const Setting& setting, bool logged) {
   PlantConditions conditions;
   conditions.friction.coulomb = Vec6::Constant(1000.0);
   conditions.friction.smoothing_velocity = 1e-2;
@@ -69,6 +72,7 @@ TrialResult run(const PlatformModel& model, const Setting& setting) {
   spec.start_pose = trajectory.at(0.0).q;
   spec.start_rate = trajectory.at(0.0).q_dot;
   spec.metrics.duration = 5.0;
+  spec.log_every = logged ? 1 : 0;
   return run_trial(model, *plant, sensor, controller, trajectory, spec);
 }
 
@@ -79,7 +83,8 @@ int main(int argc, char** argv) {
   const PlatformModel model =
       load_platform_model(STEWARTLAB_SOURCE_DIR "/models/mathworks-stewart.toml");
   const TrialResult reference =
-      run(model, simbody("reference", spec(IntegratorKind::runge_kutta_merson, 0.0, 1e-10, 1e-12)));
+      run(model, simbody("reference", spec(IntegratorKind::runge_kutta_merson, 0.0, 1e-10, 1e-12)),
+          true);
   if (reference.status != RunStatus::ok) {
     std::fprintf(stderr, "reference run failed: %s\n", reference.message.c_str());
     return 1;
@@ -97,9 +102,11 @@ int main(int argc, char** argv) {
       simbody("semi_explicit_euler2, h = 1 ms",
               spec(IntegratorKind::semi_explicit_euler_2, 1e-3, 1e-3, 1e-8)),
       simbody("verlet adaptive 1e-3", spec(IntegratorKind::verlet, 0.0, 1e-3, 1e-8)),
-      task_space("task_space, BS 3(2) tol 1e-8 (default)",
-                 TaskSpacePlantOptions{}.absolute_tolerance),
-      task_space("task_space, BS 3(2) tol 1e-5", 1e-5),
+      task_space("task_space, BS 3(2) abs 3e-7 (default)",
+                 TaskSpacePlantOptions{}.absolute_tolerance,
+                 TaskSpacePlantOptions{}.relative_tolerance),
+      task_space("task_space, BS 3(2) abs 1e-8", 1e-8, 0.0),
+      task_space("task_space, BS 3(2) abs = rel = 1e-8", 1e-8, 1e-8),
   };
   // CPU time beside wall time: on a shared machine the wall time includes waiting for a core.
   std::printf("%-38s %14s %14s %16s %16s\n", "setting", "wall s / 5 s", "cpu s / 5 s", "max |dp| m",
@@ -109,15 +116,20 @@ int main(int argc, char** argv) {
     TrialResult result;
     for (int r = 0; r < repeats; ++r) {
       const std::clock_t start = std::clock();
-      result = run(model, s);
+      result = run(model, s, false);
       cpus.push_back(static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC);
       walls.push_back(result.wall_time);
+    }
+    const TrialResult logged = run(model, s, true);
+    if (logged.status != result.status || logged.metrics.itse != result.metrics.itse) {
+      std::fprintf(stderr, "%s: the logged run differs from the timed ones\n", s.label);
+      return 1;
     }
     std::sort(walls.begin(), walls.end());
     std::sort(cpus.begin(), cpus.end());
     double dp = 0.0, da = 0.0;
-    for (std::size_t k = 0; k < result.log.size() && k < reference.log.size(); ++k) {
-      const Vec6 d = result.log.q[k] - reference.log.q[k];
+    for (std::size_t k = 0; k < logged.log.size() && k < reference.log.size(); ++k) {
+      const Vec6 d = logged.log.q[k] - reference.log.q[k];
       dp = std::max(dp, d.head<3>().norm());
       da = std::max(da, d.tail<3>().cwiseAbs().maxCoeff());
     }

@@ -64,7 +64,14 @@ target_include_directories(stewartlab PUBLIC
 if(STEWARTLAB_SIMBODY_NDEBUG)
   target_compile_definitions(stewartlab PUBLIC NDEBUG)
 endif()
-target_compile_options(stewartlab PRIVATE ${STEWARTLAB_WARNINGS})
+# -fno-math-errno: nothing here reads errno after a math call, so the compiler may compute one
+# angle's sine and cosine once for R, Q and Q_dot and inline sqrt (same values, IEEE-rounded);
+# the task-space plant's evaluation is about a fifth cheaper (bench/nominal_bench).
+target_compile_options(stewartlab PRIVATE ${STEWARTLAB_WARNINGS} -fno-math-errno)
+# The task-space plant's right-hand side (three evaluations per step) at -O3: about a tenth
+# cheaper than at -O2, with the same numbers (no fast-math: the compiler may not reassociate).
+set_source_files_properties(stewartlab/plant/task_space_terms.cpp
+  stewartlab/geometry/leg_kinematics.cpp PROPERTIES COMPILE_OPTIONS -O3)
 target_link_libraries(stewartlab
   PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus SimTKsimbody Threads::Threads
   # Installed, HDF5 is named by its library files, so that a project using the package need not

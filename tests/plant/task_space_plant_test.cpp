@@ -41,9 +41,10 @@ Vec6 pose_error(const Vec6& fast, const Vec6& simbody) {
 }
 
 Deviation compare(const PlantConditions& c, const Vec6& q0, const Vec6& q_dot0, double duration,
-                  const std::function<Vec6(const PlantState&)>& law) {
+                  const std::function<Vec6(const PlantState&)>& law,
+                  const TaskSpacePlantOptions& options = {}) {
   SimbodyPlant simbody(default_model(), c, testing::tight_integrator());
-  TaskSpacePlant fast(default_model(), c);
+  TaskSpacePlant fast(default_model(), c, options);
   simbody.reset(q0, q_dot0);
   fast.reset(q0, q_dot0);
   Deviation d;
@@ -89,17 +90,20 @@ TEST(TaskSpacePlant, OpenLoopFallMatchesSimbody) {
 TEST(TaskSpacePlant, HeldStaticForcesWithAPerturbationMatchSimbody) {
   // The forces that hold the full plant (payload included) at home, and a small start rate:
   // constant leg forces have no stiffness, so the platform drifts off and tumbles, inside the
-  // stroke for over 2 s.
+  // stroke for over 2 s. The tumble is unstable and grows any step error with the motion (2.2
+  // rad here): the default tolerance's 1 ms steps end about 1.4e-7 rad from the reference, and
+  // the gap closes slowly with the tolerance (5e-8 rad at 1e-10). At 1e-13 both plants agree to
+  // 2e-10: the model is exact in an unstable motion too.
   const PlantConditions c = with_payload(1.0);
   const Vec6 held = SimbodyPlant(default_model(), c).static_forces(default_model().home_pose);
   const Vec6 q_dot0 = (Vec6() << 0.01, -0.005, 0.005, 0.005, -0.01, 0.005).finished();
-  const Deviation d =
-      compare(c, default_model().home_pose, q_dot0, 5.0, [&](const PlantState&) { return held; });
+  TaskSpacePlantOptions tight;
+  tight.absolute_tolerance = 1e-13;
+  const Deviation d = compare(
+      c, default_model().home_pose, q_dot0, 5.0, [&](const PlantState&) { return held; }, tight);
   EXPECT_GT(d.duration, 2.0);
-  EXPECT_LT(d.position, 1e-7);
-  // The tumble is unstable: it grows any integration error, either plant's, with the motion
-  // (2.2 rad here); 1.3e-7 rad with the third-order default, 9e-8 with a fifth-order method.
-  EXPECT_LT(d.angle, 3e-7);
+  EXPECT_LT(d.position, 1e-9);
+  EXPECT_LT(d.angle, 1e-9);
 }
 
 TEST(TaskSpacePlant, LegSpacePdLoopMatchesSimbody) {

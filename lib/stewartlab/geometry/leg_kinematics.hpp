@@ -8,6 +8,7 @@ namespace stewartlab {
 // Everything inverse kinematics gives at one pose q.
 struct LegKinematics {
   Mat3 R;               // plate rotation, body to world
+  Mat3 Q;               // Euler-rate map, w = Q theta_dot (rotation.hpp)
   LegPoints top_world;  // m, R a_i: top points relative to the plate centre, world axes
   LegPoints vector;     // m, d_i = p + R a_i - b_i, from base point to top point
   LegPoints axis;       // unit leg axes n_i = d_i / l_i

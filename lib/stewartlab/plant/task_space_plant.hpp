@@ -4,8 +4,8 @@
 // with the same model, friction, pulse, payload and leg-mass scaling as the Simbody closed chain
 // and no constraints to drift. It is integrated with the error-controlled Bogacki-Shampine 3(2)
 // method on Boost.Odeint (task_space_plant.cpp): a violent transient shortens the steps, a
-// quiet one takes the control period whole. Steps end on control instants and on the pulse's edges, so that every step sees
-// smooth forces.
+// quiet one takes the control period whole. Steps end on control instants and on the pulse's edges,
+// so that every step sees smooth forces.
 #include <Eigen/Cholesky>
 #include <array>
 
@@ -19,9 +19,12 @@ namespace stewartlab {
 struct TaskSpacePlantOptions {
   // Per-step error tolerances (m, rad, m/s, rad/s). The defaults keep a 5 s closed-loop run
   // within 1e-8 m of a tight Simbody reference, one step per 1 ms control period when quiet
-  // (bench/plant_bench.cpp; figures in the README).
-  double absolute_tolerance = 1e-8;
-  double relative_tolerance = 1e-8;
+  // (bench/plant_bench.cpp; figures in the README). No relative part by default: it scales the
+  // allowed error with |x| (a 2 m height, metres per second in the demo PID's 770 kN start),
+  // which let that start drift 2e-7 m from the reference at any setting cheap enough to matter;
+  // an absolute tolerance bounds every step's error in m, rad, m/s and rad/s alike.
+  double absolute_tolerance = 3e-7;
+  double relative_tolerance = 0.0;
 };
 
 class TaskSpacePlant final : public Plant {

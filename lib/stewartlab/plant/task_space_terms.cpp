@@ -42,25 +42,21 @@ Mat3 cross_columns(const Vec3& r, const Mat3& A) {
   return out;
 }
 
-// Adds the velocity force of a body through the point t = p + r, J_t = [I, P] with
-// P = -skew(r) Q, J_t_dot = [0, P_dot], to the matrix C: C += J_t^T (D J_t + K J_t_dot).
-void add_velocity_force(const Mat3& K, const Mat3& D, const Mat3& P, const Mat3& P_dot, Mat6& C) {
-  const Mat3 right = D * P + K * P_dot;
-  C.topLeftCorner<3, 3>() += D;
-  C.topRightCorner<3, 3>() += right;
-  C.bottomLeftCorner<3, 3>().noalias() += P.transpose() * D;
-  C.bottomRightCorner<3, 3>().noalias() += P.transpose() * right;
-}
-
 // The sums over the bodies, in the world twist V = [p_dot; w] = T q_dot with T = diag(I, Q):
-// a point t = p + r moves with v_t = p_dot + w x r, so M = T^T [tt, tr; tr^T, rr] T, and the
-// forces on q are [f; Q^T tau] for a force f and a torque tau about the plate centre. Q is
-// applied once, at the end, instead of per body (J_t's P = -skew(r) Q).
+// a point t = p + r moves with v_t = p_dot + w x r = B V, B = [I, -skew(r)], so
+// M = T^T M_V T with M_V = [tt, tr; tr^T, rr], and the forces on q are [f; Q^T tau] for a force
+// f and a torque tau about the plate centre. Likewise, as J_t = B T and J_t_dot = B_dot T + B
+// T_dot, C = T^T C_V T + T^T M_V T_dot with C_V = sum B^T (D B + K B_dot). Q is applied once, at
+// the end, instead of per body.
 struct TwistSums {
   Mat3 tt = Mat3::Zero(), tr = Mat3::Zero(), rr = Mat3::Zero();
   Vec3 velocity_force = Vec3::Zero(), velocity_torque = Vec3::Zero();  // C q_dot's
   Vec3 weight = Vec3::Zero(), weight_torque = Vec3::Zero();            // -G's
   double potential = 0.0;                                              // J
+  // C_V's blocks (full_terms only), and the rigid bodies' rotational inertia, whose C_V part
+  // skew(w) Iw is applied at the end (as nominal_terms does, so that the plate alone is C0).
+  Mat3 c_tt = Mat3::Zero(), c_tr = Mat3::Zero(), c_rt = Mat3::Zero(), c_rr = Mat3::Zero();
+  Mat3 rigid_inertia = Mat3::Zero();
 
   // A body whose velocity through the point t is K-weighted: adds J_t^T K J_t.
   void add_inertia_at(const Mat3& K, const Vec3& r) {
@@ -68,6 +64,15 @@ struct TwistSums {
     tt += K;
     tr += SK.transpose();
     rr += cross_columns(r, SK.transpose());  // skew(r)^T K skew(r)
+  }
+  // C_V += B^T (D B + K B_dot) with B_dot = [0, -skew(w x r)]: D B + K B_dot = [D, X] with
+  // X = -D skew(r) - K skew(w x r), and B^T [D, X] = [D, X; skew(r) D, skew(r) X].
+  void add_velocity_matrix_at(const Mat3& K, const Mat3& D, const Vec3& r, const Vec3& w_x_r) {
+    const Mat3 X = (cross_columns(r, D.transpose()) + cross_columns(w_x_r, K)).transpose();
+    c_tt += D;
+    c_tr += X;
+    c_rt += cross_columns(r, D);
+    c_rr += cross_columns(r, X);
   }
   void add_velocity_force_at(const Vec3& f, const Vec3& r) {
     velocity_force += f;
@@ -86,27 +91,25 @@ struct PlateMotion {
 
   // P_dot theta_dot for the point at r: d/dt (w x r) less w_dot x r's Q theta_ddot part,
   // w x (w x r) - r x (Q_dot theta_dot).
-  Vec3 point_rate_term(const Vec3& r) const { return w.cross(w.cross(r)) - r.cross(Q_dot_theta_dot); }
-  Mat3 P(const Vec3& r) const { return -skew(r) * Q; }
-  Mat3 P_dot(const Vec3& r) const { return -skew(w.cross(r)) * Q - skew(r) * Q_dot; }
+  Vec3 point_rate_term(const Vec3& r) const {
+    return w.cross(w.cross(r)) - r.cross(Q_dot_theta_dot);
+  }
 };
 
 // A rigid body fixed to the plate (the plate itself, the payload): its mass centre at
 // r = R c from the plate centre, its inertia (plate axes, about its mass centre) turned to world
 // axes Iw, adding Q^T Iw Q to M and Q^T (Iw Q_dot + skew(w) Iw Q) to C (nominal_terms.cpp).
-void add_rigid_body(double mass, const Vec3& com, const Mat3& inertia, const Vec3& g,
-                    const Vec6& q, const Mat3& R, const PlateMotion& motion,
-                    const VelocityForceSink& sink, TwistSums& sums) {
+void add_rigid_body(double mass, const Vec3& com, const Mat3& inertia, const Vec3& g, const Vec6& q,
+                    const Mat3& R, const PlateMotion& motion, const VelocityForceSink& sink,
+                    TwistSums& sums) {
   const Vec3 r = R * com;
   const Mat3 K = mass * Mat3::Identity();
   sums.add_inertia_at(K, r);
   const Mat3 Iw = R * inertia * R.transpose();
   sums.rr += Iw;
   if (sink.C) {
-    const Mat3& Q = motion.Q;
-    add_velocity_force(K, Mat3::Zero(), motion.P(r), motion.P_dot(r), *sink.C);
-    sink.C->bottomRightCorner<3, 3>().noalias() +=
-        Q.transpose() * (Iw * motion.Q_dot + skew(motion.w) * (Iw * Q));
+    sums.add_velocity_matrix_at(K, Mat3::Zero(), r, motion.w.cross(r));
+    sums.rigid_inertia += Iw;
   } else {
     sums.add_velocity_force_at(mass * motion.point_rate_term(r), r);
     sums.velocity_torque += Iw * motion.Q_dot_theta_dot + motion.w.cross(Iw * motion.w);
@@ -121,7 +124,7 @@ void evaluate(const PlatformModel& model, const PlantConditions& conditions, con
   leg_kinematics(model, q, kin);
   J = kin.J;
   PlateMotion motion;
-  motion.Q = euler_rate_map(q[3], q[4]);
+  motion.Q = kin.Q;
   motion.Q_dot = euler_rate_map_derivative(q[3], q[4], q_dot[3], q_dot[4]);
   motion.p_dot = q_dot.head<3>();
   motion.theta_dot = q_dot.tail<3>();
@@ -130,7 +133,6 @@ void evaluate(const PlatformModel& model, const PlantConditions& conditions, con
   const Mat3& Q = motion.Q;
   const Vec3& w = motion.w;
   const Vec3& g = model.gravity;
-  if (sink.C) sink.C->setZero();
   TwistSums sums;
 
   add_rigid_body(model.plate.mass, Vec3::Zero(), model.plate.inertia, g, q, kin.R, motion, sink,
@@ -185,7 +187,7 @@ void evaluate(const PlatformModel& model, const PlantConditions& conditions, con
       const Mat3 IwW = (I_t * skew(n) + (k * I_a) * n * u.transpose()) / l;
       Mat3 D = d_across * (rate * across + n_dot * n.transpose()) + d_up * n * n_dot.transpose();
       D.noalias() += W.transpose() * (Iw * W_dot + skew(W * v) * IwW);
-      add_velocity_force(K, D, motion.P(r), motion.P_dot(r), *sink.C);
+      sums.add_velocity_matrix_at(K, D, r, w.cross(r));
     } else {
       // D v_t + K P_dot theta_dot, with the products by W, W_dot and I_w written out as vectors:
       // W y = (n x y + k (u . y) n) / l, W^T y = (y x n + k (n . y) u) / l and
@@ -194,9 +196,8 @@ void evaluate(const PlatformModel& model, const PlantConditions& conditions, con
       const double u_v = u.dot(v);
       const Vec3 w_leg = (n.cross(v) + (k * u_v) * n) / l;
       const Vec3 W_dot_v =
-          -rate * w_leg + (n_dot.cross(v) + (k_dot * u_v) * n + (k * u_v) * n_dot +
-                           (k * u_dot.dot(v)) * n) /
-                              l;
+          -rate * w_leg +
+          (n_dot.cross(v) + (k_dot * u_v) * n + (k * u_v) * n_dot + (k * u_dot.dot(v)) * n) / l;
       const Vec3 y = Iw_times(W_dot_v) + w_leg.cross(Iw_times(w_leg));
       const Vec3 force = d_across * (rate * (v - l_dot * n) + l_dot * n_dot) +
                          (d_up * n_dot.dot(v)) * n + (y.cross(n) + (k * n.dot(y)) * u) / l +
@@ -215,6 +216,15 @@ void evaluate(const PlatformModel& model, const PlantConditions& conditions, con
   M.topRightCorner<3, 3>() = trQ;
   M.bottomLeftCorner<3, 3>() = trQ.transpose();
   M.bottomRightCorner<3, 3>().noalias() = Q.transpose() * (sums.rr * Q);
+  if (sink.C) {
+    Mat6& C = *sink.C;
+    const Mat3& Q_dot = motion.Q_dot;
+    C.topLeftCorner<3, 3>() = sums.c_tt;
+    C.topRightCorner<3, 3>().noalias() = sums.c_tr * Q + sums.tr * Q_dot;
+    C.bottomLeftCorner<3, 3>().noalias() = Q.transpose() * sums.c_rt;
+    C.bottomRightCorner<3, 3>().noalias() =
+        Q.transpose() * (sums.rr * Q_dot + skew(w) * (sums.rigid_inertia * Q) + sums.c_rr * Q);
+  }
   if (sink.C_q_dot) {
     sink.C_q_dot->head<3>() = sums.velocity_force;
     sink.C_q_dot->tail<3>().noalias() = Q.transpose() * sums.velocity_torque;
