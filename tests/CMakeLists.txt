@@ -72,11 +72,18 @@ if(NOT STEWARTLAB_PYTHON)
     endif()
   endforeach()
 endif()
+# The modules that test Python code alone (the report, the statistics, the reader), on inputs
+# the C++ commands make as in the other modules: not rerun under the sanitizers, which do not
+# instrument Python.
+set(python_only_modules report stats results_reader)
 foreach(module IN ITEMS results_file report stats uncertainty_designs results_format_doc
     crash_safety damaged_files output_paths results_reader study_sweeps shards mpi
     actuators control_model)
   if(module STREQUAL "mpi" AND NOT (STEWARTLAB_MPI AND MPI_C_FOUND))
     continue()  # a build without MPI (configure said so)
+  endif()
+  if(STEWARTLAB_SANITIZE AND module IN_LIST python_only_modules)
+    continue()
   endif()
   if(STEWARTLAB_PYTHON)
     add_test(NAME python.${module}
@@ -85,6 +92,9 @@ foreach(module IN ITEMS results_file report stats uncertainty_designs results_fo
     set_tests_properties(python.${module} PROPERTIES ENVIRONMENT
       "STEWARTLAB_CLI=$<TARGET_FILE:stewartlab-cli>;STEWARTLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
       TIMEOUT 900)
+    if(STEWARTLAB_SANITIZE)  # shorter randomised loops, no report (results_support.py)
+      set_property(TEST python.${module} APPEND PROPERTY ENVIRONMENT "STEWARTLAB_SANITIZED=1")
+    endif()
   else()
     # Fails loudly rather than skipping: the results-file contract would go untested.
     add_test(NAME python.${module} COMMAND sh -c
@@ -126,3 +136,17 @@ if(NOT STEWARTLAB_SANITIZE)
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/custom_law_test.cmake)
   set_tests_properties(install.custom_law PROPERTIES TIMEOUT 600)
 endif()
+
+# The longest registered tests first (seconds measured on 2 cores), so that a parallel ctest on a
+# fresh clone, which has no timings of its own yet, does not end waiting for one of them alone
+# (the GoogleTest cases are discovered at test time and not listed).
+foreach(entry IN ITEMS python.report:150 python.damaged_files:110 python.crash_safety:90
+    python.mpi:90 python.output_paths:60
+    install.custom_law:40 python.bindings:35 python.study_sweeps:30)
+  string(REPLACE ":" ";" entry "${entry}")
+  list(GET entry 0 name)
+  list(GET entry 1 seconds)
+  if(TEST ${name})
+    set_tests_properties(${name} PROPERTIES COST ${seconds})
+  endif()
+endforeach()

@@ -12,6 +12,11 @@ CLI = os.environ["STEWARTLAB_CLI"]
 SOURCE = os.environ["STEWARTLAB_SOURCE_DIR"]
 REPORT = os.path.join(SOURCE, "apps", "report", "stewartlab-report")
 PLATE_STUDY = os.path.join(SOURCE, "tests", "data", "plate-study.toml")
+# Set by the sanitizer build (tests/CMakeLists.txt). That pass looks for memory errors in the
+# C++ paths, which a few repetitions of a randomised loop reach as well as many, and the
+# sanitizers do not instrument the Python report: the loops are shorter there and the report is
+# not rerun.
+SANITIZED = os.environ.get("STEWARTLAB_SANITIZED") == "1"
 # Values that differ between two runs of the same study: when and how fast it ran.
 VOLATILE_DATASETS = ("wall_time",)
 VOLATILE_ATTRIBUTES = ("created_utc",)

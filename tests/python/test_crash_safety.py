@@ -12,9 +12,9 @@ import unittest
 
 import numpy as np
 
-from results_support import CLI, PLATE_STUDY, differences, open_results, run
+from results_support import CLI, PLATE_STUDY, SANITIZED, differences, open_results, run
 
-KILLS = 30
+KILLS = 8 if SANITIZED else 30
 
 
 def start(out, *extra):

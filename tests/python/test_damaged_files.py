@@ -10,7 +10,7 @@ import unittest
 
 import h5py
 
-from results_support import PLATE_STUDY, REPORT, run
+from results_support import PLATE_STUDY, REPORT, SANITIZED, run
 
 MUTATIONS = 24
 
@@ -60,7 +60,7 @@ class DamagedFileTest(unittest.TestCase):
                 what = f"mutation {k}: bits flipped at {offsets}"
             path = self.write(f"damaged{k}.h5", bytes(data))
             self.assert_clean_exit(run("info", path), what + " (info)")
-            if k % 2 == 0:  # the report is the slow one (a Python start and Matplotlib)
+            if k % 2 == 0 and not SANITIZED:  # the slow one (a Python start and Matplotlib)
                 self.assert_clean_exit(report(path, os.path.join(self.tmp.name, f"report{k}")),
                                        what + " (report)")
             self.assert_clean_exit(run("study", PLATE_STUDY, "--out", path, "--trials", "3",
@@ -81,8 +81,9 @@ class DamagedFileTest(unittest.TestCase):
         self.assertIn("damaged", resumed.stderr)
         with open(path, "rb") as stream:
             self.assertEqual(stream.read(), bytes(data), "a refused resume leaves the file")
-        rep = report(path, os.path.join(self.tmp.name, "rms_force_report"))
-        self.assert_clean_exit(rep, "report of a damaged rms_force")
+        if not SANITIZED:
+            rep = report(path, os.path.join(self.tmp.name, "rms_force_report"))
+            self.assert_clean_exit(rep, "report of a damaged rms_force")
 
 
 if __name__ == "__main__":

@@ -100,11 +100,18 @@ class MpiStudyTest(TempDirTest):
         self.assertLess(held, 300)
         resumed = run("study", PLATE_STUDY, "--out", out, "--threads", "2", "--resume", *LONG)
         self.assertEqual(resumed.returncode, 0, resumed.stderr)
-        whole = self.path(name + ".whole.h5")
-        result = run("study", PLATE_STUDY, "--out", whole, "--threads", "2", *LONG)
-        self.assertEqual(result.returncode, 0, result.stderr)
-        self.assertEqual(differences(whole, out), [])
+        self.assertEqual(differences(self.uninterrupted_long_study(), out), [])
         return err
+
+    @classmethod
+    def uninterrupted_long_study(cls):
+        """The LONG study run whole, once for the three interruption tests."""
+        if not hasattr(cls, "whole"):
+            whole = cls.path("whole.h5")
+            result = run("study", PLATE_STUDY, "--out", whole, "--threads", "2", *LONG)
+            assert result.returncode == 0, result.stderr
+            cls.whole = whole
+        return cls.whole
 
     def test_ctrl_c_on_mpirun_leaves_a_file_resume_completes(self):
         self.interrupted_then_resumed("sigint.h5", lambda proc: proc.send_signal(signal.SIGINT))

@@ -9,7 +9,7 @@ import unittest
 
 import h5py
 
-from results_support import PLATE_STUDY, REPORT, SOURCE, run
+from results_support import PLATE_STUDY, REPORT, SANITIZED, SOURCE, run
 
 
 class ReadOnlyDir:
@@ -86,6 +86,7 @@ class OutputPathTest(unittest.TestCase):
             self.assertEqual(sorted(os.listdir(self.tmp.name)), ["bad.toml"], name)
 
 
+@unittest.skipIf(SANITIZED, "the report is Python, which the sanitizers do not instrument")
 class ReportErrorTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
