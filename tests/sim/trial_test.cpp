@@ -1,12 +1,14 @@
 // The trial runner ends a run that goes wrong with a status and the metrics so far, never with a
 // crash: a plate left without forces falls out of the stroke; a controller giving NaN forces is
-// caught; a too-tight constraint bound is reported as divergence.
+// caught; a too-tight constraint bound is reported as divergence; a plant that fails once its
+// motion has left the stroke ends the run at the stroke limit.
 #include "stewartlab/sim/trial.hpp"
 
 #include <gtest/gtest.h>
 
 #include <limits>
 
+#include "stewartlab/geometry/leg_kinematics.hpp"
 #include "stewartlab/plant/plate_plant.hpp"
 #include "stewartlab/plant/simbody_plant.hpp"
 #include "support/test_model.hpp"
@@ -104,6 +106,42 @@ TEST(Trial, ConstraintErrorAboveItsBoundIsReportedAsDivergence) {
   const TrialResult r = run_trial(default_model(), plant, sensor, hold, at_home(), spec);
   EXPECT_EQ(r.status, RunStatus::diverged);
   EXPECT_NE(r.message.find("constraint error"), std::string::npos) << r.message;
+}
+
+// Fails on its first advance, as an integrator that cannot follow a runaway motion does, after
+// reaching a state with leg 3 at `leg3_length`.
+struct FailingPlant final : Plant {
+  double leg3_length;
+  PlantState s;
+  explicit FailingPlant(double length) : leg3_length(length) {}
+  void reset(const Vec6& q, const Vec6& q_dot) override {
+    s.q = q;
+    s.q_dot = q_dot;
+    s.leg_length = leg_lengths(default_model(), q);
+  }
+  void set_actuator_forces(const Vec6&) override {}
+  void advance_to(double t) override {
+    s.t = 0.25 * t;  // where it got to
+    s.leg_length[2] = leg3_length;
+    throw std::runtime_error("cannot advance");
+  }
+  const PlantState& state() const override { return s; }
+};
+
+TEST(Trial, APlantFailingOutsideTheStrokeEndsTheRunAtTheStrokeLimit) {
+  Sensor sensor(VelocityNoiseSpec{}, 1);
+  ConstantForce none(Vec6::Zero());
+  FailingPlant out(6.0);  // the stroke ends at 4.73 m
+  const TrialResult r = run_trial(default_model(), out, sensor, none, at_home(), two_seconds());
+  EXPECT_EQ(r.status, RunStatus::stroke_limit);
+  EXPECT_NE(r.message.find("leg 3 length 6 m is outside the stroke"), std::string::npos)
+      << r.message;
+  EXPECT_NE(r.message.find("cannot advance"), std::string::npos) << r.message;
+  // Within its range, the failure is the plant's: an error.
+  FailingPlant inside(3.0);
+  const TrialResult e = run_trial(default_model(), inside, sensor, none, at_home(), two_seconds());
+  EXPECT_EQ(e.status, RunStatus::error);
+  EXPECT_EQ(e.message, "cannot advance");
 }
 
 TEST(Trial, StartOutsideTheWorkspaceIsAnErrorStatus) {

@@ -32,7 +32,8 @@ class Plant {
   // Actuator forces (N, positive extends), held from now until the next call.
   virtual void set_actuator_forces(const Vec6& f) = 0;
 
-  // Integrates to time t >= state().t. Throws std::runtime_error when integration fails.
+  // Integrates to time t >= state().t. Throws std::runtime_error when integration fails;
+  // state() is then the last state the plant reached.
   virtual void advance_to(double t) = 0;
 
   virtual const PlantState& state() const = 0;

@@ -96,13 +96,24 @@ void SimbodyPlant::set_actuator_forces(const Vec6& f) {
 
 void SimbodyPlant::advance_to(double t) {
   SimTK::Integrator& integ = *impl_->integ;
-  while (integ.getTime() < t - 1e-12) {
-    const auto status = integ.stepTo(t);
-    if (status == SimTK::Integrator::EndOfSimulation || integ.isSimulationOver()) {
-      throw std::runtime_error(
-          "the Simbody integrator stopped at t = " + std::to_string(integ.getTime()) +
-          " s: " + SimTK::Integrator::getTerminationReasonString(integ.getTerminationReason()));
+  try {
+    while (integ.getTime() < t - 1e-12) {
+      const auto status = integ.stepTo(t);
+      if (status == SimTK::Integrator::EndOfSimulation || integ.isSimulationOver()) {
+        throw std::runtime_error(
+            "the Simbody integrator stopped at t = " + std::to_string(integ.getTime()) +
+            " s: " + SimTK::Integrator::getTerminationReasonString(integ.getTerminationReason()));
+      }
     }
+  } catch (const std::exception&) {
+    // state() becomes the last state reached, so that the caller can tell whether the motion had
+    // already left the platform's range (a leg far out of its stroke) when the integration
+    // failed. The failure reported stays the integrator's.
+    try {
+      impl_->chain.read(integ.getState(), impl_->state);
+    } catch (const std::exception&) {
+    }
+    throw;
   }
   impl_->chain.read(integ.getState(), impl_->state);
 }

@@ -99,7 +99,21 @@ TrialResult run_trial(const PlatformModel& model, Plant& plant, Sensor& sensor,
         log.constraint_error.push_back(state.constraint_error);
         log.energy.push_back(state.energy);
       }
-      if (k < steps) plant.advance_to((k + 1) * dt);
+      if (k < steps) {
+        try {
+          plant.advance_to((k + 1) * dt);
+        } catch (const std::exception& err) {
+          // A plant that fails once its motion has left the platform's range (the Simbody plant
+          // keeps its last state: a leg far out of its stroke) ends the run with that fault, as
+          // the next control instant would have, whichever integrator could not go on.
+          if (auto fault = detect_fault(model, plant.state(), spec.limits)) {
+            result.status = fault->status;
+            result.message = fault->message + "; then the plant failed: " + err.what();
+            break;
+          }
+          throw;
+        }
+      }
     }
   } catch (const std::exception& err) {
     result.status = RunStatus::error;
