@@ -94,7 +94,10 @@ int main(int argc, char** argv) {
       "%.2f s\n\n",
       reference.wall_time);
   const std::vector<Setting> settings = {
-      simbody("rk2, h = 1 ms, ctol 1e-8 (default)", IntegratorSpec{}),
+      simbody("rk2 error-controlled 1e-3 (default)", IntegratorSpec{}),
+      simbody("rk2 error-controlled 1e-4", spec(IntegratorKind::runge_kutta_2, 0.0, 1e-4, 1e-8)),
+      simbody("rk2, h = 1 ms (the default before)",
+              spec(IntegratorKind::runge_kutta_2, 1e-3, 1e-3, 1e-8)),
       simbody("rk3, h = 1 ms, ctol 1e-8", spec(IntegratorKind::runge_kutta_3, 1e-3, 1e-3, 1e-8)),
       simbody("rk_merson, h = 1 ms, ctol 1e-8",
               spec(IntegratorKind::runge_kutta_merson, 1e-3, 1e-3, 1e-8)),

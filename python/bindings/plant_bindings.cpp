@@ -90,7 +90,9 @@ void bind_plant_kinds(py::module_& m) {
   py::class_<IntegratorSpec>(m, "IntegratorSpec", "The Simbody plant's integrator.")
       .def(py::init<>())
       .def_readwrite("kind", &IntegratorSpec::kind, "IntegratorKind")
-      .def_readwrite("fixed_step", &IntegratorSpec::fixed_step, "s; 0: error-controlled")
+      .def_readwrite("fixed_step", &IntegratorSpec::fixed_step,
+                     "s; 0 (default): error-controlled steps, none longer than one advance_to "
+                     "interval; > 0: fixed steps")
       .def_readwrite("accuracy", &IntegratorSpec::accuracy, "relative accuracy")
       .def_readwrite("constraint_tolerance", &IntegratorSpec::constraint_tolerance, "m");
   py::class_<SimbodyPlant, Plant>(m, "SimbodyPlant",

@@ -91,7 +91,9 @@ TEST(StudyCommand, AFailedRunIsCountedNotShownAsNumbers) {
     fields >> cell;
     EXPECT_EQ(cell, "-") << row;
   }
-  EXPECT_NE(row.find("1 diverged"), std::string::npos) << row;
+  // k1 = 1e12 throws a leg out of its stroke within the first control period (the task-space
+  // plant and a tight Simbody run agree).
+  EXPECT_NE(row.find("1 stroke_limit"), std::string::npos) << row;
   // 1 of 1 failed: 100 %, and the exact (Clopper-Pearson) 95 % interval's lower end is the p
   // with p^1 = 0.025.
   EXPECT_NE(row.find("100 (2.5-100.0)"), std::string::npos) << row;

@@ -1,5 +1,6 @@
 // The Simbody plant in time: energy conservation and dissipation, agreement with the nominal
-// plate plant when the legs are massless, and one plant per thread.
+// plate plant when the legs are massless, the demo PID's violent start on the default setting,
+// and one plant per thread.
 #include "stewartlab/plant/simbody_plant.hpp"
 
 #include <gtest/gtest.h>
@@ -7,6 +8,7 @@
 #include <thread>
 
 #include "stewartlab/plant/plate_plant.hpp"
+#include "support/paper_run.hpp"
 #include "support/test_model.hpp"
 
 namespace stewartlab {
@@ -72,6 +74,45 @@ TEST(SimbodyPlant, MasslessLegsMatchTheNominalPlateModel) {
   std::cout << "max |q_simbody - q_nominal| over 1 s: " << worst << "\n";
   EXPECT_LT(worst, 1e-8);
   EXPECT_GT((simbody.state().q - q0).norm(), 0.05);
+}
+
+// The demo PID's start (studies/paper.toml's leg_pid: forces up to 770 kN against the 0.25 m
+// initial error) with the legs at 0.7 of their mass, the low end of the robustness study's range,
+// over the transient's first 0.1 s (where the runs depart most from each other). Fixed 1 ms RK2
+// steps, the default before, open the loops there (1.5e-5 m at 0.03 s: the run diverges); the
+// error-controlled default shortens those steps and follows a tight run.
+TEST(SimbodyPlant, DemoPidStartWithLightLegsStaysClosedOnTheDefaultSetting) {
+  const LoadedStudy study = testing::paper_study("leg_pid");
+  PlantConditions light_legs = study.spec.conditions;
+  light_legs.leg_mass_scale.setConstant(0.7);
+  const auto run = [&](const IntegratorSpec& integrator) {
+    SimbodyPlant plant(study.model, light_legs, integrator);
+    return testing::run_paper_controller(study, plant, 0.1);
+  };
+  IntegratorSpec fixed_1ms;
+  fixed_1ms.fixed_step = 1e-3;
+  const TrialResult before = run(fixed_1ms);
+  EXPECT_EQ(before.status, RunStatus::diverged) << "the draw no longer shows the old failure";
+
+  const TrialResult ours = run(IntegratorSpec{});
+  const TrialResult tight = run(testing::tight_integrator());
+  ASSERT_EQ(ours.status, RunStatus::ok) << ours.message;
+  ASSERT_EQ(tight.status, RunStatus::ok) << tight.message;
+  ASSERT_EQ(ours.log.size(), tight.log.size());
+  double position = 0.0, angle = 0.0, loop_opening = 0.0;
+  for (std::size_t k = 0; k < ours.log.size(); ++k) {
+    const Vec6 d = ours.log.q[k] - tight.log.q[k];
+    position = std::max(position, d.head<3>().norm());
+    angle = std::max(angle, d.tail<3>().cwiseAbs().maxCoeff());
+    loop_opening = std::max(loop_opening, ours.log.constraint_error[k]);
+  }
+  std::cout << "default against the tight run over 0.1 s: " << position << " m, " << angle
+            << " rad; loops closed to " << loop_opening << " m\n";
+  // Measured 1.7e-5 m and 3.0e-5 rad, while the plate moves 0.25 m (fixed 1 ms steps on the
+  // nominal legs, which they survive, are 3.7e-5 m and 7.8e-5 rad from it over 0.3 s).
+  EXPECT_LT(position, 3e-5);
+  EXPECT_LT(angle, 5e-5);
+  EXPECT_LT(loop_opening, 1e-7);  // a tenth of the bound at which a run ends as diverged
 }
 
 // A 0.3 s run with changing forces, returning the final pose.

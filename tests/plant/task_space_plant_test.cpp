@@ -13,10 +13,9 @@
 #include "stewartlab/error.hpp"
 #include "stewartlab/geometry/leg_kinematics.hpp"
 #include "stewartlab/geometry/workspace.hpp"
-#include "stewartlab/laws/law_registry.hpp"
 #include "stewartlab/plant/simbody_plant.hpp"
 #include "stewartlab/sim/trial.hpp"
-#include "stewartlab/study/study_runner.hpp"
+#include "support/paper_run.hpp"
 #include "support/test_model.hpp"
 
 namespace stewartlab {
@@ -126,22 +125,14 @@ TEST(TaskSpacePlant, LegSpacePdLoopMatchesSimbody) {
 // A controller of studies/paper.toml (friction, pulse, noise) with a payload and the legs'
 // masses scaled, for `duration`.
 Deviation paper_run(const std::string& controller_name, double leg_mass_scale, double duration) {
-  StudyOverrides o;
-  o.controllers = {controller_name};
-  const LoadedStudy study = load_study(STEWARTLAB_SOURCE_DIR "/studies/paper.toml", o);
+  const LoadedStudy study = testing::paper_study(controller_name);
   PlantConditions c = study.spec.conditions;
   c.leg_mass_scale.setConstant(leg_mass_scale);
   c.payload = with_payload(leg_mass_scale).payload;
-  TrialSpec run = study.spec.trial;
-  run.duration = run.metrics.duration = duration;
-  auto results = [&](Plant& plant) {
-    Sensor sensor(study.spec.noise, 7);
-    auto controller = study.spec.controllers[0].setup->make(study.model);
-    return run_trial(study.model, plant, sensor, *controller, *study.spec.trajectory, run);
-  };
   SimbodyPlant simbody(study.model, c, testing::tight_integrator());
   TaskSpacePlant fast(study.model, c);
-  const TrialResult a = results(simbody), b = results(fast);
+  const TrialResult a = testing::run_paper_controller(study, simbody, duration),
+                    b = testing::run_paper_controller(study, fast, duration);
   EXPECT_EQ(a.status, RunStatus::ok) << a.message;
   EXPECT_EQ(b.status, RunStatus::ok) << b.message;
   EXPECT_EQ(a.log.size(), b.log.size());

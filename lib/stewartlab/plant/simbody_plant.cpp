@@ -1,5 +1,7 @@
 #include "stewartlab/plant/simbody_plant.hpp"
 
+#include <cmath>
+
 #include "stewartlab/error.hpp"
 #include "stewartlab/plant/closed_chain.hpp"
 
@@ -71,6 +73,7 @@ struct SimbodyPlant::Impl {
   IntegratorSpec spec;
   std::unique_ptr<SimTK::Integrator> integ;
   PlantState state;
+  double max_step = 0.0;  // s, the error-controlled steps' bound in use (0: none yet)
 };
 
 SimbodyPlant::SimbodyPlant(const PlatformModel& model, const PlantConditions& conditions,
@@ -83,6 +86,7 @@ void SimbodyPlant::reset(const Vec6& q, const Vec6& q_dot) {
   const SimTK::State initial = impl_->chain.assemble(q, q_dot);
   impl_->integ = make_integrator(impl_->chain.system(), impl_->spec);
   impl_->integ->initialize(initial);
+  impl_->max_step = 0.0;
   impl_->chain.read(impl_->integ->getState(), impl_->state);
 }
 
@@ -96,6 +100,18 @@ void SimbodyPlant::set_actuator_forces(const Vec6& f) {
 
 void SimbodyPlant::advance_to(double t) {
   SimTK::Integrator& integ = *impl_->integ;
+  // Error-controlled steps are bounded by the interval asked for (a control period): Simbody
+  // sizes a step from the last one's guess, which may otherwise grow past the period and then
+  // be retried at the period's length until it shrank below it (on the paper study's demo PID
+  // this halves the rejected steps, 30 against 61). The bound moves only when the interval
+  // really changes: the periods of a run differ by rounding, and a bound lowered by that much
+  // makes Simbody reject an accurate step (a quarter of all steps in build/bench/plant_bench).
+  const double interval = t - integ.getTime();
+  if (impl_->spec.fixed_step == 0.0 && interval > 0.0 &&
+      std::abs(interval - impl_->max_step) > 1e-6 * interval) {
+    integ.setMaximumStepSize(interval);
+    impl_->max_step = interval;
+  }
   try {
     while (integ.getTime() < t - 1e-12) {
       const auto status = integ.stepTo(t);
