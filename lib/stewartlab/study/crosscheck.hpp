@@ -12,12 +12,13 @@ namespace stewartlab {
 struct CrosscheckSpec {
   std::int64_t every = 50;  // check trials whose id is a multiple of this (0: none)
   // m for X, Y, Z and rad for the angles. The check runs Simbody with the study's integrator:
-  // the default RK2 at 1 ms is about 1e-7 m from a tight reference in open loop, but in a closed
-  // loop with friction and a switching law both plants' small integration errors grow to about
-  // 1e-4 m (measured: 1.0e-4 m against 2.8e-11 m with a tight Simbody integrator), so a bound
-  // below that would blame Simbody's own error on the fast plant; 1e-3 leaves it a factor ten
-  // and still catches a wrong model (a missing leg mass moves the pose by centimetres). A study
-  // wanting a strict check sets a tight Simbody integrator and a small tolerance.
+  // the default (error-controlled RK2) is about 1e-7 m from a tight reference on a calm loop,
+  // but in a closed loop with friction and a switching law both plants' small integration
+  // errors grow to 1e-5 .. 1e-4 m (measured: 3.5e-5 m, 1.0e-4 m with fixed 1 ms steps, against
+  // 1.5e-9 m with a tight Simbody integrator), so a bound below that would blame Simbody's own
+  // error on the fast plant; 1e-3 leaves it a factor ten and still catches a wrong model (a
+  // missing leg mass moves the pose by centimetres). A study wanting a strict check sets a tight
+  // Simbody integrator and a small tolerance.
   double tolerance = 1e-3;
 };
 
