@@ -65,11 +65,11 @@ if(STEWARTLAB_SIMBODY_NDEBUG)
   target_compile_definitions(stewartlab PUBLIC NDEBUG)
 endif()
 # -fno-math-errno: nothing here reads errno after a math call, so the compiler may compute one
-# angle's sine and cosine once for R, Q and Q_dot and inline sqrt (same values, IEEE-rounded);
-# the task-space plant's evaluation is about a fifth cheaper (bench/nominal_bench).
+# angle's sine and cosine once for R and Q and inline sqrt (same values, IEEE-rounded). With it
+# and -O3 on the task-space plant's right-hand side (three evaluations per step), that
+# evaluation went from 1.1 to 0.9 us (bench/nominal_bench), with the same numbers: no fast-math,
+# so the compiler may not reassociate (the paper study's file is unchanged, bit for bit).
 target_compile_options(stewartlab PRIVATE ${STEWARTLAB_WARNINGS} -fno-math-errno)
-# The task-space plant's right-hand side (three evaluations per step) at -O3: about a tenth
-# cheaper than at -O2, with the same numbers (no fast-math: the compiler may not reassociate).
 set_source_files_properties(stewartlab/plant/task_space_terms.cpp
   stewartlab/geometry/leg_kinematics.cpp PROPERTIES COMPILE_OPTIONS -O3)
 target_link_libraries(stewartlab

@@ -14,10 +14,13 @@ import unittest
 
 import h5py
 
-from results_support import CLI, PLATE_STUDY, TempDirTest, differences, run
+from results_support import CLI, PLATE_STUDY, SANITIZED, TempDirTest, differences, run
 
 MPIEXEC = os.environ["STEWARTLAB_MPIEXEC"]
-LONG = ("--trials", "300")  # long enough to interrupt (about 10 s on one core)
+# Long enough to interrupt: about 10 s on one core, and under the sanitizers, whose build runs
+# a trial several times slower, with a third of the trials.
+LONG_TRIALS = 100 if SANITIZED else 300
+LONG = ("--trials", str(LONG_TRIALS))
 
 
 def mpirun(ranks, *args, launcher=(), **popen):
@@ -97,7 +100,7 @@ class MpiStudyTest(TempDirTest):
         self.assertEqual(info.returncode, 0, info.stderr)  # valid: every checksum verified
         held = trials_in(out)
         self.assertGreaterEqual(held, 5)
-        self.assertLess(held, 300)
+        self.assertLess(held, LONG_TRIALS)
         resumed = run("study", PLATE_STUDY, "--out", out, "--threads", "2", "--resume", *LONG)
         self.assertEqual(resumed.returncode, 0, resumed.stderr)
         self.assertEqual(differences(self.uninterrupted_long_study(), out), [])
