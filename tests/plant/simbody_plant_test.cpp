@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <thread>
 
 #include "stewartlab/plant/plate_plant.hpp"
@@ -99,13 +100,9 @@ TEST(SimbodyPlant, DemoPidStartWithLightLegsStaysClosedOnTheDefaultSetting) {
   ASSERT_EQ(ours.status, RunStatus::ok) << ours.message;
   ASSERT_EQ(tight.status, RunStatus::ok) << tight.message;
   ASSERT_EQ(ours.log.size(), tight.log.size());
-  double position = 0.0, angle = 0.0, loop_opening = 0.0;
-  for (std::size_t k = 0; k < ours.log.size(); ++k) {
-    const Vec6 d = ours.log.q[k] - tight.log.q[k];
-    position = std::max(position, d.head<3>().norm());
-    angle = std::max(angle, d.tail<3>().cwiseAbs().maxCoeff());
-    loop_opening = std::max(loop_opening, ours.log.constraint_error[k]);
-  }
+  const auto [position, angle] = testing::largest_pose_deviation(ours.log, tight.log);
+  const double loop_opening =
+      *std::max_element(ours.log.constraint_error.begin(), ours.log.constraint_error.end());
   std::cout << "default against the tight run over 0.1 s: " << position << " m, " << angle
             << " rad; loops closed to " << loop_opening << " m\n";
   // Measured 1.7e-5 m and 3.0e-5 rad, while the plate moves 0.25 m (fixed 1 ms steps on the

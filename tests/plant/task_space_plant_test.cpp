@@ -32,13 +32,6 @@ struct Deviation {
 // Both plants from (q0, q_dot0) for `duration` under a 1 kHz zero-order-hold force law of their
 // own state, compared at every control instant until then or until a leg leaves its stroke (as
 // a trial would end).
-// |fast - simbody| per task axis; angles modulo 2 pi (Simbody reads them in (-pi, pi]).
-Vec6 pose_error(const Vec6& fast, const Vec6& simbody) {
-  Vec6 e = fast - simbody;
-  for (int k = 3; k < 6; ++k) e[k] = std::remainder(e[k], 2.0 * M_PI);
-  return e.cwiseAbs();
-}
-
 Deviation compare(const PlantConditions& c, const Vec6& q0, const Vec6& q_dot0, double duration,
                   const std::function<Vec6(const PlantState&)>& law,
                   const TaskSpacePlantOptions& options = {}) {
@@ -53,7 +46,7 @@ Deviation compare(const PlantConditions& c, const Vec6& q0, const Vec6& q_dot0, 
     fast.set_actuator_forces(law(fast.state()));
     simbody.advance_to((k + 1) * 1e-3);
     fast.advance_to((k + 1) * 1e-3);
-    const Vec6 e = pose_error(fast.state().q, simbody.state().q);
+    const Vec6 e = testing::pose_error(fast.state().q, simbody.state().q);
     d.position = std::max(d.position, e.head<3>().norm());
     d.angle = std::max(d.angle, e.tail<3>().maxCoeff());
     if (stroke_violation(default_model(), simbody.state().leg_length)) break;
@@ -136,12 +129,10 @@ Deviation paper_run(const std::string& controller_name, double leg_mass_scale, d
   EXPECT_EQ(a.status, RunStatus::ok) << a.message;
   EXPECT_EQ(b.status, RunStatus::ok) << b.message;
   EXPECT_EQ(a.log.size(), b.log.size());
+  const testing::PoseDeviation pose = testing::largest_pose_deviation(b.log, a.log);
   Deviation d;
-  for (std::size_t k = 0; k < std::min(a.log.size(), b.log.size()); ++k) {
-    const Vec6 e = pose_error(b.log.q[k], a.log.q[k]);
-    d.position = std::max(d.position, e.head<3>().norm());
-    d.angle = std::max(d.angle, e.tail<3>().maxCoeff());
-  }
+  d.position = pose.position;
+  d.angle = pose.angle;
   std::cout << controller_name << ", leg mass scale " << leg_mass_scale << ": largest deviation "
             << d.position << " m, " << d.angle << " rad\n";
   return d;

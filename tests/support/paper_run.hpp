@@ -1,7 +1,9 @@
 #pragma once
 // One controller of studies/paper.toml (its start, reference, sensing and friction) run on a
 // plant the test builds from the study's model, for a given duration: the set-up of the tests
-// that check a plant against another on the paper's runs.
+// that check a plant against another on the paper's runs, and their comparison.
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "stewartlab/io/study_file.hpp"
@@ -26,6 +28,29 @@ inline TrialResult run_paper_controller(const LoadedStudy& study, Plant& plant, 
   Sensor sensor(study.spec.noise, 7);
   auto controller = study.spec.controllers[0].setup->make(study.model);
   return run_trial(study.model, plant, sensor, *controller, *study.spec.trajectory, run);
+}
+
+// |a - b| per task axis; angles modulo 2 pi (Simbody reads them in (-pi, pi]).
+inline Vec6 pose_error(const Vec6& a, const Vec6& b) {
+  Vec6 e = a - b;
+  for (int k = 3; k < 6; ++k) e[k] = std::remainder(e[k], 2.0 * M_PI);
+  return e.cwiseAbs();
+}
+
+struct PoseDeviation {
+  double position = 0.0;  // m, largest |p_a - p_b|
+  double angle = 0.0;     // rad, largest |theta_a - theta_b| on any axis
+};
+
+// The largest pose difference between two runs' logs, over the samples both have.
+inline PoseDeviation largest_pose_deviation(const SignalLog& a, const SignalLog& b) {
+  PoseDeviation d;
+  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
+    const Vec6 e = pose_error(a.q[k], b.q[k]);
+    d.position = std::max(d.position, e.head<3>().norm());
+    d.angle = std::max(d.angle, e.tail<3>().maxCoeff());
+  }
+  return d;
 }
 
 }  // namespace stewartlab::testing
