@@ -47,7 +47,8 @@ TEST(SimulateCommand, AnExistingFileIsRefusedWithoutSuggestingResume) {
 
 TEST(StudyCommand, ACrosscheckAboveItsToleranceIsReportedOnStderrInTheSummaryAndByInfo) {
   const std::string study = temp_path("crosscheck.toml"), out = temp_path("crosscheck.h5");
-  // No two plants agree to 1e-300 m: every checked run is above it.
+  // No two plants agree to 1e-300 m: every checked run (one per trial, the laws in turn) is
+  // above it.
   std::ofstream(study) << "extends = \"" << kShort << "\"\nname = \"crosscheck\"\ntrials = 2\n"
                        << "[run]\nduration = 0.2\n[plant]\ntype = \"task_space\"\n"
                        << "crosscheck_every = 1\ncrosscheck_tolerance = 1e-300\n";
@@ -60,13 +61,13 @@ TEST(StudyCommand, ACrosscheckAboveItsToleranceIsReportedOnStderrInTheSummaryAnd
     EXPECT_NE(r.err.find(trial), std::string::npos) << r.err;
   }
   EXPECT_NE(r.err.find("plant.crosscheck_tolerance (1e-300 m, rad)"), std::string::npos) << r.err;
-  EXPECT_NE(r.out.find("cross-check against Simbody: 4 run(s) checked"), std::string::npos)
+  EXPECT_NE(r.out.find("cross-check against Simbody: 2 run(s) checked"), std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("4 above the tolerance 1e-300"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("2 above the tolerance 1e-300"), std::string::npos) << r.out;
   ASSERT_EQ(info.exit_code, 0) << info.err;
-  EXPECT_NE(info.out.find("cross-check against Simbody: 4 run(s) checked"), std::string::npos)
+  EXPECT_NE(info.out.find("cross-check against Simbody: 2 run(s) checked"), std::string::npos)
       << info.out;
-  EXPECT_NE(info.out.find("4 above the tolerance 1e-300"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("2 above the tolerance 1e-300"), std::string::npos) << info.out;
 }
 
 TEST(StudyCommand, AFailedRunIsCountedNotShownAsNumbers) {

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "stewartlab/io/results_file.hpp"
 #include "stewartlab/study/study_runner.hpp"
@@ -12,14 +14,14 @@
 namespace stewartlab {
 namespace {
 
-// Three short trials of one law on the fast plant.
-LoadedStudy fast_study() {
+// Three short trials on the fast plant (of one law unless told).
+LoadedStudy fast_study(std::vector<std::string> controllers = {"computed_torque"}) {
   StudyOverrides o;
   o.trials = 3;
   o.timeseries = 0;
   o.duration = 0.2;
   o.plant = "task_space";
-  o.controllers = {"computed_torque"};
+  o.controllers = std::move(controllers);
   return load_study(STEWARTLAB_SOURCE_DIR "/tests/data/short-study.toml", o);
 }
 
@@ -59,6 +61,23 @@ TEST(Crosscheck, CheckedRunsStoreTheirDiscrepancyFromATightSimbodyRunOthersNaN) 
     } else {
       EXPECT_TRUE(pose.array().isNaN().all()) << pose.transpose();
       EXPECT_TRUE(force.array().isNaN().all()) << force.transpose();
+    }
+  }
+}
+
+TEST(Crosscheck, ACheckedTrialRepeatsOneRunTheControllersInTurn) {
+  LoadedStudy study = fast_study({"computed_torque", "tsmc_prototype"});
+  study.spec.crosscheck.every = 1;  // trial 0: the first law, 1: the second, 2: the first
+  const ResultsSummary s = run_and_read(study, "turns");
+  ASSERT_EQ(s.trial_ids.size(), 3u);
+  ASSERT_EQ(s.controllers.size(), 2u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    for (std::size_t c = 0; c < 2; ++c) {
+      const Vec6& pose = s.controllers[c].crosscheck_pose_error[k];
+      const bool checked = static_cast<std::size_t>(s.trial_ids[k] % 2) == c;
+      EXPECT_EQ(pose.allFinite(), checked) << "trial " << s.trial_ids[k] << ", controller " << c;
+      EXPECT_EQ(pose.array().isNaN().all(), !checked)
+          << "trial " << s.trial_ids[k] << ", controller " << c;
     }
   }
 }

@@ -4,8 +4,10 @@
 
 namespace stewartlab {
 
-bool crosscheck_trial(const CrosscheckSpec& spec, bool task_space_plant, std::int64_t id) {
-  return task_space_plant && spec.every > 0 && id % spec.every == 0;
+bool crosscheck_run(const CrosscheckSpec& spec, bool task_space_plant, std::int64_t id,
+                    std::size_t c, std::size_t controllers) {
+  if (!task_space_plant || spec.every <= 0 || id % spec.every != 0) return false;
+  return static_cast<std::size_t>(id / spec.every) % controllers == c;
 }
 
 CrosscheckError compare_runs(const SignalLog& fast, const SignalLog& reference) {

@@ -1,7 +1,8 @@
 #pragma once
-// The fast task-space plant checks itself against the Simbody closed chain during a study: every
-// Nth trial's runs are repeated on Simbody with the same controller, sensor noise and forces'
-// law, and the two trajectories are compared sample by sample on the control grid.
+// The fast task-space plant checks itself against the Simbody closed chain during a study: one
+// run of every Nth trial is repeated on Simbody with the same controller, sensor noise and
+// forces' law, and the two trajectories are compared sample by sample on the control grid.
+#include <cstddef>
 #include <cstdint>
 
 #include "stewartlab/sim/signal_log.hpp"
@@ -10,7 +11,7 @@
 namespace stewartlab {
 
 struct CrosscheckSpec {
-  std::int64_t every = 50;  // check trials whose id is a multiple of this (0: none)
+  std::int64_t every = 50;  // check a run of the trials whose id is a multiple of this (0: none)
   // m for X, Y, Z and rad for the angles. The check runs Simbody with the study's integrator:
   // the default (error-controlled RK2) is about 1e-7 m from a tight reference on a calm loop,
   // but in a closed loop with friction and a switching law both plants' small integration
@@ -27,8 +28,13 @@ struct CrosscheckError {
   Vec6 force;  // max over the run of |f_fast - f_simbody| per leg (N)
 };
 
-// Whether trial `id` is checked (only a study on the task-space plant checks itself).
-bool crosscheck_trial(const CrosscheckSpec& spec, bool task_space_plant, std::int64_t id);
+// Whether the run of controller `c` (of `controllers`) in trial `id` is checked. Only a study on
+// the task-space plant checks itself. A checked trial repeats one of its runs, the controllers
+// in turn (trial 0 the first, trial N the second, ...): the check is of the plant, so it samples
+// the draws and the motions the laws make, at a cost that does not grow with the controller
+// count (a Simbody run costs about 30 fast ones, README).
+bool crosscheck_run(const CrosscheckSpec& spec, bool task_space_plant, std::int64_t id,
+                    std::size_t c, std::size_t controllers);
 
 // The largest discrepancies between two runs logged at every control period. A run that ends
 // earlier than the other disagrees with it: its discrepancies are infinite.

@@ -108,7 +108,8 @@ std::pair<TrialResult, TheoryBounds> run_controller(const LoadedStudy& study,
     return run_trial(study.model, *plant, sensor, *controller, *spec.trajectory, how, abandon);
   };
   TrialResult result = run_on(spec.plant, run);
-  if (crosscheck_trial(spec.crosscheck, spec.plant == PlantKind::task_space, trial.id)) {
+  if (crosscheck_run(spec.crosscheck, spec.plant == PlantKind::task_space, trial.id, c,
+                     study.spec.controllers.size())) {
     // Both again, logged at every control period (the kept signals may be sparser): the fast
     // run costs a few percent of the Simbody one, and the result keeps its own log rate.
     TrialSpec every_period = run;
