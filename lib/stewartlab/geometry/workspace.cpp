@@ -21,10 +21,11 @@ std::optional<std::string> stroke_violation(const PlatformModel& model, const Ve
 std::optional<std::string> workspace_violation(const PlatformModel& model, const LegKinematics& kin,
                                                double max_condition_number) {
   if (auto stroke = stroke_violation(model, kin.length)) return stroke;
-  const double cond = condition_number(kin.J);
-  if (!(cond <= max_condition_number)) {
+  // The Cholesky test decides most poses without an SVD (a study checks thousands at start).
+  if (!condition_number_at_most(kin.J, max_condition_number)) {
     std::ostringstream msg;
-    msg << "the pose is singular: condition number of J is " << cond << " (at most "
+    msg << "the pose is singular: condition number of J is " << condition_number(kin.J)
+        << " (at most "
         << max_condition_number << " allowed)";
     return msg.str();
   }
