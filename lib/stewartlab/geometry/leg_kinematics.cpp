@@ -10,8 +10,9 @@ namespace stewartlab {
 
 void leg_kinematics(const PlatformModel& model, const Vec6& q, LegKinematics& out) {
   const Vec3 p = q.head<3>();
-  out.R = rotation(q[3], q[4], q[5]);
-  out.Q = euler_rate_map(q[3], q[4]);
+  out.trig = EulerTrig(q[3], q[4], q[5]);
+  out.R = rotation(out.trig);
+  out.Q = euler_rate_map(out.trig);
   const Mat3& Q = out.Q;
   for (int i = 0; i < kLegCount; ++i) {
     out.top_world[i] = out.R * model.top_points[i];

@@ -1,5 +1,6 @@
 #pragma once
 // Inverse kinematics of the six legs and the Jacobian J with l_dot = J q_dot.
+#include "stewartlab/geometry/rotation.hpp"
 #include "stewartlab/model/platform_model.hpp"
 #include "stewartlab/types.hpp"
 
@@ -7,6 +8,7 @@ namespace stewartlab {
 
 // Everything inverse kinematics gives at one pose q.
 struct LegKinematics {
+  EulerTrig trig;       // the angles' sines and cosines
   Mat3 R;               // plate rotation, body to world
   Mat3 Q;               // Euler-rate map, w = Q theta_dot (rotation.hpp)
   LegPoints top_world;  // m, R a_i: top points relative to the plate centre, world axes
@@ -27,8 +29,8 @@ Mat6 jacobian(const PlatformModel& model, const Vec6& q);
 double condition_number(const Mat6& J);
 
 // Whether condition_number(J) <= bound: the same decision at a fraction of the SVD's cost when J
-// is well inside a bound up to about 6e6 (a Cholesky test proves it), the SVD otherwise. For checks made every
-// control period.
+// is well inside a bound up to about 6e6 (a Cholesky test proves it), the SVD otherwise. For checks
+// made every control period.
 bool condition_number_at_most(const Mat6& J, double bound);
 
 }  // namespace stewartlab

@@ -8,38 +8,57 @@
 
 namespace stewartlab {
 
-inline Mat3 rotation(double alpha, double beta, double gamma) {
-  const double ca = std::cos(alpha), sa = std::sin(alpha);
-  const double cb = std::cos(beta), sb = std::sin(beta);
-  const double cg = std::cos(gamma), sg = std::sin(gamma);
+// The sines and cosines of the three angles, computed once for R, Q and Q_dot alike (the task-
+// space plant needs all three at every evaluation).
+struct EulerTrig {
+  double ca = 1.0, sa = 0.0, cb = 1.0, sb = 0.0, cg = 1.0, sg = 0.0;  // all angles zero
+  EulerTrig() = default;
+  EulerTrig(double alpha, double beta, double gamma)
+      : ca(std::cos(alpha)),
+        sa(std::sin(alpha)),
+        cb(std::cos(beta)),
+        sb(std::sin(beta)),
+        cg(std::cos(gamma)),
+        sg(std::sin(gamma)) {}
+};
+
+inline Mat3 rotation(const EulerTrig& t) {
   Mat3 R;
-  R << cb * cg, -cb * sg, sb,                                    //
-      ca * sg + sa * sb * cg, ca * cg - sa * sb * sg, -sa * cb,  //
-      sa * sg - ca * sb * cg, sa * cg + ca * sb * sg, ca * cb;
+  R << t.cb * t.cg, -t.cb * t.sg, t.sb,                                                  //
+      t.ca * t.sg + t.sa * t.sb * t.cg, t.ca * t.cg - t.sa * t.sb * t.sg, -t.sa * t.cb,  //
+      t.sa * t.sg - t.ca * t.sb * t.cg, t.sa * t.cg + t.ca * t.sb * t.sg, t.ca * t.cb;
   return R;
 }
 
+inline Mat3 rotation(double alpha, double beta, double gamma) {
+  return rotation(EulerTrig(alpha, beta, gamma));
+}
+
 // Q(alpha, beta): columns are the world directions of the three Euler axes.
-inline Mat3 euler_rate_map(double alpha, double beta) {
-  const double ca = std::cos(alpha), sa = std::sin(alpha);
-  const double cb = std::cos(beta), sb = std::sin(beta);
+inline Mat3 euler_rate_map(const EulerTrig& t) {
   Mat3 Q;
-  Q << 1.0, 0.0, sb,      //
-      0.0, ca, -sa * cb,  //
-      0.0, sa, ca * cb;
+  Q << 1.0, 0.0, t.sb,          //
+      0.0, t.ca, -t.sa * t.cb,  //
+      0.0, t.sa, t.ca * t.cb;
   return Q;
 }
 
+inline Mat3 euler_rate_map(double alpha, double beta) {
+  return euler_rate_map(EulerTrig(alpha, beta, 0.0));
+}
+
 // dQ/dt along (alpha_dot, beta_dot).
+inline Mat3 euler_rate_map_derivative(const EulerTrig& t, double alpha_dot, double beta_dot) {
+  Mat3 Qdot;
+  Qdot << 0.0, 0.0, t.cb * beta_dot,                                              //
+      0.0, -t.sa * alpha_dot, -t.ca * t.cb * alpha_dot + t.sa * t.sb * beta_dot,  //
+      0.0, t.ca * alpha_dot, -t.sa * t.cb * alpha_dot - t.ca * t.sb * beta_dot;
+  return Qdot;
+}
+
 inline Mat3 euler_rate_map_derivative(double alpha, double beta, double alpha_dot,
                                       double beta_dot) {
-  const double ca = std::cos(alpha), sa = std::sin(alpha);
-  const double cb = std::cos(beta), sb = std::sin(beta);
-  Mat3 Qdot;
-  Qdot << 0.0, 0.0, cb * beta_dot,                                      //
-      0.0, -sa * alpha_dot, -ca * cb * alpha_dot + sa * sb * beta_dot,  //
-      0.0, ca * alpha_dot, -sa * cb * alpha_dot - ca * sb * beta_dot;
-  return Qdot;
+  return euler_rate_map_derivative(EulerTrig(alpha, beta, 0.0), alpha_dot, beta_dot);
 }
 
 // The cross-product matrix: skew(a) b = a x b.

@@ -125,7 +125,7 @@ void evaluate(const PlatformModel& model, const PlantConditions& conditions, con
   J = kin.J;
   PlateMotion motion;
   motion.Q = kin.Q;
-  motion.Q_dot = euler_rate_map_derivative(q[3], q[4], q_dot[3], q_dot[4]);
+  motion.Q_dot = euler_rate_map_derivative(kin.trig, q_dot[3], q_dot[4]);
   motion.p_dot = q_dot.head<3>();
   motion.theta_dot = q_dot.tail<3>();
   motion.w = motion.Q * motion.theta_dot;
