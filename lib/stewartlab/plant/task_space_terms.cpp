@@ -28,8 +28,23 @@ namespace {
 // W):
 //   M += J_t^T K J_t,   C += J_t^T (D J_t + K J_t_dot),   G -= J_t^T (m_l A_l + m_u A_u) g.
 
+// Written out in n, u and their rates (n . n_dot = n . u = 0, u_dot = e x n_dot), with
+// a_l = c_l / l, a_u = 1 - c_u / l, rate = l_dot / l and h = n_dot - rate n, K and D are an
+// isotropic part plus rank-one terms, so that no 3x3 product is left per leg:
+//   K = alpha I + gamma n n^T + beta u u^T,
+//       alpha = m_l a_l^2 + m_u a_u^2 + I_t / l^2,  gamma = m_u - alpha,  beta = k kappa,
+//   D = delta (rate I + h n^T) + d_up n n_dot^T + kappa (u z^T - nu skew(n)),
+//       delta = m_u (1 - a_u) a_u - m_l a_l^2 - I_t / l^2,  d_up = m_u (1 - a_u),
+//       kappa = k I_a / l^2,  nu = u . n_dot,  z = (k_dot - rate k) u + k u_dot.
+// K: W^T I_w W = (I_t (I - n n^T) + k^2 I_a u u^T) / l^2. D: the parts' A A_dot give the
+// delta and d_up terms less I_t / l^2; for the rest, the leg's w = W v_t has w . n = k nu,
+// w - (w . n) n = n x n_dot = m and w x n = n_dot, and skew(a) skew(b) = b a^T - (a . b) I
+// reduce W^T (I_w W_dot + skew(w) I_w W) l^2 to
+//   -I_t (rate I + h n^T) + k I_t nu skew(n) + k (I_t + I_a) (u m^T - m u^T) + k I_a u z^T,
+// where u m^T - m u^T = skew(m x u) = -nu skew(n).
+
 // Where the velocity force goes: the matrix C (full_terms) or the vector C q_dot alone
-// (full_dynamics, the plant's right-hand side: no 3x3 products for C's blocks).
+// (full_dynamics, the plant's right-hand side: no 3x3 matrices for C's blocks).
 struct VelocityForceSink {
   Mat6* C = nullptr;
   Vec6* C_q_dot = nullptr;
@@ -42,6 +57,42 @@ Mat3 cross_columns(const Vec3& r, const Mat3& A) {
   return out;
 }
 
+// A leg's K = alpha I + gamma n n^T + beta u u^T (the derivation above).
+struct LegInertia {
+  double alpha, gamma, beta;
+  Vec3 n, u;
+
+  Vec3 times(const Vec3& y) const {
+    return alpha * y + (gamma * n.dot(y)) * n + (beta * u.dot(y)) * u;
+  }
+  // -(K - alpha I) skew(rho) = gamma n (rho x n)^T + beta u (rho x u)^T, as
+  // v^T skew(rho) = -(rho x v)^T.
+  Mat3 rank_one_part_times_minus_skew(const Vec3& rho) const {
+    return (gamma * n) * rho.cross(n).transpose() + (beta * u) * rho.cross(u).transpose();
+  }
+};
+
+// A leg's D = isotropic I + along_n n^T + along_n_dot n_dot^T + along_z z^T + spin skew(n)
+// (the derivation above): the matrix for full_terms, D v_t alone for full_dynamics.
+struct LegVelocityMatrix {
+  double isotropic, spin;
+  Vec3 along_n, along_n_dot, along_z;
+  Vec3 n, n_dot, z;
+
+  Mat3 matrix() const {
+    Mat3 D = skew(spin * n);
+    D.noalias() += along_n * n.transpose();
+    D.noalias() += along_n_dot * n_dot.transpose();
+    D.noalias() += along_z * z.transpose();
+    D.diagonal().array() += isotropic;
+    return D;
+  }
+  Vec3 times(const Vec3& v) const {
+    return isotropic * v + n.dot(v) * along_n + n_dot.dot(v) * along_n_dot + z.dot(v) * along_z +
+           spin * n.cross(v);
+  }
+};
+
 // The sums over the bodies, in the world twist V = [p_dot; w] = T q_dot with T = diag(I, Q):
 // a point t = p + r moves with v_t = p_dot + w x r = B V, B = [I, -skew(r)], so
 // M = T^T M_V T with M_V = [tt, tr; tr^T, rr], and the forces on q are [f; Q^T tau] for a force
@@ -49,31 +100,67 @@ Mat3 cross_columns(const Vec3& r, const Mat3& A) {
 // T_dot, C = T^T C_V T + T^T M_V T_dot with C_V = sum B^T (D B + K B_dot). Q is applied once, at
 // the end, instead of per body.
 struct TwistSums {
+  // M_V's parts. An isotropic K = alpha I at r adds alpha B^T B = alpha [I, -skew(r); skew(r),
+  // |r|^2 I - r r^T] (skew(r)^T skew(r) = |r|^2 I - r r^T): summed as alpha, alpha r and
+  // alpha r r^T, formed in the end. A rank-one c v v^T adds c [v; r x v] [v; r x v]^T
+  // (B^T v = [v; r x v]) to tt, tr, rr, as a rigid body's rotational inertia adds to rr.
+  double alpha = 0.0;
+  Vec3 alpha_r = Vec3::Zero();
+  Mat3 alpha_rr = Mat3::Zero();
   Mat3 tt = Mat3::Zero(), tr = Mat3::Zero(), rr = Mat3::Zero();
   Vec3 velocity_force = Vec3::Zero(), velocity_torque = Vec3::Zero();  // C q_dot's
   Vec3 weight = Vec3::Zero(), weight_torque = Vec3::Zero();            // -G's
   double potential = 0.0;                                              // J
-  // C_V's blocks (full_terms only), and the rigid bodies' rotational inertia, whose C_V part
+  // C_V's blocks (full_terms only) less K's isotropic part (velocity_coupling_block and
+  // velocity_rotation_block add it), and the rigid bodies' rotational inertia, whose C_V part
   // skew(w) Iw is applied at the end (as nominal_terms does, so that the plate alone is C0).
   Mat3 c_tt = Mat3::Zero(), c_tr = Mat3::Zero(), c_rt = Mat3::Zero(), c_rr = Mat3::Zero();
   Mat3 rigid_inertia = Mat3::Zero();
 
-  // A body whose velocity through the point t is K-weighted: adds J_t^T K J_t.
-  void add_inertia_at(const Mat3& K, const Vec3& r) {
-    const Mat3 SK = cross_columns(r, K);  // skew(r) K; K skew(r) = -SK^T (K symmetric)
-    tt += K;
-    tr += SK.transpose();
-    rr += cross_columns(r, SK.transpose());  // skew(r)^T K skew(r)
+  void add_isotropic_inertia_at(double a, const Vec3& r) {
+    alpha += a;
+    const Vec3 a_r = a * r;
+    alpha_r += a_r;
+    alpha_rr.noalias() += a_r * r.transpose();
   }
+  void add_rank_one_inertia_at(double c, const Vec3& v, const Vec3& r) {
+    const Vec3 c_v = c * v, r_x_v = r.cross(v);
+    tt.noalias() += c_v * v.transpose();
+    tr.noalias() += c_v * r_x_v.transpose();
+    rr.noalias() += (c * r_x_v) * r_x_v.transpose();
+  }
+  void add_leg_inertia_at(const LegInertia& K, const Vec3& r) {
+    add_isotropic_inertia_at(K.alpha, r);
+    add_rank_one_inertia_at(K.gamma, K.n, r);
+    add_rank_one_inertia_at(K.beta, K.u, r);
+  }
+  Mat3 translation_block() const {
+    Mat3 out = tt;
+    out.diagonal().array() += alpha;
+    return out;
+  }
+  Mat3 coupling_block() const { return tr - skew(alpha_r); }
+  Mat3 rotation_block() const {
+    Mat3 out = rr - alpha_rr;
+    out.diagonal().array() += alpha_rr.trace();
+    return out;
+  }
+
   // C_V += B^T (D B + K B_dot) with B_dot = [0, -skew(w x r)]: D B + K B_dot = [D, X] with
   // X = -D skew(r) - K skew(w x r), and B^T [D, X] = [D, X; skew(r) D, skew(r) X].
-  void add_velocity_matrix_at(const Mat3& K, const Mat3& D, const Vec3& r, const Vec3& w_x_r) {
-    const Mat3 X = (cross_columns(r, D.transpose()) + cross_columns(w_x_r, K)).transpose();
+  // Here K's rank-one part alone, as -K' skew(w x r) (LegInertia).
+  void add_velocity_matrix_at(const Mat3& D, const Mat3& rank_one_K_rate, const Vec3& r) {
+    const Mat3 X = cross_columns(r, D.transpose()).transpose() + rank_one_K_rate;
     c_tt += D;
     c_tr += X;
     c_rt += cross_columns(r, D);
     c_rr += cross_columns(r, X);
   }
+  // K's isotropic part: X gets -alpha skew(w x r), summed -skew(w x alpha_r), and skew(r) X
+  // gets -alpha skew(r) skew(w x r) = -alpha (w x r) r^T (r . (w x r) = 0), summed
+  // -skew(w) alpha_rr (added with the rigid bodies' skew(w) Iw in evaluate).
+  Mat3 velocity_coupling_block(const Vec3& w) const { return c_tr - skew(w.cross(alpha_r)); }
+
   void add_velocity_force_at(const Vec3& f, const Vec3& r) {
     velocity_force += f;
     velocity_torque += r.cross(f);
@@ -99,16 +186,15 @@ struct PlateMotion {
 // A rigid body fixed to the plate (the plate itself, the payload): its mass centre at
 // r = R c from the plate centre, its inertia (plate axes, about its mass centre) turned to world
 // axes Iw, adding Q^T Iw Q to M and Q^T (Iw Q_dot + skew(w) Iw Q) to C (nominal_terms.cpp).
+// Its K = mass I is isotropic: its C_V part is TwistSums' isotropic sums alone.
 void add_rigid_body(double mass, const Vec3& com, const Mat3& inertia, const Vec3& g, const Vec6& q,
                     const Mat3& R, const PlateMotion& motion, const VelocityForceSink& sink,
                     TwistSums& sums) {
   const Vec3 r = R * com;
-  const Mat3 K = mass * Mat3::Identity();
-  sums.add_inertia_at(K, r);
+  sums.add_isotropic_inertia_at(mass, r);
   const Mat3 Iw = R * inertia * R.transpose();
   sums.rr += Iw;
   if (sink.C) {
-    sums.add_velocity_matrix_at(K, Mat3::Zero(), r, motion.w.cross(r));
     sums.rigid_inertia += Iw;
   } else {
     sums.add_velocity_force_at(mass * motion.point_rate_term(r), r);
@@ -145,7 +231,6 @@ void evaluate(const PlatformModel& model, const PlantConditions& conditions, con
 
   const double c_l = model.lower_leg.com_from_joint;
   const double c_u = model.upper_leg.com_from_joint;
-  const Mat3 I3 = Mat3::Identity();
   for (int i = 0; i < kLegCount; ++i) {
     const double scale = conditions.leg_mass_scale[i];
     const double m_l = scale * model.lower_leg.mass;
@@ -160,49 +245,37 @@ void evaluate(const PlatformModel& model, const PlantConditions& conditions, con
     const double l_dot = n.dot(v);
     const double rate = l_dot / l;
     const Vec3 n_dot = (v - l_dot * n) / l;
-    const Mat3 nn = n * n.transpose();
-    const Mat3 across = I3 - nn;
-
-    // A_l = a_l across, A_u = nn + a_u across; their products with themselves and with their
-    // rates reduce to these, as n . n_dot = 0.
     const double a_l = c_l / l, a_u = 1.0 - c_u / l;
-    // W = (skew(n) + k n u^T) / l with u = e x n; W^T I_w W = (I_t across + k^2 I_a u u^T) / l^2.
     const Vec3& e = axes[i];
     const Vec3 u = e.cross(n), u_dot = e.cross(n_dot);
     const double s = e.dot(n), s_dot = e.dot(n_dot);
     const double k = s / (1.0 - s * s);
     const double k_dot = s_dot * (1.0 + s * s) / ((1.0 - s * s) * (1.0 - s * s));
+    const double transverse = I_t / (l * l);
+    const double kappa = k * I_a / (l * l);
 
-    const Mat3 K = (m_l * a_l * a_l + m_u * a_u * a_u + I_t / (l * l)) * across + m_u * nn +
-                   (k * k * I_a / (l * l)) * u * u.transpose();
-    sums.add_inertia_at(K, r);
-    const double d_across = m_u * (1.0 - a_u) * a_u - m_l * a_l * a_l;
-    const double d_up = m_u * (1.0 - a_u);
+    LegInertia K;
+    K.alpha = m_l * a_l * a_l + m_u * a_u * a_u + transverse;
+    K.gamma = m_u - K.alpha;
+    K.beta = k * kappa;
+    K.n = n;
+    K.u = u;
+    sums.add_leg_inertia_at(K, r);
+
+    const double delta = m_u * (1.0 - a_u) * a_u - m_l * a_l * a_l - transverse;
+    LegVelocityMatrix D;
+    D.isotropic = delta * rate;
+    D.spin = -kappa * u.dot(n_dot);
+    D.along_n = delta * (n_dot - rate * n);
+    D.along_n_dot = (m_u * (1.0 - a_u)) * n;
+    D.along_z = kappa * u;
+    D.n = n;
+    D.n_dot = n_dot;
+    D.z = (k_dot - rate * k) * u + k * u_dot;
     if (sink.C) {
-      const Mat3 W = (skew(n) + k * n * u.transpose()) / l;
-      const Mat3 Iw = I_t * I3 + (I_a - I_t) * nn;
-      const Mat3 W_dot =
-          -rate * W +
-          (skew(n_dot) + (k_dot * n + k * n_dot) * u.transpose() + k * n * u_dot.transpose()) / l;
-      const Mat3 IwW = (I_t * skew(n) + (k * I_a) * n * u.transpose()) / l;
-      Mat3 D = d_across * (rate * across + n_dot * n.transpose()) + d_up * n * n_dot.transpose();
-      D.noalias() += W.transpose() * (Iw * W_dot + skew(W * v) * IwW);
-      sums.add_velocity_matrix_at(K, D, r, w.cross(r));
+      sums.add_velocity_matrix_at(D.matrix(), K.rank_one_part_times_minus_skew(w.cross(r)), r);
     } else {
-      // D v_t + K P_dot theta_dot, with the products by W, W_dot and I_w written out as vectors:
-      // W y = (n x y + k (u . y) n) / l, W^T y = (y x n + k (n . y) u) / l and
-      // I_w y = I_t y + (I_a - I_t) (n . y) n.
-      auto Iw_times = [&](const Vec3& y) -> Vec3 { return I_t * y + ((I_a - I_t) * n.dot(y)) * n; };
-      const double u_v = u.dot(v);
-      const Vec3 w_leg = (n.cross(v) + (k * u_v) * n) / l;
-      const Vec3 W_dot_v =
-          -rate * w_leg +
-          (n_dot.cross(v) + (k_dot * u_v) * n + (k * u_v) * n_dot + (k * u_dot.dot(v)) * n) / l;
-      const Vec3 y = Iw_times(W_dot_v) + w_leg.cross(Iw_times(w_leg));
-      const Vec3 force = d_across * (rate * (v - l_dot * n) + l_dot * n_dot) +
-                         (d_up * n_dot.dot(v)) * n + (y.cross(n) + (k * n.dot(y)) * u) / l +
-                         K * motion.point_rate_term(r);
-      sums.add_velocity_force_at(force, r);
+      sums.add_velocity_force_at(D.times(v) + K.times(motion.point_rate_term(r)), r);
     }
 
     const double g_n = n.dot(g);
@@ -211,19 +284,21 @@ void evaluate(const PlatformModel& model, const PlantConditions& conditions, con
     sums.potential -= g.dot(m_l * (b + c_l * n) + m_u * (b + (l - c_u) * n));
   }
 
-  const Mat3 trQ = sums.tr * Q;
-  M.topLeftCorner<3, 3>() = sums.tt;
+  const Mat3 tr = sums.coupling_block(), rr = sums.rotation_block();
+  const Mat3 trQ = tr * Q;
+  M.topLeftCorner<3, 3>() = sums.translation_block();
   M.topRightCorner<3, 3>() = trQ;
   M.bottomLeftCorner<3, 3>() = trQ.transpose();
-  M.bottomRightCorner<3, 3>().noalias() = Q.transpose() * (sums.rr * Q);
+  M.bottomRightCorner<3, 3>().noalias() = Q.transpose() * (rr * Q);
   if (sink.C) {
     Mat6& C = *sink.C;
     const Mat3& Q_dot = motion.Q_dot;
+    const Mat3 spun_inertia = sums.rigid_inertia - sums.alpha_rr;  // see velocity_coupling_block
     C.topLeftCorner<3, 3>() = sums.c_tt;
-    C.topRightCorner<3, 3>().noalias() = sums.c_tr * Q + sums.tr * Q_dot;
+    C.topRightCorner<3, 3>().noalias() = sums.velocity_coupling_block(w) * Q + tr * Q_dot;
     C.bottomLeftCorner<3, 3>().noalias() = Q.transpose() * sums.c_rt;
     C.bottomRightCorner<3, 3>().noalias() =
-        Q.transpose() * (sums.rr * Q_dot + skew(w) * (sums.rigid_inertia * Q) + sums.c_rr * Q);
+        Q.transpose() * (rr * Q_dot + skew(w) * (spun_inertia * Q) + sums.c_rr * Q);
   }
   if (sink.C_q_dot) {
     sink.C_q_dot->head<3>() = sums.velocity_force;
