@@ -204,6 +204,65 @@ void add_rigid_body(double mass, const Vec3& com, const Mat3& inertia, const Vec
   sums.potential -= mass * g.dot(q.head<3>() + r);
 }
 
+// Leg i's two parts (the derivation above), its masses scaled by `scale`, e its universal
+// joint's first axis.
+void add_leg(const PlatformModel& model, int i, double scale, const Vec3& e,
+             const LegKinematics& kin, const PlateMotion& motion, const VelocityForceSink& sink,
+             TwistSums& sums) {
+  const double c_l = model.lower_leg.com_from_joint;
+  const double c_u = model.upper_leg.com_from_joint;
+  const Vec3& w = motion.w;
+  const Vec3& g = model.gravity;
+  const double m_l = scale * model.lower_leg.mass;
+  const double m_u = scale * model.upper_leg.mass;
+  const double I_t =
+      scale * (model.lower_leg.inertia_transverse + model.upper_leg.inertia_transverse);
+  const double I_a = scale * (model.lower_leg.inertia_axial + model.upper_leg.inertia_axial);
+  const Vec3& n = kin.axis[i];
+  const Vec3& r = kin.top_world[i];
+  const double l = kin.length[i];
+  const Vec3 v = motion.p_dot + w.cross(r);  // v_t = p_dot + P theta_dot
+  const double l_dot = n.dot(v);
+  const double rate = l_dot / l;
+  const Vec3 n_dot = (v - l_dot * n) / l;
+  const double a_l = c_l / l, a_u = 1.0 - c_u / l;
+  const Vec3 u = e.cross(n), u_dot = e.cross(n_dot);
+  const double s = e.dot(n), s_dot = e.dot(n_dot);
+  const double k = s / (1.0 - s * s);
+  const double k_dot = s_dot * (1.0 + s * s) / ((1.0 - s * s) * (1.0 - s * s));
+  const double transverse = I_t / (l * l);
+  const double kappa = k * I_a / (l * l);
+
+  LegInertia K;
+  K.alpha = m_l * a_l * a_l + m_u * a_u * a_u + transverse;
+  K.gamma = m_u - K.alpha;
+  K.beta = k * kappa;
+  K.n = n;
+  K.u = u;
+  sums.add_leg_inertia_at(K, r);
+
+  const double delta = m_u * (1.0 - a_u) * a_u - m_l * a_l * a_l - transverse;
+  LegVelocityMatrix D;
+  D.isotropic = delta * rate;
+  D.spin = -kappa * u.dot(n_dot);
+  D.along_n = delta * (n_dot - rate * n);
+  D.along_n_dot = (m_u * (1.0 - a_u)) * n;
+  D.along_z = kappa * u;
+  D.n = n;
+  D.n_dot = n_dot;
+  D.z = (k_dot - rate * k) * u + k * u_dot;
+  if (sink.C) {
+    sums.add_velocity_matrix_at(D.matrix(), K.rank_one_part_times_minus_skew(w.cross(r)), r);
+  } else {
+    sums.add_velocity_force_at(D.times(v) + K.times(motion.point_rate_term(r)), r);
+  }
+
+  const double g_n = n.dot(g);
+  sums.add_weight_at((m_l * a_l + m_u * a_u) * (g - g_n * n) + (m_u * g_n) * n, r);
+  const Vec3& b = model.base_points[i];
+  sums.potential -= g.dot(m_l * (b + c_l * n) + m_u * (b + (l - c_u) * n));
+}
+
 void evaluate(const PlatformModel& model, const PlantConditions& conditions, const LegPoints& axes,
               const Vec6& q, const Vec6& q_dot, LegKinematics& kin, Mat6& M,
               const VelocityForceSink& sink, Vec6& G, Mat6& J, double& energy) {
@@ -229,59 +288,8 @@ void evaluate(const PlatformModel& model, const PlantConditions& conditions, con
                    sums);
   }
 
-  const double c_l = model.lower_leg.com_from_joint;
-  const double c_u = model.upper_leg.com_from_joint;
   for (int i = 0; i < kLegCount; ++i) {
-    const double scale = conditions.leg_mass_scale[i];
-    const double m_l = scale * model.lower_leg.mass;
-    const double m_u = scale * model.upper_leg.mass;
-    const double I_t =
-        scale * (model.lower_leg.inertia_transverse + model.upper_leg.inertia_transverse);
-    const double I_a = scale * (model.lower_leg.inertia_axial + model.upper_leg.inertia_axial);
-    const Vec3& n = kin.axis[i];
-    const Vec3& r = kin.top_world[i];
-    const double l = kin.length[i];
-    const Vec3 v = motion.p_dot + w.cross(r);  // v_t = p_dot + P theta_dot
-    const double l_dot = n.dot(v);
-    const double rate = l_dot / l;
-    const Vec3 n_dot = (v - l_dot * n) / l;
-    const double a_l = c_l / l, a_u = 1.0 - c_u / l;
-    const Vec3& e = axes[i];
-    const Vec3 u = e.cross(n), u_dot = e.cross(n_dot);
-    const double s = e.dot(n), s_dot = e.dot(n_dot);
-    const double k = s / (1.0 - s * s);
-    const double k_dot = s_dot * (1.0 + s * s) / ((1.0 - s * s) * (1.0 - s * s));
-    const double transverse = I_t / (l * l);
-    const double kappa = k * I_a / (l * l);
-
-    LegInertia K;
-    K.alpha = m_l * a_l * a_l + m_u * a_u * a_u + transverse;
-    K.gamma = m_u - K.alpha;
-    K.beta = k * kappa;
-    K.n = n;
-    K.u = u;
-    sums.add_leg_inertia_at(K, r);
-
-    const double delta = m_u * (1.0 - a_u) * a_u - m_l * a_l * a_l - transverse;
-    LegVelocityMatrix D;
-    D.isotropic = delta * rate;
-    D.spin = -kappa * u.dot(n_dot);
-    D.along_n = delta * (n_dot - rate * n);
-    D.along_n_dot = (m_u * (1.0 - a_u)) * n;
-    D.along_z = kappa * u;
-    D.n = n;
-    D.n_dot = n_dot;
-    D.z = (k_dot - rate * k) * u + k * u_dot;
-    if (sink.C) {
-      sums.add_velocity_matrix_at(D.matrix(), K.rank_one_part_times_minus_skew(w.cross(r)), r);
-    } else {
-      sums.add_velocity_force_at(D.times(v) + K.times(motion.point_rate_term(r)), r);
-    }
-
-    const double g_n = n.dot(g);
-    sums.add_weight_at((m_l * a_l + m_u * a_u) * (g - g_n * n) + (m_u * g_n) * n, r);
-    const Vec3& b = model.base_points[i];
-    sums.potential -= g.dot(m_l * (b + c_l * n) + m_u * (b + (l - c_u) * n));
+    add_leg(model, i, conditions.leg_mass_scale[i], axes[i], kin, motion, sink, sums);
   }
 
   const Mat3 tr = sums.coupling_block(), rr = sums.rotation_block();
