@@ -33,7 +33,7 @@ void full_terms(const PlatformModel& model, const PlantConditions& conditions,
                 LegKinematics& kin);
 
 // The same model with the velocity force as the vector C q_dot: all a plant's right-hand side
-// needs, at about half full_terms' cost.
+// needs, at about three quarters of full_terms' cost (bench/nominal_bench).
 struct FullDynamics {
   Mat6 M;
   Vec6 C_q_dot;  // N and N m
