@@ -112,7 +112,7 @@ struct TwistSums {
   Vec3 weight = Vec3::Zero(), weight_torque = Vec3::Zero();            // -G's
   double potential = 0.0;                                              // J
   // C_V's blocks (full_terms only) less K's isotropic part (velocity_coupling_block and
-  // velocity_rotation_block add it), and the rigid bodies' rotational inertia, whose C_V part
+  // evaluate's spun_inertia add it), and the rigid bodies' rotational inertia, whose C_V part
   // skew(w) Iw is applied at the end (as nominal_terms does, so that the plate alone is C0).
   Mat3 c_tt = Mat3::Zero(), c_tr = Mat3::Zero(), c_rt = Mat3::Zero(), c_rr = Mat3::Zero();
   Mat3 rigid_inertia = Mat3::Zero();
