@@ -6,6 +6,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "stewartlab/io/results_file.hpp"
 
 namespace {
 
@@ -46,6 +47,7 @@ void print_usage(std::ostream& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  stewartlab::skip_hdf5_cleanup_at_exit();  // a full disk is an error message, not a crash
   if (argc < 2) {
     print_usage(std::cerr);
     return stewartlab::cli::kExitInvalidInput;

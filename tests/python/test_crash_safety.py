@@ -261,7 +261,11 @@ class FullDiskTest(unittest.TestCase):
         os.mkdir(self.mount)
         if os.geteuid() != 0:
             self.skipTest("mounting a small tmpfs needs root (this test runs as a user)")
-        mounted = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=600k", "tmpfs",
+        self.mount_tmpfs("600k")
+
+    def mount_tmpfs(self, size):
+        subprocess.run(["umount", self.mount], capture_output=True)
+        mounted = subprocess.run(["mount", "-t", "tmpfs", "-o", f"size={size}", "tmpfs",
                                   self.mount], capture_output=True, text=True)
         if mounted.returncode != 0:
             self.skipTest(f"cannot mount a tmpfs here: {mounted.stderr.strip()}")
@@ -269,6 +273,18 @@ class FullDiskTest(unittest.TestCase):
     def tearDown(self):
         subprocess.run(["umount", self.mount], capture_output=True)
         self.tmp.cleanup()
+
+    def test_disk_full_before_the_first_trial_is_an_error_not_a_crash(self):
+        # 120 kB: the layout fits and the first trial does not; 60 kB: not even the layout.
+        # HDF5's exit handler used to crash on the failed file (a segmentation fault).
+        out = os.path.join(self.mount, "full.h5")
+        for size in ("120k", "60k"):
+            with self.subTest(size=size):
+                self.mount_tmpfs(size)
+                done = run("study", PLATE_STUDY, "--out", out, "--trials", "20")
+                self.assertEqual(done.returncode, 1, done.stderr)
+                self.assertIn(out, done.stderr)
+                self.assertIn("No space left on device", done.stderr)
 
     def test_full_disk_is_an_error_and_keeps_the_finished_trials(self):
         out = os.path.join(self.mount, "full.h5")

@@ -50,10 +50,21 @@ void describe(hid_t obj, Columns columns, const char* linear, const char* angula
   hdf5::set_strings(obj, "units", units);
 }
 
-// A chunked, checksummed, compressed dataset of rows: dims (rows, row...), first dimension
-// extendible (initially `initial_rows`).
+// Whether a dataset's chunks are shuffled and deflated. Rows written one trial at a time are
+// not: under SWMR every trial's flush writes the chunk it fills anew, and a compressed chunk,
+// whose size changes, goes to a new place in the file (HDF5 does not reuse the space it
+// leaves), while an uncompressed one is rewritten in place. Measured on 1000 trials x 3 laws of
+// 10 ms (`stewartlab study studies/robustness.toml --plant task_space --trials 1000 --controllers
+// tsmc_prototype,robust_nonlinear,ctsmc --set run.duration=0.01 --threads 1`): compressed, the
+// file took 161 MB for 1.3 MB of rows and the writing 7.5 s of CPU; uncompressed, 3.6 MB and
+// 1.4 s. The signals, a whole run per chunk written once, stay compressed.
+enum class Compression { deflate, none };
+
+// A chunked, checksummed dataset of rows: dims (rows, row...), first dimension extendible
+// (initially `initial_rows`).
 Handle create_dataset(hid_t group, const char* name, hid_t type, const std::vector<hsize_t>& row,
-                      hsize_t chunk_rows, hsize_t initial_rows = 0, bool extendible = true) {
+                      hsize_t chunk_rows, hsize_t initial_rows = 0, bool extendible = true,
+                      Compression compression = Compression::deflate) {
   std::vector<hsize_t> dims{initial_rows}, maxdims{extendible ? H5S_UNLIMITED : initial_rows},
       chunk{chunk_rows};
   for (hsize_t d : row) {
@@ -68,14 +79,22 @@ Handle create_dataset(hid_t group, const char* name, hid_t type, const std::vect
   const Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
   check(H5Pset_chunk(dcpl.get(), rank, chunk.data()), std::string("chunking ") + name);
   check(H5Pset_fletcher32(dcpl.get()), std::string("checksum of ") + name);
-  check(H5Pset_shuffle(dcpl.get()), std::string("shuffle of ") + name);
-  check(H5Pset_deflate(dcpl.get(), 4), std::string("compression of ") + name);
+  if (compression == Compression::deflate) {
+    check(H5Pset_shuffle(dcpl.get()), std::string("shuffle of ") + name);
+    check(H5Pset_deflate(dcpl.get(), 4), std::string("compression of ") + name);
+  }
   if (H5Tget_class(type) == H5T_FLOAT) {
     const double nan = std::numeric_limits<double>::quiet_NaN();  // runs that end early
     check(H5Pset_fill_value(dcpl.get(), H5T_NATIVE_DOUBLE, &nan), "fill value");
   }
   return Handle(H5Dcreate2(group, name, type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
                 H5Dclose, std::string("creating dataset ") + name);
+}
+
+// A dataset with a row per trial (of `row`'s shape), appended trial by trial.
+Handle create_trial_rows(hid_t group, const char* name, hid_t type,
+                         const std::vector<hsize_t>& row = {}) {
+  return create_dataset(group, name, type, row, 32, 0, true, Compression::none);
 }
 
 // Writes `count` leading elements along the second dimension (all of it when 0) of row `row`,
@@ -358,13 +377,13 @@ void write_layout(hid_t root, const ResultsHeader& header) {
   }
 
   const Handle trials = hdf5::create_group(root, "trials");
-  describe(create_dataset(trials.get(), "id", H5T_NATIVE_INT64, {}, 256).get(), Columns::none, "1",
-           "", "trial number (0, 1, ...: whole trials; readers count trials by it)");
-  describe(create_dataset(trials.get(), "seed", H5T_NATIVE_UINT64, {}, 256).get(), Columns::none,
-           "1", "", "the trial's seed (its draws and its velocity noise)");
+  describe(create_trial_rows(trials.get(), "id", H5T_NATIVE_INT64).get(), Columns::none, "1", "",
+           "trial number (0, 1, ...: whole trials; readers count trials by it)");
+  describe(create_trial_rows(trials.get(), "seed", H5T_NATIVE_UINT64).get(), Columns::none, "1", "",
+           "the trial's seed (its draws and its velocity noise)");
   const Handle params = hdf5::create_group(trials.get(), "params");
   for (const ParameterInfo& p : header.params) {
-    const Handle ds = create_dataset(params.get(), p.name.c_str(), H5T_NATIVE_DOUBLE, {}, 256);
+    const Handle ds = create_trial_rows(params.get(), p.name.c_str(), H5T_NATIVE_DOUBLE);
     describe(ds.get(), Columns::none, p.unit.c_str(), "", p.description.c_str());
     hdf5::set_string(ds.get(), "distribution", p.distribution);
   }
@@ -377,16 +396,16 @@ void write_layout(hid_t root, const ResultsHeader& header) {
     const toml::table* table = controller_table(config, name);
     if (!table || !table->contains("law")) hdf5::set_string(group.get(), "law", name);
     if (table) write_parameters(group.get(), *table, "");
-    describe(create_dataset(group.get(), "trial_id", H5T_NATIVE_INT64, {}, 256).get(),
-             Columns::none, "1", "", "the trial of each row");
-    describe(create_dataset(group.get(), "status", status.get(), {}, 256).get(), Columns::none, "1",
-             "", "how the run ended (an enumeration)");
-    describe(create_dataset(group.get(), "message", message.get(), {}, 256).get(), Columns::none,
-             "1", "", "why the run ended early, if it did (UTF-8, cut to 255 bytes)");
+    describe(create_trial_rows(group.get(), "trial_id", H5T_NATIVE_INT64).get(), Columns::none, "1",
+             "", "the trial of each row");
+    describe(create_trial_rows(group.get(), "status", status.get()).get(), Columns::none, "1", "",
+             "how the run ended (an enumeration)");
+    describe(create_trial_rows(group.get(), "message", message.get()).get(), Columns::none, "1", "",
+             "why the run ended early, if it did (UTF-8, cut to 255 bytes)");
     for (const auto& d : kRunDatasets) {
       const std::vector<hsize_t> row =
           d.columns == Columns::none ? std::vector<hsize_t>{} : std::vector<hsize_t>{6};
-      describe(create_dataset(group.get(), d.name, H5T_NATIVE_DOUBLE, row, 256).get(), d.columns,
+      describe(create_trial_rows(group.get(), d.name, H5T_NATIVE_DOUBLE, row).get(), d.columns,
                d.units, d.angular_units, d.description);
     }
   }
@@ -394,8 +413,8 @@ void write_layout(hid_t root, const ResultsHeader& header) {
   const Handle timeseries = hdf5::create_group(root, "timeseries");
   const auto samples = static_cast<hsize_t>(std::max<std::int64_t>(header.samples, 1));
   hdf5::set_int64(timeseries.get(), "samples", header.samples);
-  describe(create_dataset(timeseries.get(), "trial_id", H5T_NATIVE_INT64, {}, 256).get(),
-           Columns::none, "1", "", "the trial of each row (the first trials keep signals)");
+  describe(create_trial_rows(timeseries.get(), "trial_id", H5T_NATIVE_INT64).get(), Columns::none,
+           "1", "", "the trial of each row (the first trials keep signals)");
   describe(create_dataset(timeseries.get(), "t", H5T_NATIVE_DOUBLE, {samples}, 1).get(),
            Columns::none, "s", "", "time of each sample (NaN past the longest run's end)");
   describe(create_dataset(timeseries.get(), "q_des", H5T_NATIVE_DOUBLE, {samples, 6}, 1).get(),
@@ -405,8 +424,8 @@ void write_layout(hid_t root, const ResultsHeader& header) {
       Columns::legs, "N", "", "external force pulse along each leg, f_d");
   for (const std::string& name : header.controllers) {
     const Handle group = hdf5::create_group(timeseries.get(), name);
-    describe(create_dataset(group.get(), "samples", H5T_NATIVE_INT64, {}, 256).get(), Columns::none,
-             "1", "", "samples the run logged (fewer if it ended early)");
+    describe(create_trial_rows(group.get(), "samples", H5T_NATIVE_INT64).get(), Columns::none, "1",
+             "", "samples the run logged (fewer if it ended early)");
     for (const auto& s : kRunSignals) {
       const std::vector<hsize_t> row = s.columns == Columns::none
                                            ? std::vector<hsize_t>{samples}
@@ -653,6 +672,8 @@ struct ResultsFile::Impl {
     throw std::runtime_error(path + ": " + what + ": " + err.what());
   }
 };
+
+void skip_hdf5_cleanup_at_exit() { H5dont_atexit(); }
 
 namespace {
 

@@ -96,6 +96,14 @@ struct ResultsSummary {
 // version, or when a dataset is damaged (naming it).
 ResultsSummary read_results_summary(const std::string& path);
 
+// For a program's first lines, before any HDF5 call: HDF5's exit handler closes the files a
+// program left open, and it crashes on one whose write failed (a full disk: HDF5 1.10 under
+// SWMR, a segmentation fault after the error was reported). ResultsFile closes every file it
+// opens; a failed one keeps its finished trials (and its journal), so it need not be closed
+// again. Not for a process that shares HDF5 with other code (Python's h5py), whose files
+// would then not be flushed at exit.
+void skip_hdf5_cleanup_at_exit();
+
 class ResultsFile {
  public:
   // Starts a new file; refuses to replace an existing one unless `overwrite`.
