@@ -56,8 +56,8 @@ void describe(hid_t obj, Columns columns, const char* linear, const char* angula
 // leaves), while an uncompressed one is rewritten in place. Measured on 1000 trials x 3 laws of
 // 10 ms (`stewartlab study studies/robustness.toml --plant task_space --trials 1000 --controllers
 // tsmc_prototype,robust_nonlinear,ctsmc --set run.duration=0.01 --threads 1`): compressed, the
-// file took 161 MB for 1.3 MB of rows and the writing 7.5 s of CPU; uncompressed, 3.6 MB and
-// 1.4 s. The signals, a whole run per chunk written once, stay compressed.
+// file took 161 MB for 1.3 MB of rows and the writing 7.5 s of CPU; uncompressed, 3.7 MB and
+// 1.4 s (32-row chunks). The signals, a whole run per chunk written once, stay compressed.
 enum class Compression { deflate, none };
 
 // A chunked, checksummed dataset of rows: dims (rows, row...), first dimension extendible
