@@ -64,14 +64,15 @@ target_include_directories(stewartlab PUBLIC
 if(STEWARTLAB_SIMBODY_NDEBUG)
   target_compile_definitions(stewartlab PUBLIC NDEBUG)
 endif()
-# -fno-math-errno: nothing here reads errno after a math call, so the compiler may compute one
-# angle's sine and cosine once for R and Q and inline sqrt (same values, IEEE-rounded). With it
-# and -O3 on the task-space plant's right-hand side (three evaluations per step), that
-# evaluation went from 1.1 to 0.9 us (bench/nominal_bench), with the same numbers: no fast-math,
-# so the compiler may not reassociate (the paper study's file is unchanged, bit for bit).
+# -fno-math-errno: nothing here reads errno after a math call, so the compiler may inline sqrt
+# and compute an angle's sine and cosine together (same values, IEEE-rounded). -O3 on the
+# task-space plant's hot files (its right-hand side, the leg kinematics, its stepper) gives the
+# same numbers (no fast-math, so no reassociation) a little sooner: on the stepper's file alone,
+# the bench loop (bench/plant_bench.cpp) went from 19.1 to 18.5 ms per 5 s.
 target_compile_options(stewartlab PRIVATE ${STEWARTLAB_WARNINGS} -fno-math-errno)
 set_source_files_properties(stewartlab/plant/task_space_terms.cpp
-  stewartlab/geometry/leg_kinematics.cpp PROPERTIES COMPILE_OPTIONS -O3)
+  stewartlab/geometry/leg_kinematics.cpp stewartlab/plant/task_space_plant.cpp
+  PROPERTIES COMPILE_OPTIONS -O3)
 target_link_libraries(stewartlab
   PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus SimTKsimbody Threads::Threads
   # Installed, HDF5 is named by its library files, so that a project using the package need not
