@@ -112,32 +112,38 @@ int main(int argc, char** argv) {
       task_space("task_space, BS 3(2) abs = rel = 1e-8", 1e-8, 1e-8),
   };
   // CPU time beside wall time: on a shared machine the wall time includes waiting for a core.
+  // The repeats go round the settings (each setting once per round), so that a slow spell of the
+  // machine falls on every setting alike and the ratios between rows hold within one run.
+  std::vector<std::vector<double>> walls(settings.size()), cpus(settings.size());
+  std::vector<TrialResult> results(settings.size());
+  for (int r = 0; r < repeats; ++r) {
+    for (std::size_t i = 0; i < settings.size(); ++i) {
+      const std::clock_t start = std::clock();
+      results[i] = run(model, settings[i], false);
+      cpus[i].push_back(static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC);
+      walls[i].push_back(results[i].wall_time);
+    }
+  }
   std::printf("%-38s %14s %14s %16s %16s\n", "setting", "wall s / 5 s", "cpu s / 5 s", "max |dp| m",
               "max |dangle| rad");
-  for (const Setting& s : settings) {
-    std::vector<double> walls, cpus;
-    TrialResult result;
-    for (int r = 0; r < repeats; ++r) {
-      const std::clock_t start = std::clock();
-      result = run(model, s, false);
-      cpus.push_back(static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC);
-      walls.push_back(result.wall_time);
-    }
+  for (std::size_t i = 0; i < settings.size(); ++i) {
+    const Setting& s = settings[i];
+    const TrialResult& result = results[i];
     const TrialResult logged = run(model, s, true);
     if (logged.status != result.status || logged.metrics.itse != result.metrics.itse) {
       std::fprintf(stderr, "%s: the logged run differs from the timed ones\n", s.label);
       return 1;
     }
-    std::sort(walls.begin(), walls.end());
-    std::sort(cpus.begin(), cpus.end());
+    std::sort(walls[i].begin(), walls[i].end());
+    std::sort(cpus[i].begin(), cpus[i].end());
     double dp = 0.0, da = 0.0;
     for (std::size_t k = 0; k < logged.log.size() && k < reference.log.size(); ++k) {
       const Vec6 d = logged.log.q[k] - reference.log.q[k];
       dp = std::max(dp, d.head<3>().norm());
       da = std::max(da, d.tail<3>().cwiseAbs().maxCoeff());
     }
-    std::printf("%-38s %14.3f %14.3f %16.2e %16.2e%s\n", s.label, walls[walls.size() / 2],
-                cpus[cpus.size() / 2], dp, da,
+    std::printf("%-38s %14.3f %14.3f %16.2e %16.2e%s\n", s.label, walls[i][walls[i].size() / 2],
+                cpus[i][cpus[i].size() / 2], dp, da,
                 result.status == RunStatus::ok ? "" : "  (run failed)");
   }
   return 0;
