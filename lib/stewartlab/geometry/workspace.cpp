@@ -25,8 +25,7 @@ std::optional<std::string> workspace_violation(const PlatformModel& model, const
   if (!condition_number_at_most(kin.J, max_condition_number)) {
     std::ostringstream msg;
     msg << "the pose is singular: condition number of J is " << condition_number(kin.J)
-        << " (at most "
-        << max_condition_number << " allowed)";
+        << " (at most " << max_condition_number << " allowed)";
     return msg.str();
   }
   return std::nullopt;
