@@ -23,9 +23,8 @@ namespace {
 
 using testing::default_model;
 
-struct Deviation {
-  double position = 0.0;  // m, largest |p_fast - p_simbody|
-  double angle = 0.0;     // rad, largest |theta_fast - theta_simbody| on any axis
+// The largest |fast - simbody| in position (m) and in any angle (rad), and over how long.
+struct Deviation : testing::PoseDeviation {
   double duration = 0.0;  // s, compared over
 };
 
@@ -46,9 +45,7 @@ Deviation compare(const PlantConditions& c, const Vec6& q0, const Vec6& q_dot0, 
     fast.set_actuator_forces(law(fast.state()));
     simbody.advance_to((k + 1) * 1e-3);
     fast.advance_to((k + 1) * 1e-3);
-    const Vec6 e = testing::pose_error(fast.state().q, simbody.state().q);
-    d.position = std::max(d.position, e.head<3>().norm());
-    d.angle = std::max(d.angle, e.tail<3>().maxCoeff());
+    d.include(fast.state().q, simbody.state().q);
     if (stroke_violation(default_model(), simbody.state().leg_length)) break;
   }
   d.duration = simbody.state().t;
@@ -117,7 +114,8 @@ TEST(TaskSpacePlant, LegSpacePdLoopMatchesSimbody) {
 
 // A controller of studies/paper.toml (friction, pulse, noise) with a payload and the legs'
 // masses scaled, for `duration`.
-Deviation paper_run(const std::string& controller_name, double leg_mass_scale, double duration) {
+testing::PoseDeviation paper_run(const std::string& controller_name, double leg_mass_scale,
+                                 double duration) {
   const LoadedStudy study = testing::paper_study(controller_name);
   PlantConditions c = study.spec.conditions;
   c.leg_mass_scale.setConstant(leg_mass_scale);
@@ -129,23 +127,20 @@ Deviation paper_run(const std::string& controller_name, double leg_mass_scale, d
   EXPECT_EQ(a.status, RunStatus::ok) << a.message;
   EXPECT_EQ(b.status, RunStatus::ok) << b.message;
   EXPECT_EQ(a.log.size(), b.log.size());
-  const testing::PoseDeviation pose = testing::largest_pose_deviation(b.log, a.log);
-  Deviation d;
-  d.position = pose.position;
-  d.angle = pose.angle;
+  const testing::PoseDeviation d = testing::largest_pose_deviation(b.log, a.log);
   std::cout << controller_name << ", leg mass scale " << leg_mass_scale << ": largest deviation "
             << d.position << " m, " << d.angle << " rad\n";
   return d;
 }
 
 TEST(TaskSpacePlant, TsmcPrototypeWithLightLegsMatchesSimbody) {
-  const Deviation d = paper_run("tsmc_prototype", 0.7, 5.0);
+  const testing::PoseDeviation d = paper_run("tsmc_prototype", 0.7, 5.0);
   EXPECT_LT(d.position, 1e-7);
   EXPECT_LT(d.angle, 1e-7);
 }
 
 TEST(TaskSpacePlant, TsmcPrototypeWithHeavyLegsMatchesSimbody) {
-  const Deviation d = paper_run("tsmc_prototype", 1.3, 5.0);
+  const testing::PoseDeviation d = paper_run("tsmc_prototype", 1.3, 5.0);
   EXPECT_LT(d.position, 1e-7);
   EXPECT_LT(d.angle, 1e-7);
 }
@@ -153,7 +148,7 @@ TEST(TaskSpacePlant, TsmcPrototypeWithHeavyLegsMatchesSimbody) {
 TEST(TaskSpacePlant, DemoPidStartMatchesSimbody) {
   // The demo PID's start against the 0.25 m initial error: forces up to 770 kN, the violent
   // transient that opened RK2's loops; its first 0.3 s hold the transient.
-  const Deviation d = paper_run("leg_pid", 1.0, 0.3);
+  const testing::PoseDeviation d = paper_run("leg_pid", 1.0, 0.3);
   EXPECT_LT(d.position, 1e-7);
   EXPECT_LT(d.angle, 1e-7);
 }

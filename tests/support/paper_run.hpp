@@ -40,16 +40,19 @@ inline Vec6 pose_error(const Vec6& a, const Vec6& b) {
 struct PoseDeviation {
   double position = 0.0;  // m, largest |p_a - p_b|
   double angle = 0.0;     // rad, largest |theta_a - theta_b| on any axis
+
+  // Takes in one more pair of poses.
+  void include(const Vec6& a, const Vec6& b) {
+    const Vec6 e = pose_error(a, b);
+    position = std::max(position, e.head<3>().norm());
+    angle = std::max(angle, e.tail<3>().maxCoeff());
+  }
 };
 
 // The largest pose difference between two runs' logs, over the samples both have.
 inline PoseDeviation largest_pose_deviation(const SignalLog& a, const SignalLog& b) {
   PoseDeviation d;
-  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
-    const Vec6 e = pose_error(a.q[k], b.q[k]);
-    d.position = std::max(d.position, e.head<3>().norm());
-    d.angle = std::max(d.angle, e.tail<3>().maxCoeff());
-  }
+  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) d.include(a.q[k], b.q[k]);
   return d;
 }
 
