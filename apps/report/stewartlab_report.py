@@ -268,7 +268,7 @@ def write_report(path, out_dir, trial, paper_table_path, chosen=None, reference=
         figures += more
     sections.append(worst_cases_section(results, runs, out_dir, html_table, label))
     if not results.sweeps.empty:
-        text, more = sweep_section(results, runs, out_dir, html_table, label)
+        text, more = sweep_section(results, runs, out_dir, html_table, label, reference)
         sections.append(text)
         figures += more
     media = ""

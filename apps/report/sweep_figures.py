@@ -1,5 +1,6 @@
 """The report's sweep section: each metric against each swept value (one figure per base
-controller), and the Pareto fronts of ITSE against peak force and against chattering.
+controller), the Pareto fronts of ITSE against peak force and against chattering, and each base
+controller's variants as paired ratios to the reference law (stewartlab.sweep_ratios).
 
 Sweep variants are the controllers whose /runs group names a base_controller with its swept
 keys and values (stewartlab.results' `sweeps`). A variant's point is its median over the ok
@@ -12,6 +13,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import stewartlab.stats as st
+import stewartlab.sweep_ratios as swr
 from figure_layout import legend_below
 from statistics_section import fmt
 
@@ -154,7 +156,58 @@ def plot_pareto(runs, stats, bases, variants, out_path, label):
     plt.close(fig)
 
 
-def sweep_section(results, runs, out_dir, html_table, label):
+def plot_ratios(table, keys, reference, out_path, label):
+    """The accuracy ratios variant / reference against the first swept key, one line per value
+    of the other keys, the band the bootstrap 95 % interval; 1 is the reference's accuracy."""
+    key, others = keys[0], keys[1:]
+    fig, axes = plt.subplots(1, len(swr.ACCURACY), figsize=(10, 3.8), squeeze=False)
+    groups = list(table.groupby(others[0] if len(others) == 1 else others, sort=True)
+                  if others else [((), table)])
+    for g, (rest, rows) in enumerate(groups):
+        rest = rest if isinstance(rest, tuple) else (rest,)
+        rows = rows.sort_values(key)
+        name = ", ".join(f"{k} = {fmt(v)}" for k, v in zip(others, rest)) or None
+        colour = plt.cm.viridis(g / max(1, len(groups) - 1) * 0.85)
+        for ax, (metric, ylabel, _) in zip(axes[0], swr.ACCURACY):
+            ax.plot(rows[key], rows[f"{metric}_median"], marker="o", color=colour, label=name)
+            ax.fill_between(rows[key], rows[f"{metric}_low"], rows[f"{metric}_high"],
+                            color=colour, alpha=0.2, linewidth=0)
+    for i, (ax, (metric, ylabel, _)) in enumerate(zip(axes[0], swr.ACCURACY)):
+        ax.axhline(1.0, color="black", linestyle="--", linewidth=1,
+                   label=f"{label(reference)} (ratio 1)" if i == 0 else None)
+        ax.set_yscale("log")
+        if log_scale_suits(table[key]):
+            ax.set_xscale("log")
+        ax.set_xlabel(f"{key} (swept)")
+        ax.set_ylabel(f"ratio to {label(reference)}")
+        ax.set_title(ylabel.split(" (")[0], fontsize=10)
+        ax.grid(True, which="both", alpha=0.3)
+    bottom = legend_below(fig, *axes[0, 0].get_legend_handles_labels())
+    fig.tight_layout(rect=(0, bottom, 1, 1))
+    fig.savefig(out_path, dpi=110)
+    plt.close(fig)
+
+
+def ratio_figures(results, runs, bases, reference, out_dir, label):
+    """One ratio figure per base controller (not the reference), as [(file, title)]."""
+    figures = []
+    for base in dict.fromkeys(bases.values()):
+        if base == reference or reference not in runs:
+            continue
+        table = swr.variant_ratios(results, base, reference)
+        table = table[table["controller"].isin(list(runs))]
+        if table.empty:
+            continue
+        keys = list(swr.variants_of(results, base)[table["controller"].iloc[0]])
+        name = f"ratios-{''.join(ch if ch.isalnum() or ch in '-_' else '_' for ch in base)}.png"
+        plot_ratios(table, keys, reference, os.path.join(out_dir, name), label)
+        figures.append((name, f"{label(base)}'s variants against {label(reference)}: paired "
+                              "median ratios of accuracy (bands: bootstrap 95 %; below 1: "
+                              "more accurate)"))
+    return figures
+
+
+def sweep_section(results, runs, out_dir, html_table, label, reference):
     """The HTML and figures of a sweep file's section, as (html, [(file, title)])."""
     sweeps = results.sweeps[results.sweeps["controller"].isin(list(runs))]
     variants, bases = {}, {}
@@ -172,6 +225,7 @@ def sweep_section(results, runs, out_dir, html_table, label):
         figures.append((name, f"Sweep of {label(base)}: each metric against each swept value"))
     plot_pareto(runs, stats, bases, variants, os.path.join(out_dir, "pareto.png"), label)
     figures.append(("pareto.png", "Pareto fronts: ITSE against peak force and chattering"))
+    figures += ratio_figures(results, runs, bases, reference, out_dir, label)
     header = (["controller", "base", "swept values"] + [t for _, t, _ in SWEEP_METRICS]
               + ["failure rate [Wilson 95 %]"])
     rows = []
