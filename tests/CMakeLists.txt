@@ -75,10 +75,10 @@ endif()
 # The modules that test Python code alone (the report, the statistics, the reader), on inputs
 # the C++ commands make as in the other modules: not rerun under the sanitizers, which do not
 # instrument Python.
-set(python_only_modules report stats results_reader sweep_ratios)
+set(python_only_modules report stats results_reader sweep_ratios viewer)
 foreach(module IN ITEMS results_file report stats uncertainty_designs results_format_doc
     crash_safety damaged_files output_paths results_reader study_sweeps shards mpi
-    actuators control_model sweep_ratios)
+    actuators control_model sweep_ratios viewer)
   if(module STREQUAL "mpi" AND NOT (STEWARTLAB_MPI AND MPI_C_FOUND))
     continue()  # a build without MPI (configure said so)
   endif()
@@ -113,6 +113,12 @@ if(TARGET stewartlab_python)
     TIMEOUT 900)
 endif()
 
+# The viewer's screenshots, kept for a person to look at.
+if(TEST python.viewer)
+  set_property(TEST python.viewer APPEND PROPERTY ENVIRONMENT
+    "STEWARTLAB_ARTIFACT_DIR=${CMAKE_CURRENT_BINARY_DIR}/artifacts")
+endif()
+
 # mpirun as CI's root, on 2 cores (--oversubscribe in the test). Under the sanitizers, OpenMPI's
 # own allocations that it never frees (MPI_Finalize keeps them for the process's life) would be
 # reported as leaks at exit: leak detection is off for this test alone; memory errors still fail.
@@ -142,7 +148,8 @@ endif()
 # (the GoogleTest cases are discovered at test time and not listed).
 foreach(entry IN ITEMS python.report:150 python.damaged_files:110 python.crash_safety:90
     python.mpi:90 python.output_paths:60
-    install.custom_law:40 python.bindings:35 python.study_sweeps:30 python.sweep_ratios:25)
+    install.custom_law:40 python.bindings:35 python.study_sweeps:30 python.sweep_ratios:25
+    python.viewer:40)
   string(REPLACE ":" ";" entry "${entry}")
   list(GET entry 0 name)
   list(GET entry 1 seconds)

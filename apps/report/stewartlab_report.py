@@ -15,7 +15,9 @@ Writes DIR/index.html with PNG figures beside it:
   sweep-<base>.png, pareto.png   for a sweep: each metric against each swept value, and the
                   Pareto fronts of ITSE against peak force and against chattering;
   study.toml      the file's resolved study, which the worst cases' replay commands run;
-  animation-trial<ID>.mp4 (or .gif)   with --animate ID: the platform moving.
+  animation-trial<ID>.mp4 (or .gif)   with --animate ID: the platform moving;
+  viewer-trial<ID>.html   with --viewer: the platform of the signals' trial in 3-D in the
+                  browser, one self-contained page (stewartlab.viewer).
 With several trials the page also holds ITSE's median, IQR, 5th/95th percentiles and failure
 rate (Wilson 95 %) per law and axis, paired comparisons against a reference law (--reference:
 win rate, median ratio with a seeded bootstrap interval, Wilcoxon p) and the sensitivity table;
@@ -42,6 +44,7 @@ import numpy as np  # noqa: E402
 # from the source tree without an install.
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
 import stewartlab.results as sr  # noqa: E402
+import stewartlab.viewer as viewer  # noqa: E402
 from stewartlab.results import InputError  # noqa: E402
 from figure_layout import legend_below  # noqa: E402
 from signal_figures import PAPER_LAWS, label, signal_figures  # noqa: E402
@@ -200,7 +203,7 @@ def prepare_out_dir(out_dir):
 
 
 def write_report(path, out_dir, trial, paper_table_path, chosen=None, reference=None,
-                 animate=None):
+                 animate=None, with_viewer=False):
     results = sr.open(path)
     prepare_out_dir(out_dir)
     ids = [int(i) for i in results.trial_ids]
@@ -272,6 +275,12 @@ def write_report(path, out_dir, trial, paper_table_path, chosen=None, reference=
         sections.append(text)
         figures += more
     media = ""
+    if with_viewer and trial is not None:
+        name = f"viewer-trial{trial}.html"
+        viewer.write_viewer(results, trial, os.path.join(out_dir, name), controllers)
+        sections.insert(0, f"<p><a href='{name}'>Trial {trial} in 3-D</a>: the platform, its "
+                           "legs coloured by force, a time slider and the error plot "
+                           "(opens in the browser, no network needed).</p>")
     if animate is not None:
         name = animate_trial(results, animate, controllers[0], out_dir)
         tag = (f"<video src='{name}' controls loop></video>" if name.endswith(".mp4")
@@ -324,13 +333,16 @@ def main(argv=None):
     parser.add_argument("--animate", type=int, default=None, metavar="TRIAL",
                         help="also write an animation of this kept trial's platform under the "
                              "first controller shown (MP4 with ffmpeg, else GIF)")
+    parser.add_argument("--viewer", action="store_true",
+                        help="also write viewer-trial<ID>.html: the signals' trial in 3-D in "
+                             "the browser (three.js), with its controllers to choose from")
     args = parser.parse_args(argv)
     written = []
 
     def report():
         chosen = split_controllers(args.controllers) if args.controllers else None
         written.append(write_report(args.results, args.out, args.trial, args.paper_table, chosen,
-                                    args.reference, args.animate))
+                                    args.reference, args.animate, args.viewer))
 
     # The report also takes a RuntimeError for a damaged or incomplete file.
     code = sr.run_on_file("stewartlab-report", args.results, report, damaged=(RuntimeError,))
