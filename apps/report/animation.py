@@ -12,7 +12,7 @@ from matplotlib.colors import Normalize
 from mpl_toolkits.mplot3d.art3d import Line3DCollection
 
 from stewartlab.kinematics import top_joints
-from signal_figures import signal
+from stewartlab.figures.signals import signal
 
 FPS = 20
 MIN_FRAMES, MAX_FRAMES = 40, 150  # a short run plays slowed down, a long one sped up

@@ -2,14 +2,13 @@
 reference law, sensitivity to the drawn parameters (table and tornado plot) and ITSE's empirical
 CDFs. The numbers come from the stewartlab.stats package; this module only lays them out."""
 import html
-import os
 
-import matplotlib.pyplot as plt
-from matplotlib.ticker import NullFormatter
 import numpy as np
 import pandas as pd
 
+import stewartlab.figures as sf
 import stewartlab.stats as st
+from signal_figures import save
 
 AXES = ["X", "Y", "Z", "alpha", "beta", "gamma"]
 ITSE_UNITS = ["m² s"] * 3 + ["rad² s"] * 3
@@ -75,54 +74,8 @@ def sensitivity_rows(tables, units, label):
     return rows
 
 
-def plot_tornado(tables, label, out_path):
-    count = len(tables)
-    height = max(2.5, 0.45 * max(len(t) for t in tables.values()) + 1.5)
-    fig, axes = plt.subplots(1, count, figsize=(4.5 * count, height), squeeze=False,
-                             sharex=True)
-    for ax, (controller, table) in zip(axes[0], tables.items()):
-        order = table.iloc[::-1]  # largest |PRCC| on top
-        values = order["prcc"].to_numpy()
-        colours = ["tab:red" if v > 0 else "tab:blue" for v in np.nan_to_num(values)]
-        ax.barh(list(order.index), np.nan_to_num(values), color=colours)
-        ax.axvline(0, color="k", linewidth=0.8)
-        ax.set_xlim(-1, 1)
-        ax.set_xlabel("PRCC with ITSE summed over axes (1)")
-        ax.set_title(label(controller))
-        ax.grid(True, axis="x", alpha=0.3)
-        if np.isnan(values).all():  # PRCC needs more ok trials than parameters + 2
-            ax.text(0.5, 0.5, "too few ok trials for PRCC", ha="center", va="center",
-                    transform=ax.transAxes, backgroundcolor="white")
-    fig.suptitle("Sensitivity: partial rank correlation of each drawn parameter "
-                 "(red: raises ITSE, blue: lowers it)")
-    fig.tight_layout()
-    fig.savefig(out_path, dpi=110)
-    plt.close(fig)
-
-
-def plot_ecdf(runs, label, out_path):
-    fig, axes = plt.subplots(2, 3, figsize=(13, 7.5))
-    for k, ax in enumerate(axes.flat):
-        for controller, run in runs.items():
-            x, y = st.ecdf(ok_itse(run)[:, k])
-            if x.size:
-                ax.step(x, y, where="post", label=label(controller))
-        ax.set_xscale("log")
-        ax.xaxis.set_minor_formatter(NullFormatter())  # minor labels overlap on narrow ranges
-        ax.set_ylim(0, 1.02)
-        ax.set_title(AXES[k])
-        ax.set_xlabel(f"ITSE ({ITSE_UNITS[k]})")
-        ax.set_ylabel("fraction of ok runs (1)")
-        ax.grid(True, which="both", alpha=0.3)
-    handles, labels = axes[0, 0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="upper center", ncol=len(labels), bbox_to_anchor=(0.5, 0.955))
-    fig.suptitle("Empirical CDF of ITSE per axis (ok runs)", y=0.99)
-    fig.tight_layout(rect=(0, 0, 1, 0.9))
-    fig.savefig(out_path, dpi=110)
-    plt.close(fig)
-
-
-def statistics_section(runs, params, units, reference, label, html_table, out_dir):
+def statistics_section(results, runs, params, units, reference, label, html_table, out_dir,
+                       formats):
     """The HTML of the statistics and the figures it wrote, as (html, [(file, title)]).
 
     params: drawn parameter -> values over the trials (constant ones are left out here)."""
@@ -147,8 +100,10 @@ def statistics_section(runs, params, units, reference, label, html_table, out_di
                   "beside it.</p>",
                   html_table(["controller", "rank", "parameter", "Spearman ρ", "Spearman p",
                               "PRCC"], sensitivity_rows(tables, units, label))]
-        plot_tornado(tables, label, os.path.join(out_dir, "sensitivity.png"))
-        figures.append(("sensitivity.png", "Sensitivity (tornado plot of PRCC)"))
-    plot_ecdf(runs, label, os.path.join(out_dir, "itse-ecdf.png"))
-    figures.append(("itse-ecdf.png", "Empirical CDFs of ITSE per axis"))
+        figures.append((save(sf.sensitivity(results, list(runs)), out_dir, "sensitivity",
+                             formats),
+                        "Sensitivity: PRCC of each drawn parameter with ITSE summed over axes "
+                        "(red: raises ITSE, blue: lowers it)"))
+    figures.append((save(sf.itse_ecdf(results, list(runs)), out_dir, "itse-ecdf", formats),
+                    "Empirical CDFs of ITSE per axis (ok runs)"))
     return "".join(parts), figures

@@ -2,7 +2,8 @@
 
     stewartlab-report results/paper.h5 --out report/paper
 
-Writes DIR/index.html with PNG figures beside it:
+Writes DIR/index.html with its figures beside it (PNG; --format png,pdf,svg for more; drawn by
+stewartlab.figures):
   errors.png      the paper's three laws' position/orientation errors, one panel per axis (the
                   paper's Fig. 2) for one trial;
   forces.png      their actuator forces, one row per law with a zoom around the pulse (Fig. 3);
@@ -37,7 +38,6 @@ import sys
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 # The stewartlab package from the same checkout (python/ beside apps/), so that the report runs
@@ -46,8 +46,9 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import stewartlab.results as sr  # noqa: E402
 import stewartlab.viewer as viewer  # noqa: E402
 from stewartlab.results import InputError  # noqa: E402
-from figure_layout import legend_below  # noqa: E402
-from signal_figures import PAPER_LAWS, label, signal_figures  # noqa: E402
+import stewartlab.figures as sf  # noqa: E402
+from stewartlab.figures.style import FORMATS, PAPER_LAWS  # noqa: E402
+from signal_figures import save, signal_figures  # noqa: E402
 from statistics_section import AXES, ITSE_UNITS, fmt, statistics_section  # noqa: E402
 from worst_cases import worst_cases_section  # noqa: E402
 from sweep_figures import sweep_section  # noqa: E402
@@ -65,17 +66,6 @@ def read_paper_table(path):
     for row in rows[1:]:
         table[row[0]] = {law: float(value) for law, value in zip(header[1:], row[1:])}
     return table
-
-
-def disturbance_window(signals):
-    """(start, end) of the force pulse of a kept trial, from its stored signal, or None."""
-    shared = signals[signals["controller"] == signals["controller"].iloc[0]]
-    pulse = shared[[c for c in shared.columns if c.startswith("disturbance_")]].to_numpy()
-    active = np.any(pulse != 0, axis=1)
-    if not active.any():
-        return None
-    t = shared["t"].to_numpy()
-    return float(t[active][0]), float(t[active][-1])
 
 
 def controllers_of(results, chosen=None):
@@ -100,68 +90,6 @@ def run_table(results, controllers):
     """controller -> metric -> array over the whole trials, with 'status' decoded ('ok', ...)."""
     return {c: {**{name: results.metric(c, name) for name in results.metric_names(c)},
                 "status": results.status(c)} for c in controllers}
-
-
-def plot_itse(runs, paper, out_path):
-    controllers = list(runs)
-    fig, axes = plt.subplots(1, 6, figsize=(14, 4))
-    width = 0.8 / (len(controllers) + (1 if paper else 0))
-    for k, ax in enumerate(axes):
-        for c, controller in enumerate(controllers):
-            ok = runs[controller]["status"] == "ok"
-            values = runs[controller]["itse"][ok, k]
-            median = np.median(values) if values.size else np.nan
-            ax.bar(c * width, median, width, label=label(controller))
-        if paper:
-            for c, law in enumerate(PAPER_LAWS):
-                if law in runs:
-                    ax.plot(controllers.index(law) * width, paper[AXES[k]][law], "k_",
-                            markersize=14, markeredgewidth=2,
-                            label="paper, Table 1" if c == 0 else None)
-        ax.set_yscale("log")
-        ax.set_title(AXES[k])
-        ax.set_ylabel(f"ITSE ({ITSE_UNITS[k]})")
-        ax.set_xticks([])
-        ax.grid(True, axis="y", alpha=0.3)
-    bottom = legend_below(fig, *axes[0].get_legend_handles_labels())
-    fig.suptitle("ITSE over the run (median over ok trials; black: the paper's Table 1)"
-                 if paper else "ITSE over the run (median over ok trials)")
-    fig.tight_layout(rect=(0, bottom, 1, 1))
-    fig.savefig(out_path, dpi=110)
-    plt.close(fig)
-
-
-def plot_robustness(params, units, runs, out_path):
-    varying = {n: v for n, v in params.items() if np.ptp(v) > 0}
-    columns = 1 + len(varying)
-    fig, axes = plt.subplots(1, columns, figsize=(4.2 * columns, 4), squeeze=False)
-    controllers = list(runs)
-    position_itse = {c: runs[c]["itse"][:, :3].sum(axis=1) for c in controllers}
-    finite = np.concatenate([v[np.isfinite(v)] for v in position_itse.values()])
-    top = finite.max() if finite.size else 1.0
-    ax = axes[0, 0]
-    ax.boxplot([position_itse[c][runs[c]["status"] == "ok"] for c in controllers],
-               labels=[label(c) for c in controllers])
-    ax.set_yscale("log")
-    ax.set_ylabel("ITSE X+Y+Z (m² s)")
-    ax.set_title("spread over trials (ok runs)")
-    ax.tick_params(axis="x", labelrotation=30, labelsize=7)
-    for j, (name, values) in enumerate(varying.items(), start=1):
-        ax = axes[0, j]
-        for c in controllers:
-            ok = runs[c]["status"] == "ok"
-            ax.scatter(values[ok], position_itse[c][ok], s=10, label=label(c))
-            failed = ~ok
-            if failed.any():  # drawn at the top of the finite values
-                ax.scatter(values[failed], np.full(failed.sum(), top), marker="x", color="red")
-        ax.set_yscale("log")
-        ax.set_xlabel(f"{name} ({units[name]})")
-        ax.set_ylabel("ITSE X+Y+Z (m² s)")
-        ax.set_title(f"against {name} (x: failed)")
-    bottom = legend_below(fig, *axes[0, -1].get_legend_handles_labels()) if varying else 0.0
-    fig.tight_layout(rect=(0, bottom, 1, 1))
-    fig.savefig(out_path, dpi=110)
-    plt.close(fig)
 
 
 def summary_rows(runs):
@@ -202,8 +130,21 @@ def prepare_out_dir(out_dir):
         raise InputError(f"--out {out_dir}: cannot write in the folder (read-only)")
 
 
+def label(controller):
+    """Names in the page's tables: the paper's laws by name, every other as the file names it
+    (so that a reader can pass it to --controllers); the figures use readable names."""
+    return PAPER_LAWS.get(controller, controller)
+
+
 def write_report(path, out_dir, trial, paper_table_path, chosen=None, reference=None,
-                 animate=None, with_viewer=False):
+                 animate=None, with_viewer=False, formats=("png",)):
+    with sf.report_style():
+        return _write_report(path, out_dir, trial, paper_table_path, chosen, reference,
+                             animate, with_viewer, formats)
+
+
+def _write_report(path, out_dir, trial, paper_table_path, chosen, reference, animate,
+                  with_viewer, formats):
     results = sr.open(path)
     prepare_out_dir(out_dir)
     ids = [int(i) for i in results.trial_ids]
@@ -232,17 +173,18 @@ def write_report(path, out_dir, trial, paper_table_path, chosen=None, reference=
         and os.path.exists(paper_table_path)) else None
     figures = []
     if trial is not None:
-        signals = results.timeseries(trial, controllers)
-        window = disturbance_window(signals)
-        figures += signal_figures(signals, trial, controllers, out_dir, window)
-    plot_itse(runs, paper, os.path.join(out_dir, "itse.png"))
-    figures.append(("itse.png", "ITSE per axis"))
+        figures += signal_figures(results, trial, controllers, out_dir, formats)
+    figures.append((save(sf.itse_bars(results, controllers, paper_table=paper), out_dir, "itse",
+                         formats),
+                    "ITSE per axis: median over ok trials" + ("; black: the paper's Table 1"
+                                                                if paper else "")))
     params = {name: results.trials[name].to_numpy() for name in results.trials.columns
               if name not in ("trial_id", "seed")}
     if len(ids) > 1:
-        plot_robustness(params, results.trial_units, runs, os.path.join(out_dir,
-                                                                         "robustness.png"))
-        figures.append(("robustness.png", "Robustness over the trials"))
+        figures.append((save(sf.robustness(results, controllers), out_dir, "robustness",
+                             formats),
+                        "Robustness over the trials: ITSE X+Y+Z per controller and against "
+                        "each drawn parameter (red x: failed runs)"))
 
     header = (["controller", "runs"] + [f"ITSE {a} ({u})" for a, u in zip(AXES, ITSE_UNITS)]
               + ["final max |e| (m, rad)", "peak force (N)", "measured max ||s||, final",
@@ -265,13 +207,14 @@ def write_report(path, out_dir, trial, paper_table_path, chosen=None, reference=
                                 + [f"{n} (paper)" for n in PAPER_LAWS.values()]
                                 + ["RN/TSMC here (paper)"], rows)]
     if len(ids) > 1:
-        text, more = statistics_section(runs, params, results.trial_units, reference, label,
-                                        html_table, out_dir)
+        text, more = statistics_section(results, runs, params, results.trial_units, reference,
+                                        label, html_table, out_dir, formats)
         sections.append(text)
         figures += more
     sections.append(worst_cases_section(results, runs, out_dir, html_table, label))
     if not results.sweeps.empty:
-        text, more = sweep_section(results, runs, out_dir, html_table, label, reference)
+        text, more = sweep_section(results, runs, out_dir, html_table, label, reference,
+                                   formats)
         sections.append(text)
         figures += more
     media = ""
@@ -336,13 +279,22 @@ def main(argv=None):
     parser.add_argument("--viewer", action="store_true",
                         help="also write viewer-trial<ID>.html: the signals' trial in 3-D in "
                              "the browser (three.js), with its controllers to choose from")
+    parser.add_argument("--format", default="png", metavar="LIST",
+                        help="figure formats, comma-separated from png, pdf, svg (default png; "
+                             "the page shows the PNG, else the SVG)")
     args = parser.parse_args(argv)
+    formats = tuple(f.strip() for f in args.format.split(",") if f.strip())
+    unknown = [f for f in formats if f not in FORMATS]
+    if unknown or not formats:
+        print(f"stewartlab-report: error: --format {args.format}: allowed are "
+              f"{', '.join(FORMATS)} (comma-separated)", file=sys.stderr)
+        return 2
     written = []
 
     def report():
         chosen = split_controllers(args.controllers) if args.controllers else None
         written.append(write_report(args.results, args.out, args.trial, args.paper_table, chosen,
-                                    args.reference, args.animate, args.viewer))
+                                    args.reference, args.animate, args.viewer, formats))
 
     # The report also takes a RuntimeError for a damaged or incomplete file.
     code = sr.run_on_file("stewartlab-report", args.results, report, damaged=(RuntimeError,))

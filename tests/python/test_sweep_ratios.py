@@ -2,7 +2,7 @@
 nonlinear law's final-error ratio to the TSMC prototype falls as Lambda~ grows, and K~ stops
 mattering to it once Lambda~ is large (docs/validation/paper-rn-gains.md has the full table).
 Also stewartlab.sweep_ratios' paired ratios against values computed here from the raw metrics,
-and the report's ratio figure."""
+and the ratio figure."""
 import os
 import subprocess
 import sys
@@ -14,7 +14,6 @@ import numpy as np
 CLI = os.environ["STEWARTLAB_CLI"]
 SOURCE = os.environ["STEWARTLAB_SOURCE_DIR"]
 sys.path.insert(0, os.path.join(SOURCE, "python"))
-sys.path.insert(0, os.path.join(SOURCE, "apps", "report"))
 import stewartlab.results as sr  # noqa: E402
 import stewartlab.sweep_ratios as swr  # noqa: E402
 
@@ -94,15 +93,16 @@ class PaperRnGainsTest(unittest.TestCase):
             self.assertEqual(done.returncode, 2, done.stderr)
             self.assertIn(args[1] if args[1] == "ctsmc" else "nobody", done.stderr)
 
-    def test_report_figure_of_the_ratios(self):
-        import sweep_figures
-        figures = sweep_figures.ratio_figures(
-            self.results, {c: None for c in self.results.controllers},
-            {c: "robust_nonlinear" for c in self.results.controllers if "[" in c},
-            "tsmc_prototype", self.tmp.name, lambda c: c)
-        self.assertEqual([f for f, _ in figures], ["ratios-robust_nonlinear.png"])
-        self.assertGreater(os.path.getsize(os.path.join(self.tmp.name, figures[0][0])), 10000)
-
+    def test_ratio_figure_is_drawn_without_clipped_text(self):
+        import matplotlib
+        matplotlib.use("Agg")
+        import stewartlab.figures as sf
+        fig = sf.ratios(self.results, "robust_nonlinear", "tsmc_prototype")
+        self.assertEqual(sf.problems(fig), [])
+        # One line per K~ on each of the two panels, and the reference's line at 1.
+        self.assertEqual([len(ax.get_lines()) for ax in fig.axes], [3 + 1, 3 + 1])
+        path, = sf.save(fig, os.path.join(self.tmp.name, "ratios"), ("png",))
+        self.assertGreater(os.path.getsize(path), 10000)
 
 if __name__ == "__main__":
     unittest.main()
