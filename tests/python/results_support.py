@@ -48,6 +48,16 @@ def open_results(path):
     return h5py.File(path, "r", swmr=True)
 
 
+def trials_in(path):
+    """Whole trials in a results file that may be growing (0 before it exists or while it is
+    being created)."""
+    try:
+        with open_results(path) as f:
+            return f["trials/id"].shape[0]
+    except (OSError, KeyError):
+        return 0
+
+
 def differences(path_a, path_b):
     """Every dataset and attribute that differs between two results files (wall times and the
     creation time aside), as a list of names; [] when they are equal."""

@@ -12,9 +12,8 @@ import subprocess
 import time
 import unittest
 
-import h5py
-
-from results_support import CLI, PLATE_STUDY, SANITIZED, TempDirTest, differences, run
+from results_support import (CLI, PLATE_STUDY, SANITIZED, TempDirTest, differences, run,
+                             trials_in)
 
 MPIEXEC = os.environ["STEWARTLAB_MPIEXEC"]
 # Long enough to interrupt: about 10 s on one core, and under the sanitizers, whose build runs
@@ -52,14 +51,6 @@ def rank_of(pid):
     except OSError:
         pass
     return None
-
-
-def trials_in(path):
-    try:
-        with h5py.File(path, "r", swmr=True) as f:
-            return f["trials/id"].shape[0]
-    except (OSError, KeyError):
-        return 0
 
 
 class MpiStudyTest(TempDirTest):
