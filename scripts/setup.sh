@@ -20,6 +20,7 @@ packages=(
   python3-h5py python3-numpy python3-matplotlib python3-scipy python3-pandas python3-pil
   python3-tomli-w ffmpeg
   pybind11-dev python3-dev python3-pytest
+  slurm-wlm munge  # python.slurm starts a one-node Slurm of its own (no service is set up)
 )
 
 missing=()

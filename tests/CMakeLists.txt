@@ -78,9 +78,12 @@ endif()
 set(python_only_modules report stats results_reader)
 foreach(module IN ITEMS results_file report stats uncertainty_designs results_format_doc
     crash_safety damaged_files output_paths results_reader study_sweeps shards mpi
-    actuators control_model)
+    actuators control_model slurm)
   if(module STREQUAL "mpi" AND NOT (STEWARTLAB_MPI AND MPI_C_FOUND))
     continue()  # a build without MPI (configure said so)
+  endif()
+  if(module STREQUAL "slurm" AND STEWARTLAB_SANITIZE)
+    continue()  # the recipes' shell and Slurm's scheduling: no C++ path the plain pass misses
   endif()
   if(STEWARTLAB_SANITIZE AND module IN_LIST python_only_modules)
     continue()
@@ -122,6 +125,15 @@ if(TEST python.mpi)
   if(STEWARTLAB_SANITIZE)
     set_property(TEST python.mpi APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   endif()
+endif()
+
+# The Slurm recipes on a private one-node Slurm (tests/python/slurm_cluster.py); their MPI
+# script needs a build with MPI.
+if(TEST python.slurm)
+  if(STEWARTLAB_MPI AND MPI_C_FOUND)
+    set_property(TEST python.slurm APPEND PROPERTY ENVIRONMENT "STEWARTLAB_MPI_BUILD=1")
+  endif()
+  set_tests_properties(python.slurm PROPERTIES TIMEOUT 600)
 endif()
 
 # The out-of-tree example against the installed package (tests/install/custom_law_test.cmake);
