@@ -153,7 +153,7 @@ endif()
 # fresh clone, which has no timings of its own yet, does not end waiting for one of them alone
 # (the GoogleTest cases are discovered at test time and not listed).
 foreach(entry IN ITEMS python.report:150 python.damaged_files:110 python.crash_safety:90
-    python.mpi:90 python.output_paths:60
+    python.mpi:90 python.output_paths:60 python.slurm:60
     install.custom_law:40 python.bindings:35 python.study_sweeps:30)
   string(REPLACE ":" ";" entry "${entry}")
   list(GET entry 0 name)
