@@ -21,6 +21,7 @@ packages=(
   python3-tomli-w ffmpeg
   pybind11-dev python3-dev python3-pytest
   libjs-three libjs-dygraphs chromium chromium-driver python3-selenium
+  slurm-wlm munge  # python.slurm starts a one-node Slurm of its own (no service is set up)
 )
 
 missing=()

@@ -78,9 +78,12 @@ endif()
 set(python_only_modules report stats results_reader sweep_ratios viewer figures)
 foreach(module IN ITEMS results_file report stats uncertainty_designs results_format_doc
     crash_safety damaged_files output_paths results_reader study_sweeps shards mpi
-    actuators control_model sweep_ratios viewer figures)
+    actuators control_model sweep_ratios viewer figures slurm)
   if(module STREQUAL "mpi" AND NOT (STEWARTLAB_MPI AND MPI_C_FOUND))
     continue()  # a build without MPI (configure said so)
+  endif()
+  if(module STREQUAL "slurm" AND STEWARTLAB_SANITIZE)
+    continue()  # the recipes' shell and Slurm's scheduling: no C++ path the plain pass misses
   endif()
   if(STEWARTLAB_SANITIZE AND module IN_LIST python_only_modules)
     continue()
@@ -130,6 +133,15 @@ if(TEST python.mpi)
   endif()
 endif()
 
+# The Slurm recipes on a private one-node Slurm (tests/python/slurm_cluster.py); their MPI
+# script needs a build with MPI.
+if(TEST python.slurm)
+  if(STEWARTLAB_MPI AND MPI_C_FOUND)
+    set_property(TEST python.slurm APPEND PROPERTY ENVIRONMENT "STEWARTLAB_MPI_BUILD=1")
+  endif()
+  set_tests_properties(python.slurm PROPERTIES TIMEOUT 600)
+endif()
+
 # The out-of-tree example against the installed package (tests/install/custom_law_test.cmake);
 # it builds with this build's compiler and launcher (ccache), in a prefix under the build tree.
 # Not in the sanitizer build: an installed library built with the sanitizers needs its consumers
@@ -147,7 +159,7 @@ endif()
 # fresh clone, which has no timings of its own yet, does not end waiting for one of them alone
 # (the GoogleTest cases are discovered at test time and not listed).
 foreach(entry IN ITEMS python.report:150 python.damaged_files:110 python.crash_safety:90
-    python.mpi:90 python.output_paths:60
+    python.mpi:90 python.output_paths:60 python.slurm:60
     install.custom_law:40 python.bindings:35 python.study_sweeps:30 python.sweep_ratios:25
     python.viewer:40)
   string(REPLACE ":" ";" entry "${entry}")
