@@ -192,7 +192,10 @@ class Results:
             self.parameters[c] = {k: v for k, v in attrs.items()
                                   if k != "law" and k not in SWEEP_ATTRIBUTES}
             if "base_controller" in attrs:
-                for key, value in zip(attrs["sweep_keys"], attrs["sweep_values"]):
+                # Lists; a one-key sweep's were scalars in files written before.
+                keys, values = (v if isinstance(v, list) else [v]
+                                for v in (attrs["sweep_keys"], attrs["sweep_values"]))
+                for key, value in zip(keys, values):
                     sweep_rows.append({"controller": c, "base_controller":
                                        attrs["base_controller"], "key": key,
                                        "value": float(value)})
