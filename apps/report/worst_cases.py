@@ -5,7 +5,9 @@ Worst means a failed run first (diverged, singular, ...: no ITSE), then the larg
 over the six axes (m² s + rad² s: a ranking, not a physical quantity; the per-axis values are in
 the file). The replay runs `stewartlab simulate` on study.toml, the file's own resolved study
 (every default filled in) written beside the report, so it needs nothing but the results file
-and gives the same numbers."""
+and gives the same numbers. In study.toml a sweep variant is a controller of its own (its
+resolved table holds its controller values, as the same variant written by hand would), and its
+replay command sets the variant's plant and sensor values (--set)."""
 import os
 import shlex
 
@@ -18,14 +20,43 @@ WORST_COUNT = 5
 REPLAY_STUDY = "study.toml"
 
 
+# Keys that the study loader writes into a controller's resolved table (the warnings of its
+# control period; a sweep variant's base_controller, sweep_keys, sweep_values): not a study
+# file's keys.
+LOADER_KEYS = ("warnings", "base_controller", "sweep_keys", "sweep_values")
+
+
+def replay_study(config):
+    """The resolved study as a study file: the [sweep] and the loader's keys left out, so that
+    each variant is read as the controller of its resolved table."""
+    study = {key: value for key, value in config["study"].items() if key != "sweep"}
+    study["controllers"] = {
+        name: {key: value for key, value in table.items() if key not in LOADER_KEYS}
+        for name, table in study["controllers"].items()}
+    return study
+
+
 def write_replay_study(results, out_dir):
     """The file's resolved study as a study file; returns its absolute path."""
     path = os.path.abspath(os.path.join(out_dir, REPLAY_STUDY))
     with open(path, "wb") as stream:
         stream.write(("# The resolved study of " + os.path.abspath(results.path) +
                       " (written by stewartlab-report)\n").encode())
-        tomli_w.dump(results.config["study"], stream)
+        tomli_w.dump(replay_study(results.config), stream)
     return path
+
+
+def variant_settings(results, controller):
+    """--set KEY=VALUE of a sweep variant's plant and sensor values (its controller values are
+    in its table), each written as in the sweep's grid (an integer stays one)."""
+    grids = results.config["study"].get("sweep", {})
+    settings = []
+    for row in results.sweeps[results.sweeps["controller"] == controller].itertuples():
+        if not row.key.startswith(("plant.", "sensor.")):
+            continue
+        value = next(v for v in grids[row.key] if v == row.value)
+        settings += ["--set", f"{row.key}={value!r}"]
+    return settings
 
 
 def worst_trials(run, count=WORST_COUNT):
@@ -38,10 +69,10 @@ def worst_trials(run, count=WORST_COUNT):
     return order[:count]
 
 
-def replay_command(study_path, controller, trial_id):
+def replay_command(study_path, controller, trial_id, settings=()):
     return " ".join(shlex.quote(p) for p in [
         "stewartlab", "simulate", "--study", study_path, "--controller", controller,
-        "--trial", str(trial_id), "--out", f"replay-{trial_id}.h5"])
+        *settings, "--trial", str(trial_id), "--out", f"replay-{trial_id}.h5"])
 
 
 def worst_cases_section(results, runs, out_dir, html_table, label):
@@ -51,6 +82,7 @@ def worst_cases_section(results, runs, out_dir, html_table, label):
               + [f"{p} ({results.trial_units[p]})" for p in params] + ["seed", "replay"])
     rows = []
     for controller, run in runs.items():
+        settings = variant_settings(results, controller)
         for rank, k in enumerate(worst_trials(run), start=1):
             trial = results.trials.iloc[k]
             trial_id = int(results.trial_ids[k])
@@ -59,7 +91,7 @@ def worst_cases_section(results, runs, out_dir, html_table, label):
                          fmt(float(np.sum(run["itse"][k]))) if status == "ok" else "–"]
                         + [fmt(float(trial[p])) for p in params]
                         + [int(results.trials["seed"].iloc[k]),
-                           replay_command(study_path, controller, trial_id)])
+                           replay_command(study_path, controller, trial_id, settings)])
     return (f"<h2>Worst trials per controller (at most {WORST_COUNT})</h2>"
             "<p>Failed runs first, then the largest ITSE summed over the six axes. Each replay "
             f"command runs the trial again, signals kept, from {REPLAY_STUDY} (this file's "

@@ -5,6 +5,7 @@ writes) and incomplete ones."""
 import html
 import os
 import re
+import shlex
 import subprocess
 import sys
 import tempfile
@@ -266,6 +267,73 @@ class SweepReportTest(StudyCase):
                            "tsmc_prototype[k1=2000,beta=0.5],computed_torque")
         self.assertEqual(done.returncode, 0, done.stderr)
         self.assertNotIn("k1=5000", page(two))
+
+
+class ReplayStudyTest(unittest.TestCase):
+    """The worst cases' replay commands, run as printed, give the study row's numbers: for the
+    paper study (whose resolved controllers carry the loader's warnings) and for sweep variants
+    (whose resolved tables carry the sweep's attributes, and whose plant values are the
+    variant's). Both used to fail with "unknown key"."""
+
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.addCleanup(self.tmp.cleanup)
+
+    def path(self, name):
+        return os.path.join(self.tmp.name, name)
+
+    def assert_replays(self, results, *controllers):
+        """Runs the report on `results`, then its first replay command of each controller."""
+        sys.path.insert(0, os.path.join(SOURCE, "python"))
+        import stewartlab.results as sr
+        out = self.path("report")
+        done = subprocess.run([REPORT, results, "--out", out], capture_output=True, text=True,
+                              timeout=600)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        commands = [shlex.split(c) for c in re.findall(r"stewartlab simulate [^<]*?replay-\d+\.h5",
+                                                       html.unescape(page(out)))]
+        study = sr.open(results)
+        for controller in controllers:
+            mine = [c for c in commands if c[c.index("--controller") + 1] == controller]
+            self.assertTrue(mine, f"no replay command of {controller} in {commands}")
+            command = mine[0]
+            trial = int(command[command.index("--trial") + 1])
+            replayed = subprocess.run([CLI, *command[1:], "--overwrite"], capture_output=True,
+                                      text=True, timeout=600, cwd=self.tmp.name)
+            self.assertEqual(replayed.returncode, 0, f"{command}: {replayed.stderr}")
+            replay = sr.open(os.path.join(self.tmp.name, command[-1]))
+            self.assertEqual(list(replay.trial_ids), [trial])
+            row = list(study.trial_ids).index(trial)
+            for metric in ("itse", "iae", "rms_force", "peak_force", "chattering"):
+                np.testing.assert_array_equal(replay.metric(controller, metric)[0],
+                                              study.metric(controller, metric)[row],
+                                              f"{controller} {metric}")
+
+    def test_the_paper_studys_replay_gives_its_numbers(self):
+        results = self.path("paper.h5")
+        done = subprocess.run([CLI, "study", os.path.join(SOURCE, "studies", "paper.toml"),
+                               "--out", results, "--set", "run.duration=0.05",
+                               "--controllers", "tsmc_prototype", "--quiet"],
+                              capture_output=True, text=True, timeout=600)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        with h5py.File(results, "r") as f:  # the case that failed: the loader's warnings
+            self.assertIn("warnings", f.attrs["config"])
+        self.assert_replays(results, "tsmc_prototype")
+
+    def test_a_sweep_variants_replay_gives_its_numbers(self):
+        study = self.path("sweep.toml")
+        with open(study, "w") as stream:
+            stream.write(f'extends = "{MANY}"\ntrials = 2\ntimeseries = 1\n[sweep]\n'
+                         '"controllers.tsmc_prototype.k1" = [1000, 5000]\n'
+                         '"plant.friction_smoothing_velocity" = [0.01, 0.02]\n')
+        results = self.path("sweep.h5")
+        done = subprocess.run([CLI, "study", study, "--out", results, "--quiet"],
+                              capture_output=True, text=True, timeout=600)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        # A variant of both keys, and one of the plant key alone.
+        self.assert_replays(results,
+                            "tsmc_prototype[k1=5000,plant.friction_smoothing_velocity=0.02]",
+                            "computed_torque[plant.friction_smoothing_velocity=0.02]")
 
 
 class AnimationTest(StudyCase):
