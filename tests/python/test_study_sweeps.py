@@ -6,11 +6,17 @@ Run by ctest with STEWARTLAB_CLI and STEWARTLAB_SOURCE_DIR set."""
 import os
 import pty
 import subprocess
+import sys
 import unittest
 
+import h5py
 import numpy as np
 
-from results_support import CLI, PLATE_STUDY, TempDirTest, differences, open_results, run
+from results_support import (CLI, PLATE_STUDY, REPORT, SOURCE, TempDirTest, differences,
+                             open_results, run)
+
+sys.path.insert(0, os.path.join(SOURCE, "python"))
+import stewartlab.results as sr  # noqa: E402
 
 SWEEP_ATTRIBUTES = ("base_controller", "sweep_keys", "sweep_values")
 
@@ -19,6 +25,11 @@ def write(path, text):
     with open(path, "w") as stream:
         stream.write(text)
     return path
+
+
+def sweep_rows(path):
+    """stewartlab.results' sweeps table of `path` as (controller, base, key, value) tuples."""
+    return [tuple(row) for row in sr.open(path).sweeps.itertuples(index=False)]
 
 
 def run_datasets(path, group):
@@ -105,6 +116,41 @@ class SweepTest(TempDirTest):
         a = run_datasets(out, "computed_torque[sensor.velocity_noise_power=1e-09]")
         b = run_datasets(out, "computed_torque[sensor.velocity_noise_power=4e-09]")
         self.assertFalse(np.array_equal(a["runs/itse"], b["runs/itse"]))
+
+    def test_a_one_key_sweep_is_read_by_results_export_and_the_report(self):
+        """A one-key sweep's sweep_values used to be a scalar, which only `info` read."""
+        swept = self.study("one", '[sweep]\n"controllers.tsmc_prototype.k1" = [5000, 1000]\n',
+                           trials=2)
+        out = self.path("one.h5")
+        done = run("study", swept, "--out", out, "--quiet")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        variants = ["tsmc_prototype[k1=1000]", "tsmc_prototype[k1=5000]"]
+        with open_results(out) as f:
+            for k1, c in zip((1000.0, 5000.0), variants):
+                self.assertEqual(f["runs"][c].attrs["sweep_values"].shape, (1,))
+                np.testing.assert_array_equal(f["runs"][c].attrs["sweep_values"], [k1])
+        expected = [(c, "tsmc_prototype", "controllers.tsmc_prototype.k1", k1)
+                    for c, k1 in zip(variants, (1000.0, 5000.0))]
+        self.assertEqual(sweep_rows(out), expected)
+        csv = self.path("one-csv")
+        done = run("export", out, "--csv", csv)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        with open(os.path.join(csv, "sweeps.csv")) as stream:
+            lines = [line.split(",") for line in stream.read().splitlines()]
+        self.assertEqual(lines[0], ["controller", "base_controller", "key", "value"])
+        self.assertEqual([(*row[:3], float(row[3])) for row in lines[1:]], expected)
+        report = self.path("one-report")
+        done = subprocess.run([REPORT, out, "--out", report], capture_output=True, text=True,
+                              timeout=600)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        with open(os.path.join(report, "index.html"), encoding="utf-8") as stream:
+            self.assertIn("Sweep: medians of ok runs per controller", stream.read())
+        # A file written before, with the scalar, reads the same.
+        with h5py.File(out, "r+") as f:
+            for k1, c in zip((1000.0, 5000.0), variants):
+                del f["runs"][c].attrs["sweep_values"]
+                f["runs"][c].attrs["sweep_values"] = k1
+        self.assertEqual(sweep_rows(out), expected)
 
     def test_bad_sweeps_exit_2_naming_the_key(self):
         cases = {

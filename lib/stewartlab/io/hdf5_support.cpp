@@ -136,9 +136,12 @@ void set_uint64(hid_t obj, const char* name, std::uint64_t value) {
   write_attribute(obj, name, H5T_NATIVE_UINT64, scalar_space().get(), &value);
 }
 
+void set_double(hid_t obj, const char* name, double value) {
+  write_attribute(obj, name, H5T_NATIVE_DOUBLE, scalar_space().get(), &value);
+}
+
 void set_doubles(hid_t obj, const char* name, const std::vector<double>& values) {
-  const Handle space = values.size() == 1 ? scalar_space() : vector_space(values.size());
-  write_attribute(obj, name, H5T_NATIVE_DOUBLE, space.get(), values.data());
+  write_attribute(obj, name, H5T_NATIVE_DOUBLE, vector_space(values.size()).get(), values.data());
 }
 
 bool has_attribute(hid_t obj, const char* name) { return H5Aexists(obj, name) > 0; }

@@ -45,7 +45,9 @@ void set_string(hid_t obj, const char* name, const std::string& value);
 void set_strings(hid_t obj, const char* name, const std::vector<std::string>& values);
 void set_int64(hid_t obj, const char* name, std::int64_t value);
 void set_uint64(hid_t obj, const char* name, std::uint64_t value);
-void set_doubles(hid_t obj, const char* name, const std::vector<double>& values);  // 1: scalar
+void set_double(hid_t obj, const char* name, double value);  // a scalar
+// A 1-D array, also of one value: a list in the configuration stays a list.
+void set_doubles(hid_t obj, const char* name, const std::vector<double>& values);
 
 bool has_attribute(hid_t obj, const char* name);
 // Throw when the attribute is missing or of another kind.

@@ -320,7 +320,7 @@ void write_parameters(hid_t group, const toml::table& table, const std::string& 
     } else if (auto i = node.value_exact<std::int64_t>()) {
       hdf5::set_int64(group, name.c_str(), *i);
     } else if (auto d = node.value<double>()) {
-      hdf5::set_doubles(group, name.c_str(), {*d});
+      hdf5::set_double(group, name.c_str(), *d);
     }
   }
 }
