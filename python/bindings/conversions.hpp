@@ -1,5 +1,8 @@
 #pragma once
-// The library's fixed arrays as NumPy-friendly Eigen matrices (copies, one row per item).
+// The library's fixed arrays as NumPy-friendly Eigen matrices (copies, one row per item), and
+// what counts as a number among Python values.
+#include <pybind11/pybind11.h>
+
 #include <Eigen/Core>
 #include <vector>
 
@@ -24,6 +27,15 @@ inline Rows6 rows(const std::vector<Vec6>& samples) {
     out.row(static_cast<Eigen::Index>(k)) = samples[k].transpose();
   }
   return out;
+}
+
+// A number for a key that takes one: an int, a float or a NumPy scalar, never True or False
+// (ints to Python, but not a gain or a force) and never a sequence.
+inline bool is_number(pybind11::handle value) {
+  if (pybind11::isinstance<pybind11::bool_>(value)) return false;
+  return pybind11::isinstance<pybind11::float_>(value) ||
+         pybind11::isinstance<pybind11::int_>(value) ||
+         (PyNumber_Check(value.ptr()) && !PySequence_Check(value.ptr()));
 }
 
 }  // namespace stewartlab::python

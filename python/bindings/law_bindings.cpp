@@ -110,22 +110,18 @@ std::shared_ptr<LawSetup> make_law(const std::string& name, const PlatformModel&
 
 void register_law(const std::string& name, py::object factory, const py::dict& params,
                   const std::string& summary) {
+  if (name.empty()) {
+    throw InputError("register_law: the name must not be empty (a study's controllers name "
+                     "the law by it: law = \"NAME\")");
+  }
   if (!PyCallable_Check(factory.ptr())) {
     throw InputError("register_law(\"" + name + "\"): the factory must be callable as "
                      "factory(model, params)");
   }
+  // Every parameter is checked before the law is registered: a refused call registers nothing.
   std::vector<PythonLawParameter> parameters;
   for (const auto& [key, value] : params) {
-    PythonLawParameter p;
-    p.doc.key = py::str(key);
-    p.fallback = py::reinterpret_borrow<py::object>(value);
-    if (py::isinstance<py::tuple>(value) && py::len(value) == 3) {
-      const auto entry = value.cast<py::tuple>();
-      p.fallback = entry[0];
-      p.doc.unit = py::str(entry[1]);
-      p.doc.meaning = py::str(entry[2]);
-    }
-    parameters.push_back(std::move(p));
+    parameters.push_back(python_law_parameter(name, py::str(key), value));
   }
   law_registry().add(python_law_entry(name, summary.empty() ? "a law written in Python" : summary,
                                       std::move(factory), std::move(parameters)));
@@ -148,9 +144,12 @@ void bind_registry(py::module_& m) {
         "([controllers.X] law = \"name\"). factory(model, params) returns an object with "
         "compute(measurement, reference, dt) -> six leg forces, a (force, s) pair or a "
         "ControlOutput, and optionally reset(t0); it is called once per run, params being a "
-        "dict of the parameters' values (floats, or arrays of six). `params` maps each key to "
-        "its default (a number, six numbers, or a callable of the model giving one) or to a "
-        "tuple (default, unit, meaning). A name already registered raises InputError.");
+        "dict of the parameters' values (floats, or arrays of the default's length). `params` "
+        "maps each key (a bare TOML key, not law) to its default (a finite number, a list of "
+        "finite numbers of any length, or a callable of the model giving one) or to a tuple "
+        "(default, unit, meaning); a study's table gives a vector as that many numbers or one "
+        "number for all. An empty or registered name, a bad key or a bad default raises "
+        "InputError (a ValueError) naming it, and registers nothing.");
 }
 
 }  // namespace

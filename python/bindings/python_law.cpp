@@ -3,9 +3,14 @@
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <optional>
 #include <stdexcept>
 
-#include "stewartlab/io/toml_vec6.hpp"
+#include "conversions.hpp"
+#include "stewartlab/error.hpp"
 
 namespace py = pybind11;
 
@@ -72,9 +77,12 @@ class PythonLawSetup final : public LawSetup {
         params_(std::move(params)),
         name_(std::move(name)) {}
   ~PythonLawSetup() override {
-    py::gil_scoped_acquire gil;  // may be the last owner on a thread without it
-    factory_ = py::object();
-    params_ = py::dict();
+    // May be the last owner on a thread without the GIL (the study loader's passes over a
+    // [sweep] drop their setups so): the references are moved out and released under it, leaving
+    // the members null, so that nothing touches Python after the GIL is given back.
+    py::gil_scoped_acquire gil;
+    py::object released_factory = std::move(factory_);
+    py::dict released_params = std::move(params_);
   }
 
   std::unique_ptr<Controller> make(const PlatformModel& model) const override {
@@ -93,25 +101,110 @@ class PythonLawSetup final : public LawSetup {
   std::string name_;
 };
 
-// The parameter's value from the law's table, its default when absent.
+const char* const kAllowedDefault =
+    "a finite number, a list of finite numbers (the parameter is then a vector of that length), "
+    "or a callable of the model giving one";
+
+// Keys of a controller's table that are not its law's parameters: `law` names the law, the
+// others are written into the resolved table by the study loader (io/study_file.cpp,
+// io/study_sweep.cpp).
+const char* const kLoaderKeys[] = {"law", "warnings", "base_controller", "sweep_keys",
+                                   "sweep_values"};
+
+bool is_bare_key(const std::string& key) {
+  return !key.empty() && std::all_of(key.begin(), key.end(), [](unsigned char c) {
+    return std::isalnum(c) || c == '_' || c == '-';
+  });
+}
+
+// `value` as a default, or nothing when it is not one (the caller names what is allowed).
+std::optional<PythonLawDefault> to_default(py::handle value) {
+  if (py::isinstance<py::str>(value) || py::isinstance<py::bytes>(value)) return std::nullopt;
+  PythonLawDefault out;
+  if (is_number(value)) {
+    out.values = {py::reinterpret_borrow<py::object>(value).cast<double>()};
+  } else if (py::isinstance<py::iterable>(value)) {
+    out.number = false;
+    try {
+      for (py::handle item : value) {
+        if (!is_number(item)) return std::nullopt;
+        out.values.push_back(py::reinterpret_borrow<py::object>(item).cast<double>());
+      }
+    } catch (py::error_already_set&) {  // iterable in name only (a NumPy 0-d array)
+      return std::nullopt;
+    }
+  } else {
+    return std::nullopt;
+  }
+  const bool finite = std::all_of(out.values.begin(), out.values.end(),
+                                  [](double v) { return std::isfinite(v); });
+  if (out.values.empty() || !finite) return std::nullopt;
+  return out;
+}
+
+PythonLawDefault checked_default(py::handle value, const std::string& where) {
+  if (auto found = to_default(value)) return *found;
+  throw InputError(where + ": the default must be " + kAllowedDefault + ", got " +
+                   py::repr(value).cast<std::string>());
+}
+
+// The parameter's value from the law's table, its default when absent: a float, or an array of
+// the default's length (one number in the table standing for all, as for a built-in law).
 py::object read_parameter(TomlReader& table, const PythonLawParameter& p,
                           const PlatformModel& model, const std::string& law) {
-  py::object fallback = p.fallback;
-  if (PyCallable_Check(fallback.ptr())) fallback = fallback(model);
   const std::string& key = p.doc.key;
-  if (py::isinstance<py::float_>(fallback) || py::isinstance<py::int_>(fallback)) {
-    return py::float_(table.number_or(key, fallback.cast<double>()));
+  const std::string where = "Python law \"" + law + "\": parameter '" + key + "'";
+  PythonLawDefault fallback = p.fallback;
+  if (p.callable) {
+    py::object given;
+    try {
+      given = p.callable(model);
+    } catch (py::error_already_set& err) {
+      throw InputError(where + ": its default's callable failed: " + err.what());
+    }
+    fallback = checked_default(given, where + " (the callable's result)");
   }
-  try {
-    const Vec6 values = vec6_or_scalar(table, key, fallback.cast<Vec6>());
-    return py::array_t<double>(6, values.data());
-  } catch (const py::cast_error&) {
-    throw std::invalid_argument("Python law \"" + law + "\": the default of parameter '" + key +
-                                "' must be a number or six numbers");
-  }
+  if (fallback.number) return py::float_(table.number_or(key, fallback.values.front()));
+  const std::vector<double> values =
+      table.numbers_or_scalar(key, fallback.values.size(), fallback.values);
+  return py::array_t<double>(static_cast<py::ssize_t>(values.size()), values.data());
 }
 
 }  // namespace
+
+PythonLawParameter python_law_parameter(const std::string& law, const std::string& key,
+                                        py::handle spec) {
+  const std::string where = "register_law(\"" + law + "\"): parameter '" + key + "'";
+  if (!is_bare_key(key)) {
+    throw InputError(where + ": a parameter's name must be a bare TOML key (letters, digits, "
+                     "'_' and '-'), as a study file's [controllers.NAME] table writes it");
+  }
+  for (const char* reserved : kLoaderKeys) {
+    if (key == reserved) {
+      throw InputError(where + ": the study loader uses this key of a controller's table "
+                       "itself (law, warnings, base_controller, sweep_keys, sweep_values): "
+                       "choose another name");
+    }
+  }
+  PythonLawParameter p;
+  p.doc.key = key;
+  py::handle value = spec;
+  // (default, unit, meaning); three numbers in a tuple are a default.
+  if (py::isinstance<py::tuple>(spec) && py::len(spec) == 3) {
+    const auto entry = py::reinterpret_borrow<py::tuple>(spec);
+    if (py::isinstance<py::str>(entry[1]) && py::isinstance<py::str>(entry[2])) {
+      value = entry[0];
+      p.doc.unit = entry[1].cast<std::string>();
+      p.doc.meaning = entry[2].cast<std::string>();
+    }
+  }
+  if (PyCallable_Check(value.ptr())) {
+    p.callable = py::reinterpret_borrow<py::object>(value);
+  } else {
+    p.fallback = checked_default(value, where);
+  }
+  return p;
+}
 
 LawEntry python_law_entry(const std::string& name, const std::string& summary,
                           py::object factory, std::vector<PythonLawParameter> parameters) {

@@ -32,17 +32,32 @@ class PythonController final : public Controller {
   std::string name_;
 };
 
-// A Python law's parameter: its key, its default (a number, six numbers, or a callable of the
-// model giving either) and its documentation.
+// A parameter's default: one number, or a vector of `values.size()` numbers (at least one), all
+// finite.
+struct PythonLawDefault {
+  std::vector<double> values;
+  bool number = true;
+};
+
+// A Python law's parameter: its key, its default (or a callable of the model giving one, checked
+// when it is called) and its documentation.
 struct PythonLawParameter {
   LawParameter doc;
-  pybind11::object fallback;
+  PythonLawDefault fallback;
+  pybind11::object callable;  // null unless the default is a callable
 };
+
+// register_law's entry `key: spec` of law `law` (spec: a default, or (default, unit, meaning)),
+// checked: `key` a bare TOML key that the study loader does not use itself, the default a finite
+// number, a sequence of finite numbers (its length the parameter's), or a callable. Throws
+// InputError naming register_law, the law and the key. Call with the GIL held.
+PythonLawParameter python_law_parameter(const std::string& law, const std::string& key,
+                                        pybind11::handle spec);
 
 // The registry entry of a Python law: its reader reads `parameters` from the law's study-file
 // table (recorded in the resolved configuration like a built-in law's) and makes a LawSetup that
-// calls `factory(model, params)` for each run (params: a dict of floats and 6-arrays). Call with
-// the GIL held.
+// calls `factory(model, params)` for each run (params: a dict of floats and arrays, each a
+// number or an array of its default's length). Call with the GIL held.
 LawEntry python_law_entry(const std::string& name, const std::string& summary,
                           pybind11::object factory, std::vector<PythonLawParameter> parameters);
 
