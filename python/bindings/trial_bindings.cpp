@@ -3,11 +3,16 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
+#include <limits>
 #include <optional>
+#include <sstream>
 
 #include "bindings.hpp"
 #include "conversions.hpp"
 #include "python_law.hpp"
+#include "stewartlab/error.hpp"
+#include "stewartlab/io/value_bounds.hpp"
 #include "stewartlab/sim/trial.hpp"
 
 namespace py = pybind11;
@@ -36,6 +41,64 @@ void bind_trajectories(py::module_& m) {
       .def_readwrite("t1", &PointToPointTrajectory::t1, "s");
 }
 
+// The actuator stage (plant/actuator_stage.hpp) as a study file's plant.force_limit and
+// plant.control_delay, checked as the study reader checks them.
+py::object force_limit(const TrialSpec& spec) {
+  const ActuatorSpec& a = spec.actuators;
+  if (std::isinf(a.force_min) && std::isinf(a.force_max)) return py::none();
+  return py::make_tuple(a.force_min, a.force_max);
+}
+
+void set_force_limit(TrialSpec& spec, py::handle value) {
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  double low = -kNone, high = kNone;
+  bool ok = true;
+  if (value.is_none()) {
+    // no limit
+  } else if (is_number(value)) {
+    high = value.cast<double>();
+    low = -high;
+  } else if (py::isinstance<py::sequence>(value) && !py::isinstance<py::str>(value) &&
+             py::len(value) == 2 && is_number(value[py::int_(0)]) &&
+             is_number(value[py::int_(1)])) {
+    low = value[py::int_(0)].cast<double>();
+    high = value[py::int_(1)].cast<double>();
+  } else {
+    ok = false;
+  }
+  if (!value.is_none()) {
+    ok = ok && low < high && std::abs(low) <= kMaxForce && std::abs(high) <= kMaxForce;
+  }
+  if (!ok) {
+    std::ostringstream msg;
+    msg << "TrialSpec.force_limit: must be None (no limit), one force L > 0 (N: the limits "
+           "-L .. L) or (min, max) with min < max, each at most "
+        << kMaxForce << " N in magnitude, got " << py::repr(value).cast<std::string>();
+    throw InputError(msg.str());
+  }
+  spec.actuators.force_min = low;
+  spec.actuators.force_max = high;
+}
+
+void set_control_delay(TrialSpec& spec, py::handle value) {
+  long long delay = -1;  // refused unless a whole number in range
+  if (!py::isinstance<py::bool_>(value) && PyIndex_Check(value.ptr())) {
+    const auto index = py::reinterpret_steal<py::object>(PyNumber_Index(value.ptr()));
+    int overflow = 0;
+    if (index) delay = PyLong_AsLongLongAndOverflow(index.ptr(), &overflow);
+    if (!index || overflow != 0) {
+      PyErr_Clear();
+      delay = -1;
+    }
+  }
+  if (delay < 0 || delay > kMaxControlDelay) {
+    throw InputError("TrialSpec.control_delay: must be a whole number of control periods, 0 .. " +
+                     std::to_string(kMaxControlDelay) + ", got " +
+                     py::repr(value).cast<std::string>());
+  }
+  spec.actuators.delay = static_cast<int>(delay);
+}
+
 void bind_specs(py::module_& m) {
   py::class_<MetricsSpec>(m, "MetricsSpec", "How a run's metrics are taken.")
       .def(py::init<>())
@@ -56,7 +119,15 @@ void bind_specs(py::module_& m) {
       .def_readwrite("start_pose", &TrialSpec::start_pose, "true pose at t = 0 (m, rad)")
       .def_readwrite("start_rate", &TrialSpec::start_rate, "m/s, rad/s")
       .def_readwrite("metrics", &TrialSpec::metrics, "MetricsSpec")
-      .def_readwrite("limits", &TrialSpec::limits, "FaultLimits");
+      .def_readwrite("limits", &TrialSpec::limits, "FaultLimits")
+      .def_property("force_limit", &force_limit, &set_force_limit,
+                    "N: the actuators' force range, as plant.force_limit: (min, max), set as "
+                    "one force L (-L .. L) or a pair; None: no limit")
+      .def_property(
+          "control_delay", [](const TrialSpec& s) { return s.actuators.delay; },
+          &set_control_delay,
+          "control periods from a command to the force it becomes, as plant.control_delay "
+          "(0 .. 10000)");
 }
 
 void bind_results(py::module_& m) {

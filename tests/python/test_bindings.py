@@ -1,6 +1,7 @@
 """The compiled bindings (stewartlab._core): the same run through Python and through the command
 line, a Python law against the same law in C++, the GIL with a study's threads, and errors as
 exceptions. Run by ctest as python.bindings (python3 -m pytest)."""
+import math
 import os
 import signal
 import subprocess
@@ -57,6 +58,45 @@ def test_run_trial_equals_the_command_lines_run_to_the_last_bit(tmp_path):
     again = str(tmp_path / "python.h5")
     sl.run_study(study, again, threads=1)
     assert differences(out, again) == []
+
+
+def test_trial_spec_actuators_equal_the_command_lines_run(tmp_path):
+    """TrialSpec.force_limit and control_delay: the actuator stage of plant.force_limit and
+    plant.control_delay, for a run set up in Python alone."""
+    out = str(tmp_path / "cli.h5")
+    done = run("simulate", "--study", PLATE_STUDY, "--controller", "computed_torque",
+               "--set", "plant.force_limit=[-300.0, 250.0]", "--set", "plant.control_delay=3",
+               "--out", out)
+    assert done.returncode == 0, done.stderr
+    study = sl.load_study(PLATE_STUDY, trials=1, timeseries=-1, controllers=["computed_torque"])
+    model, spec = study.model, study.run
+    assert spec.force_limit is None and spec.control_delay == 0  # the study has neither
+    spec.force_limit = (-300.0, 250.0)
+    spec.control_delay = 3
+    assert spec.force_limit == (-300.0, 250.0) and spec.control_delay == 3
+    spec.start_pose = study.trial_start_pose(0)
+    result = sl.run_trial(model, sl.PlatePlant(model, study.trial_conditions(0)),
+                          sl.Sensor(study.trial_noise(0), study.trial_seed(0)),
+                          study.controllers[0]["setup"].make(model), study.trajectory, spec)
+    assert result.status == sl.RunStatus.ok, result.message
+    with h5py.File(out, "r") as f:
+        assert np.all(f["runs/computed_torque/saturation_time"][0] > 0)  # the limits acted
+        series = f["timeseries/computed_torque"]
+        for name in ("q", "e", "force", "qdot_meas", "leg_length"):
+            assert np.array_equal(getattr(result.log, name), series[name][0]), name
+    assert result.log.force.max() == 250.0 and result.log.force.min() == -300.0
+    # One number L is -L .. L, None no limit; anything else is a ValueError naming the key.
+    spec.force_limit = 400.0
+    assert spec.force_limit == (-400.0, 400.0)
+    spec.force_limit = None
+    assert spec.force_limit is None
+    for bad in (0.0, -5.0, math.nan, (5.0, 1.0), (1.0, 2.0, 3.0), "strong", 1e300):
+        with pytest.raises(ValueError, match="force_limit"):
+            spec.force_limit = bad
+    for bad in (-1, 10001, 2.5, True):
+        with pytest.raises(ValueError, match="control_delay"):
+            spec.control_delay = bad
+    assert spec.force_limit is None and spec.control_delay == 3  # unchanged by the refusals
 
 
 def test_python_law_equals_the_same_law_in_cpp_under_two_threads(tmp_path):
