@@ -107,6 +107,7 @@ endforeach()
 if(TARGET stewartlab_python)
   add_test(NAME python.bindings
     COMMAND ${STEWARTLAB_PYTHON} -m pytest -q -p no:cacheprovider test_bindings.py
+      test_register_law.py test_python_law_studies.py
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python.bindings PROPERTIES ENVIRONMENT
     "PYTHONPATH=${PROJECT_SOURCE_DIR}/python:${PROJECT_BINARY_DIR}/python;STEWARTLAB_CLI=$<TARGET_FILE:stewartlab-cli>;STEWARTLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}"

@@ -10,6 +10,7 @@ pybind11_add_module(stewartlab_python MODULE
   law_bindings.cpp
   python_law.cpp
   trial_bindings.cpp
+  interruptible_study.cpp
   study_bindings.cpp)
 set_target_properties(stewartlab_python PROPERTIES OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/stewartlab)

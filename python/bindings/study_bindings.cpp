@@ -1,16 +1,15 @@
 // Study files and the study runner: load a study (with the command line's overrides), look at
 // what it resolved, run it into a results file. Runs without the GIL; a study's Python laws take
 // it for each call from the worker threads (python_law.hpp).
-#include <atomic>
-#include <chrono>
-#include <exception>
-#include <thread>
+#include <string>
 
 #include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
+#include "interruptible_study.hpp"
+#include "stewartlab/error.hpp"
 #include "stewartlab/io/study_file.hpp"
 #include "stewartlab/study/study_runner.hpp"
 #include "stewartlab/study/trial_sampler.hpp"
@@ -111,46 +110,6 @@ void bind_loaded_study(py::module_& m) {
           py::arg("id"), "Trial `id`'s start pose (m, rad).");
 }
 
-// Runs the study on a thread of its own while this one, without the GIL but for a moment every
-// 100 ms, asks Python whether a signal came (PyErr_CheckSignals runs the handlers, hence
-// KeyboardInterrupt): a signal sets the study's stop flag, as SIGINT does on the command line,
-// and is raised once the study has ended with its finished trials written.
-StudyReport run_study_until_interrupted(const LoadedStudy& study, StudyOptions options) {
-  std::atomic<bool> stop{false};
-  options.stop = &stop;
-  StudyReport report;
-  std::exception_ptr failure;
-  bool signalled = false;
-  {
-    py::gil_scoped_release release;
-    std::atomic<bool> done{false};
-    std::thread runner([&] {
-      try {
-        report = run_study(study, options);
-      } catch (...) {
-        failure = std::current_exception();
-      }
-      done = true;
-    });
-    while (!done) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-      if (signalled) continue;
-      py::gil_scoped_acquire acquire;
-      if (PyErr_CheckSignals() != 0) {  // the exception stays set until it is raised below
-        signalled = true;
-        stop = true;
-      }
-    }
-    runner.join();
-  }
-  if (signalled) {
-    if (failure) PyErr_Clear();  // the study's own error is the one to raise
-    else throw py::error_already_set();
-  }
-  if (failure) std::rethrow_exception(failure);
-  return report;
-}
-
 void bind_runner(py::module_& m) {
   py::class_<TrialOutcome>(m, "TrialOutcome", "One trial: every controller on one realization.")
       .def_readonly("id", &TrialOutcome::id, "trial id")
@@ -188,6 +147,19 @@ void bind_runner(py::module_& m) {
       "run_study",
       [](const LoadedStudy& study, const std::string& out, int threads, bool resume,
          bool overwrite, std::optional<std::int64_t> trial, double stop_wait) {
+        // The command line's bounds (study_command.cpp), with the argument's name.
+        if (threads < 0) {
+          throw InputError("run_study: threads must be 0 (one per core) or more, got " +
+                           std::to_string(threads));
+        }
+        if (!(stop_wait >= 0.0 && stop_wait <= 1e6)) {
+          throw InputError("run_study: stop_wait must be a number of seconds from 0 to 1e6, got " +
+                           py::repr(py::float_(stop_wait)).cast<std::string>());
+        }
+        if (resume && overwrite) {
+          throw InputError("run_study: resume and overwrite exclude each other (resume adds the "
+                           "missing trials to the file, overwrite replaces it)");
+        }
         StudyOptions options;
         options.out = out;
         options.threads = threads;
@@ -204,8 +176,11 @@ void bind_runner(py::module_& m) {
       "study` does: threads (0: one per core), resume, overwrite, trial (run that trial "
       "alone). Python laws are called from the worker threads, one at a time under the GIL. "
       "Ctrl-C (KeyboardInterrupt) stops it as on the command line: no new trial starts, the "
-      "running ones get at most stop_wait seconds, the finished ones stay in the file (resume "
-      "completes it), and the KeyboardInterrupt is raised. Returns a StudyReport.");
+      "running ones get at most stop_wait seconds (0 .. 1e6; a second Ctrl-C: none), the "
+      "finished ones stay in the file (resume completes it), and the KeyboardInterrupt is "
+      "raised, saying what the file holds; a run that never returns (a law that sleeps) is left "
+      "on its thread. threads >= 0; resume and overwrite exclude each other (ValueError). "
+      "Returns a StudyReport.");
 }
 
 }  // namespace

@@ -1,0 +1,117 @@
+#include "interruptible_study.hpp"
+
+#include <pybind11/pybind11.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+namespace py = pybind11;
+
+namespace stewartlab::python {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr auto kPollPeriod = std::chrono::milliseconds(100);
+// After the wait (stop_wait, or at once on a second signal): the runner's writer notices within
+// its poll period, then ends its abandoned runs at their next control step and closes the file.
+constexpr auto kCloseGrace = std::chrono::seconds(1);
+
+// What the study's thread uses, shared with the caller's: a thread left behind keeps it alive.
+struct StudyRun {
+  explicit StudyRun(const LoadedStudy& s) : study(s) {}
+  const LoadedStudy study;  // a copy: the caller's Study may be gone before a stuck thread
+  StudyOptions options;
+  std::atomic<bool> stop{false}, abort{false}, done{false};
+  std::atomic<std::int64_t> trials_in_file{-1};  // -1: none written by this call yet
+  StudyReport report;
+  std::exception_ptr failure;
+};
+
+// What the KeyboardInterrupt says: whether trials were left running, what the file holds.
+std::string stop_message(const StudyOptions& options, std::int64_t trials, bool left_behind) {
+  std::ostringstream msg;
+  msg << "run_study stopped by a signal: ";
+  if (left_behind) {
+    msg << "its running trials did not end within stop_wait (" << options.stop_wait
+        << " s; after a second signal, 1 s) and are left running on their thread; ";
+  }
+  if (trials < 0) {
+    msg << "no trial was finished by this call";
+  } else {
+    msg << trials << " finished trials are in " << options.out;
+  }
+  msg << (left_behind ? "; resume=True in a new process completes the file"
+                      : "; resume=True completes the file");
+  return msg.str();
+}
+
+}  // namespace
+
+StudyReport run_study_until_interrupted(const LoadedStudy& study, StudyOptions options) {
+  auto run = std::make_shared<StudyRun>(study);
+  options.stop = &run->stop;
+  options.abort = &run->abort;
+  options.on_trial = [state = run.get()](const TrialOutcome&, std::int64_t done, std::int64_t) {
+    state->trials_in_file = done;
+  };
+  run->options = std::move(options);
+  std::optional<py::error_already_set> interruption;  // the first signal's exception
+  bool left_behind = false;
+  {
+    py::gil_scoped_release release;
+    std::thread runner([run] {
+      try {
+        run->report = run_study(run->study, run->options);
+      } catch (...) {
+        run->failure = std::current_exception();
+      }
+      run->done = true;
+    });
+    Clock::time_point deadline;
+    while (!run->done) {
+      std::this_thread::sleep_for(kPollPeriod);
+      if (interruption && Clock::now() >= deadline) {
+        left_behind = !run->done;
+        break;
+      }
+      py::gil_scoped_acquire acquire;
+      if (PyErr_CheckSignals() == 0) continue;
+      if (!interruption) {
+        interruption.emplace();  // fetches the exception, to be raised once the study has ended
+        run->stop = true;
+        deadline = Clock::now() + kCloseGrace +
+                   std::chrono::duration_cast<Clock::duration>(
+                       std::chrono::duration<double>(run->options.stop_wait));
+      } else {
+        PyErr_Clear();  // a second signal: the first one's exception is raised
+        run->abort = true;
+        deadline = std::min(deadline, Clock::now() + kCloseGrace);
+      }
+    }
+    if (left_behind) {
+      runner.detach();
+    } else {
+      runner.join();
+    }
+  }
+  if (interruption) {
+    if (!left_behind && run->failure) std::rethrow_exception(run->failure);
+    if (!interruption->matches(PyExc_KeyboardInterrupt)) throw std::move(*interruption);
+    const std::int64_t trials = left_behind ? run->trials_in_file.load()
+                                            : run->report.trials_in_file;
+    PyErr_SetString(PyExc_KeyboardInterrupt,
+                    stop_message(run->options, trials, left_behind).c_str());
+    throw py::error_already_set();
+  }
+  if (run->failure) std::rethrow_exception(run->failure);
+  return std::move(run->report);
+}
+
+}  // namespace stewartlab::python
