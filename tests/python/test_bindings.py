@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 import stewartlab as sl
-from results_support import PLATE_STUDY, SOURCE, differences, run
+from results_support import PLATE_STUDY, SOURCE, differences, run, trials_in
 
 sys.path.insert(0, os.path.join(SOURCE, "examples", "python_law"))
 import leg_pid  # noqa: E402  (the Python leg_pid)
@@ -234,13 +234,3 @@ def test_ctrl_c_stops_run_study_keeping_its_finished_trials(tmp_path):
     assert done.returncode == 0, done.stderr
     assert trials_in(out) == 40
 
-
-def trials_in(path):
-    """Whole trials in a results file that may be growing (0 before it exists)."""
-    if not path.exists():
-        return 0
-    try:
-        with h5py.File(path, "r", swmr=True) as f:
-            return len(f["trials/id"])
-    except OSError:  # still being created
-        return 0

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 import stewartlab as sl
-from results_support import PLATE_STUDY, SOURCE, differences
+from results_support import PLATE_STUDY, SOURCE, differences, trials_in
 
 LAW_DIR = os.path.join(SOURCE, "examples", "python_law")
 
@@ -105,17 +105,6 @@ STUCK_LAW = """
 """
 
 
-def trials_in(path):
-    """Whole trials in a results file that may be growing (0 before it exists)."""
-    if not os.path.exists(path):
-        return 0
-    try:
-        with h5py.File(path, "r", swmr=True) as f:
-            return len(f["trials/id"])
-    except OSError:  # still being created
-        return 0
-
-
 def stuck_study(tmp_path):
     path = tmp_path / "stuck.toml"
     path.write_text(f'extends = "{PLATE_STUDY}"\ntrials = 20\ntimeseries = 0\n'
@@ -136,6 +125,16 @@ def start_stuck(study, out, how, stop_wait):
     return proc
 
 
+def stderr_at_end(proc, failure):
+    """The stderr of `proc` once it has ended within 15 s; else it is killed and the test fails."""
+    try:
+        return proc.communicate(timeout=15)[1]
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.communicate()
+        pytest.fail(failure)
+
+
 @pytest.mark.parametrize("how", ["sleep", "spin", "huge_force"])
 def test_ctrl_c_ends_run_study_within_stop_wait_when_a_run_is_stuck(tmp_path, how):
     """SIGINT while a run never ends: KeyboardInterrupt once stop_wait is over (it used to wait
@@ -144,12 +143,7 @@ def test_ctrl_c_ends_run_study_within_stop_wait_when_a_run_is_stuck(tmp_path, ho
     proc = start_stuck(study, out, how, stop_wait=2)
     signalled = time.monotonic()
     proc.send_signal(signal.SIGINT)
-    try:
-        _, stderr = proc.communicate(timeout=15)
-    except subprocess.TimeoutExpired:
-        proc.kill()
-        proc.communicate()
-        pytest.fail(f"no end {time.monotonic() - signalled:.0f} s after SIGINT ({how})")
+    stderr = stderr_at_end(proc, f"no end 15 s after SIGINT ({how})")
     took = time.monotonic() - signalled
     assert "KeyboardInterrupt" in stderr, stderr
     assert 2 <= took < 6, took
@@ -169,12 +163,7 @@ def test_a_second_ctrl_c_ends_run_study_at_once(tmp_path):
     time.sleep(0.5)
     signalled = time.monotonic()
     proc.send_signal(signal.SIGINT)
-    try:
-        _, stderr = proc.communicate(timeout=15)
-    except subprocess.TimeoutExpired:
-        proc.kill()
-        proc.communicate()
-        pytest.fail("no end after two SIGINTs")
+    stderr = stderr_at_end(proc, "no end 15 s after two SIGINTs")
     assert "KeyboardInterrupt" in stderr, stderr
     assert time.monotonic() - signalled < 4
     assert trials_in(out) == 3
