@@ -89,14 +89,3 @@ def differences(path_a, path_b):
                 if not same:
                     found.append(name)
     return found
-
-
-def trials_in(path):
-    """Whole trials in a results file that may be growing (0 before it exists)."""
-    if not os.path.exists(path):
-        return 0
-    try:
-        with open_results(path) as f:
-            return len(f["trials/id"])
-    except OSError:  # still being created
-        return 0
