@@ -13,6 +13,7 @@ add_library(stewartlab
   stewartlab/io/hdf5_support.cpp
   stewartlab/io/key_override.cpp
   stewartlab/io/config_diff.cpp
+  stewartlab/io/file_kind.cpp
   stewartlab/io/model_file.cpp
   stewartlab/io/output_path.cpp
   stewartlab/io/results_file.cpp

@@ -58,6 +58,13 @@ Vec6 parse_vec6(const std::string& option, const std::string& text) {
   return v;
 }
 
+std::string non_empty_option(const po::variables_map& vm, const std::string& name,
+                             const std::string& expected) {
+  const std::string value = vm[name].as<std::string>();
+  if (value.empty()) throw InputError("--" + name + " '': expected " + expected);
+  return value;
+}
+
 std::vector<std::string> controller_list(const std::string& text) {
   const std::vector<std::string> names = split_commas(text);
   for (const std::string& name : names) {

@@ -24,6 +24,11 @@ double median(std::vector<double> values);
 // Parses "v1,v2,...,v6" given to `option`; throws InputError naming the option and the item.
 Vec6 parse_vec6(const std::string& option, const std::string& text);
 
+// The value of option `name`, which may not be empty: the study's overrides read an empty
+// string as "not given", so `--plant ''` would be ignored. Throws InputError saying `expected`.
+std::string non_empty_option(const boost::program_options::variables_map& vm,
+                             const std::string& name, const std::string& expected);
+
 // "a,b,c" given to --controllers: the names; throws InputError on an empty one.
 std::vector<std::string> controller_list(const std::string& text);
 

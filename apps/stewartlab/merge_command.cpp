@@ -5,6 +5,7 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "stewartlab/io/results_merge.hpp"
+#include "study_output.hpp"
 
 namespace po = boost::program_options;
 
@@ -29,13 +30,23 @@ int merge_command(const std::vector<std::string>& args) {
                       "into OUT.h5, the file one\nprocess would have written for the whole study "
                       "(the same datasets and values, wall times aside).\nRefuses (exit 2) "
                       "shards of different configurations, overlapping or missing shards, and\n"
-                      "incomplete ones (complete those with --resume).",
+                      "incomplete ones (complete those with `study ... --shard I/N --resume`).\n"
+                      "Ctrl-C or SIGTERM stops it between trials and removes the partial OUT.h5 "
+                      "(exit 130): merge again.",
                       options, args, vm, &positional)) {
       return kExitOk;
     }
     const std::string out = vm["out"].as<std::string>();
-    const MergeReport report =
-        merge_results(out, vm["shards"].as<std::vector<std::string>>(), vm.count("overwrite") > 0);
+    const MergeReport report = merge_results(out, vm["shards"].as<std::vector<std::string>>(),
+                                             vm.count("overwrite") > 0, &install_stop_signals());
+    if (report.stopped) {
+      std::cerr << (report.removed ? "stopped: removed the partial " + out + " (" +
+                                         std::to_string(report.trials) +
+                                         " trials had been copied); merge again to write it\n"
+                                   : "stopped before the first trial was copied: " + out +
+                                         " was not written (an old file there is as it was)\n");
+      return 130;
+    }
     std::cout << "merged " << report.trials << " trials of " << report.shards << " shards into "
               << out << "\n";
     return kExitOk;

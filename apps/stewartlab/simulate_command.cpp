@@ -56,8 +56,10 @@ int simulate_command(const std::vector<std::string>& args) {
     overrides.timeseries = -1;
     overrides.nominal = vm.count("nominal") > 0;
     if (vm.count("set")) overrides.settings = vm["set"].as<std::vector<std::string>>();
-    if (vm.count("model")) overrides.model = vm["model"].as<std::string>();
-    if (vm.count("plant")) overrides.plant = vm["plant"].as<std::string>();
+    if (vm.count("model")) overrides.model = non_empty_option(vm, "model", "a model file");
+    if (vm.count("plant")) {
+      overrides.plant = non_empty_option(vm, "plant", "simbody, task_space or plate");
+    }
     if (vm.count("seed")) overrides.seed = vm["seed"].as<std::int64_t>();
     if (vm.count("duration")) {
       overrides.duration = vm["duration"].as<double>();
@@ -66,6 +68,8 @@ int simulate_command(const std::vector<std::string>& args) {
     const LoadedStudy study = load_study(vm["study"].as<std::string>(), overrides);
     StudyOptions run;
     run.out = vm["out"].as<std::string>();
+    // A path the writer refuses is said first, not as a file to --overwrite.
+    check_study_output(study.spec, run.out);
     // The results file would suggest --resume, which one run does not take.
     if (std::filesystem::exists(run.out) && !vm.count("overwrite")) {
       throw InputError(run.out + " exists: pass --overwrite to replace it");

@@ -85,8 +85,10 @@ int study_command(const std::vector<std::string>& args) {
       overrides.controllers = controller_list(vm["controllers"].as<std::string>());
     }
     if (vm.count("only-trial")) overrides.timeseries = -1;  // the replay keeps every signal
-    if (vm.count("model")) overrides.model = vm["model"].as<std::string>();
-    if (vm.count("plant")) overrides.plant = vm["plant"].as<std::string>();
+    if (vm.count("model")) overrides.model = non_empty_option(vm, "model", "a model file");
+    if (vm.count("plant")) {
+      overrides.plant = non_empty_option(vm, "plant", "simbody, task_space or plate");
+    }
     if (vm.count("trials")) overrides.trials = vm["trials"].as<std::int64_t>();
     if (vm.count("seed")) overrides.seed = vm["seed"].as<std::int64_t>();
     if (vm.count("timeseries")) {

@@ -73,10 +73,15 @@ std::map<std::string, std::vector<double>> read_paper_table(const std::string& p
 
 }  // namespace
 
+const std::atomic<bool>& install_stop_signals() {
+  // SIGUSR1 too: `mpirun` does not pass SIGINT or SIGTERM on to its ranks (it ends them, and
+  // exits 1 itself), but it forwards SIGUSR1, after which it exits with rank 0's 130.
+  for (int signal : {SIGINT, SIGTERM, SIGUSR1}) std::signal(signal, on_stop_signal);
+  return g_stop;
+}
+
 void install_stop_handler(StudyOptions& options) {
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
-  options.stop = &g_stop;
+  options.stop = &install_stop_signals();
   options.abort = &g_abort;
 }
 

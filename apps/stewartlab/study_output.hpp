@@ -9,10 +9,12 @@
 
 namespace stewartlab::cli {
 
-// Installs a SIGINT/SIGTERM handler and points `options`' stop and abort flags at its own: the
-// first signal stops (running trials finish within options.stop_wait), the second abandons the
+// Installs a SIGINT/SIGTERM/SIGUSR1 handler and points `options`' stop and abort flags at its own:
+// the first signal stops (running trials finish within options.stop_wait), the second abandons the
 // running trials, a third ends the process.
 void install_stop_handler(StudyOptions& options);
+// The same handler for a command without StudyOptions: returns the flag the first signal sets.
+const std::atomic<bool>& install_stop_signals();
 
 // How a running study reports on stderr (warnings and errors are always said).
 enum class ProgressStyle {

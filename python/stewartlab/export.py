@@ -16,6 +16,7 @@ a --csv that cannot be a folder); 1 a failure while writing.
 """
 import argparse
 import os
+import stat
 import sys
 
 import pandas as pd
@@ -34,6 +35,23 @@ def prepare_dir(path):
         raise sr.InputError(f"--csv {path}: cannot write in the folder (read-only)")
 
 
+def write_whole(target, write_file):
+    """Runs write_file(), which writes `target`, so that no part of a file is left: a failure
+    (a full disk) removes what was written and says which file and why. A `target` that exists
+    as anything but a regular file (a FIFO would block, a link would write elsewhere) is
+    refused, untouched."""
+    if os.path.lexists(target) and not stat.S_ISREG(os.lstat(target).st_mode):
+        raise sr.InputError(f"{target}: exists and is not a regular file (a link, a FIFO, a "
+                            f"device or a folder): remove it or export into another folder")
+    try:
+        write_file()
+    except OSError as err:
+        if os.path.lexists(target):
+            os.remove(target)
+        raise OSError(f"{target}: writing failed: {err.strerror or err}; the partial file was "
+                      f"removed") from err
+
+
 def export_csv(path, out_dir, timeseries=False):
     """Writes the tables of `path` into out_dir; returns the files written."""
     r = sr.open(path)
@@ -43,7 +61,7 @@ def export_csv(path, out_dir, timeseries=False):
     def write(frame, name):
         target = os.path.join(out_dir, name)
         os.makedirs(os.path.dirname(target), exist_ok=True)
-        frame.to_csv(target, index=False, float_format="%.17g")
+        write_whole(target, lambda: frame.to_csv(target, index=False, float_format="%.17g"))
         written.append(target)
 
     write(r.runs, "runs.csv")
@@ -59,8 +77,11 @@ def export_csv(path, out_dir, timeseries=False):
                   for c, u in r.timeseries_units.items()]
     write(pd.DataFrame(units), "units.csv")
     config = os.path.join(out_dir, "config.toml")
-    with open(config, "w", encoding="utf-8") as stream:
-        stream.write(r.attrs["config"])
+
+    def write_config():
+        with open(config, "w", encoding="utf-8") as stream:
+            stream.write(r.attrs["config"])
+    write_whole(config, write_config)
     written.append(config)
     return written
 

@@ -107,17 +107,27 @@ def open_file(path):
         raise InputError(f"{path}: no such file")
     if os.path.isdir(path):
         raise InputError(f"{path}: is a directory, not a results file")
+    if not os.path.isfile(path):  # opening a FIFO would wait for a writer forever
+        raise InputError(f"{path}: is not a regular file (a FIFO, a device or a socket), not a "
+                         f"results file")
     try:
         f = h5py.File(path, "r")
     except OSError as err:
         try:  # a running study's file, or one whose writer was killed
             f = _open_swmr(path)
         except OSError:
+            if h5py.is_hdf5(path):  # HDF5's signature: a damaged file, not one of another kind
+                raise InputError(f"{path}: a damaged HDF5 file: it cannot be opened "
+                                 f"({err})") from err
             raise InputError(f"{path}: not a readable HDF5 file ({err})") from err
     try:
-        if _text(f.attrs.get("format", "")) != FORMAT:
-            raise InputError(f"{path}: not a stewartlab results file (no format attribute "
-                             f"'{FORMAT}')")
+        if "format" not in f.attrs:
+            raise InputError(f"{path}: not a stewartlab results file (an HDF5 file with no "
+                             f"format attribute '{FORMAT}')")
+        if _text(f.attrs["format"]) != FORMAT:
+            raise InputError(f"{path}: its format attribute is '{_text(f.attrs['format'])}', "
+                             f"not '{FORMAT}': another program's HDF5 file, or a stewartlab "
+                             f"results file whose root attributes are damaged")
         version = int(f.attrs.get("format_version", 0))
         if version != FORMAT_VERSION:
             # Version 1 had no trial ids, per-column units or model geometry: there is nothing

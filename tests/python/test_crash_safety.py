@@ -206,6 +206,46 @@ class WritersAndReadersTest(unittest.TestCase):
         with open_results(self.out) as f:
             self.assertEqual(f["trials/id"].shape[0], reported_trials(self.out))
 
+    def test_links_to_a_file_being_written_are_refused(self):
+        # A symbolic link takes its target's lock; a hard link (another name of the same file,
+        # which a writer replacing one name would split from it) is refused as an output.
+        first = start(self.out, "--threads", "1", "--trials", "400")
+        symlink, hardlink = self.out + ".sym.h5", self.out + ".hard.h5"
+        try:
+            self.wait_for_trials(first, 1)
+            os.symlink(os.path.basename(self.out), symlink)
+            for link, reason in ((symlink, f"process {first.pid}"), (hardlink, "hard links")):
+                if link == hardlink:  # after the symlink's cases, which it would refuse too
+                    os.link(self.out, hardlink)
+                for extra in (["--resume"], ["--overwrite"]):
+                    second = run("study", PLATE_STUDY, "--out", link, "--threads", "1",
+                                 "--trials", "400", *extra, timeout=60)
+                    self.assertEqual(second.returncode, 2, (link, extra, second.stderr))
+                    self.assertIn(reason, second.stderr)
+            self.assertTrue(os.path.islink(symlink))
+            self.assertEqual(os.stat(hardlink).st_ino, os.stat(self.out).st_ino)
+            n = reported_trials(self.out)
+            self.wait_for_trials(first, n + 2)  # the first writer goes on
+        finally:
+            first.send_signal(signal.SIGINT)
+            first.wait(timeout=120)
+            first.err_file.close()
+        self.assertEqual(first.returncode, 130)
+
+    def test_a_symlink_is_written_at_its_target(self):
+        target = os.path.join(self.tmp.name, "target.h5")
+        link = os.path.join(self.tmp.name, "link.h5")
+        self.assertEqual(run("study", PLATE_STUDY, "--out", target, "--trials", "2").returncode,
+                         0)
+        os.symlink("target.h5", link)
+        for extra, trials in ((["--overwrite"], "3"), (["--resume"], "4")):
+            done = run("study", PLATE_STUDY, "--out", link, "--trials", trials, *extra)
+            self.assertEqual(done.returncode, 0, done.stderr)
+            self.assertTrue(os.path.islink(link), extra)
+            with open_results(target) as f:
+                self.assertEqual(f["trials/id"].shape[0], int(trials), extra)
+        self.assertEqual(sorted(os.listdir(self.tmp.name)), ["link.h5", "target.h5"])
+
     def test_stale_lock_of_a_dead_writer_is_taken_over(self):
         with open(self.out + ".lock", "w") as stream:
             stream.write("process 999999999 on host gone\n")
@@ -251,6 +291,38 @@ class WritersAndReadersTest(unittest.TestCase):
             proc.err_file.close()
 
 
+class JournalWriteFailureTest(unittest.TestCase):
+    """The journal failing where the file did not (its records hold the signals uncompressed,
+    so under a file size limit it reaches the limit first): the message names the journal by
+    its name and says that the trial is in the file, which stays whole."""
+
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_a_failed_journal_record_names_the_journal_and_keeps_the_trial(self):
+        out = os.path.join(self.tmp.name, "limited.h5")
+
+        def limit_file_size():
+            import resource
+            signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # a write past it fails (EFBIG)
+            resource.setrlimit(resource.RLIMIT_FSIZE, (1 << 20, 1 << 20))
+
+        done = subprocess.run([CLI, "study", PLATE_STUDY, "--out", out, "--trials", "200",
+                               "--timeseries", "-1"], capture_output=True, text=True,
+                              timeout=120, preexec_fn=limit_file_size)
+        self.assertEqual(done.returncode, 1, done.stderr)
+        self.assertIn("the trial is in the file, but its journal record is not", done.stderr)
+        self.assertIn(out + ".journal:", done.stderr)
+        self.assertNotIn(".journal.tmp", done.stderr)
+        failed = int(done.stderr.split("writing trial ")[1].split()[0])
+        with open_results(out) as f:
+            self.assertEqual(f["trials/id"].shape[0], failed + 1)
+        self.assertEqual(run("info", out).returncode, 0)
+
+
 class FullDiskTest(unittest.TestCase):
     """A study on a tmpfs too small for it: a message naming the file and the system's reason,
     exit 1, and the trials before it readable (and resumable elsewhere)."""
@@ -285,6 +357,22 @@ class FullDiskTest(unittest.TestCase):
                 self.assertEqual(done.returncode, 1, done.stderr)
                 self.assertIn(out, done.stderr)
                 self.assertIn("No space left on device", done.stderr)
+
+    def test_export_on_a_full_disk_names_the_file_and_leaves_no_partial_one(self):
+        results = os.path.join(self.tmp.name, "export-me.h5")
+        done = run("study", PLATE_STUDY, "--out", results, "--trials", "3", "--timeseries", "-1")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.mount_tmpfs("40k")
+        csv = os.path.join(self.mount, "csv")
+        done = subprocess.run([CLI, "export", results, "--csv", csv, "--timeseries"],
+                              capture_output=True, text=True, timeout=60)
+        self.assertEqual(done.returncode, 1, done.stderr)
+        self.assertIn("No space left on device", done.stderr)
+        self.assertNotIn("[Errno", done.stderr)
+        self.assertIn("the partial file was removed", done.stderr)
+        named = done.stderr.split(": writing failed")[0].split()[-1]
+        self.assertTrue(named.startswith(csv), done.stderr)
+        self.assertFalse(os.path.exists(named))
 
     def test_full_disk_is_an_error_and_keeps_the_finished_trials(self):
         out = os.path.join(self.mount, "full.h5")

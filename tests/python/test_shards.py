@@ -8,14 +8,18 @@ Run by ctest with STEWARTLAB_CLI and STEWARTLAB_SOURCE_DIR set.
 import os
 import random
 import shutil
+import signal
+import subprocess
+import time
 import unittest
 
 import h5py
 import numpy as np
 
-from results_support import PLATE_STUDY, TempDirTest, differences, run
+from results_support import CLI, PLATE_STUDY, TempDirTest, differences, run
 
 TRIALS = 12  # the plate study's
+MANY_TRIALS = 4000  # of 0.01 s: a merge that takes a while to stop part way
 
 
 def study(out, *extra):
@@ -115,6 +119,35 @@ class ShardTest(TempDirTest):
         merged = self.path("merged-resumed.h5")
         self.assertEqual(run("merge", merged, self.halves[0], cut).returncode, 0)
         self.assertEqual(differences(self.whole, merged), [])
+
+    def test_an_existing_output_is_refused_without_pointing_at_resume(self):
+        merged = self.path("merged-twice.h5")
+        self.assertEqual(run("merge", merged, *self.halves).returncode, 0)
+        again = run("merge", merged, *self.halves)
+        self.assertEqual(again.returncode, 2, again.stderr)
+        self.assertIn("pass --overwrite", again.stderr)
+        self.assertNotIn("--resume", again.stderr)
+
+    def test_a_signal_stops_merge_removing_the_partial_file(self):
+        # Shards of many short trials, so that copying them takes a while.
+        big = [self.path(f"big{i}.h5") for i in (1, 2)]
+        for i, out in enumerate(big, 1):
+            result = study(out, "--shard", f"{i}/2", "--trials", str(MANY_TRIALS),
+                           "--timeseries", "0", "--set", "run.duration=0.01", "--quiet")
+            self.assertEqual(result.returncode, 0, result.stderr)
+        out = self.path("stopped.h5")
+        for sig in (signal.SIGTERM, signal.SIGINT):
+            with self.subTest(signal=sig.name):
+                proc = subprocess.Popen([CLI, "merge", out, *big], stdout=subprocess.DEVNULL,
+                                        stderr=subprocess.PIPE, text=True)
+                while not os.path.exists(out) and proc.poll() is None:
+                    time.sleep(0.005)
+                proc.send_signal(sig)
+                _, err = proc.communicate(timeout=60)
+                self.assertEqual(proc.returncode, 130, err)
+                self.assertIn(f"stopped: removed the partial {out}", err)
+                for leftover in ("", ".journal", ".lock", ".tmp", ".journal.tmp"):
+                    self.assertFalse(os.path.exists(out + leftover), leftover)
 
     def test_merge_refuses_a_file_that_is_no_shard(self):
         self.assertIn("not a shard", self.refused(self.whole, self.halves[1]))

@@ -78,13 +78,23 @@ void apply_setting(toml::table& table, const std::string& assignment) {
       value_text != "inf" && value_text != "nan") {
     document = assignment.substr(0, equals) + "= \"" + value_text + "\"";
   }
+  // The key first, so that a parse error below is the value's.
+  const std::vector<std::string> key = dotted_key_parts(assignment.substr(0, equals), where);
+  if (key.front().find('.') != std::string::npos) {
+    // No top-level key has a dot: quotes made "plant.friction" one key, not a dotted one.
+    throw InputError(where + ": '" + assignment.substr(0, equals) +
+                     "' is one key named with a dot (quotes make it one key); for key friction "
+                     "of [plant] write the dotted key unquoted: plant.friction");
+  }
   toml::table doc;
   try {
     doc = toml::parse(document, where);
   } catch (const toml::parse_error& err) {
-    throw InputError(where + ": " + std::string(err.description()) +
-                     " (KEY is a dotted key, VALUE a TOML value: 50, 1e-3, [0, 0, 2, 0, 0, 0], "
-                     "\"text\")");
+    throw InputError(where + ": the value '" + value_text + "' is not a TOML value (" +
+                     std::string(err.description()) +
+                     "): give a number (50, 1e-3), an array ([0, 0, 2, 0, 0, 0]), true or false, "
+                     "or text in double quotes (--set 'model=\"x.toml\"'; a bare word such as "
+                     "plate is text too)");
   }
   std::vector<std::string> parts;
   toml::node* value = single_assignment(doc, parts);

@@ -636,6 +636,7 @@ struct ResultsFile::Impl {
                                  " failed: " + std::strerror(errno));
       }
     }
+    journal.renamed_to(journal_path);
     on_path = true;
   }
 
@@ -662,10 +663,17 @@ struct ResultsFile::Impl {
       write_row(ds, row, types.of(r.type), r.bytes.data(), r.count);
     }
     check(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), "flush");
-    journal.append(t);
     ++trials;
     last_id = t.id;
     if (t.keep_timeseries) ++timeseries;
+    try {
+      journal.append(t);
+    } catch (const std::exception& err) {
+      if (!on_path) throw;  // the temporary file goes with the failure (the old one stays)
+      throw std::runtime_error("the trial is in the file, but its journal record is not (" +
+                               std::string(err.what()) +
+                               "): the file holds it whole, a --resume continues from there");
+    }
   }
 
   [[noreturn]] void fail(const std::string& what, const std::exception& err) const {
@@ -764,14 +772,15 @@ ResultsFile::ResultsFile(ResultsFile&&) noexcept = default;
 ResultsFile& ResultsFile::operator=(ResultsFile&&) noexcept = default;
 ResultsFile::~ResultsFile() = default;
 
-ResultsFile ResultsFile::create(const std::string& path, const ResultsHeader& header,
-                                bool overwrite) {
+ResultsFile ResultsFile::create(const std::string& given_path, const ResultsHeader& header,
+                                bool overwrite, bool resumable) {
+  const std::string path = resolve_output_path(given_path);
   if (!overwrite && std::filesystem::exists(path)) {
     validate_output_path(path);
     WriterLock::acquire(path);  // a running study's lock is the better reason to name
-    throw InputError(path +
-                     " exists: pass --overwrite to replace it or --resume to add the "
-                     "missing trials");
+    throw InputError(path + (resumable ? " exists: pass --overwrite to replace it or --resume to "
+                                         "add the missing trials"
+                                       : " exists: pass --overwrite to replace it"));
   }
   const std::string journal = journal_path_for(path);
   if (!overwrite && std::filesystem::exists(journal)) {
@@ -779,8 +788,9 @@ ResultsFile ResultsFile::create(const std::string& path, const ResultsHeader& he
     WriterLock::acquire(path);
     throw InputError(journal + " holds " + std::to_string(journal_trial_count(journal)) +
                      " finished trial(s) of a study whose file " + path +
-                     " is missing: --resume rebuilds the file from them, --overwrite discards "
-                     "them");
+                     (resumable ? " is missing: --resume rebuilds the file from them, "
+                                  "--overwrite discards them"
+                                : " is missing: pass --overwrite to discard them"));
   }
   auto impl = start(path, header);
   if (!overwrite && std::filesystem::exists(path)) {
@@ -793,8 +803,9 @@ ResultsFile ResultsFile::create(const std::string& path, const ResultsHeader& he
   return ResultsFile(std::move(impl));
 }
 
-ResultsFile ResultsFile::resume(const std::string& path, const ResultsHeader& header) {
+ResultsFile ResultsFile::resume(const std::string& given_path, const ResultsHeader& header) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const std::string path = resolve_output_path(given_path);
   const std::string journal = journal_path_for(path);
   const bool exists = std::filesystem::exists(path);
   if (!exists && !std::filesystem::exists(journal)) {
@@ -902,6 +913,17 @@ void ResultsFile::close() {
     impl.journal = JournalWriter();
     std::remove(impl.journal_path.c_str());
   }
+}
+
+bool ResultsFile::discard() {
+  Impl& impl = *impl_;
+  impl.datasets.clear();
+  impl.file.close();
+  impl.journal = JournalWriter();
+  if (!impl.on_path) return false;  // ~Impl removes the temporary files
+  std::remove(impl.path.c_str());
+  std::remove(impl.journal_path.c_str());
+  return true;
 }
 
 }  // namespace stewartlab

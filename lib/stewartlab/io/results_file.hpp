@@ -106,11 +106,16 @@ void skip_hdf5_cleanup_at_exit();
 
 class ResultsFile {
  public:
-  // Starts a new file; refuses to replace an existing one unless `overwrite`.
-  static ResultsFile create(const std::string& path, const ResultsHeader& header, bool overwrite);
+  // Starts a new file; refuses to replace an existing one unless `overwrite` (`resumable`: the
+  // refusal may point at --resume, which a merge does not have). Refuses (InputError) a path
+  // that is not a regular file or has other names (output_path.hpp); a symbolic link is
+  // followed: the file is written at its target. Every name below is the followed one.
+  static ResultsFile create(const std::string& path, const ResultsHeader& header, bool overwrite,
+                            bool resumable = true);
   // Continues a file (also one left by a kill): its config must equal `header`'s. Its whole
   // trials are copied into a fresh file that replaces it; a trial cut short runs again. A file
-  // that is damaged (or missing) is rebuilt from its journal, whose config must equal too.
+  // that is damaged (or missing) is rebuilt from its journal, whose config must equal too. Paths
+  // as create().
   static ResultsFile resume(const std::string& path, const ResultsHeader& header);
 
   ResultsFile(ResultsFile&&) noexcept;
@@ -131,6 +136,11 @@ class ResultsFile {
                    std::int64_t timeseries_row);
   // Closes the file, reporting a failure.
   void close();
+  // Closes the file and removes what this writer put on its path (the file and its journal),
+  // still holding the lock: for a writer stopped part way whose file cannot be continued (a
+  // merge). Returns whether anything was removed (false: the path was never replaced, so an old
+  // file there is as it was).
+  bool discard();
 
   struct Impl;  // opaque (results_file.cpp)
 

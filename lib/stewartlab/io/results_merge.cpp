@@ -102,7 +102,7 @@ bool same_file(const std::string& a, const std::string& b) {
 }  // namespace
 
 MergeReport merge_results(const std::string& out, const std::vector<std::string>& shards,
-                          bool overwrite) {
+                          bool overwrite, const std::atomic<bool>* stop) {
   if (shards.empty()) throw InputError("no shard files to merge");
   std::vector<ShardFile> files;
   for (const std::string& path : shards) {
@@ -126,9 +126,14 @@ MergeReport merge_results(const std::string& out, const std::vector<std::string>
     header.timeseries_trials += h.timeseries_trials;
   }
   header.shard = {};
-  ResultsFile merged = ResultsFile::create(out, header, overwrite);
+  ResultsFile merged = ResultsFile::create(out, header, overwrite, /*resumable=*/false);
   // Trial id goes to shard id % N, where it is the (id / N)-th row; the first rows keep signals.
   for (std::int64_t id = 0; id < header.trials; ++id) {
+    if (stop && stop->load()) {
+      MergeReport report{id, n, true, false};
+      report.removed = merged.discard();
+      return report;
+    }
     const ShardFile& f = *by_index[static_cast<std::size_t>(id % n)];
     const std::int64_t row = id / n;
     if (f.summary.trial_ids.at(static_cast<std::size_t>(row)) != id) {
@@ -139,7 +144,7 @@ MergeReport merge_results(const std::string& out, const std::vector<std::string>
     merged.append_copy(f.opened, id, row, signals ? row : -1);
   }
   merged.close();
-  return {header.trials, n};
+  return {header.trials, n, false, false};
 }
 
 }  // namespace stewartlab

@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "stewartlab/error.hpp"
+#include "stewartlab/io/file_kind.hpp"
 #include "stewartlab/io/results_file.hpp"
 #include "stewartlab/study/crosscheck.hpp"
 
@@ -153,6 +154,7 @@ OpenedResults open_results_for_reading(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError(path + ": no such file");
   if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory");
+  require_regular_file(path, "a results file is one");  // HDF5 would wait forever on a FIFO
   // An SWMR reader retries a metadata read whose checksum fails (the writer may be mid-flush),
   // sleeping twice as long each time: HDF5's default of 100 attempts never ends on a damaged
   // file. 24 attempts wait about 17 ms in all.
@@ -161,14 +163,28 @@ OpenedResults open_results_for_reading(const std::string& path) {
   hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, fapl.get());
   if (id < 0) id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);  // not an SWMR file
   if (id < 0) {
-    throw InputError(path + ": not a readable HDF5 file (" + hdf5::error_detail() + ")");
+    const std::string detail = hdf5::error_detail();
+    // HDF5's signature at the start says a damaged file from one of another kind.
+    throw InputError(path + (H5Fis_hdf5(path.c_str()) > 0
+                                 ? ": a damaged HDF5 file: it cannot be opened (" + detail + ")"
+                                 : ": not a readable HDF5 file (it has no HDF5 signature: not a "
+                                   "stewartlab results file; " +
+                                       detail + ")"));
   }
   OpenedResults opened{Handle(id, H5Fclose, "opening " + path), 0};
   try {
-    if (!hdf5::has_attribute(id, "format") ||
-        hdf5::get_string(id, "format") != kResultsFormatName) {
-      throw InputError(path + ": not a stewartlab results file (no format attribute '" +
+    if (!hdf5::has_attribute(id, "format")) {
+      throw InputError(path +
+                       ": not a stewartlab results file (an HDF5 file with no format "
+                       "attribute '" +
                        kResultsFormatName + "')");
+    }
+    const std::string format = hdf5::get_string(id, "format");
+    if (format != kResultsFormatName) {
+      throw InputError(path + ": its format attribute is '" + format + "', not '" +
+                       kResultsFormatName +
+                       "': another program's HDF5 file, or a stewartlab results file whose root "
+                       "attributes are damaged");
     }
     if (H5Aexists(id, "format_version") <= 0) throw InputError(path + ": no format_version");
     opened.format_version = static_cast<int>(hdf5::get_int64(id, "format_version"));

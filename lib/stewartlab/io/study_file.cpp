@@ -9,6 +9,7 @@
 #include "stewartlab/geometry/workspace.hpp"
 #include "stewartlab/io/key_override.hpp"
 #include "stewartlab/io/model_file.hpp"
+#include "stewartlab/io/output_path.hpp"
 #include "stewartlab/io/study_sweep.hpp"
 #include "stewartlab/io/toml_reader.hpp"
 #include "stewartlab/io/toml_vec6.hpp"
@@ -117,6 +118,11 @@ void read_quantity(TomlReader& u, Quantity q, double nominal, UncertainQuantity&
   }
 }
 
+// Refused at load, naming the key, rather than by the plant at trial 0 (plate_plant.cpp).
+constexpr const char* kPlateTakesNoPayload =
+    "the plate plant (plant.type = \"plate\") models the nominal plate alone: it takes no "
+    "payload (use \"simbody\" or \"task_space\")";
+
 void read_uncertainty(TomlReader u, StudySpec& spec) {
   UncertaintySpec& uncertainty = spec.uncertainty;
   const std::string sampling = u.string_or("sampling", "random");
@@ -137,6 +143,9 @@ void read_uncertainty(TomlReader u, StudySpec& spec) {
   const double nominal[] = {c.friction.coulomb[0], c.payload.mass, 1.0, c.leg_mass_scale[0]};
   for (int q = 0; q < kQuantityCount; ++q) {
     read_quantity(u, static_cast<Quantity>(q), q < 4 ? nominal[q] : 0.0, uncertainty.quantities[q]);
+  }
+  if (spec.plant == PlantKind::plate && uncertainty[Quantity::payload_mass].given) {
+    u.fail("payload_mass", kPlateTakesNoPayload);
   }
   u.reject_unknown_keys();
 }
@@ -238,6 +247,15 @@ void read_plant(TomlReader t, StudySpec& spec) {
   if (!(c.friction.viscous.minCoeff() >= 0.0)) t.fail("viscous_friction", "must be >= 0");
   c.leg_mass_scale.setConstant(t.non_negative_or("leg_mass_scale", 1.0));
   read_actuators(t, spec.trial.actuators);
+  // No command would ever reach the actuators: the run would end `ok` on the plant's own motion.
+  const double delay_time = spec.trial.actuators.delay / spec.trial.control_rate;
+  if (spec.trial.actuators.delay > 0 && delay_time >= spec.trial.duration) {
+    std::ostringstream why;
+    why << "must be shorter than the run: " << spec.trial.actuators.delay << " control periods are "
+        << delay_time << " s, run.duration is " << spec.trial.duration
+        << " s (no command would reach the actuators)";
+    t.fail("control_delay", why.str());
+  }
   {
     TomlReader d = t.section("disturbance");
     c.disturbance.magnitude = vec6_or_scalar(d, "magnitude", Vec6::Zero());
@@ -259,6 +277,8 @@ void read_plant(TomlReader t, StudySpec& spec) {
       p.bounded("inertia", m, kMaxInertia, "kg m^2");
     }
     c.payload.inertia = Vec3(moments[0], moments[1], moments[2]).asDiagonal();
+    if (spec.plant == PlantKind::plate && c.payload.mass != 0.0)
+      p.fail("mass", kPlateTakesNoPayload);
     p.reject_unknown_keys();
   }
   t.reject_unknown_keys();
@@ -394,6 +414,30 @@ LoadedStudy read_study_table(const toml::table& table, const std::string& path,
 
 }  // namespace
 
+namespace {
+
+// Each controller's name becomes its results group: names that cannot name one, or one name
+// twice (a hand-written controller named like a [sweep] variant), are refused at load, before
+// any file is made.
+void check_controller_names(const StudySpec& spec) {
+  std::vector<std::string> names;
+  for (const ControllerSpec& c : spec.controllers) {
+    if (std::find(names.begin(), names.end(), c.name) != names.end()) {
+      throw InputError(spec.source + ": controller '" + c.name +
+                       "' is named twice: a [controllers] table named like a [sweep] variant "
+                       "runs the same name twice; rename the table or drop that grid value");
+    }
+    names.push_back(c.name);
+  }
+  try {
+    validate_group_names(names);
+  } catch (const InputError& err) {
+    throw InputError(spec.source + ": " + err.what());
+  }
+}
+
+}  // namespace
+
 LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides) {
   toml::table table = parse_study_table(path, 0);
   // Overrides go into the table itself, so that they are validated and recorded like the rest.
@@ -422,6 +466,9 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
     const toml::table* all = table["controllers"].as_table();
     toml::table kept;
     for (const std::string& name : overrides.controllers) {
+      if (kept.contains(name)) {
+        throw InputError("--controllers names '" + name + "' twice: give each controller once");
+      }
       if (!all || !all->contains(name)) {
         std::string known;
         if (all) {
@@ -459,6 +506,7 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
   toml::table config;
   LoadedStudy study = read(table, overrides.controllers, config);
   if (!sweep.empty()) apply_sweep(table, sweep, path, read, study, config);
+  check_controller_names(study.spec);
   std::ostringstream text;
   text << config;
   study.spec.resolved_config = text.str();
@@ -477,6 +525,12 @@ LoadedStudy read_study_table(const toml::table& table, const std::string& path,
   spec.source = path;
   spec.name = root.string("name");
   spec.description = root.string_or("description", "");
+  // The name is the results file's `study` attribute, a C string that a NUL would cut, and one
+  // line of every summary.
+  if (std::any_of(spec.name.begin(), spec.name.end(),
+                  [](char ch) { return ch >= 0 && ch < 0x20; })) {
+    root.fail("name", "must not hold control characters (a NUL, a line break, a tab)");
+  }
 
   // The model (already absolute: parse_study_table).
   const std::string model_key = root.string("model");

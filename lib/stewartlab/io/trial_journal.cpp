@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "stewartlab/error.hpp"
+#include "stewartlab/io/file_kind.hpp"
 
 namespace stewartlab {
 namespace {
@@ -121,6 +122,7 @@ void JournalWriter::write_record(const std::vector<std::uint8_t>& payload) {
 // --- reading ---------------------------------------------------------------------------------
 
 JournalReader::JournalReader(const std::string& path) : path_(path) {
+  require_regular_file(path, "a journal is one");  // fopen would wait forever on a FIFO
   stream_ = std::fopen(path.c_str(), "rb");
   if (!stream_) throw InputError(path + ": cannot open the journal: " + std::strerror(errno));
   std::error_code ec;

@@ -63,6 +63,8 @@ class JournalWriter {
   ~JournalWriter();
 
   void append(const JournalTrial& trial);
+  // The file was renamed (its temporary name onto the journal's): errors name it so.
+  void renamed_to(std::string path) { path_ = std::move(path); }
 
  private:
   JournalWriter(int fd, std::string path) : fd_(fd), path_(std::move(path)) {}

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "stewartlab/error.hpp"
+#include "stewartlab/io/file_kind.hpp"
 
 namespace stewartlab {
 namespace {
@@ -30,8 +31,10 @@ WriterLock WriterLock::acquire(const std::string& results_path) {
   const std::string path = path_for(results_path);
   // A lock file unlinked by its previous holder between our open and flock is not the lock any
   // more: try again on the file now at `path`.
+  require_regular_file(path, "the writer's lock file is one");
   for (int attempt = 0; attempt < 100; ++attempt) {
-    const int fd = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    // Not through a symbolic link: the lock file is removed and written, never what it names.
+    const int fd = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
     if (fd < 0) {
       throw InputError(path + ": cannot create the writer's lock file: " + std::strerror(errno));
     }

@@ -3,6 +3,9 @@
 // writer's process id and host. The kernel releases an flock when its process dies, so a lock
 // file left by a killed writer is stale and simply taken over; a live writer's lock makes a
 // second study, a --resume or an --overwrite of the same file refuse, naming that process.
+// The lock is keyed on the file's name, so its callers give the name a writer writes under:
+// ResultsFile follows a final symbolic link first and refuses a file with other names (hard
+// links, output_path.hpp), so that every way to reach one file meets this one lock.
 #include <string>
 
 namespace stewartlab {

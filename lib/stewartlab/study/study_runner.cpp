@@ -13,6 +13,7 @@
 #include <tuple>
 
 #include "stewartlab/error.hpp"
+#include "stewartlab/io/output_path.hpp"
 #include "stewartlab/io/results_file.hpp"
 #include "stewartlab/plant/plate_plant.hpp"
 #include "stewartlab/plant/simbody_plant.hpp"
@@ -154,6 +155,12 @@ void check_trials_fit(const StudySpec& spec) {
   }
 }
 
+void check_study_output(const StudySpec& spec, const std::string& out) {
+  const std::string path = resolve_output_path(out);
+  validate_output_path(path);
+  validate_not_an_input(path, {spec.source, spec.model_path});
+}
+
 namespace {
 
 // A trial between its preparation and its writing: how many of its runs were started and done.
@@ -186,6 +193,14 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
   // its trials.
   const Shard shard = options.shard.value_or(Shard{});
   header.trials = options.trial ? 1 : shard.trials_among(spec.trials);
+  if (header.trials == 0) {
+    throw InputError("shard " + shard.text() + " holds no trial of the study's " +
+                     std::to_string(spec.trials) + " (trial ids " +
+                     std::to_string(shard.index - 1) + ", " +
+                     std::to_string(shard.index - 1 + shard.count) + ", ... from 0 to " +
+                     std::to_string(spec.trials - 1) +
+                     "): split a study into at most as many shards as it has trials");
+  }
   if (options.shard) header.shard = {shard.index, shard.count};
   for (const auto& c : spec.controllers) header.controllers.push_back(c.name);
   header.params = recorded_parameters(spec.uncertainty);
@@ -199,6 +214,7 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
   header.stroke_max = study.model.stroke_max;
   // Before the file: its preparation (Property 1 over the visited poses) takes a moment, and a
   // file that exists is one whose trials are under way.
+  check_study_output(spec, options.out);
   const StudyContext context = study_context(study);
   if (options.resume && std::filesystem::exists(options.out)) {
     check_resume_shard(options.out, options.shard);

@@ -118,6 +118,11 @@ std::int64_t max_trials_in_memory(std::size_t controllers);
 // Throws InputError naming 'trials' when the study plans more than max_trials_in_memory.
 void check_trials_fit(const StudySpec& spec);
 
+// Throws InputError when `out` cannot take the study's results: a path the writer refuses
+// (output_path.hpp: not a regular file, other names, too long a name), or the study or model
+// file itself. Run before the study's preparation, so that the refusal comes first.
+void check_study_output(const StudySpec& spec, const std::string& out);
+
 StudyReport run_study(const LoadedStudy& study, const StudyOptions& options);
 
 }  // namespace stewartlab
