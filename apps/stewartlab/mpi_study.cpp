@@ -153,6 +153,7 @@ MpiStudy::MpiStudy() : impl_(std::make_unique<Impl>()) {
     // Rank 0 decides when to stop (its Ctrl-C handling); a worker ends when it says so.
     std::signal(SIGINT, SIG_IGN);
     std::signal(SIGTERM, SIG_IGN);
+    std::signal(SIGUSR1, SIG_IGN);  // mpirun forwards it to every rank: rank 0 stops the study
   }
 }
 

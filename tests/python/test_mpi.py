@@ -119,6 +119,25 @@ class MpiStudyTest(TempDirTest):
     def test_ctrl_c_on_mpirun_leaves_a_file_resume_completes(self):
         self.interrupted_then_resumed("sigint.h5", lambda proc: proc.send_signal(signal.SIGINT))
 
+    def test_sigusr1_on_mpirun_stops_the_study_with_exit_130(self):
+        # mpirun 4.1 does not pass SIGINT or SIGTERM on (it ends the ranks and exits 1), but it
+        # forwards SIGUSR1 to every rank: rank 0 stops as on Ctrl-C, the workers ignore it, and
+        # mpirun exits with rank 0's 130.
+        out = self.path("sigusr1.h5")
+        proc = mpirun(2, "study", PLATE_STUDY, "--out", out, "--threads", "1", *LONG,
+                      stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        deadline = time.time() + 120
+        while trials_in(out) < 3 and proc.poll() is None and time.time() < deadline:
+            time.sleep(0.05)
+        self.assertIsNone(proc.poll(), "the study ended before it could be interrupted")
+        proc.send_signal(signal.SIGUSR1)
+        _, err = proc.communicate(timeout=120)
+        self.assertEqual(proc.returncode, 130, err)
+        self.assertIn("run again with --resume", err)
+        held = trials_in(out)
+        self.assertGreaterEqual(held, 3)
+        self.assertLess(held, LONG_TRIALS)
+
     def test_a_killed_worker_rank_leaves_a_file_resume_completes(self):
         def kill_worker(proc):
             workers = [p for p in children(proc.pid) if rank_of(p) == 1]
