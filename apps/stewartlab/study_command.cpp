@@ -64,7 +64,7 @@ int study_command(const std::vector<std::string>& args) {
                       "--shard I/N and `stewartlab merge`\nsplit a study into independent jobs "
                       "(README: studies past one machine).\n"
                       "Every study file key, with its unit, default and range: "
-                      "docs/study-file.md. Loading warns on stderr (and\nrecords it in the "
+                      "docs/reference/study-file.md. Loading warns on stderr (and\nrecords it in the "
                       "controller's resolved table) when a law's boundary layer is narrower than "
                       "the\ncontrol period resolves or its inner gain above 2 m_low / T.",
                       options, args, vm, &positional)) {

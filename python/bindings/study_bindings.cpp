@@ -179,7 +179,7 @@ void bind_runner(py::module_& m) {
       py::arg("duration") = py::none(), py::arg("control_rate") = py::none(),
       py::arg("plant") = "", py::arg("controllers") = std::vector<std::string>{},
       py::arg("settings") = std::vector<std::string>{}, py::arg("nominal") = false,
-      "Loads a study file (docs/study-file.md), with the command line's overrides (--model, "
+      "Loads a study file (docs/reference/study-file.md), with the command line's overrides (--model, "
       "--trials, ...; controllers: keep only these, in this order; settings: --set KEY=VALUE "
       "texts). Its controllers may name "
       "Python laws registered before. Bad input raises InputError (a ValueError) naming file "
@@ -200,7 +200,7 @@ void bind_runner(py::module_& m) {
       py::arg("study"), py::arg("out"), py::kw_only(), py::arg("threads") = 0,
       py::arg("resume") = false, py::arg("overwrite") = false, py::arg("trial") = py::none(),
       py::arg("stop_wait") = 30.0,
-      "Runs a Study into the results file `out` (docs/results-format.md), as `stewartlab "
+      "Runs a Study into the results file `out` (docs/reference/results-format.md), as `stewartlab "
       "study` does: threads (0: one per core), resume, overwrite, trial (run that trial "
       "alone). Python laws are called from the worker threads, one at a time under the GIL. "
       "Ctrl-C (KeyboardInterrupt) stops it as on the command line: no new trial starts, the "

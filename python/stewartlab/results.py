@@ -1,4 +1,4 @@
-"""The one reader of stewartlab results files (format version 2, docs/results-format.md).
+"""The one reader of stewartlab results files (format version 2, docs/reference/results-format.md).
 
     import stewartlab.results as sr
     r = sr.open("results/paper.h5")

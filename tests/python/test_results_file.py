@@ -1,4 +1,4 @@
-"""The HDF5 results file, read with h5py as other tools will: the layout of docs/results-format.md, the same
+"""The HDF5 results file, read with h5py as other tools will: the layout of docs/reference/results-format.md, the same
 numbers whatever the thread count, a stopped study holding whole trials only and resuming to the
 same numbers as an uninterrupted one, and refusing to replace a file without --overwrite.
 

@@ -1,5 +1,5 @@
-"""docs/results-format.md against what the writer creates: every dataset it lists exists with
-that shape, type and units, every dataset the writer creates is listed, and so are the root
+"""docs/reference/results-format.md against what the writer creates: every dataset it lists exists
+with that shape, type and units, every dataset the writer creates is listed, and so are the root
 attributes."""
 import os
 import re
@@ -10,7 +10,7 @@ import h5py
 
 from results_support import PLATE_STUDY, SOURCE, run
 
-DOC = os.path.join(SOURCE, "docs", "results-format.md")
+DOC = os.path.join(SOURCE, "docs", "reference", "results-format.md")
 
 
 def table_rows(text):

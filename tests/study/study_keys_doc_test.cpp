@@ -1,5 +1,5 @@
-// docs/study-file.md documents every key the study reader accepts: every key recorded in the
-// resolved configuration of studies that between them take every branch (the paper study with
+// docs/reference/study-file.md documents every key the study reader accepts: every key recorded in
+// the resolved configuration of studies that between them take every branch (the paper study with
 // its five laws, a point-to-point reference, the boundary-layer and literal switching, a payload
 // and uncertainty ranges) appears in the document, a law's keys in that law's section.
 #include <gtest/gtest.h>
@@ -48,7 +48,7 @@ void collect(const toml::table& table, const std::string& prefix, const std::str
 }
 
 TEST(StudyKeysDoc, EveryKeyTheReaderAcceptsIsDocumented) {
-  const std::string doc = read(STEWARTLAB_SOURCE_DIR "/docs/study-file.md");
+  const std::string doc = read(STEWARTLAB_SOURCE_DIR "/docs/reference/study-file.md");
   ASSERT_FALSE(doc.empty());
   const std::string child =
       STEWARTLAB_SOURCE_DIR "/studies/.test-keys-" + std::to_string(getpid()) + ".toml";
