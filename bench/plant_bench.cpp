@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
   const std::vector<Setting> settings = {
       simbody("rk2 error-controlled 1e-3 (default)", IntegratorSpec{}),
       simbody("rk2 error-controlled 1e-4", spec(IntegratorKind::runge_kutta_2, 0.0, 1e-4, 1e-8)),
-      simbody("rk2, h = 1 ms (the default before)",
+      simbody("rk2, fixed h = 1 ms (plant.fixed_step)",
               spec(IntegratorKind::runge_kutta_2, 1e-3, 1e-3, 1e-8)),
       simbody("rk3, h = 1 ms, ctol 1e-8", spec(IntegratorKind::runge_kutta_3, 1e-3, 1e-3, 1e-8)),
       simbody("rk_merson, h = 1 ms, ctol 1e-8",

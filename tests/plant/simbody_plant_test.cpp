@@ -80,7 +80,7 @@ TEST(SimbodyPlant, MasslessLegsMatchTheNominalPlateModel) {
 // The demo PID's start (studies/paper.toml's leg_pid: forces up to 770 kN against the 0.25 m
 // initial error) with the legs at 0.7 of their mass, the low end of the robustness study's range,
 // over the transient's first 0.1 s (where the runs depart most from each other). Fixed 1 ms RK2
-// steps, the default before, open the loops there (1.5e-5 m at 0.03 s: the run diverges); the
+// steps (plant.fixed_step) open the loops there (1.5e-5 m at 0.03 s: the run diverges); the
 // error-controlled default shortens those steps and follows a tight run.
 TEST(SimbodyPlant, DemoPidStartWithLightLegsStaysClosedOnTheDefaultSetting) {
   const LoadedStudy study = testing::paper_study("leg_pid");
@@ -92,8 +92,8 @@ TEST(SimbodyPlant, DemoPidStartWithLightLegsStaysClosedOnTheDefaultSetting) {
   };
   IntegratorSpec fixed_1ms;
   fixed_1ms.fixed_step = 1e-3;
-  const TrialResult before = run(fixed_1ms);
-  EXPECT_EQ(before.status, RunStatus::diverged) << "the draw no longer shows the old failure";
+  const TrialResult fixed = run(fixed_1ms);
+  EXPECT_EQ(fixed.status, RunStatus::diverged) << "fixed 1 ms steps must fail on this start";
 
   const TrialResult ours = run(IntegratorSpec{});
   const TrialResult tight = run(testing::tight_integrator());

@@ -276,7 +276,8 @@ class FullDiskTest(unittest.TestCase):
 
     def test_disk_full_before_the_first_trial_is_an_error_not_a_crash(self):
         # 120 kB: the layout fits and the first trial does not; 60 kB: not even the layout.
-        # HDF5's exit handler used to crash on the failed file (a segmentation fault).
+        # Left to HDF5's exit handler, the failed file would crash the process (a segmentation
+        # fault): the command must end with its message and exit code 1 instead.
         out = os.path.join(self.mount, "full.h5")
         for size in ("120k", "60k"):
             with self.subTest(size=size):

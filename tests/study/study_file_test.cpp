@@ -202,7 +202,7 @@ TEST(StudyFile, ExtendsReplacesATableThatSaysReplace) {
 }
 
 TEST(StudyFile, ErrorsAtAnInheritedKeyNameTheChild) {
-  // The parent's log_rate (1 kHz) no longer divides the child's control rate.
+  // The parent's log_rate (1 kHz) does not divide the child's control rate.
   const ChildStudy child("rate", "[run]\ncontrol_rate = 300.0\n");
   const std::string message = child.error();
   EXPECT_NE(message.find("paper.toml:"), std::string::npos) << message;

@@ -1,5 +1,6 @@
-// Trial draws depend on the study seed and the trial id only, keep the draws of the studies
-// written before distributions, and reach the plant and sensor as named.
+// Trial draws depend on the study seed and the trial id only, are fixed for uniform ranges under
+// random sampling (so such studies' files stay reproducible), and reach the plant and sensor as
+// named.
 #include "stewartlab/study/trial_sampler.hpp"
 
 #include <gtest/gtest.h>
@@ -35,7 +36,7 @@ TEST(TrialSampler, SameSeedAndIdSameDrawsInEveryDesign) {
   }
 }
 
-// The draws of the studies written before distributions (the paper's robustness study): a
+// The draws of [low, high] ranges under random sampling (the paper's robustness study): a
 // std::uniform_real_distribution per range that is not fixed, in the order friction, payload,
 // noise, leg mass, from the trial's generator.
 TEST(TrialSampler, UniformRangesKeepThePresentDraws) {

@@ -84,7 +84,7 @@ TEST(UncertaintyFile, OneForceLimitIsSymmetricAndTheActuatorsAreOffByDefault) {
   EXPECT_EQ(s.spec.trial.actuators.force_max, 25000.0);
   EXPECT_EQ(s.spec.trial.actuators.delay, 0);
   // Absent, they are neither applied nor written into the resolved configuration (so that a
-  // study's configuration, and a file it started, are as before they existed).
+  // study without them keeps its configuration, and a file it started can be resumed).
   const LoadedStudy paper = load_study(STEWARTLAB_SOURCE_DIR "/studies/paper.toml");
   EXPECT_TRUE(std::isinf(paper.spec.trial.actuators.force_max));
   EXPECT_EQ(paper.spec.trial.actuators.delay, 0);
