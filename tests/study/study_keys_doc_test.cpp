@@ -1,7 +1,8 @@
 // docs/reference/study-file.md documents every key the study reader accepts: every key recorded in
 // the resolved configuration of studies that between them take every branch (the paper study with
 // its five laws, a point-to-point reference, the boundary-layer and literal switching, a payload
-// and uncertainty ranges) appears in the document, a law's keys in that law's section.
+// and uncertainty ranges) appears in the document, a law's keys in that law's section of
+// docs/reference/laws.md.
 #include <gtest/gtest.h>
 #include <toml++/toml.h>
 #include <unistd.h>
@@ -49,7 +50,9 @@ void collect(const toml::table& table, const std::string& prefix, const std::str
 
 TEST(StudyKeysDoc, EveryKeyTheReaderAcceptsIsDocumented) {
   const std::string doc = read(STEWARTLAB_SOURCE_DIR "/docs/reference/study-file.md");
+  const std::string laws_doc = read(STEWARTLAB_SOURCE_DIR "/docs/reference/laws.md");
   ASSERT_FALSE(doc.empty());
+  ASSERT_FALSE(laws_doc.empty());
   const std::string child =
       STEWARTLAB_SOURCE_DIR "/studies/.test-keys-" + std::to_string(getpid()) + ".toml";
   std::ofstream(child)
@@ -79,7 +82,7 @@ TEST(StudyKeysDoc, EveryKeyTheReaderAcceptsIsDocumented) {
       const std::string quoted = key.front() == '[' ? key : "`" + key + "`";
       EXPECT_NE(doc.find(quoted), std::string::npos) << key << " is not documented";
     } else {
-      EXPECT_NE(section(doc, "### Law `" + law + "`").find("`" + key + "`"), std::string::npos)
+      EXPECT_NE(section(laws_doc, "## Law `" + law + "`").find("`" + key + "`"), std::string::npos)
           << key << " of law " << law << " is not in its section";
     }
   }
