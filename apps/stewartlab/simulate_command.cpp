@@ -1,10 +1,12 @@
 // `stewartlab simulate --controller NAME --out F.h5`: one closed-loop run of one law.
+#include <boost/algorithm/string/join.hpp>
 #include <filesystem>
 #include <iostream>
 
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "stewartlab/error.hpp"
+#include "stewartlab/laws/law_registry.hpp"
 #include "study_output.hpp"
 
 namespace po = boost::program_options;
@@ -14,12 +16,14 @@ namespace stewartlab::cli {
 int simulate_command(const std::vector<std::string>& args) {
   return run_guarded("simulate", [&] {
     po::options_description options("options");
+    // The laws from the registry, so that the help names every one a study may use.
+    const std::string controller_help =
+        "a controller of the study's [controllers], each running one of the registered laws (" +
+        boost::algorithm::join(law_registry().names(), ", ") + "; `stewartlab laws`)";
     // One option per line, as Boost.Program_options reads best.
     // clang-format off
     options.add_options()
-        ("controller", po::value<std::string>()->required(),
-         "a controller of the study's [controllers] (the paper study: tsmc_prototype, "
-         "robust_nonlinear, ctsmc, leg_pid, computed_torque)")
+        ("controller", po::value<std::string>()->required(), controller_help.c_str())
         ("out", po::value<std::string>()->required(), "results file to write (HDF5)")
         ("study", po::value<std::string>()->default_value(STEWARTLAB_DEFAULT_STUDY),
          "study file giving the plant, sensing, reference and the law's parameters")

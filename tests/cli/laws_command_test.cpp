@@ -1,5 +1,6 @@
 // `stewartlab laws`: every registered law with every parameter, its default as a study would get
-// it, and its unit; an unknown name is invalid input (exit 2) naming the registered laws.
+// it, and its unit; an unknown name is invalid input (exit 2) naming the registered laws; and
+// `simulate --help` names them all.
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -70,6 +71,19 @@ TEST(LawsCommand, UnknownLawIsInvalidInput) {
                        "leg_pid, robust_nonlinear, tsmc_prototype)"),
             std::string::npos)
       << r.err;
+}
+
+// The help's list of laws comes from the registry: a law added there is named without an edit.
+TEST(LawsCommand, SimulateHelpNamesEveryRegisteredLaw) {
+  const Result r = run_cli("simulate --help");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::string names;
+  for (const std::string& name : law_registry().names()) names += (names.empty() ? "" : ", ") + name;
+  // Boost.Program_options wraps the description: compare with its whitespace folded.
+  std::string help;
+  std::istringstream words(r.out);
+  for (std::string w; words >> w;) help += (help.empty() ? "" : " ") + w;
+  EXPECT_NE(help.find("registered laws (" + names + ";"), std::string::npos) << r.out;
 }
 
 }  // namespace
