@@ -102,24 +102,22 @@ foreach(module IN ITEMS results_file report stats uncertainty_designs results_fo
   endif()
 endforeach()
 
-# The bindings (pytest), with the source package and the build's compiled module on the path.
-# Not in the sanitizer build, which builds no bindings (the top-level CMakeLists.txt); nor are
-# the documentation's examples, which use them.
-if(TARGET stewartlab_python)
-  add_test(NAME python.bindings
-    COMMAND ${STEWARTLAB_PYTHON} -m pytest -q -p no:cacheprovider test_bindings.py
-    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(python.bindings PROPERTIES ENVIRONMENT
-    "PYTHONPATH=${PROJECT_SOURCE_DIR}/python:${PROJECT_BINARY_DIR}/python;STEWARTLAB_CLI=$<TARGET_FILE:stewartlab-cli>;STEWARTLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
-    TIMEOUT 900)
-  # The examples of README.md and docs/guide/ run as written against this build, and
-  # docs/reference/laws.md against the registry (tests/docs).
-  add_test(NAME python.doc_examples
-    COMMAND ${STEWARTLAB_PYTHON} -m pytest -q -p no:cacheprovider test_doc_examples.py
-    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/docs)
-  set_tests_properties(python.doc_examples PROPERTIES ENVIRONMENT
+# The pytest modules, with the source package and the build's compiled module on the path: the
+# bindings, and the examples of README.md and docs/guide/ run as written against this build with
+# docs/reference/laws.md against the registry (tests/docs). Not in the sanitizer build, which
+# builds no bindings (the top-level CMakeLists.txt).
+function(stewartlab_pytest name directory module)
+  add_test(NAME ${name}
+    COMMAND ${STEWARTLAB_PYTHON} -m pytest -q -p no:cacheprovider ${module}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${directory})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT
     "PYTHONPATH=${PROJECT_SOURCE_DIR}/python:${PROJECT_BINARY_DIR}/python;STEWARTLAB_CLI=$<TARGET_FILE:stewartlab-cli>;STEWARTLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};STEWARTLAB_BUILD_DIR=${PROJECT_BINARY_DIR}"
     TIMEOUT 900)
+endfunction()
+if(TARGET stewartlab_python)
+  stewartlab_pytest(python.bindings python test_bindings.py)
+  stewartlab_pytest(python.doc_examples docs test_doc_examples.py)
+  set_tests_properties(python.doc_examples PROPERTIES COST 40)  # seconds, as the list below
 endif()
 
 # mpirun as CI's root, on 2 cores (--oversubscribe in the test). Under the sanitizers, OpenMPI's
@@ -151,7 +149,7 @@ endif()
 # (the GoogleTest cases are discovered at test time and not listed).
 foreach(entry IN ITEMS python.report:150 python.damaged_files:110 python.crash_safety:90
     python.mpi:90 python.output_paths:60
-    install.custom_law:40 python.doc_examples:40 python.bindings:35 python.study_sweeps:30)
+    install.custom_law:40 python.bindings:35 python.study_sweeps:30)
   string(REPLACE ":" ";" entry "${entry}")
   list(GET entry 0 name)
   list(GET entry 1 seconds)
