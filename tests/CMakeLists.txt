@@ -105,16 +105,23 @@ foreach(module IN ITEMS results_file report stats uncertainty_designs results_fo
   endif()
 endforeach()
 
-# The bindings (pytest), with the source package and the build's compiled module on the path.
-# Not in the sanitizer build, which builds no bindings (the top-level CMakeLists.txt).
-if(TARGET stewartlab_python)
-  add_test(NAME python.bindings
-    COMMAND ${STEWARTLAB_PYTHON} -m pytest -q -p no:cacheprovider test_bindings.py
-      test_register_law.py test_python_law_studies.py
-    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(python.bindings PROPERTIES ENVIRONMENT
-    "PYTHONPATH=${PROJECT_SOURCE_DIR}/python:${PROJECT_BINARY_DIR}/python;STEWARTLAB_CLI=$<TARGET_FILE:stewartlab-cli>;STEWARTLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+# The pytest modules, with the source package and the build's compiled module on the path: the
+# bindings, and the examples of README.md and docs/guide/ run as written against this build with
+# docs/reference/laws.md against the registry (tests/docs). Not in the sanitizer build, which
+# builds no bindings (the top-level CMakeLists.txt).
+function(stewartlab_pytest name directory module)
+  add_test(NAME ${name}
+    COMMAND ${STEWARTLAB_PYTHON} -m pytest -q -p no:cacheprovider ${module}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${directory})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${PROJECT_SOURCE_DIR}/python:${PROJECT_BINARY_DIR}/python;STEWARTLAB_CLI=$<TARGET_FILE:stewartlab-cli>;STEWARTLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};STEWARTLAB_BUILD_DIR=${PROJECT_BINARY_DIR}"
     TIMEOUT 900)
+endfunction()
+if(TARGET stewartlab_python)
+  stewartlab_pytest(python.bindings python
+    "test_bindings.py;test_register_law.py;test_python_law_studies.py")
+  stewartlab_pytest(python.doc_examples docs test_doc_examples.py)
+  set_tests_properties(python.doc_examples PROPERTIES COST 40)  # seconds, as the list below
 endif()
 
 # The viewer's screenshots, kept for a person to look at.
