@@ -69,21 +69,35 @@ struct TrialRecord {
   bool keep_timeseries = false;
 };
 
-// What a results file holds, read back (for `stewartlab info`), after verifying every
-// dataset's checksum.
+// What a results file holds, read back (for the summary of `stewartlab info` and `study`),
+// after verifying every dataset's checksum. Per-trial vectors have one entry per whole trial,
+// in the file's row order (row k is trial trial_ids[k]).
 struct ResultsSummary {
   std::string study, stewartlab_version, git_revision, created_utc;
   int format_version = 0;
   std::uint64_t seed = 0;
   std::int64_t trials_planned = 0;
+  std::int64_t study_trials = 0;        // the study's `trials` (a shard or one replayed trial
+                                        // plans fewer)
+  ShardRecord shard;                    // count 0: not a shard's file
+  double final_window = 0.0;            // s: run.final_window, of the "final" metrics
   bool complete = false;                // every planned trial is in
   std::vector<std::int64_t> trial_ids;  // whole trials
   std::int64_t timeseries_trials = 0;   // of those, how many keep their signals
+  // The messages read per controller: its first failed runs (the summary lists as many).
+  static constexpr std::size_t kFailuresRead = 10;
+  struct FailedRun {
+    std::size_t row = 0;  // of trial_ids
+    std::string message;  // why it ended early
+  };
   struct Controller {
     std::string name, law;
     std::vector<std::int8_t> status;  // per trial
     std::vector<Vec6> itse;           // per trial
+    std::vector<double> final_error;  // m, rad per trial: max |e| over the final window and axes
+    std::vector<double> peak_force;   // N per trial: max |actuator force| over the legs
     std::vector<double> wall_time;    // s, per trial
+    std::vector<FailedRun> first_failures;  // at most kFailuresRead, in row order
     // Per trial: the check against Simbody of a task-space study (NaN: not checked).
     std::vector<Vec6> crosscheck_pose_error;   // m, rad
     std::vector<Vec6> crosscheck_force_error;  // N
@@ -93,8 +107,10 @@ struct ResultsSummary {
 };
 
 // Throws InputError when `path` is not a readable stewartlab results file of this format
-// version, or when a dataset is damaged (naming it).
-ResultsSummary read_results_summary(const std::string& path);
+// version, or when a dataset is damaged (naming it). `verify`: read every dataset first, in a
+// child process (so that damage HDF5 does not catch cannot crash this one); the writer of a
+// file it has just closed may skip that (an MPI rank should not fork).
+ResultsSummary read_results_summary(const std::string& path, bool verify = true);
 
 // For a program's first lines, before any HDF5 call: HDF5's exit handler closes the files a
 // program left open, and it crashes on one whose write failed (a full disk: HDF5 1.10 under

@@ -86,6 +86,26 @@ std::vector<T> read_rows(hid_t file, const std::string& name, hid_t memtype, hsi
   return values;
 }
 
+// Row `row` of a fixed-length string dataset (/runs/<c>/message), up to its padding.
+std::string read_text_row(hid_t file, const std::string& name, hsize_t row) {
+  const Handle ds = hdf5::open_dataset(file, name);
+  check(H5Drefresh(ds.get()), "refreshing /" + name);
+  if (hdf5::rows(ds.get()) <= row) throw std::runtime_error("/" + name + " has too few rows");
+  const Handle type(H5Dget_type(ds.get()), H5Tclose, "type");
+  if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) != 0) {
+    throw std::runtime_error("/" + name + ": not a fixed-length string");
+  }
+  std::vector<char> text(H5Tget_size(type.get()) + 1, '\0');  // NUL-terminated whatever the pad
+  const Handle space(H5Dget_space(ds.get()), H5Sclose, "dataspace");
+  hsize_t offset[1] = {row}, count[1] = {1};
+  check(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, offset, nullptr, count, nullptr),
+        "selection");
+  const Handle mem(H5Screate_simple(1, count, nullptr), H5Sclose, "memory space");
+  check(H5Dread(ds.get(), type.get(), mem.get(), space.get(), H5P_DEFAULT, text.data()),
+        "reading /" + name);
+  return std::string(text.data());
+}
+
 // Runs `body` in a child process first: damage that HDF5 does not catch may crash it (a
 // signal), which must end as an error here, not as a crash. Returns the child's InputError as
 // one of ours.
@@ -180,8 +200,8 @@ OpenedResults open_results_for_reading(const std::string& path) {
   return opened;
 }
 
-ResultsSummary read_results_summary(const std::string& path) {
-  survive_in_child(path, [&] { read_summary(path, true); });
+ResultsSummary read_results_summary(const std::string& path, bool verify) {
+  if (verify) survive_in_child(path, [&] { read_summary(path, true); });
   return read_summary(path, false);
 }
 
@@ -219,9 +239,12 @@ ResultsSummary read_summary(const std::string& path, bool verify) {
         std::min<std::int64_t>({static_cast<std::int64_t>(trials), kept_planned,
                                 static_cast<std::int64_t>(hdf5::rows(
                                     hdf5::open_dataset(id, "timeseries/trial_id").get()))});
+    s.shard = read_shard_record(id);
     const toml::table config = toml::parse(hdf5::get_string(id, "config"));
     s.crosscheck_tolerance =
         config["study"]["plant"]["crosscheck_tolerance"].value_or(CrosscheckSpec{}.tolerance);
+    s.study_trials = config["study"]["trials"].value_or(std::int64_t{0});
+    s.final_window = config["study"]["run"]["final_window"].value_or(0.0);
     for (const std::string& name : hdf5::get_strings(id, "controllers")) {
       ResultsSummary::Controller c;
       c.name = name;
@@ -233,9 +256,25 @@ ResultsSummary read_summary(const std::string& path, bool verify) {
         for (std::size_t k = 0; k + 6 <= v.size(); k += 6) out.emplace_back(&v[k]);
       };
       read_task("itse", c.itse);
+      auto largest_per_trial = [&](const char* dataset) {
+        std::vector<Vec6> rows;
+        read_task(dataset, rows);
+        std::vector<double> largest;
+        largest.reserve(rows.size());
+        for (const Vec6& v : rows) largest.push_back(v.maxCoeff());
+        return largest;
+      };
+      c.final_error = largest_per_trial("max_abs_error_final");
+      c.peak_force = largest_per_trial("peak_force");
       read_task("crosscheck_pose_error", c.crosscheck_pose_error);
       read_task("crosscheck_force_error", c.crosscheck_force_error);
       c.wall_time = read_rows<double>(id, group + "wall_time", H5T_NATIVE_DOUBLE, trials, 1);
+      for (std::size_t k = 0;
+           k < c.status.size() && c.first_failures.size() < ResultsSummary::kFailuresRead; ++k) {
+        if (c.status[k] != static_cast<std::int8_t>(RunStatus::ok)) {
+          c.first_failures.push_back({k, read_text_row(id, group + "message", k)});
+        }
+      }
       s.controllers.push_back(std::move(c));
     }
     return s;
