@@ -12,6 +12,7 @@ add_executable(stewartlab-cli
   stewartlab/simulate_command.cpp
   stewartlab/study_command.cpp
   stewartlab/study_output.cpp
+  stewartlab/study_summary.cpp
 )
 # MPI (`mpirun -n K stewartlab study ...`, apps/stewartlab/mpi_study.hpp) when found; without it
 # the command runs on one machine (threads, --shard) and says so under mpirun.

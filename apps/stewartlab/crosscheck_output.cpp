@@ -46,14 +46,4 @@ void warn_crosscheck(std::ostream& err, const StudySpec& spec, const TrialOutcom
   }
 }
 
-CrosscheckTally tally_crosscheck(const StudySpec& spec, const StudyReport& report) {
-  CrosscheckTally tally;
-  for (const auto& t : report.outcomes) {
-    for (const auto& r : t.runs) {
-      tally.add(r.crosscheck_pose_error, r.crosscheck_force_error, spec.crosscheck.tolerance);
-    }
-  }
-  return tally;
-}
-
 }  // namespace stewartlab::cli

@@ -1,6 +1,6 @@
 #pragma once
 // What a task-space study's check against Simbody found: a warning per run above the tolerance
-// (stderr, as the trial is written), one line in the study's summary and in `stewartlab info`.
+// (stderr, as the trial is written), and one line of the file's summary (study_summary.hpp).
 #include <cstdint>
 #include <ostream>
 
@@ -26,8 +26,5 @@ void print_crosscheck(std::ostream& out, const CrosscheckTally& tally, double to
 
 // The trial's runs above the tolerance, one warning line each.
 void warn_crosscheck(std::ostream& err, const StudySpec& spec, const TrialOutcome& trial);
-
-// The tally over every run of the report.
-CrosscheckTally tally_crosscheck(const StudySpec& spec, const StudyReport& report);
 
 }  // namespace stewartlab::cli

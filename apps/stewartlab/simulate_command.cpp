@@ -75,7 +75,6 @@ int simulate_command(const std::vector<std::string>& args) {
     if (vm.count("trial")) run.trial = vm["trial"].as<std::int64_t>();
     install_stop_handler(run);
     const StudyReport report = run_study_with_progress(study, run);
-    print_summary(std::cout, study, report);
     return finish_study(report, run.out);
   });
 }

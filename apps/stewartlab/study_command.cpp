@@ -1,6 +1,4 @@
 // `stewartlab study STUDY.toml --out F.h5`: a study on this machine's cores.
-#include <iostream>
-
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "mpi_study.hpp"
@@ -116,8 +114,6 @@ int study_command(const std::vector<std::string>& args) {
                                 : vm.count("log-trials") ? ProgressStyle::trial_lines
                                                          : ProgressStyle::automatic;
     const StudyReport report = run_study_with_progress(study, run, style);
-    print_summary(std::cout, study, report);
-    print_paper_comparison(std::cout, study, report, STEWARTLAB_PAPER_TABLE);
     return finish_study(report, run.out);
   });
 }

@@ -1,6 +1,6 @@
 #pragma once
-// Running a study from the command line and printing what it gives: progress on stderr, the
-// per-controller summary, and the ITSE table beside the paper's Table 1.
+// Running a study from the command line and printing what it gives: progress on stderr, then
+// the summary of the file it wrote.
 #include <atomic>
 #include <string>
 
@@ -27,16 +27,8 @@ enum class ProgressStyle {
 StudyReport run_study_with_progress(const LoadedStudy& study, StudyOptions options,
                                     ProgressStyle style = ProgressStyle::automatic);
 
-// Per controller: status counts, and the median over trials of ITSE, max final error and
-// peak force, with units.
-void print_summary(std::ostream& out, const LoadedStudy& study, const StudyReport& report);
-
-// The ITSE per axis beside data/paper-table1.csv, with the ratios between laws, for a study of
-// one trial with one controller of each of the paper's three laws; otherwise prints nothing.
-void print_paper_comparison(std::ostream& out, const LoadedStudy& study, const StudyReport& report,
-                            const std::string& table_path);
-
-// The exit code and closing message for a study that ended as `report` says.
+// Prints the summary of the results file `out_path` (study_summary.hpp) on stdout and the
+// closing message on stderr; returns the exit code for a study that ended as `report` says.
 int finish_study(const StudyReport& report, const std::string& out_path);
 
 }  // namespace stewartlab::cli

@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <iostream>
 #include <stewartlab/error.hpp>
+#include <stewartlab/io/results_file.hpp>
 #include <stewartlab/io/study_file.hpp>
 #include <stewartlab/study/study_runner.hpp>
 #include <string>
@@ -18,12 +19,13 @@ int main(int argc, char** argv) {
     stewartlab::StudyOptions options;
     options.out = argv[3];
     options.overwrite = true;
-    const stewartlab::StudyReport report = stewartlab::run_study(study, options);
-    // Trial 0's tracking, per controller: the sum of the six axes' ITSE (m^2 s and rad^2 s).
-    for (std::size_t c = 0; c < study.spec.controllers.size(); ++c) {
-      const stewartlab::TrialResult& run = report.outcomes.at(0).runs[c];
-      std::cout << std::left << std::setw(20) << study.spec.controllers[c].name << std::setw(20)
-                << study.spec.controllers[c].law << "ITSE sum " << run.metrics.itse.sum() << "\n";
+    stewartlab::run_study(study, options);
+    // Trial 0's tracking, per controller, read back from the file: the sum of the six axes'
+    // ITSE (m^2 s and rad^2 s).
+    const stewartlab::ResultsSummary results = stewartlab::read_results_summary(options.out);
+    for (const auto& c : results.controllers) {
+      std::cout << std::left << std::setw(20) << c.name << std::setw(20) << c.law << "ITSE sum "
+                << c.itse.at(0).sum() << "\n";
     }
     return 0;
   } catch (const stewartlab::InputError& err) {

@@ -28,11 +28,11 @@ def main():
 
     leg_pid.register("py_leg_pid")  # before the study is loaded: it names the law
     study = sl.load_study(os.path.join(HERE, "study.toml"))
-    report = sl.run_study(study, args.out, threads=args.threads, overwrite=True)
-    for c, run in zip(study.controllers, report.outcomes[0].runs):
-        print(f"{c['name']:16} {c['law']:16} ITSE sum {run.metrics.itse.sum():.3e}")
-
+    sl.run_study(study, args.out, threads=args.threads, overwrite=True)
     with h5py.File(args.out, "r") as f:
+        for c in study.controllers:  # trial 0's ITSE summed over the axes, from the file
+            itse = f[f"runs/{c['name']}/itse"][0]
+            print(f"{c['name']:16} {c['law']:16} ITSE sum {itse.sum():.3e}")
         t = f["timeseries/t"][0]
         fig, ax = plt.subplots(figsize=(8, 3.5), constrained_layout=True)
         # Dashed over solid: the Python leg_pid lies on the C++ one.

@@ -152,16 +152,13 @@ StudyReport run_study_until_interrupted(const LoadedStudy& study, StudyOptions o
 }
 
 void bind_runner(py::module_& m) {
-  py::class_<TrialOutcome>(m, "TrialOutcome", "One trial: every controller on one realization.")
-      .def_readonly("id", &TrialOutcome::id, "trial id")
-      .def_readonly("seed", &TrialOutcome::seed, "its noise seed")
-      .def_readonly("runs", &TrialOutcome::runs, "TrialResults in the study's controller order")
-      .def_readonly("bounds", &TrialOutcome::bounds, "TheoryBounds, likewise");
-  py::class_<StudyReport>(m, "StudyReport", "What run_study did.")
+  py::class_<StudyReport>(m, "StudyReport",
+                          "What run_study did; the results are in the file (stewartlab.results).")
       .def_readonly("trials_total", &StudyReport::trials_total, "trials the study plans")
       .def_readonly("trials_in_file", &StudyReport::trials_in_file, "trials written")
-      .def_readonly("interrupted", &StudyReport::interrupted, "whether it was stopped")
-      .def_readonly("outcomes", &StudyReport::outcomes, "the trials run now, in id order");
+      .def_readonly("trials_run", &StudyReport::trials_run,
+                    "of those, the trials run now (not resumed)")
+      .def_readonly("interrupted", &StudyReport::interrupted, "whether it was stopped");
   m.def(
       "load_study",
       [](const std::string& path, const std::string& model, std::optional<std::int64_t> trials,

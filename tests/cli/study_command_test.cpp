@@ -23,9 +23,10 @@ std::string temp_path(const std::string& name) {
   return ::testing::TempDir() + "stewartlab-study-cli-" + std::to_string(getpid()) + "-" + name;
 }
 
-TEST(StudyCommand, TrialsPast32BitsAreRefusedBeforeAnyFileIsWritten) {
+TEST(StudyCommand, RunsPast64BitsAreRefusedBeforeAnyFileIsWritten) {
   const std::string out = temp_path("huge.h5");
-  for (const char* trials : {"2147483648", "4294967297"}) {
+  // Of the short study's two controllers: 2^63 and 2^64 runs.
+  for (const char* trials : {"4611686018427387904", "9223372036854775807"}) {
     const Result r = run_cli("study " + kShort + " --out " + out + " --trials " + trials);
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_NE(r.err.find("key 'trials'"), std::string::npos) << r.err;
@@ -83,21 +84,26 @@ TEST(StudyCommand, AFailedRunIsCountedNotShownAsNumbers) {
     if (line.rfind("wild ", 0) == 0) row = line;
   }
   ASSERT_FALSE(row.empty()) << r.out;
-  // No ok run: every median is '-', and the failure is a count.
+  // No ok run: every median of the ok runs is '-', and the failure is a count.
   std::istringstream fields(row);
-  std::string name, runs, cell;
-  fields >> name >> runs;
+  std::string name, law, runs, rate, interval, cell;
+  fields >> name >> law >> runs >> rate >> interval;
+  EXPECT_EQ(law, "tsmc_prototype") << row;
   EXPECT_EQ(runs, "0/1") << row;
+  // 1 of 1 failed: 100 %, and the exact (Clopper-Pearson) 95 % interval's lower end is the p
+  // with p^1 = 0.025.
+  EXPECT_EQ(rate + " " + interval, "100 (2.5-100.0)") << row;
   for (int k = 0; k < 8; ++k) {
     fields >> cell;
     EXPECT_EQ(cell, "-") << row;
   }
+  fields >> cell;  // the wall time, of every run
+  EXPECT_NE(cell, "-") << row;
   // k1 = 1e12 throws a leg out of its stroke within the first control period (the task-space
   // plant and a tight Simbody run agree).
   EXPECT_NE(row.find("1 stroke_limit"), std::string::npos) << row;
-  // 1 of 1 failed: 100 %, and the exact (Clopper-Pearson) 95 % interval's lower end is the p
-  // with p^1 = 0.025.
-  EXPECT_NE(row.find("100 (2.5-100.0)"), std::string::npos) << row;
+  // And why, below the table.
+  EXPECT_NE(r.out.find("trial 0, wild: stroke_limit: "), std::string::npos) << r.out;
 }
 
 // A study whose runs take far longer than the test (1e4 s simulated each).

@@ -5,6 +5,7 @@ same numbers as an uninterrupted one, and refusing to replace a file without --o
 Run by ctest with STEWARTLAB_CLI (the stewartlab executable) and STEWARTLAB_SOURCE_DIR set.
 """
 import os
+import re
 import signal
 import subprocess
 import tempfile
@@ -200,7 +201,7 @@ class ResultsFileTest(unittest.TestCase):
         self.assertIn("trials: 4 of 4 (complete)", info.stdout)
         self.assertIn("signals kept for 2 trial(s)", info.stdout)
         for c in CONTROLLERS:
-            self.assertRegex(info.stdout, c + r"\s+ok 4")
+            self.assertRegex(info.stdout, re.escape(c) + r"\s+\S+\s+4/4\s")  # law, ok of all
         bad = subprocess.run([CLI, "info", STUDY], capture_output=True, text=True)
         self.assertEqual(bad.returncode, 2)
         self.assertIn("not a readable HDF5 file", bad.stderr)
@@ -222,9 +223,9 @@ class ResultsFileTest(unittest.TestCase):
         self.assertEqual(done.returncode, 0, done.stderr)
         info = subprocess.run([CLI, "info", out], capture_output=True, text=True)
         self.assertEqual(info.returncode, 0, info.stderr)
-        self.assertRegex(info.stdout, r"controller\s+law\s+runs")
-        self.assertRegex(info.stdout, r"baseline\s+computed_torque\s+ok 1")
-        self.assertRegex(info.stdout, r"tsmc_prototype\s+tsmc_prototype\s+ok 1")
+        self.assertRegex(info.stdout, r"controller\s+law\s+ok/runs")
+        self.assertRegex(info.stdout, r"baseline\s+computed_torque\s+1/1\s")
+        self.assertRegex(info.stdout, r"tsmc_prototype\s+tsmc_prototype\s+1/1\s")
 
     def test_refuses_to_replace_or_resume_a_different_study(self):
         again = run_study(self.two_threads)

@@ -222,19 +222,6 @@ TEST(StudyFile, TrialCountsPast32BitsAreKept) {
   EXPECT_NE(s.spec.resolved_config.find("trials = 4294967297"), std::string::npos);
 }
 
-TEST(StudyFile, MoreTrialsThanTheMemoryHoldsAreRefusedNamingTrials) {
-  StudyOverrides o;
-  o.trials = std::int64_t{1} << 40;
-  const LoadedStudy s = load_study(kPaper, o);
-  EXPECT_GT(max_trials_in_memory(s.spec.controllers.size()), 1000);
-  try {
-    check_trials_fit(s.spec);
-    FAIL() << "2^40 trials accepted";
-  } catch (const InputError& err) {
-    EXPECT_NE(std::string(err.what()).find("key 'trials'"), std::string::npos) << err.what();
-  }
-}
-
 TEST(StudyFile, ResolvedConfigurationDoesNotDependOnTheWorkingDirectory) {
   const auto cwd = std::filesystem::current_path();
   std::filesystem::current_path(STEWARTLAB_SOURCE_DIR);

@@ -12,6 +12,7 @@
 #include <system_error>
 #include <thread>
 
+#include "stewartlab/error.hpp"
 #include "stewartlab/study/thread_start.hpp"
 
 namespace stewartlab {
@@ -64,7 +65,7 @@ TEST(StudyRunner, AStopWaitsForRunningTrialsAtMostStopWait) {
   std::filesystem::remove(options.out);
   EXPECT_TRUE(report.interrupted);
   EXPECT_EQ(report.trials_in_file, 0);  // the running trials were abandoned, not written
-  EXPECT_TRUE(report.outcomes.empty());
+  EXPECT_EQ(report.trials_run, 0);
   ASSERT_FALSE(waited_for.empty());
   EXPECT_EQ(waited_for.front(), 0);
   // 0.5 s of waiting, and one control step per thread to give up.
@@ -94,6 +95,22 @@ TEST(StudyRunner, AnAbortGivesUpRunningTrialsAtOnce) {
   EXPECT_TRUE(report.interrupted);
   EXPECT_EQ(report.trials_in_file, 0);
   EXPECT_LT(elapsed, 10.0);
+}
+
+TEST(StudyRunner, MoreRunsThanSixtyFourBitsCountAreRefusedNamingTrialsBeforeAnyFile) {
+  StudyOverrides o;
+  o.trials = std::int64_t{1} << 62;  // of two controllers: 2^63 runs
+  o.timeseries = 0;
+  const LoadedStudy study = load_study(STEWARTLAB_SOURCE_DIR "/tests/data/short-study.toml", o);
+  StudyOptions options;
+  options.out = temp_results("huge");
+  try {
+    run_study(study, options);
+    FAIL() << "2^63 runs accepted";
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("key 'trials'"), std::string::npos) << err.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(options.out));
 }
 
 TEST(ThreadStart, ARefusedThreadLeavesTheOnesThatStarted) {

@@ -1,12 +1,11 @@
 #include "stewartlab/study/study_runner.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <filesystem>
+#include <limits>
 #include <mutex>
 #include <set>
 #include <thread>
@@ -133,27 +132,6 @@ TrialOutcome run_study_trial(const LoadedStudy& study, const StudyContext& conte
   return out;
 }
 
-std::int64_t max_trials_in_memory(std::size_t controllers) {
-  const long pages = sysconf(_SC_PHYS_PAGES), page_size = sysconf(_SC_PAGE_SIZE);
-  const double memory = pages > 0 && page_size > 0 ? double(pages) * double(page_size) : 1e9;
-  // A kept trial: its outcome, and per controller a result (metrics, an empty log, a short
-  // message) and its bounds.
-  const double per_trial = sizeof(TrialOutcome) +
-                           double(controllers) * (sizeof(TrialResult) + sizeof(TheoryBounds) + 64);
-  return static_cast<std::int64_t>(0.5 * memory / per_trial);
-}
-
-void check_trials_fit(const StudySpec& spec) {
-  const std::int64_t most = max_trials_in_memory(spec.controllers.size());
-  if (spec.trials > most) {
-    throw InputError(spec.source + ": key 'trials': " + std::to_string(spec.trials) +
-                     " trials do not fit this machine's memory: a study keeps every trial's "
-                     "metrics for its summary, which allows at most " +
-                     std::to_string(most) + " trials of " +
-                     std::to_string(spec.controllers.size()) + " controller(s) here");
-  }
-}
-
 namespace {
 
 // A trial between its preparation and its writing: how many of its runs were started and done.
@@ -172,7 +150,6 @@ constexpr auto kPollPeriod = std::chrono::milliseconds(100);  // for stop and ab
 
 StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
   const StudySpec& spec = study.spec;
-  check_trials_fit(spec);
   ResultsHeader header;
   header.study = spec.name;
   header.config = spec.resolved_config;
@@ -188,6 +165,15 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
   header.trials = options.trial ? 1 : shard.trials_among(spec.trials);
   if (options.shard) header.shard = {shard.index, shard.count};
   for (const auto& c : spec.controllers) header.controllers.push_back(c.name);
+  // Runs are counted in 64 bits.
+  const auto controller_count =
+      static_cast<std::int64_t>(std::max<std::size_t>(spec.controllers.size(), 1));
+  if (spec.trials > std::numeric_limits<std::int64_t>::max() / controller_count) {
+    throw InputError(spec.source + ": key 'trials': " + std::to_string(spec.trials) +
+                     " trials of " + std::to_string(spec.controllers.size()) +
+                     " controller(s) are more runs than 64-bit counts hold (trials times "
+                     "controllers must be below 2^63)");
+  }
   header.params = recorded_parameters(spec.uncertainty);
   header.timeseries_trials = shard.trials_among(
       spec.timeseries < 0 ? spec.trials : std::min<std::int64_t>(spec.timeseries, spec.trials));
@@ -216,7 +202,6 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
   // The work: every (trial, controller) run; a trial is written once all its runs are done, in
   // trial order. Trials are prepared as the workers reach them, a bounded window ahead.
   const std::size_t controllers = spec.controllers.size();
-  // At most max_trials_in_memory trials of a few controllers: the product cannot overflow.
   const std::int64_t runs_to_do =
       (header.trials - report.trials_in_file) * static_cast<std::int64_t>(controllers);
   const std::int64_t runs_total = header.trials * static_cast<std::int64_t>(controllers);
@@ -348,10 +333,8 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
       break;
     }
     ++report.trials_in_file;
+    ++report.trials_run;
     if (options.on_trial) options.on_trial(outcome, report.trials_in_file, report.trials_total);
-    // Signals are in the file now; keep only the metrics in memory.
-    for (auto& run : outcome.runs) run.log = SignalLog{};
-    report.outcomes.push_back(std::move(outcome));
   }
   {
     // Workers start nothing once the writer has finished, and give up what they run (nothing,

@@ -104,19 +104,14 @@ struct StudyOptions {
   std::function<void(const std::string& how)> on_repair;
 };
 
+// What run_study did; the results themselves are in the file (read_results_summary), so that
+// memory does not grow with the trials.
 struct StudyReport {
   std::int64_t trials_total = 0;
   std::int64_t trials_in_file = 0;
+  std::int64_t trials_run = 0;  // of those in the file, the ones run now (not resumed)
   bool interrupted = false;
-  std::vector<TrialOutcome> outcomes;  // the trials run now, in id order (metrics only)
 };
-
-// The most trials a study of `controllers` controllers may plan on this machine: run_study keeps
-// every trial's metrics in memory (StudyReport::outcomes) and may take half of the memory.
-std::int64_t max_trials_in_memory(std::size_t controllers);
-
-// Throws InputError naming 'trials' when the study plans more than max_trials_in_memory.
-void check_trials_fit(const StudySpec& spec);
 
 StudyReport run_study(const LoadedStudy& study, const StudyOptions& options);
 
