@@ -16,8 +16,9 @@ Writes DIR/index.html with PNG figures beside it:
                   Pareto fronts of ITSE against peak force and against chattering;
   study.toml      the file's resolved study, which the worst cases' replay commands run;
   animation-trial<ID>.mp4 (or .gif)   with --animate ID: the platform moving.
-With several trials the page also holds ITSE's median, IQR, 5th/95th percentiles and failure
-rate (Wilson 95 %) per law and axis, paired comparisons against a reference law (--reference:
+The page opens with the summary `stewartlab info` prints of the file, cell for cell
+(summary_table.py), and Theorem 1's bounds per controller. With several trials it also holds
+ITSE's median, IQR, 5th/95th percentiles and failure rate (Wilson 95 %) per law and axis, paired comparisons against a reference law (--reference:
 win rate, median ratio with a seeded bootstrap interval, Wilcoxon p) and the sensitivity table;
 always the five worst trials per controller with their draws and the command replaying each.
 The file is read through stewartlab.results (python/stewartlab), the package's one reader.
@@ -46,6 +47,7 @@ from stewartlab.results import InputError  # noqa: E402
 from figure_layout import legend_below  # noqa: E402
 from signal_figures import PAPER_LAWS, label, signal_figures  # noqa: E402
 from statistics_section import AXES, ITSE_UNITS, fmt, statistics_section  # noqa: E402
+from summary_table import HEADER as SUMMARY_HEADER, summary_rows  # noqa: E402
 from worst_cases import worst_cases_section  # noqa: E402
 from sweep_figures import sweep_section  # noqa: E402
 from animation import animate_trial  # noqa: E402
@@ -161,22 +163,17 @@ def plot_robustness(params, units, runs, out_path):
     plt.close(fig)
 
 
-def summary_rows(runs):
+def theory_rows(runs):
+    """Theorem 1's measured and predicted bounds per controller (medians of ok runs; NaN for a
+    law without them)."""
+    def med(values):
+        return float(np.median(values)) if values.size else np.nan
+
     rows = []
     for controller, r in runs.items():
-        status = r["status"]
-        ok = status == "ok"
-        counts = ", ".join(f"{s}: {int((status == s).sum())}" for s in np.unique(status))
-
-        def med(values):
-            return float(np.median(values)) if values.size else np.nan
-
-        rows.append([label(controller), counts]
-                    + [fmt(med(r["itse"][ok, k])) for k in range(6)]
-                    + [fmt(med(r["max_abs_error_final"][ok].max(axis=1)) if ok.any() else np.nan),
-                       fmt(med(r["peak_force"][ok].max(axis=1)) if ok.any() else np.nan),
-                       fmt(med(r["s_bound_final"][ok])), fmt(med(r["theory_delta"][ok])),
-                       fmt(med(r["theory_t1"][ok])), fmt(med(r["wall_time"]))])
+        ok = r["status"] == "ok"
+        rows.append([label(controller)] + [fmt(med(r[name][ok])) for name in
+                                           ("s_bound_final", "theory_delta", "theory_t1")])
     return rows
 
 
@@ -241,11 +238,16 @@ def write_report(path, out_dir, trial, paper_table_path, chosen=None, reference=
                                                                          "robustness.png"))
         figures.append(("robustness.png", "Robustness over the trials"))
 
-    header = (["controller", "runs"] + [f"ITSE {a} ({u})" for a, u in zip(AXES, ITSE_UNITS)]
-              + ["final max |e| (m, rad)", "peak force (N)", "measured max ||s||, final",
-                 "Δ (Thm. 1)", "t1 (s, Thm. 1)", "wall time (s)"])
-    sections = [f"<h2>Summary over {len(ids)} trial(s) (medians of ok runs)</h2>",
-                html_table(header, summary_rows(runs))]
+    final_window = results.config["study"]["run"]["final_window"]
+    sections = [f"<h2>Summary over {len(ids)} trial(s)</h2>",
+                "<p>As <code>stewartlab info</code> prints it: medians over the ok runs ('-': "
+                f"none); final |e|max over the last {final_window:g} s and the axes, peak force over "
+                "the legs, wall time of every run; the failure rate with its exact "
+                "(Clopper-Pearson) 95 % interval.</p>",
+                html_table(SUMMARY_HEADER, summary_rows(results, controllers, label)),
+                "<h2>Theorem 1's bounds (medians of ok runs)</h2>",
+                html_table(["controller", "measured max ||s||, final", "Δ (Thm. 1)",
+                            "t1 (s, Thm. 1)"], theory_rows(runs))]
     if paper and trial is not None:
         rows = []
         for k, axis in enumerate(AXES):

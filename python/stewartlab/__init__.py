@@ -5,6 +5,7 @@
     import stewartlab.stats as st
     st.describe(values)                    # median, IQR, 5th/95th percentiles
     st.wilson_interval(failures, runs)     # a rate with its Wilson 95 % interval
+    st.exact_interval(failures, runs)      # ... with its exact (Clopper-Pearson) one
     st.paired_comparison(law, reference)   # win rate, median paired ratio, Wilcoxon p-value
     st.sensitivity(params, metric)         # Spearman and partial rank correlations, ranked
     st.pareto_front(cost_a, cost_b)        # the non-dominated points of two costs

@@ -45,6 +45,20 @@ def wilson_interval(successes, trials, confidence=0.95):
     return float(ci.low), float(ci.high)
 
 
+def exact_interval(successes, trials, confidence=0.95):
+    """The exact (Clopper-Pearson) interval of a proportion successes / trials, as (low, high):
+    it covers at least `confidence` for any number of trials, a little wider than Wilson's.
+    The command line's summary gives this one (Boost.Math's binomial bounds).
+
+    (NaN, NaN) for zero trials: no run, no rate.
+    """
+    if trials == 0:
+        return float("nan"), float("nan")
+    ci = sps.binomtest(int(successes), int(trials)).proportion_ci(confidence_level=confidence,
+                                                                 method="exact")
+    return float(ci.low), float(ci.high)
+
+
 @dataclass(frozen=True)
 class Rate:
     """A proportion with its Wilson interval."""

@@ -70,7 +70,7 @@ class ReportTest(StudyCase):
         with open(os.path.join(out, "index.html"), encoding="utf-8") as stream:
             page = stream.read()
         for text in ("short", "errors.png", "forces.png", "ITSE X (m² s)", "TSMC prototype",
-                     "computed_torque", "ok: 4"):
+                     "computed_torque", "<td>4/4</td>"):
             self.assertIn(text, page)
         self.assertNotIn("Incomplete", page)
 

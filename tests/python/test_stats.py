@@ -31,6 +31,29 @@ class WilsonTest(unittest.TestCase):
         self.assertTrue(all(math.isnan(x) for x in stats.wilson_interval(0, 0)))
 
 
+class ExactIntervalTest(unittest.TestCase):
+    def test_ends_in_closed_form(self):
+        # No failure of n: the upper end is the p with (1 - p)^n = 0.025; all failed: the lower
+        # end is the p with p^n = 0.025.
+        for n in (1, 4, 12, 200):
+            low, high = stats.exact_interval(0, n)
+            self.assertEqual(low, 0.0)
+            self.assertAlmostEqual(high, 1 - 0.025 ** (1 / n), places=10)
+            low, high = stats.exact_interval(n, n)
+            self.assertAlmostEqual(low, 0.025 ** (1 / n), places=10)
+            self.assertEqual(high, 1.0)
+
+    def test_binomial_tails_at_the_ends_are_two_and_a_half_percent(self):
+        from scipy.stats import binom
+        for k, n in [(3, 10), (37, 200), (1, 2)]:
+            low, high = stats.exact_interval(k, n)
+            self.assertAlmostEqual(binom.sf(k - 1, n, low), 0.025, places=9)  # P(X >= k | low)
+            self.assertAlmostEqual(binom.cdf(k, n, high), 0.025, places=9)    # P(X <= k | high)
+
+    def test_no_trials_is_no_rate(self):
+        self.assertTrue(all(math.isnan(x) for x in stats.exact_interval(0, 0)))
+
+
 class DescribeTest(unittest.TestCase):
     def test_percentiles_of_a_known_sample_ignore_failures(self):
         values = np.concatenate([np.arange(1.0, 102.0), [np.nan, np.inf]])  # 1..101
