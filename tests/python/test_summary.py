@@ -15,6 +15,7 @@ import h5py
 
 from results_support import PLATE_STUDY, REPORT, SANITIZED, SOURCE, TempDirTest, run
 
+sys.path.insert(0, os.path.join(SOURCE, "python"))  # the package the report's modules use
 sys.path.insert(0, os.path.join(SOURCE, "apps", "report"))
 from signal_figures import label  # noqa: E402  (how the report names a controller)
 
@@ -143,14 +144,15 @@ class SummaryTest(TempDirTest):
         study = self.path("sweep.toml")
         with open(study, "w") as stream:
             stream.write(f'extends = "{PLATE_STUDY}"\nname = "sweep"\ntrials = 4\n[sweep]\n'
-                         '"controllers.tsmc_prototype.k1" = [2000.0, 1e12]\n')
+                         '"controllers.tsmc_prototype.k1" = [2000.0, 1e12]\n'
+                         '"controllers.tsmc_prototype.epsilon" = [1e-2, 1e-3]\n')
         path, printed = self.study("sweep", study)
         table, _ = self.assert_one_summary(path, printed)
         names = [row[0] for row in table]
-        self.assertEqual(len(names), 3, names)  # two variants and computed_torque
-        self.assertIn("tsmc_prototype[k1=2000]", names)
+        self.assertEqual(len(names), 5, names)  # four variants and computed_torque
+        self.assertIn("tsmc_prototype[k1=2000,epsilon=0.01]", names)
         diverging = [row for row in table if row[0].startswith("tsmc_prototype[k1=1")]
-        self.assertEqual([row[1:3] for row in diverging], [["tsmc_prototype", "0/4"]], table)
+        self.assertEqual([row[1:3] for row in diverging], [["tsmc_prototype", "0/4"]] * 2, table)
 
     def test_a_partial_file_counts_its_whole_trials(self):
         whole, _ = self.study("whole", self.wild_study("cut", 12))
