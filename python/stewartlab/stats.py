@@ -33,30 +33,26 @@ def describe(values):
             "iqr": float(q75 - q25), "p05": float(p05), "p95": float(p95)}
 
 
-def wilson_interval(successes, trials, confidence=0.95):
-    """The Wilson score interval of a proportion successes / trials, as (low, high).
-
-    (NaN, NaN) for zero trials: no run, no rate.
-    """
+def _proportion_interval(successes, trials, confidence, method):
+    """SciPy's interval of a proportion by `method`; (NaN, NaN) for zero trials: no run, no
+    rate."""
     if trials == 0:
         return float("nan"), float("nan")
     ci = sps.binomtest(int(successes), int(trials)).proportion_ci(confidence_level=confidence,
-                                                                 method="wilson")
+                                                                 method=method)
     return float(ci.low), float(ci.high)
+
+
+def wilson_interval(successes, trials, confidence=0.95):
+    """The Wilson score interval of a proportion successes / trials, as (low, high)."""
+    return _proportion_interval(successes, trials, confidence, "wilson")
 
 
 def exact_interval(successes, trials, confidence=0.95):
     """The exact (Clopper-Pearson) interval of a proportion successes / trials, as (low, high):
     it covers at least `confidence` for any number of trials, a little wider than Wilson's.
-    The command line's summary gives this one (Boost.Math's binomial bounds).
-
-    (NaN, NaN) for zero trials: no run, no rate.
-    """
-    if trials == 0:
-        return float("nan"), float("nan")
-    ci = sps.binomtest(int(successes), int(trials)).proportion_ci(confidence_level=confidence,
-                                                                 method="exact")
-    return float(ci.low), float(ci.high)
+    The command line's summary gives this one (Boost.Math's binomial bounds)."""
+    return _proportion_interval(successes, trials, confidence, "exact")
 
 
 @dataclass(frozen=True)
