@@ -10,8 +10,8 @@
 #include "commands.hpp"
 #include "crosscheck_output.hpp"
 #include "stewartlab/error.hpp"
-#include "stewartlab/io/results_file.hpp"
-#include "stewartlab/io/trial_journal.hpp"
+#include "stewartlab/results/results_file.hpp"
+#include "stewartlab/results/trial_journal.hpp"
 #include "stewartlab/sim/run_status.hpp"
 
 namespace po = boost::program_options;

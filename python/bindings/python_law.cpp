@@ -5,7 +5,7 @@
 
 #include <stdexcept>
 
-#include "stewartlab/io/toml_vec6.hpp"
+#include "stewartlab/config/toml_vec6.hpp"
 
 namespace py = pybind11;
 

@@ -11,8 +11,8 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
-#include "stewartlab/io/study_file.hpp"
-#include "stewartlab/study/study_runner.hpp"
+#include "stewartlab/parsers/study_file.hpp"
+#include "stewartlab/runner/study_runner.hpp"
 #include "stewartlab/study/trial_sampler.hpp"
 
 namespace py = pybind11;

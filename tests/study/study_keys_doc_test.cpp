@@ -11,7 +11,7 @@
 #include <set>
 #include <sstream>
 
-#include "stewartlab/io/study_file.hpp"
+#include "stewartlab/parsers/study_file.hpp"
 
 namespace stewartlab {
 namespace {

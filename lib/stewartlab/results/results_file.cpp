@@ -1,4 +1,4 @@
-#include "stewartlab/io/results_file.hpp"
+#include "stewartlab/results/results_file.hpp"
 
 #include <toml++/toml.h>
 
@@ -13,12 +13,12 @@
 #include <map>
 
 #include "stewartlab/error.hpp"
-#include "stewartlab/io/hdf5_support.hpp"
-#include "stewartlab/io/output_path.hpp"
-#include "stewartlab/io/results_reader.hpp"
-#include "stewartlab/io/trial_journal.hpp"
-#include "stewartlab/io/writer_lock.hpp"
-#include "stewartlab/io/config_diff.hpp"
+#include "stewartlab/results/hdf5_support.hpp"
+#include "stewartlab/results/output_path.hpp"
+#include "stewartlab/results/results_reader.hpp"
+#include "stewartlab/results/trial_journal.hpp"
+#include "stewartlab/results/writer_lock.hpp"
+#include "stewartlab/config/config_diff.hpp"
 
 namespace stewartlab {
 namespace {

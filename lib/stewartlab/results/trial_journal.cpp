@@ -1,4 +1,4 @@
-#include "stewartlab/io/trial_journal.hpp"
+#include "stewartlab/results/trial_journal.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

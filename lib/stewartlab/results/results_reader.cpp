@@ -1,4 +1,4 @@
-#include "stewartlab/io/results_reader.hpp"
+#include "stewartlab/results/results_reader.hpp"
 
 #include <sys/wait.h>
 #include <toml++/toml.h>
@@ -10,7 +10,7 @@
 #include <filesystem>
 
 #include "stewartlab/error.hpp"
-#include "stewartlab/io/results_file.hpp"
+#include "stewartlab/results/results_file.hpp"
 #include "stewartlab/study/crosscheck.hpp"
 
 namespace stewartlab {

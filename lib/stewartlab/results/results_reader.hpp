@@ -4,8 +4,8 @@
 // writer that was killed, opens too; files of other HDF5 formats open as plain files.
 #include <string>
 
-#include "stewartlab/io/hdf5_support.hpp"
-#include "stewartlab/io/results_file.hpp"
+#include "stewartlab/results/hdf5_support.hpp"
+#include "stewartlab/results/results_file.hpp"
 
 namespace stewartlab {
 

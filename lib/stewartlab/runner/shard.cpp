@@ -1,10 +1,10 @@
-#include "stewartlab/study/shard.hpp"
+#include "stewartlab/runner/shard.hpp"
 
 #include <charconv>
 
 #include "stewartlab/error.hpp"
-#include "stewartlab/io/results_file.hpp"
-#include "stewartlab/io/results_reader.hpp"
+#include "stewartlab/results/results_file.hpp"
+#include "stewartlab/results/results_reader.hpp"
 
 namespace stewartlab {
 

@@ -1,4 +1,4 @@
-#include "stewartlab/io/study_file.hpp"
+#include "stewartlab/parsers/study_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,14 +7,14 @@
 
 #include "stewartlab/error.hpp"
 #include "stewartlab/geometry/workspace.hpp"
-#include "stewartlab/io/key_override.hpp"
-#include "stewartlab/io/model_file.hpp"
-#include "stewartlab/io/study_sweep.hpp"
-#include "stewartlab/io/toml_reader.hpp"
-#include "stewartlab/io/toml_vec6.hpp"
+#include "stewartlab/config/key_override.hpp"
+#include "stewartlab/parsers/model_file.hpp"
+#include "stewartlab/parsers/study_sweep.hpp"
+#include "stewartlab/config/toml_reader.hpp"
+#include "stewartlab/config/toml_vec6.hpp"
 #include "stewartlab/sim/sampled_loop.hpp"
 #include "stewartlab/study/visited_inertia.hpp"
-#include "stewartlab/io/value_bounds.hpp"
+#include "stewartlab/config/value_bounds.hpp"
 
 namespace stewartlab {
 namespace {

@@ -1,5 +1,5 @@
 // Naming the keys two resolved configurations differ in, for a refused --resume.
-#include "stewartlab/io/config_diff.hpp"
+#include "stewartlab/config/config_diff.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "stewartlab/io/model_file.hpp"
+#include "stewartlab/parsers/model_file.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -6,8 +6,8 @@
 #include "stewartlab/error.hpp"
 #include "stewartlab/geometry/leg_kinematics.hpp"
 #include "stewartlab/geometry/workspace.hpp"
-#include "stewartlab/io/toml_reader.hpp"
-#include "stewartlab/io/value_bounds.hpp"
+#include "stewartlab/config/toml_reader.hpp"
+#include "stewartlab/config/value_bounds.hpp"
 
 namespace stewartlab {
 namespace {

@@ -1,4 +1,4 @@
-#include "stewartlab/io/hdf5_support.hpp"
+#include "stewartlab/results/hdf5_support.hpp"
 
 #include <cstring>
 #include <stdexcept>

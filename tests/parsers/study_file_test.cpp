@@ -1,6 +1,6 @@
 // Study files: the paper study loads with the paper's values, the resolved configuration holds
 // the defaults, and bad files give errors naming the key.
-#include "stewartlab/io/study_file.hpp"
+#include "stewartlab/parsers/study_file.hpp"
 
 #include <gtest/gtest.h>
 #include <toml++/toml.h>
@@ -13,7 +13,7 @@
 #include "stewartlab/control/robust_nonlinear.hpp"
 #include "stewartlab/control/tsmc_prototype.hpp"
 #include "stewartlab/error.hpp"
-#include "stewartlab/study/study_runner.hpp"
+#include "stewartlab/runner/study_runner.hpp"
 
 namespace stewartlab {
 namespace {

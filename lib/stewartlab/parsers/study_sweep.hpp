@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "stewartlab/io/study_file.hpp"
+#include "stewartlab/parsers/study_file.hpp"
 
 namespace stewartlab {
 

@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "stewartlab/io/study_file.hpp"
+#include "stewartlab/parsers/study_file.hpp"
 #include "stewartlab/nominal/inertia_bounds.hpp"
 #include "stewartlab/sim/theorem1.hpp"
 #include "stewartlab/sim/trial.hpp"
-#include "stewartlab/study/shard.hpp"
+#include "stewartlab/runner/shard.hpp"
 
 namespace stewartlab {
 

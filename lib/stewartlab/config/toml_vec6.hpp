@@ -3,7 +3,7 @@
 #include <string_view>
 #include <vector>
 
-#include "stewartlab/io/toml_reader.hpp"
+#include "stewartlab/config/toml_reader.hpp"
 #include "stewartlab/types.hpp"
 
 namespace stewartlab {

@@ -1,4 +1,4 @@
-#include "stewartlab/io/output_path.hpp"
+#include "stewartlab/results/output_path.hpp"
 
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-#include "stewartlab/io/key_override.hpp"
+#include "stewartlab/config/key_override.hpp"
 
 #include <algorithm>
 #include <cctype>

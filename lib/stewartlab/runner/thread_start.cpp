@@ -1,4 +1,4 @@
-#include "stewartlab/study/thread_start.hpp"
+#include "stewartlab/runner/thread_start.hpp"
 
 #include <system_error>
 

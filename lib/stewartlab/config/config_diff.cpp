@@ -1,4 +1,4 @@
-#include "stewartlab/io/config_diff.hpp"
+#include "stewartlab/config/config_diff.hpp"
 
 #include <toml++/toml.h>
 

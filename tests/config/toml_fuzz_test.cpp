@@ -14,8 +14,8 @@
 #include <sstream>
 
 #include "stewartlab/error.hpp"
-#include "stewartlab/io/model_file.hpp"
-#include "stewartlab/io/study_file.hpp"
+#include "stewartlab/parsers/model_file.hpp"
+#include "stewartlab/parsers/study_file.hpp"
 
 namespace stewartlab {
 namespace {

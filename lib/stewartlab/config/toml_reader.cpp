@@ -1,4 +1,4 @@
-#include "stewartlab/io/toml_reader.hpp"
+#include "stewartlab/config/toml_reader.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "stewartlab/study/study_runner.hpp"
+#include "stewartlab/runner/study_runner.hpp"
 
 #include <unistd.h>
 
@@ -13,12 +13,12 @@
 #include <tuple>
 
 #include "stewartlab/error.hpp"
-#include "stewartlab/io/results_file.hpp"
+#include "stewartlab/results/results_file.hpp"
 #include "stewartlab/plant/plate_plant.hpp"
 #include "stewartlab/plant/simbody_plant.hpp"
 #include "stewartlab/plant/task_space_plant.hpp"
 #include "stewartlab/study/crosscheck.hpp"
-#include "stewartlab/study/thread_start.hpp"
+#include "stewartlab/runner/thread_start.hpp"
 #include "stewartlab/study/trial_sampler.hpp"
 #include "stewartlab/study/visited_inertia.hpp"
 

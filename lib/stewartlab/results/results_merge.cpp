@@ -1,12 +1,12 @@
-#include "stewartlab/io/results_merge.hpp"
+#include "stewartlab/results/results_merge.hpp"
 
 #include <filesystem>
 #include <map>
 
 #include "stewartlab/error.hpp"
-#include "stewartlab/io/config_diff.hpp"
-#include "stewartlab/io/results_file.hpp"
-#include "stewartlab/io/results_reader.hpp"
+#include "stewartlab/config/config_diff.hpp"
+#include "stewartlab/results/results_file.hpp"
+#include "stewartlab/results/results_reader.hpp"
 
 namespace stewartlab {
 namespace {

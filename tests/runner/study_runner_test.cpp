@@ -1,7 +1,7 @@
 // The study runner under stops, aborts and refused threads: a stop waits a bounded time for the
 // running trials, an abort gives them up at once, and a thread the system refuses leaves the
 // study to the threads that exist.
-#include "stewartlab/study/study_runner.hpp"
+#include "stewartlab/runner/study_runner.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -12,7 +12,7 @@
 #include <system_error>
 #include <thread>
 
-#include "stewartlab/study/thread_start.hpp"
+#include "stewartlab/runner/thread_start.hpp"
 
 namespace stewartlab {
 namespace {

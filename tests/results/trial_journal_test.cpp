@@ -1,7 +1,7 @@
 // The journal of finished trials: what is appended reads back byte for byte; a torn or damaged
 // last record is ignored (the trials before it stay); a file that is not a journal is an input
 // error.
-#include "stewartlab/io/trial_journal.hpp"
+#include "stewartlab/results/trial_journal.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -1,4 +1,4 @@
-#include "stewartlab/io/study_sweep.hpp"
+#include "stewartlab/parsers/study_sweep.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -9,7 +9,7 @@
 #include <set>
 
 #include "stewartlab/error.hpp"
-#include "stewartlab/io/key_override.hpp"
+#include "stewartlab/config/key_override.hpp"
 
 namespace stewartlab {
 namespace {

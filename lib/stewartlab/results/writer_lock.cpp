@@ -1,4 +1,4 @@
-#include "stewartlab/io/writer_lock.hpp"
+#include "stewartlab/results/writer_lock.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>

@@ -1,6 +1,6 @@
 // Model files: the default file loads with the reference's numbers, and each kind of bad file
 // gives an InputError naming the file and the key.
-#include "stewartlab/io/model_file.hpp"
+#include "stewartlab/parsers/model_file.hpp"
 
 #include <gtest/gtest.h>
 
