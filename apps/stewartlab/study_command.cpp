@@ -3,7 +3,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "mpi_study.hpp"
+#include "stewartlab/mpi/mpi_study.hpp"
 #include "stewartlab/error.hpp"
 #include "study_output.hpp"
 
