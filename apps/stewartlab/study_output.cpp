@@ -188,7 +188,7 @@ void print_summary(std::ostream& out, const LoadedStudy& study, const StudyRepor
   out << "medians over the ok runs of the trials run now (ITSE in m^2 s for X,Y,Z and rad^2 s "
          "for angles; final error: max |e| over the last "
       << spec.trial.metrics.final_window << " s, m and rad; force in N); '-': no ok run\n";
-  // Wide enough for sweep variants' names (io/study_sweep.hpp), which list their values.
+  // Wide enough for sweep variants' names (parsers/study_sweep.hpp), which list their values.
   int name_width = 20;
   for (const ControllerSpec& c : spec.controllers) {
     name_width = std::max(name_width, static_cast<int>(c.name.size()) + 2);
