@@ -1,8 +1,11 @@
 #pragma once
 // The library's fixed arrays as NumPy-friendly Eigen matrices (copies, one row per item).
 #include <Eigen/Core>
+#include <cmath>
+#include <string>
 #include <vector>
 
+#include "stewartlab/error.hpp"
 #include "stewartlab/types.hpp"
 
 namespace stewartlab::python {
@@ -24,6 +27,18 @@ inline Rows6 rows(const std::vector<Vec6>& samples) {
     out.row(static_cast<Eigen::Index>(k)) = samples[k].transpose();
   }
   return out;
+}
+
+// `v` itself, or an InputError naming `name` when an element is NaN or infinite: kinematics of
+// such a pose would return NaN and inf without a word.
+inline const Vec6& finite(const Vec6& v, const char* name) {
+  for (int i = 0; i < 6; ++i) {
+    if (!std::isfinite(v[i])) {
+      throw InputError(std::string(name) + "[" + std::to_string(i) + "] = " +
+                       std::to_string(v[i]) + ": must be finite");
+    }
+  }
+  return v;
 }
 
 }  // namespace stewartlab::python
