@@ -12,6 +12,7 @@ add_library(stewartlab
   stewartlab/geometry/workspace.cpp
   stewartlab/io/hdf5_support.cpp
   stewartlab/io/key_override.cpp
+  stewartlab/io/attribute_checksum.cpp
   stewartlab/io/config_diff.cpp
   stewartlab/io/model_file.cpp
   stewartlab/io/output_path.cpp

@@ -28,11 +28,15 @@ ResultsSummary summary_or_repair_note(const std::string& path) {
     if (!std::filesystem::exists(journal)) throw;
     std::string note;
     try {
-      const JournalReader reader(journal);
-      note = "; its journal " + journal + " holds " + std::to_string(journal_trial_count(journal)) +
-             " finished trial(s) of study \"" + reader.header().study +
-             "\": `stewartlab study STUDY.toml --out " + path +
-             " --resume` will rebuild the file from them and continue";
+      // What a resume would take from it (ResultsFile::resume reads it the same way).
+      JournalReader reader(journal);
+      const UsableJournal usable = usable_journal_trials(reader);
+      const std::string repairs = usable.repairs();
+      note = "; its journal " + journal + " holds " + std::to_string(usable.trials.size()) +
+             " usable finished trial(s) of study \"" + reader.header().study + "\"" +
+             (repairs.empty() ? "" : " (" + repairs + ")") +
+             ": `stewartlab study STUDY.toml --out " + path +
+             " --resume` (the same study) will rebuild the file from them and continue";
     } catch (const InputError& journal_err) {
       note = std::string("; its journal cannot rebuild it: ") + journal_err.what();
     }
@@ -63,7 +67,12 @@ int info_command(const std::vector<std::string>& args) {
               << "), created " << s.created_utc << ", seed " << s.seed << "\n";
     std::cout << "trials: " << s.trial_ids.size() << " of " << s.trials_planned
               << (s.complete ? " (complete)" : " (incomplete: stopped or still running)")
-              << "; signals kept for " << s.timeseries_trials << " trial(s)\n\n";
+              << "; signals kept for " << s.timeseries_trials << " trial(s)\n";
+    if (!s.attributes_checksummed) {
+      std::cout << "attributes: not checksummed (a file from before attribute checksums: its "
+                   "datasets were verified, its attributes could not be)\n";
+    }
+    std::cout << "\n";
     std::cout << "medians over ok runs; ITSE in m^2 s (X, Y, Z) and rad^2 s (alpha, beta, "
                  "gamma)\n";
     std::cout << std::left << std::setw(20) << "controller" << std::setw(20) << "law"

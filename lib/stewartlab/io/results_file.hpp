@@ -74,6 +74,7 @@ struct TrialRecord {
 struct ResultsSummary {
   std::string study, stewartlab_version, git_revision, created_utc;
   int format_version = 0;
+  bool attributes_checksummed = false;  // false: a file written before attribute checksums
   std::uint64_t seed = 0;
   std::int64_t trials_planned = 0;
   bool complete = false;                // every planned trial is in
@@ -110,7 +111,8 @@ class ResultsFile {
   static ResultsFile create(const std::string& path, const ResultsHeader& header, bool overwrite);
   // Continues a file (also one left by a kill): its config must equal `header`'s. Its whole
   // trials are copied into a fresh file that replaces it; a trial cut short runs again. A file
-  // that is damaged (or missing) is rebuilt from its journal, whose config must equal too.
+  // that is damaged (or missing) is rebuilt from its journal, whose config must equal too (its
+  // records repaired as usable_journal_trials says: never a file with a gap in its ids).
   static ResultsFile resume(const std::string& path, const ResultsHeader& header);
 
   ResultsFile(ResultsFile&&) noexcept;
