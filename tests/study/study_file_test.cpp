@@ -139,6 +139,18 @@ TEST(StudyFile, ControlRateOverrideKeepsTheLogRateItDivides) {
   EXPECT_EQ(load_study(kPaper, o).spec.trial.log_every, 1);
 }
 
+// The bound on the reference's frequency (a fifth of the Nyquist rate) moves with the control
+// rate: 628 rad/s (just under 100 Hz) is followed at 1 kHz, 1000 rad/s only at a faster rate.
+TEST(StudyFile, AReferenceUpToAFifthOfTheNyquistRateIsAccepted) {
+  StudyOverrides o;
+  o.settings = {"trajectory.frequency=628.0"};
+  EXPECT_NO_THROW(load_study(kPaper, o));
+  o.settings = {"trajectory.frequency=1000.0"};
+  EXPECT_THROW(load_study(kPaper, o), InputError);
+  o.control_rate = 2000.0;
+  EXPECT_NO_THROW(load_study(kPaper, o));
+}
+
 TEST(StudyFile, ControlRateStudyRunsThePapersLawsWithV) {
   const toml::table paper = toml::parse(load_study(kPaper).spec.resolved_config);
   const toml::table rate = toml::parse(
@@ -312,8 +324,30 @@ INSTANTIATE_TEST_SUITE_P(
                  "'controllers.ctsmc.law': unknown control law \"magic\" (registered: "
                  "computed_torque, ctsmc, leg_pid, robust_nonlinear, tsmc_prototype)"},
         BadStudy{"LogRate", "log_rate = 1000.0", "log_rate = 300.0",
-                 "'run.log_rate': must divide control_rate"},
-        BadStudy{"Integrator", "integrator = \"rk2\"", "integrator = \"rk9\"",
+                 "'run.log_rate': must be at most control_rate and divide it"},
+        BadStudy{"LogRateAboveControlRate", "log_rate = 1000.0", "log_rate = 2000.0",
+                 "'run.log_rate': must be at most control_rate and divide it"},
+        // A reference the 1 kHz loop cannot follow: above 100 Hz (628 rad/s), or with
+        // derivatives that are not finite numbers.
+        BadStudy{"HugeFrequency", "frequency = 3.0", "frequency = 1e200",
+                 "'trajectory.frequency': axis 1: 1e+200 rad/s is above what the control rate "
+                 "resolves: at most 628.319 rad/s (100 Hz"},
+        BadStudy{"FrequencyAboveAFifthOfNyquist", "frequency = 3.0",
+                 "frequency = [3.0, 3.0, 3.0, 3.0, 3.0, 630.0]",
+                 "'trajectory.frequency': axis 6: 630 rad/s is above"},
+        BadStudy{"InfiniteAcceleration", "amplitude = [0.25", "amplitude = [1e303",
+                 "'trajectory.amplitude': axis 1: the reference's velocity or acceleration"},
+        BadStudy{"ShortMove", "type = \"sinusoid\"", "type = \"point_to_point\"\nt1 = 0.009",
+                 "'trajectory.t1': the move (t1 - t0 = 0.009 s) is shorter than the control "
+                 "rate resolves: at least 0.01 s"},
+        BadStudy{"InfiniteMoveAcceleration", "type = \"sinusoid\"",
+                 "type = \"point_to_point\"\ngoal = 1e305\nt1 = 0.01",
+                 "'trajectory.goal': the move's velocity or acceleration"},
+        // A duration control_steps() would round to another one.
+        BadStudy{"FractionalDuration", "duration = 5.0", "duration = 5.0004",
+                 "'run.duration': must be a whole number of control periods (1 / "
+                 "run.control_rate = 0.001 s), got 5.0004 s = 5000.4 periods"},
+        BadStudy{"Integrator", "integrator = \"rk3\"", "integrator = \"rk9\"",
                  "'plant.integrator': unknown integrator 'rk9'"},
         BadStudy{"Switching", "k = 0.1\nfriction_hat",
                  "k = 0.1\nswitching = \"sometimes\"\nfriction_hat",

@@ -141,7 +141,65 @@ void read_uncertainty(TomlReader u, StudySpec& spec) {
   u.reject_unknown_keys();
 }
 
-std::shared_ptr<const Trajectory> read_trajectory(TomlReader t, const PlatformModel& model) {
+// The fastest reference a loop sampled at f_c can follow: a fifth of the Nyquist rate, f_c / 10,
+// so that every period of the reference spans at least ten control periods. Faster, the
+// controller sees an aliased reference (at 1e200 rad/s its samples are noise) and a run records
+// the divergence it causes, or a plant's failure, as a result.
+constexpr double kControlPeriodsPerReferencePeriod = 10.0;
+
+// duration * control_rate within this of a whole number is that number of control periods:
+// products such as 0.3 s * 1000 Hz are not exact in binary.
+constexpr double kPeriodRoundingTolerance = 1e-6;
+
+std::string number_text(double x) {
+  std::ostringstream text;
+  text << x;
+  return text.str();
+}
+
+// A sinusoid's frequency on every axis is one the control rate resolves, and its velocity and
+// acceleration amplitudes (amplitude * frequency, amplitude * frequency^2) are finite.
+void check_sinusoid_resolved(TomlReader& t, const SinusoidTrajectory& s, double control_rate) {
+  const double max_frequency = 2.0 * M_PI * control_rate / kControlPeriodsPerReferencePeriod;
+  for (int i = 0; i < 6; ++i) {
+    const double w = std::abs(s.frequency[i]);
+    if (!(w <= max_frequency)) {
+      t.fail("frequency", "axis " + std::to_string(i + 1) + ": " + number_text(s.frequency[i]) +
+                              " rad/s is above what the control rate resolves: at most " +
+                              number_text(max_frequency) + " rad/s (" +
+                              number_text(max_frequency / (2.0 * M_PI)) +
+                              " Hz, a fifth of the Nyquist rate of run.control_rate = " +
+                              number_text(control_rate) + " Hz)");
+    }
+    const double a = std::abs(s.amplitude[i]);
+    if (!std::isfinite(a * w) || !std::isfinite(a * w * w)) {
+      t.fail("amplitude", "axis " + std::to_string(i + 1) + ": the reference's velocity or "
+                          "acceleration (amplitude * frequency, amplitude * frequency^2) is not "
+                          "a finite number");
+    }
+  }
+}
+
+// A point-to-point move lasts at least the period of the fastest sinusoid the control rate
+// resolves, and its peak velocity (15/8 |goal - start| / T) and acceleration
+// (10 / sqrt(3) |goal - start| / T^2) are finite.
+void check_move_resolved(TomlReader& t, const PointToPointTrajectory& p, double control_rate) {
+  const double shortest = kControlPeriodsPerReferencePeriod / control_rate;
+  const double T = p.t1 - p.t0;
+  if (!(T >= shortest)) {
+    t.fail("t1", "the move (t1 - t0 = " + number_text(T) + " s) is shorter than the control rate "
+                 "resolves: at least " + number_text(shortest) + " s (ten periods of "
+                 "run.control_rate = " + number_text(control_rate) + " Hz)");
+  }
+  const double distance = (p.goal - p.start).cwiseAbs().maxCoeff();
+  if (!std::isfinite(distance / T) || !std::isfinite(distance / (T * T))) {
+    t.fail("goal", "the move's velocity or acceleration (|goal - start| / (t1 - t0), and over "
+                   "its square) is not a finite number");
+  }
+}
+
+std::shared_ptr<const Trajectory> read_trajectory(TomlReader t, const PlatformModel& model,
+                                                  double control_rate) {
   const std::string type = t.string_or("type", "sinusoid");
   if (type == "sinusoid") {
     auto s = std::make_shared<SinusoidTrajectory>();
@@ -150,6 +208,7 @@ std::shared_ptr<const Trajectory> read_trajectory(TomlReader t, const PlatformMo
     s->frequency = vec6_or_scalar(t, "frequency", Vec6::Zero());
     s->phase = vec6_or_scalar(t, "phase", Vec6::Zero());
     t.reject_unknown_keys();
+    check_sinusoid_resolved(t, *s, control_rate);
     return s;
   }
   if (type == "point_to_point") {
@@ -160,6 +219,7 @@ std::shared_ptr<const Trajectory> read_trajectory(TomlReader t, const PlatformMo
     p->t1 = t.number_or("t1", 1.0);
     if (!(p->t1 > p->t0)) t.fail("t1", "must be later than t0");
     t.reject_unknown_keys();
+    check_move_resolved(t, *p, control_rate);
     return p;
   }
   t.fail("type", "must be \"sinusoid\" or \"point_to_point\", got \"" + type + "\"");
@@ -270,10 +330,21 @@ void read_run(TomlReader t, StudySpec& spec, const PlatformModel& model) {
   trial.control_rate = t.positive_or("control_rate", 1000.0);
   trial.log_every = 0;  // the run's own bounds first, the log's once its rate is known
   if (auto violation = trial_spec_violation(trial)) t.fail(violation->key, violation->message);
+  // A run simulates a whole number of control periods (control_steps rounds): another duration
+  // would run longer or shorter than the file says, and its metrics would cover that span.
+  const double periods = trial.duration * trial.control_rate;
+  if (std::abs(periods - std::round(periods)) > kPeriodRoundingTolerance) {
+    t.fail("duration", "must be a whole number of control periods (1 / run.control_rate = " +
+                           number_text(1.0 / trial.control_rate) + " s), got " +
+                           number_text(trial.duration) + " s = " + number_text(periods) +
+                           " periods");
+  }
   spec.log_rate = t.positive_or("log_rate", trial.control_rate);
   const double ratio = trial.control_rate / spec.log_rate;
   if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1.0) {
-    t.fail("log_rate", "must divide control_rate (log every k-th control period)");
+    t.fail("log_rate", "must be at most control_rate and divide it (log every k-th control "
+                       "period), got " + number_text(spec.log_rate) + " Hz with control_rate " +
+                       number_text(trial.control_rate) + " Hz");
   }
   trial.log_every = static_cast<int>(std::min(std::round(ratio), kMaxControlSteps));
   TrialSpec logged = trial;  // a study that keeps no signals logs nothing
@@ -509,7 +580,8 @@ LoadedStudy read_study_table(const toml::table& table, const std::string& path,
     if (!(spec.noise.pose_noise_std.minCoeff() >= 0.0)) s.fail("pose_noise_std", "must be >= 0");
     s.reject_unknown_keys();
   }
-  spec.trajectory = read_trajectory(root.section("trajectory"), model);
+  spec.trajectory =
+      read_trajectory(root.section("trajectory"), model, spec.trial.control_rate);
   check_reference_reachable(root, spec, model);
   read_uncertainty(root.section("uncertainty"), spec);
   {
