@@ -335,7 +335,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadStudy{"FrequencyAboveAFifthOfNyquist", "frequency = 3.0",
                  "frequency = [3.0, 3.0, 3.0, 3.0, 3.0, 630.0]",
                  "'trajectory.frequency': axis 6: 630 rad/s is above"},
-        BadStudy{"InfiniteAcceleration", "amplitude = [0.25", "amplitude = [1e303",
+        BadStudy{"InfiniteAcceleration", "amplitude = [0.25", "amplitude = [1e308",
                  "'trajectory.amplitude': axis 1: the reference's velocity or acceleration"},
         BadStudy{"ShortMove", "type = \"sinusoid\"", "type = \"point_to_point\"\nt1 = 0.009",
                  "'trajectory.t1': the move (t1 - t0 = 0.009 s) is shorter than the control "

@@ -207,8 +207,8 @@ std::shared_ptr<const Trajectory> read_trajectory(TomlReader t, const PlatformMo
     s->amplitude = vec6_or_scalar(t, "amplitude", Vec6::Zero());
     s->frequency = vec6_or_scalar(t, "frequency", Vec6::Zero());
     s->phase = vec6_or_scalar(t, "phase", Vec6::Zero());
-    t.reject_unknown_keys();
     check_sinusoid_resolved(t, *s, control_rate);
+    t.reject_unknown_keys();
     return s;
   }
   if (type == "point_to_point") {
@@ -218,8 +218,8 @@ std::shared_ptr<const Trajectory> read_trajectory(TomlReader t, const PlatformMo
     p->t0 = t.non_negative_or("t0", 0.0);
     p->t1 = t.number_or("t1", 1.0);
     if (!(p->t1 > p->t0)) t.fail("t1", "must be later than t0");
-    t.reject_unknown_keys();
     check_move_resolved(t, *p, control_rate);
+    t.reject_unknown_keys();
     return p;
   }
   t.fail("type", "must be \"sinusoid\" or \"point_to_point\", got \"" + type + "\"");
