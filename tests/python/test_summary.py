@@ -17,7 +17,7 @@ from results_support import PLATE_STUDY, REPORT, SANITIZED, SOURCE, TempDirTest,
 
 sys.path.insert(0, os.path.join(SOURCE, "python"))  # the package the report's modules use
 sys.path.insert(0, os.path.join(SOURCE, "apps", "report"))
-from signal_figures import label  # noqa: E402  (how the report names a controller)
+from stewartlab_report import label  # noqa: E402  (how the report names a controller)
 
 PAPER = os.path.join(SOURCE, "studies", "paper.toml")
 # The summary's columns, as `info` heads them; the report's first table has the same ones.

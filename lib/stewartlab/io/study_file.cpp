@@ -144,7 +144,11 @@ void read_uncertainty(TomlReader u, StudySpec& spec) {
   for (int q = 0; q < kQuantityCount; ++q) {
     read_quantity(u, static_cast<Quantity>(q), q < 4 ? nominal[q] : 0.0, uncertainty.quantities[q]);
   }
-  if (spec.plant == PlantKind::plate && uncertainty[Quantity::payload_mass].given) {
+  // A payload the plate plant cannot carry is refused; a resolved study of the plate plant
+  // records payload_mass fixed at 0, which must load again (the report's replays).
+  const Distribution& payload = uncertainty[Quantity::payload_mass].distribution;
+  if (spec.plant == PlantKind::plate && uncertainty[Quantity::payload_mass].given &&
+      (payload.varies() || payload.quantile(0.5) != 0.0)) {
     u.fail("payload_mass", kPlateTakesNoPayload);
   }
   u.reject_unknown_keys();
