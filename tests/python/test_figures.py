@@ -55,7 +55,10 @@ class FiguresTest(unittest.TestCase):
     def test_no_figure_has_clipped_or_overlapping_text(self):
         r = self.results
         figures = {
-            "errors": lambda: sf.errors(r), "forces": lambda: sf.forces(r),
+            "errors": lambda: sf.errors(r, title="Tracking errors e = q - q_d, every law, "
+                                                  "trial 0 (grey: force pulse)"),
+            "forces": lambda: sf.forces(r, title="Actuator forces, every law, trial 0: moving "
+                                                 "average bold, raw trace faint"),
             "itse_bars": lambda: sf.itse_bars(r), "robustness": lambda: sf.robustness(r),
             "itse_ecdf": lambda: sf.itse_ecdf(r), "sensitivity": lambda: sf.sensitivity(r),
             "sweep": lambda: sf.sweep(r, "tsmc_prototype"), "pareto": lambda: sf.pareto(r),

@@ -28,6 +28,17 @@ def legend_below(fig, handles, names, fontsize=None):
     return legend_height / fig.get_figheight()
 
 
+def title_above(fig, title):
+    """Draws a figure title above the panels; returns the top of tight_layout's rect, which
+    leaves the title its own band (tight_layout alone may let top tick labels reach it)."""
+    if not title:
+        return 1.0
+    fontsize = FontProperties(size=rcParams["figure.titlesize"]).get_size_in_points()
+    band = 1.8 * fontsize / 72  # inches
+    fig.suptitle(title, y=1 - 0.25 * band / fig.get_figheight(), va="top")
+    return 1 - band / fig.get_figheight()
+
+
 def _within(value, limits):
     """Whether a tick at `value` is drawn: inside the view limits (the ticker also lists
     locations just outside them, which are not drawn)."""

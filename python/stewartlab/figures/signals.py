@@ -11,7 +11,7 @@ from matplotlib import rcParams
 from matplotlib.font_manager import FontProperties
 from scipy.ndimage import uniform_filter1d
 
-from stewartlab.figures.layout import legend_below
+from stewartlab.figures.layout import legend_below, title_above
 from stewartlab.figures.style import (AXES, AXIS_SYMBOLS, AXIS_UNITS, TWO_COLUMN, label_of,
                                       looks)
 
@@ -85,10 +85,9 @@ def errors(results, trial=None, controllers=None, labels=None, axes=AXES, width=
         _shade(ax, window)
     for ax in grid[-1]:
         ax.set_xlabel("t (s)")
-    if title:
-        fig.suptitle(title)
     bottom = legend_below(fig, *panels[0].get_legend_handles_labels())
-    fig.tight_layout(rect=(0, bottom, 1, 1), h_pad=0.4, w_pad=0.8)
+    top = title_above(fig, title)
+    fig.tight_layout(rect=(0, bottom, 1, top), h_pad=0.4, w_pad=0.8)
     return fig
 
 
@@ -132,8 +131,7 @@ def forces(results, trial=None, controllers=None, labels=None, width=TWO_COLUMN,
             grid[r, 1].set_title("around the pulse", loc="left")
     for ax in grid[-1]:
         ax.set_xlabel("t (s)")
-    if title:
-        fig.suptitle(title)
     bottom = legend_below(fig, *grid[0, 0].get_legend_handles_labels())
-    fig.tight_layout(rect=(0, bottom, 1, 1), h_pad=0.4)
+    top = title_above(fig, title)
+    fig.tight_layout(rect=(0, bottom, 1, top), h_pad=0.4)
     return fig
