@@ -8,15 +8,12 @@ import pandas as pd
 
 import stewartlab.figures as sf
 import stewartlab.stats as st
+from stewartlab.figures.statistics import ITSE_UNITS
+from stewartlab.figures.style import AXES
+from stewartlab.figures.sweeps import fmt
 from signal_figures import save
 
-AXES = ["X", "Y", "Z", "alpha", "beta", "gamma"]
-ITSE_UNITS = ["m² s"] * 3 + ["rad² s"] * 3
 BOOTSTRAP_SEED = 0
-
-
-def fmt(value):
-    return "–" if value is None or not np.isfinite(value) else f"{value:.3g}"
 
 
 def interval(value, low, high):

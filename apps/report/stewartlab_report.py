@@ -49,6 +49,7 @@ import stewartlab.viewer as viewer  # noqa: E402
 from stewartlab.results import InputError  # noqa: E402
 import stewartlab.figures as sf  # noqa: E402
 from stewartlab.figures.style import FORMATS, PAPER_LAWS  # noqa: E402
+from stewartlab.figures.sweeps import run_table  # noqa: E402
 from signal_figures import save, signal_figures  # noqa: E402
 from statistics_section import AXES, ITSE_UNITS, fmt, statistics_section  # noqa: E402
 from summary_table import HEADER as SUMMARY_HEADER, summary_rows  # noqa: E402
@@ -86,12 +87,6 @@ def split_controllers(text):
     """--controllers a,b: split at the commas outside brackets, since a sweep variant's name
     holds its own (tsmc_prototype[k1=1000,epsilon=0.001])."""
     return [c for c in re.split(r",(?![^\[]*\])", text) if c]
-
-
-def run_table(results, controllers):
-    """controller -> metric -> array over the whole trials, with 'status' decoded ('ok', ...)."""
-    return {c: {**{name: results.metric(c, name) for name in results.metric_names(c)},
-                "status": results.status(c)} for c in controllers}
 
 
 def theory_rows(runs):
