@@ -4,11 +4,10 @@ CDFs. The numbers come from the stewartlab.stats package; this module only lays 
 import html
 
 import numpy as np
-import pandas as pd
 
 import stewartlab.figures as sf
 import stewartlab.stats as st
-from stewartlab.figures.statistics import ITSE_UNITS
+from stewartlab.figures.statistics import ITSE_UNITS, sensitivity_tables
 from stewartlab.figures.style import AXES
 from stewartlab.figures.sweeps import fmt
 from signal_figures import save
@@ -57,11 +56,6 @@ def paired_rows(runs, reference, label):
     return rows
 
 
-def sensitivities(runs, params):
-    """controller -> the ranked sensitivity table of ITSE summed over the six axes."""
-    return {c: st.sensitivity(params, ok_itse(run).sum(axis=1)) for c, run in runs.items()}
-
-
 def sensitivity_rows(tables, units, label):
     rows = []
     for controller, table in tables.items():
@@ -91,14 +85,14 @@ def statistics_section(results, runs, params, units, reference, label, html_tabl
                              paired_rows(runs, reference, label))]
     figures = []
     if varying:
-        tables = sensitivities(runs, pd.DataFrame(varying))
+        tables = sensitivity_tables(results, list(runs))
         parts += ["<h2>Sensitivity of ITSE summed over axes to the drawn parameters</h2>",
                   "<p>Ranked by |PRCC| (partial rank correlation); Spearman's ρ with its p-value "
                   "beside it.</p>",
                   html_table(["controller", "rank", "parameter", "Spearman ρ", "Spearman p",
                               "PRCC"], sensitivity_rows(tables, units, label))]
-        figures.append((save(sf.sensitivity(results, list(runs)), out_dir, "sensitivity",
-                             formats),
+        figures.append((save(sf.sensitivity(results, list(runs), tables=tables), out_dir,
+                             "sensitivity", formats),
                         "Sensitivity: PRCC of each drawn parameter with ITSE summed over axes "
                         "(red: raises ITSE, blue: lowers it)"))
     figures.append((save(sf.itse_ecdf(results, list(runs)), out_dir, "itse-ecdf", formats),

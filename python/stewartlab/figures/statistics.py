@@ -151,10 +151,12 @@ def sensitivity_tables(results, controllers=None):
             for c in (controllers or results.controllers)}
 
 
-def sensitivity(results, controllers=None, labels=None, width=TWO_COLUMN, columns=3):
+def sensitivity(results, controllers=None, labels=None, width=TWO_COLUMN, columns=3,
+                tables=None):
     """Tornado panels of each drawn parameter's PRCC with ITSE summed over the axes, one panel
-    per controller in a grid of `columns` (red: raises ITSE, blue: lowers it)."""
-    tables = sensitivity_tables(results, controllers)
+    per controller in a grid of `columns` (red: raises ITSE, blue: lowers it). `tables`: the
+    `sensitivity_tables` already computed for these controllers, if the caller has them."""
+    tables = sensitivity_tables(results, controllers) if tables is None else tables
     if not tables:
         raise ValueError(f"{results.path}: no drawn parameter varies over the trials")
     count = len(tables)
