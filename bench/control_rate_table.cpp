@@ -12,7 +12,7 @@
 
 #include "stewartlab/error.hpp"
 #include "stewartlab/sim/sampled_loop.hpp"
-#include "stewartlab/study/study_runner.hpp"
+#include "stewartlab/runner/study_runner.hpp"
 
 using namespace stewartlab;
 

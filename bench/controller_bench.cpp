@@ -6,8 +6,8 @@
 #include "stewartlab/control/ctsmc.hpp"
 #include "stewartlab/control/robust_nonlinear.hpp"
 #include "stewartlab/control/tsmc_prototype.hpp"
-#include "stewartlab/io/study_file.hpp"
-#include "stewartlab/study/study_runner.hpp"
+#include "stewartlab/parsers/study_file.hpp"
+#include "stewartlab/runner/study_runner.hpp"
 
 namespace {
 

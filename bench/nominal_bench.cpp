@@ -9,7 +9,7 @@
 
 #include "allocation_counter.hpp"
 #include "stewartlab/geometry/universal_joint.hpp"
-#include "stewartlab/io/model_file.hpp"
+#include "stewartlab/parsers/model_file.hpp"
 #include "stewartlab/nominal/nominal_terms.hpp"
 #include "stewartlab/plant/task_space_terms.hpp"
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "stewartlab/control/computed_torque.hpp"
-#include "stewartlab/io/model_file.hpp"
+#include "stewartlab/parsers/model_file.hpp"
 #include "stewartlab/plant/simbody_plant.hpp"
 #include "stewartlab/plant/task_space_plant.hpp"
 #include "stewartlab/sim/trial.hpp"

@@ -9,8 +9,8 @@
 #include <cstdio>
 #include <string>
 
-#include "stewartlab/io/study_file.hpp"
-#include "stewartlab/study/study_runner.hpp"
+#include "stewartlab/parsers/study_file.hpp"
+#include "stewartlab/runner/study_runner.hpp"
 
 namespace stewartlab {
 namespace {

@@ -10,19 +10,19 @@ add_library(stewartlab
   stewartlab/geometry/forward_kinematics.cpp
   stewartlab/geometry/leg_kinematics.cpp
   stewartlab/geometry/workspace.cpp
-  stewartlab/io/hdf5_support.cpp
-  stewartlab/io/key_override.cpp
-  stewartlab/io/config_diff.cpp
-  stewartlab/io/file_kind.cpp
-  stewartlab/io/model_file.cpp
-  stewartlab/io/output_path.cpp
-  stewartlab/io/results_file.cpp
-  stewartlab/io/results_merge.cpp
-  stewartlab/io/results_reader.cpp
-  stewartlab/io/study_file.cpp
-  stewartlab/io/study_sweep.cpp
-  stewartlab/io/toml_reader.cpp
-  stewartlab/io/trial_journal.cpp
+  stewartlab/results/hdf5_support.cpp
+  stewartlab/config/key_override.cpp
+  stewartlab/config/config_diff.cpp
+  stewartlab/results/file_kind.cpp
+  stewartlab/parsers/model_file.cpp
+  stewartlab/results/output_path.cpp
+  stewartlab/results/results_file.cpp
+  stewartlab/results/results_merge.cpp
+  stewartlab/results/results_reader.cpp
+  stewartlab/parsers/study_file.cpp
+  stewartlab/parsers/study_sweep.cpp
+  stewartlab/config/toml_reader.cpp
+  stewartlab/results/trial_journal.cpp
   stewartlab/laws/computed_torque_law.cpp
   stewartlab/laws/ctsmc_law.cpp
   stewartlab/laws/law_registry.cpp
@@ -30,7 +30,7 @@ add_library(stewartlab
   stewartlab/laws/robust_nonlinear_law.cpp
   stewartlab/laws/shared_law_tables.cpp
   stewartlab/laws/tsmc_prototype_law.cpp
-  stewartlab/io/writer_lock.cpp
+  stewartlab/results/writer_lock.cpp
   stewartlab/nominal/inertia_bounds.cpp
   stewartlab/nominal/nominal_terms.cpp
   stewartlab/plant/actuator_stage.cpp
@@ -47,12 +47,12 @@ add_library(stewartlab
   stewartlab/sim/trajectory.cpp
   stewartlab/sim/trial.cpp
   stewartlab/study/crosscheck.cpp
-  stewartlab/study/study_runner.cpp
-  stewartlab/study/thread_start.cpp
+  stewartlab/runner/study_runner.cpp
+  stewartlab/runner/thread_start.cpp
   stewartlab/study/trial_sampler.cpp
   stewartlab/study/distribution.cpp
   stewartlab/study/sampling_design.cpp
-  stewartlab/study/shard.cpp
+  stewartlab/runner/shard.cpp
   stewartlab/study/uncertainty_spec.cpp
   stewartlab/study/visited_inertia.cpp
 )
@@ -91,7 +91,7 @@ execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJEC
 if(NOT STEWARTLAB_GIT_REVISION)
   set(STEWARTLAB_GIT_REVISION unknown)
 endif()
-set_source_files_properties(stewartlab/io/results_file.cpp PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(stewartlab/results/results_file.cpp PROPERTIES COMPILE_DEFINITIONS
   "STEWARTLAB_VERSION=\"${PROJECT_VERSION}\";STEWARTLAB_GIT_REVISION=\"${STEWARTLAB_GIT_REVISION}\"")
 
 # `cmake --install`: the library, its headers and a CMake package, so that another project needs

@@ -19,8 +19,10 @@ stewartlab_test(geometry_test
 stewartlab_test(nominal_test
   nominal/nominal_terms_test.cpp
   nominal/inertia_bounds_test.cpp)
-stewartlab_test(io_test io/model_file_test.cpp io/config_diff_test.cpp io/trial_journal_test.cpp)
-stewartlab_test(fuzz_test io/toml_fuzz_test.cpp)
+stewartlab_test(config_test config/config_diff_test.cpp)
+stewartlab_test(fuzz_test config/toml_fuzz_test.cpp)
+stewartlab_test(parsers_test parsers/model_file_test.cpp parsers/study_file_test.cpp)
+stewartlab_test(results_test results/trial_journal_test.cpp)
 stewartlab_test(cli_test cli/model_command_test.cpp cli/laws_command_test.cpp cli/study_command_test.cpp)
 add_dependencies(cli_test stewartlab-cli)
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
@@ -47,17 +49,16 @@ stewartlab_test(laws_test
   laws/law_registry_test.cpp
   laws/theory_bounds_test.cpp)
 stewartlab_test(study_test
-  study/study_file_test.cpp
   study/trial_sampler_test.cpp
   study/distribution_test.cpp
   study/uncertainty_file_test.cpp
   study/plant_sources_test.cpp
-  study/study_runner_test.cpp
   study/crosscheck_test.cpp
   study/paper_study_test.cpp
   study/visited_inertia_test.cpp
   study/control_rate_test.cpp
   study/study_keys_doc_test.cpp)
+stewartlab_test(runner_test runner/study_runner_test.cpp)
 
 # Python tests of the results files, with an interpreter that has h5py and NumPy (Debian's
 # python3-h5py lives in /usr/bin/python3, which a pyenv python3 earlier in PATH lacks).

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <ostream>
 
-#include "stewartlab/study/study_runner.hpp"
+#include "stewartlab/runner/study_runner.hpp"
 #include "stewartlab/study/study_spec.hpp"
 
 namespace stewartlab::cli {

@@ -5,8 +5,8 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "stewartlab/error.hpp"
-#include "stewartlab/io/results_file.hpp"
-#include "stewartlab/io/trial_journal.hpp"
+#include "stewartlab/results/results_file.hpp"
+#include "stewartlab/results/trial_journal.hpp"
 #include "study_summary.hpp"
 
 namespace po = boost::program_options;

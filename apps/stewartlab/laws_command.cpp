@@ -9,7 +9,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "stewartlab/io/model_file.hpp"
+#include "stewartlab/parsers/model_file.hpp"
 #include "stewartlab/laws/law_registry.hpp"
 
 namespace po = boost::program_options;

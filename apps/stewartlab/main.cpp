@@ -6,7 +6,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "stewartlab/io/results_file.hpp"
+#include "stewartlab/results/results_file.hpp"
 
 namespace {
 

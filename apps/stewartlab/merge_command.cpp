@@ -4,7 +4,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "stewartlab/io/results_merge.hpp"
+#include "stewartlab/results/results_merge.hpp"
 #include "study_output.hpp"
 
 namespace po = boost::program_options;

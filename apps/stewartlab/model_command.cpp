@@ -6,7 +6,7 @@
 #include "commands.hpp"
 #include "stewartlab/error.hpp"
 #include "stewartlab/geometry/workspace.hpp"
-#include "stewartlab/io/model_file.hpp"
+#include "stewartlab/parsers/model_file.hpp"
 #include "stewartlab/nominal/nominal_terms.hpp"
 #include "stewartlab/plant/simbody_plant.hpp"
 

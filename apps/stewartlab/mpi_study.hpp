@@ -14,8 +14,8 @@
 // rank when one dies); the file is crash-safe either way.
 #include <memory>
 
-#include "stewartlab/io/study_file.hpp"
-#include "stewartlab/study/study_runner.hpp"
+#include "stewartlab/parsers/study_file.hpp"
+#include "stewartlab/runner/study_runner.hpp"
 
 namespace stewartlab::cli {
 

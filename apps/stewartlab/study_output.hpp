@@ -4,8 +4,8 @@
 #include <atomic>
 #include <string>
 
-#include "stewartlab/io/study_file.hpp"
-#include "stewartlab/study/study_runner.hpp"
+#include "stewartlab/parsers/study_file.hpp"
+#include "stewartlab/runner/study_runner.hpp"
 
 namespace stewartlab::cli {
 

@@ -6,7 +6,7 @@
 #include <ostream>
 #include <string>
 
-#include "stewartlab/io/results_file.hpp"
+#include "stewartlab/results/results_file.hpp"
 
 namespace stewartlab::cli {
 

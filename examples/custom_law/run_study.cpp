@@ -4,9 +4,9 @@
 #include <iomanip>
 #include <iostream>
 #include <stewartlab/error.hpp>
-#include <stewartlab/io/results_file.hpp>
-#include <stewartlab/io/study_file.hpp>
-#include <stewartlab/study/study_runner.hpp>
+#include <stewartlab/results/results_file.hpp>
+#include <stewartlab/parsers/study_file.hpp>
+#include <stewartlab/runner/study_runner.hpp>
 #include <string>
 
 int main(int argc, char** argv) {

@@ -9,7 +9,7 @@
 // a plant that never reaches the control instant) cannot be abandoned: once the wait is over the
 // exception is raised all the same and the study's thread is left behind, owning what it uses,
 // with the file as a killed study leaves it (resume completes it).
-#include "stewartlab/study/study_runner.hpp"
+#include "stewartlab/runner/study_runner.hpp"
 
 namespace stewartlab::python {
 

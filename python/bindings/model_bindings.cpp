@@ -8,7 +8,7 @@
 #include "conversions.hpp"
 #include "stewartlab/geometry/forward_kinematics.hpp"
 #include "stewartlab/geometry/leg_kinematics.hpp"
-#include "stewartlab/io/model_file.hpp"
+#include "stewartlab/parsers/model_file.hpp"
 #include "stewartlab/nominal/nominal_terms.hpp"
 #include "stewartlab/plant/task_space_terms.hpp"
 

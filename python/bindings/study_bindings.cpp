@@ -10,8 +10,8 @@
 #include "bindings.hpp"
 #include "interruptible_study.hpp"
 #include "stewartlab/error.hpp"
-#include "stewartlab/io/study_file.hpp"
-#include "stewartlab/study/study_runner.hpp"
+#include "stewartlab/parsers/study_file.hpp"
+#include "stewartlab/runner/study_runner.hpp"
 #include "stewartlab/study/trial_sampler.hpp"
 
 namespace py = pybind11;

@@ -12,7 +12,7 @@
 #include "conversions.hpp"
 #include "python_law.hpp"
 #include "stewartlab/error.hpp"
-#include "stewartlab/io/value_bounds.hpp"
+#include "stewartlab/config/value_bounds.hpp"
 #include "stewartlab/sim/trial.hpp"
 
 namespace py = pybind11;

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "stewartlab/sim/sampled_loop.hpp"
-#include "stewartlab/study/study_runner.hpp"
+#include "stewartlab/runner/study_runner.hpp"
 
 namespace stewartlab {
 namespace {

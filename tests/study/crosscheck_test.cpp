@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "stewartlab/io/results_file.hpp"
-#include "stewartlab/study/study_runner.hpp"
+#include "stewartlab/results/results_file.hpp"
+#include "stewartlab/runner/study_runner.hpp"
 
 namespace stewartlab {
 namespace {

@@ -3,7 +3,7 @@
 // Table 1 (README, "The paper study").
 #include <gtest/gtest.h>
 
-#include "stewartlab/study/study_runner.hpp"
+#include "stewartlab/runner/study_runner.hpp"
 
 namespace stewartlab {
 namespace {

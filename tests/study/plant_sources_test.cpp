@@ -10,8 +10,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "stewartlab/io/study_file.hpp"
-#include "stewartlab/study/study_runner.hpp"
+#include "stewartlab/parsers/study_file.hpp"
+#include "stewartlab/runner/study_runner.hpp"
 #include "stewartlab/study/trial_sampler.hpp"
 
 namespace stewartlab {

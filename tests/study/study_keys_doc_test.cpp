@@ -12,7 +12,7 @@
 #include <set>
 #include <sstream>
 
-#include "stewartlab/io/study_file.hpp"
+#include "stewartlab/parsers/study_file.hpp"
 
 namespace stewartlab {
 namespace {

@@ -8,7 +8,7 @@
 #include <fstream>
 
 #include "stewartlab/error.hpp"
-#include "stewartlab/io/study_file.hpp"
+#include "stewartlab/parsers/study_file.hpp"
 #include "stewartlab/study/uncertainty_spec.hpp"
 
 namespace stewartlab {

@@ -7,7 +7,7 @@
 
 #include <iostream>
 
-#include "stewartlab/io/study_file.hpp"
+#include "stewartlab/parsers/study_file.hpp"
 
 namespace stewartlab {
 namespace {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "stewartlab/io/study_file.hpp"
+#include "stewartlab/parsers/study_file.hpp"
 #include "stewartlab/laws/law_registry.hpp"
 #include "stewartlab/sim/trial.hpp"
 

@@ -2,7 +2,7 @@
 // The default model file, loaded once per test program, and small helpers shared by tests.
 #include <random>
 
-#include "stewartlab/io/model_file.hpp"
+#include "stewartlab/parsers/model_file.hpp"
 #include "stewartlab/plant/simbody_plant.hpp"
 
 namespace stewartlab::testing {

@@ -1,6 +1,6 @@
 // The computed-torque PD on the nominal model (control/computed_torque.hpp) as a study law.
 #include "stewartlab/control/computed_torque.hpp"
-#include "stewartlab/io/toml_vec6.hpp"
+#include "stewartlab/config/toml_vec6.hpp"
 #include "stewartlab/laws/builtin_laws.hpp"
 #include "stewartlab/laws/shared_law_tables.hpp"
 

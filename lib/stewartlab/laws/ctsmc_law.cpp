@@ -1,7 +1,7 @@
 // The continuous TSMC of [15] (control/ctsmc.hpp) as a study law. It has no Theorem-1 bound:
 // the bound depends on the unknown uncertainty (Remark 11).
 #include "stewartlab/control/ctsmc.hpp"
-#include "stewartlab/io/toml_vec6.hpp"
+#include "stewartlab/config/toml_vec6.hpp"
 #include "stewartlab/laws/builtin_laws.hpp"
 #include "stewartlab/laws/shared_law_tables.hpp"
 

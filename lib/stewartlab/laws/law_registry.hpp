@@ -22,7 +22,7 @@
 
 #include "stewartlab/control/controller.hpp"
 #include "stewartlab/control/robust_term.hpp"
-#include "stewartlab/io/toml_reader.hpp"
+#include "stewartlab/config/toml_reader.hpp"
 #include "stewartlab/model/platform_model.hpp"
 #include "stewartlab/sim/theorem1.hpp"
 

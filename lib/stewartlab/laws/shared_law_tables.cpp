@@ -1,6 +1,6 @@
 #include "stewartlab/laws/shared_law_tables.hpp"
 
-#include "stewartlab/io/toml_vec6.hpp"
+#include "stewartlab/config/toml_vec6.hpp"
 
 namespace stewartlab {
 

@@ -7,7 +7,7 @@
 #include "stewartlab/control/nominal_feedforward.hpp"
 #include "stewartlab/control/robust_term.hpp"
 #include "stewartlab/control/tsm_error.hpp"
-#include "stewartlab/io/toml_reader.hpp"
+#include "stewartlab/config/toml_reader.hpp"
 #include "stewartlab/laws/law_registry.hpp"
 
 namespace stewartlab {

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "stewartlab/control/tsmc_prototype.hpp"
-#include "stewartlab/io/toml_vec6.hpp"
+#include "stewartlab/config/toml_vec6.hpp"
 #include "stewartlab/laws/builtin_laws.hpp"
 #include "stewartlab/laws/shared_law_tables.hpp"
 
