@@ -8,26 +8,11 @@ add_executable(stewartlab-cli
   stewartlab/merge_command.cpp
   stewartlab/model_command.cpp
   stewartlab/progress_display.cpp
-  stewartlab/run_message.cpp
   stewartlab/simulate_command.cpp
   stewartlab/study_command.cpp
   stewartlab/study_output.cpp
   stewartlab/study_summary.cpp
 )
-# MPI (`mpirun -n K stewartlab study ...`, apps/stewartlab/mpi_study.hpp) when found; without it
-# the command runs on one machine (threads, --shard) and says so under mpirun.
-if(STEWARTLAB_MPI AND MPI_C_FOUND)
-  target_sources(stewartlab-cli PRIVATE stewartlab/mpi_study.cpp)
-  target_link_libraries(stewartlab-cli PRIVATE MPI::MPI_C)
-  # The C API from C++: without these, mpi.h pulls in the deprecated C++ bindings' library.
-  set_source_files_properties(stewartlab/mpi_study.cpp PROPERTIES COMPILE_DEFINITIONS
-    "OMPI_SKIP_MPICXX;MPICH_SKIP_MPICXX")
-  message(STATUS "MPI: ${MPI_C_LIBRARIES} (mpirun: ${MPIEXEC_EXECUTABLE})")
-else()
-  target_sources(stewartlab-cli PRIVATE stewartlab/mpi_study_none.cpp)
-  message(STATUS "MPI: not used (STEWARTLAB_MPI=${STEWARTLAB_MPI}, found: ${MPI_C_FOUND}); "
-    "building without it")
-endif()
 set_target_properties(stewartlab-cli PROPERTIES OUTPUT_NAME stewartlab)
 # `stewartlab export` runs the Python package's exporter (one reader of the results file).
 set(STEWARTLAB_ANALYSIS_PYTHON /usr/bin/python3 CACHE FILEPATH
@@ -41,5 +26,5 @@ target_compile_definitions(stewartlab-cli PRIVATE
   STEWARTLAB_PYTHON_PACKAGE_DIR="${PROJECT_SOURCE_DIR}/python"
   STEWARTLAB_ANALYSIS_PYTHON="${STEWARTLAB_ANALYSIS_PYTHON}")
 target_link_libraries(stewartlab-cli PRIVATE
-  stewartlab::stewartlab Boost::program_options nlohmann_json::nlohmann_json)
+  stewartlab::stewartlab stewartlab::mpi Boost::program_options nlohmann_json::nlohmann_json)
 install(TARGETS stewartlab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

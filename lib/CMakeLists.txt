@@ -85,6 +85,25 @@ target_link_libraries(stewartlab
   # Boost.Random and Boost.Math are header-only and used inside the library alone.
   PRIVATE $<BUILD_INTERFACE:Boost::headers>
 )
+# The MPI executor (`mpirun -n K stewartlab study ...`, stewartlab/mpi/mpi_study.hpp), for the
+# command line and any other program: with MPI when found; without it a study runs on one machine
+# (threads, --shard) and says so under mpirun.
+if(STEWARTLAB_MPI AND MPI_C_FOUND)
+  add_library(stewartlab_mpi STATIC stewartlab/mpi/mpi_study.cpp stewartlab/mpi/run_message.cpp)
+  target_link_libraries(stewartlab_mpi PRIVATE MPI::MPI_C)
+  # The C API from C++: without these, mpi.h pulls in the deprecated C++ bindings' library.
+  set_source_files_properties(stewartlab/mpi/mpi_study.cpp PROPERTIES COMPILE_DEFINITIONS
+    "OMPI_SKIP_MPICXX;MPICH_SKIP_MPICXX")
+  message(STATUS "MPI: ${MPI_C_LIBRARIES} (mpirun: ${MPIEXEC_EXECUTABLE})")
+else()
+  add_library(stewartlab_mpi STATIC stewartlab/mpi/mpi_study_none.cpp)
+  message(STATUS "MPI: not used (STEWARTLAB_MPI=${STEWARTLAB_MPI}, found: ${MPI_C_FOUND}); "
+    "building without it")
+endif()
+add_library(stewartlab::mpi ALIAS stewartlab_mpi)
+target_compile_options(stewartlab_mpi PRIVATE ${STEWARTLAB_WARNINGS})
+target_link_libraries(stewartlab_mpi PUBLIC stewartlab)
+
 # Recorded in results files (git_revision): the revision at configure time.
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   OUTPUT_VARIABLE STEWARTLAB_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)

@@ -1,7 +1,7 @@
 // `stewartlab study STUDY.toml --out F.h5`: a study on this machine's cores.
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "mpi_study.hpp"
+#include "stewartlab/mpi/mpi_study.hpp"
 #include "stewartlab/error.hpp"
 #include "study_output.hpp"
 

@@ -2,7 +2,7 @@
 // plain process; under mpirun each rank would run the whole study, so that is refused.
 #include <cstdlib>
 
-#include "mpi_study.hpp"
+#include "stewartlab/mpi/mpi_study.hpp"
 #include "stewartlab/error.hpp"
 
 namespace stewartlab::cli {

@@ -1,4 +1,4 @@
-#include "run_message.hpp"
+#include "stewartlab/mpi/run_message.hpp"
 
 #include <cstdint>
 #include <cstring>

@@ -1,4 +1,4 @@
-#include "mpi_study.hpp"
+#include "stewartlab/mpi/mpi_study.hpp"
 
 #include <mpi.h>
 
@@ -14,8 +14,7 @@
 #include <string>
 #include <thread>
 
-#include "cli_support.hpp"
-#include "run_message.hpp"
+#include "stewartlab/mpi/run_message.hpp"
 #include "stewartlab/error.hpp"
 
 namespace stewartlab::cli {
@@ -417,7 +416,7 @@ int MpiStudy::serve(const LoadedStudy& study, int threads) {
   }
   wake.notify_all();
   for (auto& t : pool) t.join();
-  return kExitOk;
+  return 0;
 }
 
 }  // namespace stewartlab::cli
