@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "stewartlab/error.hpp"
-#include "stewartlab/sim/sampled_loop.hpp"
+#include "stewartlab/study/sampled_loop.hpp"
 #include "stewartlab/runner/study_runner.hpp"
 
 using namespace stewartlab;

@@ -42,7 +42,7 @@ add_library(stewartlab
   stewartlab/plant/task_space_terms.cpp
   stewartlab/sim/metrics.cpp
   stewartlab/sim/run_status.cpp
-  stewartlab/sim/sampled_loop.cpp
+  stewartlab/study/sampled_loop.cpp
   stewartlab/sim/signal_log.cpp
   stewartlab/sim/trajectory.cpp
   stewartlab/sim/trial.cpp

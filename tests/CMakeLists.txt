@@ -41,7 +41,6 @@ stewartlab_test(plant_test
   plant/task_space_plant_test.cpp)
 stewartlab_test(sim_test
   sim/metrics_test.cpp
-  sim/sampled_loop_test.cpp
   sim/trajectory_test.cpp
   sim/trial_test.cpp
   sim/actuator_trial_test.cpp)
@@ -54,6 +53,7 @@ stewartlab_test(study_test
   study/uncertainty_file_test.cpp
   study/plant_sources_test.cpp
   study/crosscheck_test.cpp
+  study/sampled_loop_test.cpp
   study/paper_study_test.cpp
   study/visited_inertia_test.cpp
   study/control_rate_test.cpp

@@ -73,7 +73,7 @@ void print_controller_table(std::ostream& out, const ResultsSummary& s) {
       << s.final_window
       << " s and the axes (m, rad); peak force: max over the legs (N); wall s: per run (all "
          "runs); failed %: with its exact (Clopper-Pearson) 95 % interval\n";
-  // Wide enough for sweep variants' names (io/study_sweep.hpp), which list their values.
+  // Wide enough for sweep variants' names (parsers/study_sweep.hpp), which list their values.
   std::size_t name_width = 20, law_width = 6;
   for (const auto& c : s.controllers) {
     name_width = std::max(name_width, c.name.size() + 2);

@@ -4,7 +4,6 @@
 // gravity compensation plus the PD's task-space force u.
 #include <stewartlab/control/nominal_feedforward.hpp>
 #include <stewartlab/control/parameter_checks.hpp>
-#include <stewartlab/config/toml_vec6.hpp>
 #include <stewartlab/laws/law_registry.hpp>
 
 namespace {

@@ -6,7 +6,7 @@
 // noise puts a floor under ||s||.
 #include <gtest/gtest.h>
 
-#include "stewartlab/sim/sampled_loop.hpp"
+#include "stewartlab/study/sampled_loop.hpp"
 #include "stewartlab/runner/study_runner.hpp"
 
 namespace stewartlab {

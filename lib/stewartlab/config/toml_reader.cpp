@@ -50,7 +50,7 @@ std::string TomlReader::key_path(std::string_view key) const {
 std::string TomlReader::location(const toml::node* node) const {
   // A node knows its own file: in a study that extends another, it may be the base's.
   const auto& origin = node ? node->source().path : table_->source().path;
-  // A value given on the command line (io/key_override.hpp) is named by its option.
+  // A value given on the command line (config/key_override.hpp) is named by its option.
   if (node && origin && origin->rfind("--set ", 0) == 0) return *origin + " (on " + source_ + ")";
   const std::string file = origin && !origin->empty() ? *origin : source_;
   std::string where = file;

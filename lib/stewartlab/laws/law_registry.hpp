@@ -22,9 +22,12 @@
 
 #include "stewartlab/control/controller.hpp"
 #include "stewartlab/control/robust_term.hpp"
+// A law's reader takes its parameters through TomlReader, six-number ones by vec6_or_scalar:
+// both come with this header, so that a law includes no config/ header of its own.
 #include "stewartlab/config/toml_reader.hpp"
+#include "stewartlab/config/toml_vec6.hpp"
 #include "stewartlab/model/platform_model.hpp"
-#include "stewartlab/sim/theorem1.hpp"
+#include "stewartlab/laws/theory_bounds.hpp"
 
 namespace stewartlab {
 

@@ -1,6 +1,6 @@
 #pragma once
 // PlatformModel: the immutable description of a Stewart platform (geometry, masses, limits).
-// Built once from a model file (io/model_file.hpp) and shared read-only by every algorithm and
+// Built once from a model file (parsers/model_file.hpp) and shared read-only by every algorithm and
 // thread; everything that changes during a run lives elsewhere.
 #include <string>
 

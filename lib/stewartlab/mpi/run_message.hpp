@@ -4,7 +4,7 @@
 #include <utility>
 #include <vector>
 
-#include "stewartlab/sim/theorem1.hpp"
+#include "stewartlab/laws/theory_bounds.hpp"
 #include "stewartlab/sim/trial.hpp"
 
 namespace stewartlab::cli {

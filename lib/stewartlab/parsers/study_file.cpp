@@ -13,7 +13,7 @@
 #include "stewartlab/parsers/study_sweep.hpp"
 #include "stewartlab/config/toml_reader.hpp"
 #include "stewartlab/config/toml_vec6.hpp"
-#include "stewartlab/sim/sampled_loop.hpp"
+#include "stewartlab/study/sampled_loop.hpp"
 #include "stewartlab/study/visited_inertia.hpp"
 #include "stewartlab/config/value_bounds.hpp"
 

@@ -6,7 +6,7 @@
 // when it has another `type`, and [controllers] always does. Every problem is an InputError naming file, key and rule (and,
 // for an inherited key, the file that inherits it); the fully resolved study and model
 // (defaults filled in) are kept as TOML text in StudySpec::resolved_config. A [sweep] makes
-// variants of the study's controllers (io/study_sweep.hpp).
+// variants of the study's controllers (parsers/study_sweep.hpp).
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,7 +32,7 @@ struct StudyOverrides {
   std::optional<double> control_rate;      // replaces run.control_rate (and a log_rate above it)
   std::string plant;                       // --plant: replaces plant.type
   std::vector<std::string> controllers;    // --controller(s): keep only these, in this order
-  std::vector<std::string> settings;       // --set KEY=VALUE, applied first (io/key_override.hpp)
+  std::vector<std::string> settings;       // --set KEY=VALUE, applied first (config/key_override.hpp)
   bool nominal = false;  // --nominal: no [uncertainty] (every trial at the nominal conditions)
 };
 

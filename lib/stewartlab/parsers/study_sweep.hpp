@@ -9,7 +9,7 @@
 // their controller in the study's order, in numeric order within the grid (first key slowest).
 //
 // Every grid point is validated by the normal study reader: the value is set in the study's
-// table (io/key_override.hpp) and the table read again, so that an unknown key, a wrong type or
+// table (config/key_override.hpp) and the table read again, so that an unknown key, a wrong type or
 // a value out of the key's range is the reader's error, here prefixed with the [sweep] key.
 #include <toml++/toml.h>
 

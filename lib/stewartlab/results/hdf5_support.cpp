@@ -202,4 +202,17 @@ hsize_t rows(hid_t dataset) {
   return dims[0];
 }
 
+namespace {
+
+herr_t append_dataset_path(hid_t, const char* name, const H5O_info_t* info, void* paths) {
+  if (info->type == H5O_TYPE_DATASET) static_cast<std::vector<std::string>*>(paths)->push_back(name);
+  return 0;
+}
+
+}  // namespace
+
+herr_t collect_dataset_paths(hid_t loc, std::vector<std::string>& paths) {
+  return H5Ovisit(loc, H5_INDEX_NAME, H5_ITER_INC, append_dataset_path, &paths);
+}
+
 }  // namespace stewartlab::hdf5

@@ -59,4 +59,8 @@ std::uint64_t get_uint64(hid_t obj, const char* name);
 // The first dimension of a dataset (its rows).
 hsize_t rows(hid_t dataset);
 
+// Appends the path of every dataset under `loc` (name order, relative to `loc`) to `paths`;
+// returns H5Ovisit's status, negative when the walk failed (error_detail() says why).
+herr_t collect_dataset_paths(hid_t loc, std::vector<std::string>& paths);
+
 }  // namespace stewartlab::hdf5

@@ -437,16 +437,12 @@ void write_layout(hid_t root, const ResultsHeader& header) {
 }
 
 // Paths of every row dataset of a layout (all but /model), found by walking the file.
-herr_t collect_dataset(hid_t, const char* name, const H5O_info_t* info, void* data) {
-  if (info->type == H5O_TYPE_DATASET && std::strncmp(name, "model/", 6) != 0) {
-    static_cast<std::vector<std::string>*>(data)->push_back(name);
-  }
-  return 0;
-}
-
 std::vector<std::string> row_datasets(hid_t file) {
   std::vector<std::string> names;
-  check(H5Ovisit(file, H5_INDEX_NAME, H5_ITER_INC, collect_dataset, &names), "listing datasets");
+  check(hdf5::collect_dataset_paths(file, names), "listing datasets");
+  names.erase(std::remove_if(names.begin(), names.end(),
+                             [](const std::string& name) { return name.rfind("model/", 0) == 0; }),
+              names.end());
   return names;
 }
 

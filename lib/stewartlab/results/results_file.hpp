@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "stewartlab/plant/plant_conditions.hpp"
-#include "stewartlab/sim/theorem1.hpp"
+#include "stewartlab/laws/theory_bounds.hpp"
 #include "stewartlab/sim/trial.hpp"
 #include "stewartlab/study/study_spec.hpp"
 
@@ -29,7 +29,7 @@ namespace stewartlab {
 
 constexpr int kResultsFormatVersion = 2;
 
-// Which shard of a study a file holds (study --shard I/N; study/shard.hpp): root attributes
+// Which shard of a study a file holds (study --shard I/N; runner/shard.hpp): root attributes
 // shard_index (I) and shard_count (N), absent (count 0 here) in a file of the whole study.
 struct ShardRecord {
   std::int64_t index = 0;
@@ -111,6 +111,10 @@ struct ResultsSummary {
 // child process (so that damage HDF5 does not catch cannot crash this one); the writer of a
 // file it has just closed may skip that (an MPI rank should not fork).
 ResultsSummary read_results_summary(const std::string& path, bool verify = true);
+
+// The shard the results file at `path` holds (count 0: the whole study); throws InputError when
+// it is not a readable results file.
+ShardRecord read_shard_record(const std::string& path);
 
 // For a program's first lines, before any HDF5 call: HDF5's exit handler closes the files a
 // program left open, and it crashes on one whose write failed (a full disk: HDF5 1.10 under

@@ -1,5 +1,5 @@
 #pragma once
-// Joining the results files of a study's shards (`study --shard I/N`, study/shard.hpp) into the
+// Joining the results files of a study's shards (`study --shard I/N`, runner/shard.hpp) into the
 // file one process would have written for the whole study: the same datasets with the same
 // values (wall times aside), trials in id order.
 #include <atomic>

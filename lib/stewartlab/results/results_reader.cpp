@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <csignal>
-#include <cstring>
 #include <filesystem>
 
 #include "stewartlab/error.hpp"
@@ -19,11 +18,6 @@ namespace {
 
 using hdf5::check;
 using hdf5::Handle;
-
-herr_t collect_dataset(hid_t, const char* name, const H5O_info_t* info, void* data) {
-  if (info->type == H5O_TYPE_DATASET) static_cast<std::vector<std::string>*>(data)->push_back(name);
-  return 0;
-}
 
 // Reads every element of a dataset, a block of rows at a time, so that its checksums are
 // verified; throws naming the dataset.
@@ -152,7 +146,7 @@ void survive_in_child(const std::string& path, Body body) {
 
 void verify_all_datasets(const std::string& path, hid_t id) {
   std::vector<std::string> datasets;
-  if (H5Ovisit(id, H5_INDEX_NAME, H5_ITER_INC, collect_dataset, &datasets) < 0) {
+  if (hdf5::collect_dataset_paths(id, datasets) < 0) {
     throw InputError(path + " is damaged: listing its datasets failed: " + hdf5::error_detail());
   }
   for (const auto& name : datasets) verify_dataset(id, name);
@@ -308,6 +302,10 @@ ShardRecord read_shard_record(hid_t file) {
     r.count = hdf5::get_int64(file, "shard_count");
   }
   return r;
+}
+
+ShardRecord read_shard_record(const std::string& path) {
+  return read_shard_record(open_results_for_reading(path).file.get());
 }
 
 namespace {

@@ -4,7 +4,6 @@
 
 #include "stewartlab/error.hpp"
 #include "stewartlab/results/results_file.hpp"
-#include "stewartlab/results/results_reader.hpp"
 
 namespace stewartlab {
 
@@ -29,7 +28,7 @@ Shard parse_shard(const std::string& text, const std::string& option) {
 void check_resume_shard(const std::string& path, const std::optional<Shard>& shard) {
   ShardRecord stored;
   try {
-    stored = read_shard_record(open_results_for_reading(path).file.get());
+    stored = read_shard_record(path);
   } catch (const std::exception&) {
     return;  // not readable: --resume says why
   }

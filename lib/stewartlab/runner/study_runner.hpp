@@ -15,7 +15,7 @@
 
 #include "stewartlab/parsers/study_file.hpp"
 #include "stewartlab/nominal/inertia_bounds.hpp"
-#include "stewartlab/sim/theorem1.hpp"
+#include "stewartlab/laws/theory_bounds.hpp"
 #include "stewartlab/sim/trial.hpp"
 #include "stewartlab/runner/shard.hpp"
 
@@ -66,7 +66,7 @@ TrialOutcome run_study_trial(const LoadedStudy& study, const StudyContext& conte
                              std::int64_t id);
 
 // Where a study's runs execute, when not on this process's threads alone (MPI: on other
-// processes too, apps/stewartlab/mpi_study.cpp): run_study starts `slots` threads, and slot k's
+// processes too, mpi/mpi_study.cpp): run_study starts `slots` threads, and slot k's
 // thread has run(k, trial, c, abandon) do run_controller's job.
 struct RunExecutor {
   int slots = 1;

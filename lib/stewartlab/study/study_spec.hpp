@@ -1,6 +1,6 @@
 #pragma once
 // A study: the plant, sensing, reference and control laws of a set of runs, and how many
-// uncertainty realizations (trials) to draw. Loaded from a study file (io/study_file.hpp); every
+// uncertainty realizations (trials) to draw. Loaded from a study file (parsers/study_file.hpp); every
 // controller of the study runs on the same realization of each trial (paired comparison).
 #include <cstdint>
 #include <memory>
@@ -25,7 +25,7 @@ struct ControllerSpec {
   std::string name;                       // the study's name for it (a section name; HDF5 group)
   std::string law;                        // its law's name in the registry (laws/law_registry.hpp)
   std::shared_ptr<const LawSetup> setup;  // the law with its parameters, read and validated
-  // A variant of a [sweep] (io/study_sweep.hpp): the study's controller it varies, and the swept
+  // A variant of a [sweep] (parsers/study_sweep.hpp): the study's controller it varies, and the swept
   // keys as written in [sweep] with this variant's values. Empty for a controller not swept.
   std::string base_controller;
   std::vector<std::string> sweep_keys;
@@ -60,7 +60,7 @@ struct StudySpec {
   std::vector<ControllerSpec> controllers;
 
   std::string resolved_config;  // the study and model with every default filled in, as TOML
-  // What the study asks that its control period cannot deliver (sim/sampled_loop.hpp): said on
+  // What the study asks that its control period cannot deliver (study/sampled_loop.hpp): said on
   // stderr by the command line and kept in the resolved configuration, in the controller's table.
   std::vector<std::string> warnings;
 };

@@ -1,4 +1,4 @@
-#include "stewartlab/sim/sampled_loop.hpp"
+#include "stewartlab/study/sampled_loop.hpp"
 
 #include <sstream>
 

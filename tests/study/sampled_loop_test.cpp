@@ -2,7 +2,7 @@
 // the two conditions for a linear layer, and, independently, the sampled map
 // s_k+1 = s_k + (T / m) v(s_k) itself: it settles inside a layer wider than the limit and keeps
 // chattering inside a narrower one.
-#include "stewartlab/sim/sampled_loop.hpp"
+#include "stewartlab/study/sampled_loop.hpp"
 
 #include <gtest/gtest.h>
 
