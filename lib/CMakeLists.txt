@@ -1,89 +1,106 @@
-add_library(stewartlab
-  stewartlab/control/computed_torque.cpp
-  stewartlab/control/ctsmc.cpp
-  stewartlab/control/leg_pid.cpp
-  stewartlab/control/nominal_feedforward.cpp
-  stewartlab/control/robust_nonlinear.cpp
-  stewartlab/control/robust_term.cpp
-  stewartlab/control/tsm_error.cpp
-  stewartlab/control/tsmc_prototype.cpp
-  stewartlab/geometry/forward_kinematics.cpp
-  stewartlab/geometry/leg_kinematics.cpp
-  stewartlab/geometry/workspace.cpp
-  stewartlab/results/hdf5_support.cpp
-  stewartlab/config/key_override.cpp
-  stewartlab/config/config_diff.cpp
-  stewartlab/results/file_kind.cpp
-  stewartlab/parsers/model_file.cpp
-  stewartlab/results/output_path.cpp
-  stewartlab/results/results_file.cpp
-  stewartlab/results/results_merge.cpp
-  stewartlab/results/results_reader.cpp
-  stewartlab/parsers/study_file.cpp
-  stewartlab/parsers/study_sweep.cpp
-  stewartlab/config/toml_reader.cpp
-  stewartlab/results/trial_journal.cpp
-  stewartlab/laws/computed_torque_law.cpp
-  stewartlab/laws/ctsmc_law.cpp
-  stewartlab/laws/law_registry.cpp
-  stewartlab/laws/leg_pid_law.cpp
-  stewartlab/laws/robust_nonlinear_law.cpp
-  stewartlab/laws/shared_law_tables.cpp
-  stewartlab/laws/tsmc_prototype_law.cpp
-  stewartlab/results/writer_lock.cpp
-  stewartlab/nominal/inertia_bounds.cpp
-  stewartlab/nominal/nominal_terms.cpp
-  stewartlab/plant/actuator_stage.cpp
-  stewartlab/plant/closed_chain.cpp
-  stewartlab/plant/plate_plant.cpp
-  stewartlab/plant/simbody_plant.cpp
-  stewartlab/plant/sensor.cpp
-  stewartlab/plant/task_space_plant.cpp
-  stewartlab/plant/task_space_terms.cpp
-  stewartlab/sim/metrics.cpp
-  stewartlab/sim/run_status.cpp
-  stewartlab/study/sampled_loop.cpp
-  stewartlab/sim/signal_log.cpp
-  stewartlab/sim/trajectory.cpp
-  stewartlab/sim/trial.cpp
-  stewartlab/study/crosscheck.cpp
-  stewartlab/runner/study_runner.cpp
-  stewartlab/runner/thread_start.cpp
-  stewartlab/study/trial_sampler.cpp
-  stewartlab/study/distribution.cpp
-  stewartlab/study/sampling_design.cpp
-  stewartlab/runner/shard.cpp
-  stewartlab/study/uncertainty_spec.cpp
-  stewartlab/study/visited_inertia.cpp
-)
-add_library(stewartlab::stewartlab ALIAS stewartlab)
-target_include_directories(stewartlab PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The library in layers (docs/architecture.md), lowest first: one OBJECT library per folder,
+# compiled against the headers of its own folder and of the layers below it only (each layer's
+# folder is reached through its own include root, a symbolic link under the build tree), so that
+# an include against the order does not compile. The objects make one static library,
+# stewartlab::stewartlab, the target programs link; tests/python/test_layering.py checks every
+# include against the table of docs/architecture.md.
+set(STEWARTLAB_LAYER_ROOTS ${CMAKE_CURRENT_BINARY_DIR}/layers)
+set(STEWARTLAB_PUBLIC_DEPENDENCIES Eigen3::Eigen tomlplusplus::tomlplusplus SimTKsimbody
+  Threads::Threads)
+
+# The types and the error every layer uses (stewartlab/types.hpp, stewartlab/error.hpp).
+add_library(stewartlab_base INTERFACE)
+foreach(header IN ITEMS types.hpp error.hpp)
+  file(MAKE_DIRECTORY ${STEWARTLAB_LAYER_ROOTS}/base/stewartlab)
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/stewartlab/${header}
+    ${STEWARTLAB_LAYER_ROOTS}/base/stewartlab/${header} SYMBOLIC)
+endforeach()
+target_include_directories(stewartlab_base INTERFACE ${STEWARTLAB_LAYER_ROOTS}/base)
+target_link_libraries(stewartlab_base INTERFACE ${STEWARTLAB_PUBLIC_DEPENDENCIES})
 # Code including Simbody's headers must agree with the library on NDEBUG (the top-level
-# CMakeLists.txt): carried by the target, so that programs linking it, in the tree or installed
-# (cmake/stewartlabConfig.cmake.in), get it without asking.
+# CMakeLists.txt): carried by the targets, so that programs linking them, in the tree or
+# installed (cmake/stewartlabConfig.cmake.in), get it without asking.
 if(STEWARTLAB_SIMBODY_NDEBUG)
-  target_compile_definitions(stewartlab PUBLIC NDEBUG)
+  target_compile_definitions(stewartlab_base INTERFACE NDEBUG)
 endif()
-# -fno-math-errno: nothing here reads errno after a math call, so the compiler may inline sqrt
-# and compute an angle's sine and cosine together (same values, IEEE-rounded). -O3 on the
-# task-space plant's hot files (its right-hand side, the leg kinematics, its stepper) gives the
-# same numbers (no fast-math, so no reassociation) a little sooner: on the stepper's file alone,
-# the bench loop (bench/plant_bench.cpp) went from 19.1 to 18.5 ms per 5 s.
-target_compile_options(stewartlab PRIVATE ${STEWARTLAB_WARNINGS} -fno-math-errno)
+
+# stewartlab_layer(NAME ON LOWER SOURCES a.cpp ...): the layer of folder stewartlab/NAME on top of
+# layer LOWER (and so of every layer below that). A folder of headers alone has no SOURCES.
+set(STEWARTLAB_OBJECT_LAYERS "")
+function(stewartlab_layer name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "ON;SOURCES")
+  set(root ${STEWARTLAB_LAYER_ROOTS}/${name})
+  file(MAKE_DIRECTORY ${root}/stewartlab)
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/stewartlab/${name} ${root}/stewartlab/${name}
+    SYMBOLIC)
+  list(TRANSFORM arg_ON PREPEND stewartlab_)
+  if(arg_SOURCES)
+    list(TRANSFORM arg_SOURCES PREPEND stewartlab/${name}/)
+    add_library(stewartlab_${name} OBJECT ${arg_SOURCES})
+    target_include_directories(stewartlab_${name} PUBLIC ${root})
+    target_link_libraries(stewartlab_${name} PUBLIC ${arg_ON})
+    # -fno-math-errno: nothing here reads errno after a math call, so the compiler may inline
+    # sqrt and compute an angle's sine and cosine together (same values, IEEE-rounded).
+    target_compile_options(stewartlab_${name} PRIVATE ${STEWARTLAB_WARNINGS} -fno-math-errno)
+    set(STEWARTLAB_OBJECT_LAYERS ${STEWARTLAB_OBJECT_LAYERS} stewartlab_${name} PARENT_SCOPE)
+  else()
+    add_library(stewartlab_${name} INTERFACE)
+    target_include_directories(stewartlab_${name} INTERFACE ${root})
+    target_link_libraries(stewartlab_${name} INTERFACE ${arg_ON})
+  endif()
+endfunction()
+
+stewartlab_layer(config ON base SOURCES config_diff.cpp key_override.cpp toml_reader.cpp)
+stewartlab_layer(model ON config)
+stewartlab_layer(geometry ON model SOURCES forward_kinematics.cpp leg_kinematics.cpp workspace.cpp)
+stewartlab_layer(nominal ON geometry SOURCES inertia_bounds.cpp nominal_terms.cpp)
+stewartlab_layer(plant ON nominal SOURCES actuator_stage.cpp closed_chain.cpp plate_plant.cpp
+  sensor.cpp simbody_plant.cpp task_space_plant.cpp task_space_terms.cpp)
+stewartlab_layer(control ON plant SOURCES computed_torque.cpp ctsmc.cpp leg_pid.cpp
+  nominal_feedforward.cpp robust_nonlinear.cpp robust_term.cpp tsm_error.cpp tsmc_prototype.cpp)
+stewartlab_layer(laws ON control SOURCES computed_torque_law.cpp ctsmc_law.cpp law_registry.cpp
+  leg_pid_law.cpp robust_nonlinear_law.cpp shared_law_tables.cpp tsmc_prototype_law.cpp)
+stewartlab_layer(sim ON laws SOURCES metrics.cpp run_status.cpp signal_log.cpp trajectory.cpp
+  trial.cpp)
+stewartlab_layer(study ON sim SOURCES crosscheck.cpp distribution.cpp sampled_loop.cpp
+  sampling_design.cpp trial_sampler.cpp uncertainty_spec.cpp visited_inertia.cpp)
+stewartlab_layer(parsers ON study SOURCES model_file.cpp study_file.cpp study_sweep.cpp)
+stewartlab_layer(results ON study SOURCES hdf5_support.cpp output_path.cpp results_file.cpp
+  file_kind.cpp results_merge.cpp results_reader.cpp trial_journal.cpp writer_lock.cpp)
+stewartlab_layer(runner ON parsers results SOURCES shard.cpp study_runner.cpp thread_start.cpp)
+
+# Boost.Random and Boost.Math are header-only, used inside these layers alone.
+target_link_libraries(stewartlab_plant PRIVATE Boost::headers)
+target_link_libraries(stewartlab_study PRIVATE Boost::headers)
+# The results store alone sees HDF5; its journal of finished trials takes CRC-32 from zlib and
+# writes its records in CBOR by nlohmann/json.
+target_link_libraries(stewartlab_results PRIVATE hdf5::hdf5 ZLIB::ZLIB nlohmann_json::nlohmann_json)
+# -O3 on the task-space plant's hot files (its right-hand side, the leg kinematics, its stepper)
+# gives the same numbers (no fast-math, so no reassociation) a little sooner: on the stepper's
+# file alone, the bench loop (bench/plant_bench.cpp) went from 19.1 to 18.5 ms per 5 s.
 set_source_files_properties(stewartlab/plant/task_space_terms.cpp
   stewartlab/geometry/leg_kinematics.cpp stewartlab/plant/task_space_plant.cpp
   PROPERTIES COMPILE_OPTIONS -O3)
+# The objects go into a shared object too (the Python module, python/bindings).
+set(STEWARTLAB_OBJECT_LAYERS ${STEWARTLAB_OBJECT_LAYERS} PARENT_SCOPE)
+
+# The umbrella: every layer's objects in one static library, with all headers.
+add_library(stewartlab STATIC)
+foreach(layer IN LISTS STEWARTLAB_OBJECT_LAYERS)
+  target_sources(stewartlab PRIVATE $<TARGET_OBJECTS:${layer}>)
+endforeach()
+add_library(stewartlab::stewartlab ALIAS stewartlab)
+target_include_directories(stewartlab PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+if(STEWARTLAB_SIMBODY_NDEBUG)
+  target_compile_definitions(stewartlab PUBLIC NDEBUG)
+endif()
 target_link_libraries(stewartlab
-  PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus SimTKsimbody Threads::Threads
-  # Installed, HDF5 is named by its library files, so that a project using the package need not
-  # run FindHDF5 (which wants the C language enabled).
+  PUBLIC ${STEWARTLAB_PUBLIC_DEPENDENCIES}
+  # Installed, HDF5 and zlib are named by their library files, so that a project using the
+  # package need not run FindHDF5 (which wants the C language enabled).
   PRIVATE $<BUILD_INTERFACE:hdf5::hdf5> "$<INSTALL_INTERFACE:${HDF5_C_LIBRARIES}>"
-  # The journal of finished trials: CRC-32 from zlib, records in CBOR by nlohmann/json.
   PRIVATE $<BUILD_INTERFACE:ZLIB::ZLIB> "$<INSTALL_INTERFACE:${ZLIB_LIBRARIES}>"
-  PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
-  # Boost.Random and Boost.Math are header-only and used inside the library alone.
-  PRIVATE $<BUILD_INTERFACE:Boost::headers>
 )
 # The MPI executor (`mpirun -n K stewartlab study ...`, stewartlab/mpi/mpi_study.hpp), for the
 # command line and any other program: with MPI when found; without it a study runs on one machine

@@ -16,5 +16,5 @@ set_target_properties(stewartlab_python PROPERTIES OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/stewartlab)
 target_compile_options(stewartlab_python PRIVATE ${STEWARTLAB_WARNINGS})
 target_link_libraries(stewartlab_python PRIVATE stewartlab::stewartlab)
-# The static library goes into a shared object.
-set_target_properties(stewartlab PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The static library goes into a shared object: its layers' objects are position-independent.
+set_target_properties(stewartlab ${STEWARTLAB_OBJECT_LAYERS} PROPERTIES POSITION_INDEPENDENT_CODE ON)
