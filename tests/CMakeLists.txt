@@ -76,10 +76,10 @@ endif()
 # The modules that test Python code alone (the report, the statistics, the reader), on inputs
 # the C++ commands make as in the other modules: not rerun under the sanitizers, which do not
 # instrument Python.
-set(python_only_modules report stats results_reader sweep_ratios viewer figures)
+set(python_only_modules report stats results_reader sweep_ratios viewer figures layering)
 foreach(module IN ITEMS results_file report stats uncertainty_designs results_format_doc
     crash_safety damaged_files output_paths results_reader study_sweeps shards mpi
-    actuators control_model sweep_ratios viewer figures slurm summary)
+    actuators control_model sweep_ratios viewer figures slurm summary layering)
   if(module STREQUAL "mpi" AND NOT (STEWARTLAB_MPI AND MPI_C_FOUND))
     continue()  # a build without MPI (configure said so)
   endif()
