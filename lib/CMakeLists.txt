@@ -135,7 +135,22 @@ set_source_files_properties(stewartlab/results/results_file.cpp PROPERTIES COMPI
 include(CMakePackageConfigHelpers)
 set(STEWARTLAB_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/stewartlab)
 install(TARGETS stewartlab EXPORT stewartlabTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY stewartlab DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+# The headers a law author, a plant author or an embedding program needs (docs/architecture.md),
+# each compiling alone (tests/install/custom_law_test.cmake). Not the internals: HDF5's handles,
+# the journal and lock of the results store, the Simbody closed chain, the built-in laws' shared
+# pieces, the parsers' and the store's configuration tools, the runner's threads; nor the MPI
+# executor, whose library is not installed.
+set(internal_headers config/config_diff.hpp config/key_override.hpp config/value_bounds.hpp
+  laws/builtin_laws.hpp laws/shared_law_tables.hpp parsers/study_sweep.hpp plant/closed_chain.hpp
+  results/hdf5_support.hpp results/output_path.hpp results/results_reader.hpp
+  results/trial_journal.hpp results/writer_lock.hpp runner/thread_start.hpp)
+set(excluded PATTERN mpi EXCLUDE)
+foreach(header IN LISTS internal_headers)
+  string(REPLACE "." "\\." header "${header}")
+  list(APPEND excluded REGEX "/stewartlab/${header}$" EXCLUDE)
+endforeach()
+install(DIRECTORY stewartlab DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  FILES_MATCHING PATTERN "*.hpp" ${excluded})
 install(EXPORT stewartlabTargets NAMESPACE stewartlab:: DESTINATION ${STEWARTLAB_CMAKE_DIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/stewartlabConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/stewartlabConfig.cmake INSTALL_DESTINATION ${STEWARTLAB_CMAKE_DIR})
