@@ -67,7 +67,8 @@ stewartlab_layer(study ON sim SOURCES crosscheck.cpp distribution.cpp sampled_lo
 stewartlab_layer(parsers ON study SOURCES model_file.cpp study_file.cpp study_sweep.cpp)
 stewartlab_layer(results ON study SOURCES hdf5_support.cpp output_path.cpp results_file.cpp
   file_kind.cpp results_merge.cpp results_reader.cpp trial_journal.cpp writer_lock.cpp)
-stewartlab_layer(runner ON parsers results SOURCES shard.cpp study_runner.cpp thread_start.cpp)
+stewartlab_layer(runner ON parsers results SOURCES run_scheduler.cpp shard.cpp study_context.cpp
+  study_runner.cpp thread_start.cpp trial_runs.cpp)
 
 # Boost.Random and Boost.Math are header-only, used inside these layers alone.
 target_link_libraries(stewartlab_plant PRIVATE Boost::headers)
@@ -143,7 +144,8 @@ install(TARGETS stewartlab EXPORT stewartlabTargets ARCHIVE DESTINATION ${CMAKE_
 set(internal_headers config/config_diff.hpp config/key_override.hpp config/value_bounds.hpp
   laws/builtin_laws.hpp laws/shared_law_tables.hpp parsers/study_sweep.hpp plant/closed_chain.hpp
   results/hdf5_support.hpp results/output_path.hpp results/results_reader.hpp
-  results/trial_journal.hpp results/writer_lock.hpp runner/thread_start.hpp)
+  results/trial_journal.hpp results/writer_lock.hpp runner/run_scheduler.hpp
+  runner/thread_start.hpp)
 set(excluded PATTERN mpi EXCLUDE)
 foreach(header IN LISTS internal_headers)
   string(REPLACE "." "\\." header "${header}")

@@ -44,29 +44,38 @@ void install_stop_handler(StudyOptions& options) {
   options.abort = &g_abort;
 }
 
-StudyReport run_study_with_progress(const LoadedStudy& study, StudyOptions options,
-                                    ProgressStyle style) {
-  for (const std::string& warning : study.spec.warnings)
-    std::cerr << "warning: " << warning << "\n";
-  std::unique_ptr<ProgressDisplay> display;
-  if (style == ProgressStyle::automatic) {
-    display = std::make_unique<ProgressDisplay>(std::cerr, isatty(STDERR_FILENO) == 1);
+namespace {
+
+// A running study's progress on stderr: lines of their own (warnings, a stop, failed runs),
+// above the bar when there is one.
+class ProgressReporter final : public StudyObserver {
+ public:
+  ProgressReporter(const LoadedStudy& study, ProgressStyle style, double stop_wait)
+      : study_(study), style_(style), stop_wait_(stop_wait) {
+    if (style == ProgressStyle::automatic) {
+      display_ = std::make_unique<ProgressDisplay>(std::cerr, isatty(STDERR_FILENO) == 1);
+    }
   }
-  // Lines of their own, above the bar when there is one.
-  auto say = [&](const std::string& text) {
+
+  void say(const std::string& text) {
     std::istringstream lines(text);
     for (std::string line; std::getline(lines, line);) {
-      if (display) {
-        display->say(line);
+      if (display_) {
+        display_->say(line);
       } else {
         std::cerr << line << "\n";
       }
     }
-  };
-  const auto start = std::chrono::steady_clock::now();
-  options.on_stop = [&, wait = options.stop_wait](const std::vector<std::int64_t>& running) {
+  }
+
+  // Ends the bar's line (before the summary or an error message).
+  void finish() {
+    if (display_) display_->finish();
+  }
+
+  void stopping(const std::vector<std::int64_t>& running) override {
     std::ostringstream msg;
-    msg << "stopping: waiting at most " << wait << " s for " << running.size()
+    msg << "stopping: waiting at most " << stop_wait_ << " s for " << running.size()
         << " running trial(s)";
     if (!running.empty()) {
       msg << " (" << running.front();
@@ -76,52 +85,71 @@ StudyReport run_study_with_progress(const LoadedStudy& study, StudyOptions optio
     msg << " to finish; a second signal abandons them at once (finished trials stay in the "
            "file)";
     say(msg.str());
-  };
-  options.on_thread_shortage = [&](int created, int wanted, const std::string& why) {
+  }
+
+  void thread_shortage(int created, int wanted, const std::string& why) override {
     say("warning: only " + std::to_string(created) + " of " + std::to_string(wanted) +
         " worker threads could be started (" + why + "); running with " +
         std::to_string(created));
-  };
-  options.on_repair = [&](const std::string& how) { say("repaired: " + how); };
-  if (display) {
-    options.on_run = [&](const TrialResult& run, std::int64_t done, std::int64_t total) {
-      display->run_done(run.status != RunStatus::ok, done, total);
-    };
   }
-  std::int64_t failures_listed = 0;
-  options.on_trial = [&](const TrialOutcome& t, std::int64_t done, std::int64_t total) {
-    if (style == ProgressStyle::trial_lines) {
+
+  void repaired(const std::string& how) override { say("repaired: " + how); }
+
+  void run_done(const TrialResult& run, std::int64_t done, std::int64_t total) override {
+    if (display_) display_->run_done(run.status != RunStatus::ok, done, total);
+  }
+
+  void trial_written(const TrialOutcome& t, std::int64_t done, std::int64_t total) override {
+    if (style_ == ProgressStyle::trial_lines) {
       const double elapsed =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
       std::cerr << "[" << done << "/" << total << "] trial " << t.id << ":";
       for (std::size_t c = 0; c < t.runs.size(); ++c) {
-        std::cerr << " " << study.spec.controllers[c].name << " "
+        std::cerr << " " << study_.spec.controllers[c].name << " "
                   << run_status_name(t.runs[c].status);
       }
       std::cerr << std::fixed << std::setprecision(1) << "  (" << elapsed << " s elapsed)\n"
                 << std::defaultfloat;
-    } else if (display) {
+    } else if (display_) {
       for (std::size_t c = 0; c < t.runs.size(); ++c) {
         if (t.runs[c].status == RunStatus::ok) continue;
-        if (++failures_listed > kFailuresListedLive) continue;
-        say("failed: trial " + std::to_string(t.id) + ", " + study.spec.controllers[c].name +
+        if (++failures_listed_ > kFailuresListedLive) continue;
+        say("failed: trial " + std::to_string(t.id) + ", " + study_.spec.controllers[c].name +
             ": " + run_status_name(t.runs[c].status) + ": " + t.runs[c].message);
-        if (failures_listed == kFailuresListedLive) {
+        if (failures_listed_ == kFailuresListedLive) {
           say("(further failed runs are counted in the progress line; the summary lists the "
               "first ten)");
         }
       }
     }
     std::ostringstream warnings;
-    warn_crosscheck(warnings, study.spec, t);
+    warn_crosscheck(warnings, study_.spec, t);
     say(warnings.str());
-  };
+  }
+
+ private:
+  const LoadedStudy& study_;
+  const ProgressStyle style_;
+  const double stop_wait_;
+  std::unique_ptr<ProgressDisplay> display_;
+  const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::int64_t failures_listed_ = 0;
+};
+
+}  // namespace
+
+StudyReport run_study_with_progress(const LoadedStudy& study, StudyOptions options,
+                                    ProgressStyle style) {
+  for (const std::string& warning : study.spec.warnings)
+    std::cerr << "warning: " << warning << "\n";
+  ProgressReporter reporter(study, style, options.stop_wait);
+  options.observer = &reporter;
   try {
     StudyReport report = run_study(study, options);
-    if (display) display->finish();
+    reporter.finish();
     return report;
   } catch (...) {
-    if (display) display->finish();  // ends the bar's line before the error message
+    reporter.finish();  // ends the bar's line before the error message
     throw;
   }
 }

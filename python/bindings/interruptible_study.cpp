@@ -24,8 +24,12 @@ constexpr auto kPollPeriod = std::chrono::milliseconds(100);
 constexpr auto kCloseGrace = std::chrono::seconds(1);
 
 // What the study's thread uses, shared with the caller's: a thread left behind keeps it alive.
-struct StudyRun {
+// It observes its study to know the trials in the file, in case the study's thread is left behind.
+struct StudyRun : StudyObserver {
   explicit StudyRun(const LoadedStudy& s) : study(s) {}
+  void trial_written(const TrialOutcome&, std::int64_t done, std::int64_t) override {
+    trials_in_file = done;
+  }
   const LoadedStudy study;  // a copy: the caller's Study may be gone before a stuck thread
   StudyOptions options;
   std::atomic<bool> stop{false}, abort{false}, done{false};
@@ -58,9 +62,7 @@ StudyReport run_study_until_interrupted(const LoadedStudy& study, StudyOptions o
   auto run = std::make_shared<StudyRun>(study);
   options.stop = &run->stop;
   options.abort = &run->abort;
-  options.on_trial = [state = run.get()](const TrialOutcome&, std::int64_t done, std::int64_t) {
-    state->trials_in_file = done;
-  };
+  options.observer = run.get();
   run->options = std::move(options);
   std::optional<py::error_already_set> interruption;  // the first signal's exception
   bool left_behind = false;

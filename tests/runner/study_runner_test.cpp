@@ -45,8 +45,12 @@ TEST(StudyRunner, AStopWaitsForRunningTrialsAtMostStopWait) {
   options.threads = 2;
   options.stop = &stop;
   options.stop_wait = 0.5;
-  std::vector<std::int64_t> waited_for;
-  options.on_stop = [&](const std::vector<std::int64_t>& running) { waited_for = running; };
+  struct : StudyObserver {
+    std::vector<std::int64_t> waited_for;
+    void stopping(const std::vector<std::int64_t>& running) override { waited_for = running; }
+  } observer;
+  options.observer = &observer;
+  std::vector<std::int64_t>& waited_for = observer.waited_for;
   std::chrono::steady_clock::time_point stopped;
   std::thread signal([&] {
     // The file appears once the study is prepared, as its workers start: a second later the

@@ -17,7 +17,7 @@
 #include "stewartlab/mpi/run_message.hpp"
 #include "stewartlab/error.hpp"
 
-namespace stewartlab::cli {
+namespace stewartlab {
 namespace {
 
 enum Tag : int { kHello = 1, kJob, kResult, kAlive, kStop, kBye };
@@ -419,4 +419,4 @@ int MpiStudy::serve(const LoadedStudy& study, int threads) {
   return 0;
 }
 
-}  // namespace stewartlab::cli
+}  // namespace stewartlab

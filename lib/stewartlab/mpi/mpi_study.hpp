@@ -17,7 +17,7 @@
 #include "stewartlab/parsers/study_file.hpp"
 #include "stewartlab/runner/study_runner.hpp"
 
-namespace stewartlab::cli {
+namespace stewartlab {
 
 class MpiStudy {
  public:
@@ -43,4 +43,4 @@ class MpiStudy {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace stewartlab::cli
+}  // namespace stewartlab

@@ -5,7 +5,7 @@
 #include "stewartlab/mpi/mpi_study.hpp"
 #include "stewartlab/error.hpp"
 
-namespace stewartlab::cli {
+namespace stewartlab {
 
 struct MpiStudy::Impl {};
 
@@ -22,4 +22,4 @@ bool MpiStudy::is_worker() const { return false; }
 void MpiStudy::attach(const LoadedStudy&, StudyOptions&, int) {}
 int MpiStudy::serve(const LoadedStudy&, int) { return 0; }
 
-}  // namespace stewartlab::cli
+}  // namespace stewartlab

@@ -6,7 +6,7 @@
 #include <string>
 #include <type_traits>
 
-namespace stewartlab::cli {
+namespace stewartlab {
 namespace {
 
 // A field added to these structs must be added here too: the sizes catch one that is not.
@@ -103,4 +103,4 @@ std::pair<TrialResult, TheoryBounds> unpack_run(const std::vector<char>& bytes) 
   return out;
 }
 
-}  // namespace stewartlab::cli
+}  // namespace stewartlab

@@ -7,9 +7,9 @@
 #include "stewartlab/laws/theory_bounds.hpp"
 #include "stewartlab/sim/trial.hpp"
 
-namespace stewartlab::cli {
+namespace stewartlab {
 
 std::vector<char> pack_run(const TrialResult& result, const TheoryBounds& bounds);
 std::pair<TrialResult, TheoryBounds> unpack_run(const std::vector<char>& bytes);
 
-}  // namespace stewartlab::cli
+}  // namespace stewartlab
