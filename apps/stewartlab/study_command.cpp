@@ -60,7 +60,7 @@ int study_command(const std::vector<std::string>& args) {
                       "the same trials.\n"
                       "Under `mpirun -n K` the ranks share the runs and rank 0 writes the file; "
                       "--shard I/N and `stewartlab merge`\nsplit a study into independent jobs "
-                      "(README: studies past one machine).\n"
+                      "(docs/guide/clusters.md).\n"
                       "Every study file key, with its unit, default and range: "
                       "docs/reference/study-file.md. Loading warns on stderr (and\nrecords it in the "
                       "controller's resolved table) when a law's boundary layer is narrower than "

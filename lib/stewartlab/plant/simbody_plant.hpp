@@ -25,7 +25,7 @@ const char* integrator_kind_name(IntegratorKind kind);
 // The default, RK2 with Simbody's error control to accuracy 1e-3 and steps of at most one
 // control period, costs what fixed 1 ms RK2 steps cost on a calm run (every step is then one
 // period long) and stays within 1e-6 m of a tight reference there (bench/plant_bench.cpp;
-// figures in the README). Where a step would lose accuracy, such as the demo PID's 770 kN start,
+// figures in docs/validation/performance.md). Where a step would lose accuracy, such as the demo PID's 770 kN start,
 // it is shortened and retried; a fixed step is accepted whatever its error, and Simbody does not
 // even project onto the constraints a step whose error estimate exceeds a few times `accuracy`,
 // so fixed 1 ms steps opened the loops there. A constraint tolerance of 1e-8 m costs nothing

@@ -75,7 +75,7 @@ namespace odeint = boost::numeric::odeint;
 // four stages, the fourth at the step's end. That stage's state is the solution itself (its row
 // of a equals b), so the next step's first stage is the cached evaluation there
 // (evaluation_at): three new evaluations per step, against Dormand-Prince's six. At the 1 kHz
-// control period the third order is far inside the plant's accuracy target (README).
+// control period the third order is far inside the plant's accuracy target (docs/validation/performance.md).
 using BogackiShampineBase = odeint::explicit_error_generic_rk<4, 3, 3, 2, std::array<double, 12>>;
 
 struct BogackiShampine32 : BogackiShampineBase {

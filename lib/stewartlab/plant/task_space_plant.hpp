@@ -19,7 +19,7 @@ namespace stewartlab {
 struct TaskSpacePlantOptions {
   // Per-step error tolerances (m, rad, m/s, rad/s). The defaults keep a 5 s closed-loop run
   // within 1e-8 m and 3e-8 rad of a tight Simbody reference, one step per 1 ms control period
-  // when quiet (bench/plant_bench.cpp; figures in the README). No relative part by default: it
+  // when quiet (bench/plant_bench.cpp; figures in docs/validation/performance.md). No relative part by default: it
   // scales the allowed error with |x| (a 2 m height, metres per second in the demo PID's 770 kN
   // start), which let that start drift 2e-7 m from the reference at any setting cheap enough to
   // matter; an absolute tolerance bounds every step's error in m, rad, m/s and rad/s alike.

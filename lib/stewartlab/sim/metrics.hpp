@@ -1,6 +1,6 @@
 #pragma once
 // Per-run metrics, accumulated sample by sample on the control grid (trapezoid rule).
-// Errors are true errors e = q - q^d (not measured), as DESIGN.md's ITSE requires.
+// Errors are true errors e = q - q^d (not measured): the ITSE judges the motion, not the sensor.
 #include <limits>
 
 #include "stewartlab/types.hpp"

@@ -32,7 +32,7 @@ struct CrosscheckError {
 // the task-space plant checks itself. A checked trial repeats one of its runs, the controllers
 // in turn (trial 0 the first, trial N the second, ...): the check is of the plant, so it samples
 // the draws and the motions the laws make, at a cost that does not grow with the controller
-// count (a Simbody run costs about 30 fast ones, README).
+// count (a Simbody run costs about 30 fast ones, docs/validation/performance.md).
 bool crosscheck_run(const CrosscheckSpec& spec, bool task_space_plant, std::int64_t id,
                     std::size_t c, std::size_t controllers);
 

@@ -67,8 +67,8 @@ double Distribution::quantile(double u) const {
   if (!varies()) return kind == Kind::fixed ? value : (kind == Kind::normal ? mean : low);
   switch (kind) {
     case Kind::uniform:
-      // The same arithmetic as std::uniform_real_distribution, so that a uniform range draws the
-      // same numbers as it did before distributions (the paper study's trials).
+      // The same arithmetic as std::uniform_real_distribution: a uniform range's draws are fixed
+      // by the recorded files (the paper study's trials), whatever distributions exist beside it.
       return u * (high - low) + low;
     case Kind::normal:
       return mean +

@@ -11,8 +11,8 @@
 namespace stewartlab {
 namespace {
 
-// The trial's own uniform numbers. The generator and its stream (seed ^ constant) are those of
-// the draws before sampling designs existed, so random studies keep their numbers.
+// The trial's own uniform numbers. The generator and its stream (seed ^ constant) are fixed: a
+// random study's numbers are a function of its seed and trial id alone, in every version.
 std::vector<double> random_point(std::uint64_t seed, int dims) {
   std::mt19937_64 rng(seed ^ 0x5DEECE66Dull);
   std::vector<double> u(dims);

@@ -6,7 +6,7 @@ namespace stewartlab {
 namespace {
 
 // A quantity reaches the plant or sensor when the study file sets it; the first four always do
-// (at their nominal values when not set), as before they had distributions.
+// (at their nominal values when not set): the results format records them in every file.
 bool applied(const UncertaintySpec& u, Quantity q) {
   return u[q].given || kQuantities[static_cast<int>(q)].always_recorded;
 }

@@ -45,7 +45,7 @@ struct QuantityInfo {
   const char* description;
   Components components;
   bool non_negative;     // draws below 0 are refused at load time
-  bool always_recorded;  // stored even when not drawn (the first four: files as before)
+  bool always_recorded;  // stored even when not drawn (the first four: the format's fixed columns)
   // Drawn values are rounded to the nearest whole number, halves up (trial_sampler.cpp; what a
   // study file may give: study_file.cpp, read_whole_number_draws).
   bool integer = false;
