@@ -62,8 +62,8 @@ stewartlab_layer(laws ON control SOURCES computed_torque_law.cpp ctsmc_law.cpp l
   leg_pid_law.cpp robust_nonlinear_law.cpp shared_law_tables.cpp tsmc_prototype_law.cpp)
 stewartlab_layer(sim ON laws SOURCES metrics.cpp run_status.cpp signal_log.cpp trajectory.cpp
   trial.cpp)
-stewartlab_layer(study ON sim SOURCES crosscheck.cpp distribution.cpp sampled_loop.cpp
-  sampling_design.cpp trial_sampler.cpp uncertainty_spec.cpp visited_inertia.cpp)
+stewartlab_layer(study ON sim SOURCES controller_names.cpp crosscheck.cpp distribution.cpp
+  sampled_loop.cpp sampling_design.cpp trial_sampler.cpp uncertainty_spec.cpp visited_inertia.cpp)
 stewartlab_layer(parsers ON study SOURCES model_file.cpp study_file.cpp study_sweep.cpp)
 stewartlab_layer(results ON study SOURCES hdf5_support.cpp output_path.cpp results_file.cpp
   file_kind.cpp results_merge.cpp results_reader.cpp trial_journal.cpp writer_lock.cpp)
@@ -143,7 +143,7 @@ install(TARGETS stewartlab EXPORT stewartlabTargets ARCHIVE DESTINATION ${CMAKE_
 # executor, whose library is not installed.
 set(internal_headers config/config_diff.hpp config/key_override.hpp config/value_bounds.hpp
   laws/builtin_laws.hpp laws/shared_law_tables.hpp parsers/study_sweep.hpp plant/closed_chain.hpp
-  results/hdf5_support.hpp results/output_path.hpp results/results_reader.hpp
+  results/file_kind.hpp results/hdf5_support.hpp results/output_path.hpp results/results_reader.hpp
   results/trial_journal.hpp results/writer_lock.hpp runner/run_scheduler.hpp
   runner/thread_start.hpp)
 set(excluded PATTERN mpi EXCLUDE)

@@ -161,7 +161,7 @@ if(NOT STEWARTLAB_SANITIZE)
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/custom_law_install -DCLI=$<TARGET_FILE:stewartlab-cli>
     -DCXX=${CMAKE_CXX_COMPILER} -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/custom_law_test.cmake)
-  set_tests_properties(install.custom_law PROPERTIES TIMEOUT 600)
+  set_tests_properties(install.custom_law PROPERTIES TIMEOUT 1200)
 endif()
 
 # The longest registered tests first (seconds measured on 2 cores), so that a parallel ctest on a

@@ -9,10 +9,10 @@
 #include "stewartlab/geometry/workspace.hpp"
 #include "stewartlab/config/key_override.hpp"
 #include "stewartlab/parsers/model_file.hpp"
-#include "stewartlab/results/output_path.hpp"
 #include "stewartlab/parsers/study_sweep.hpp"
 #include "stewartlab/config/toml_reader.hpp"
 #include "stewartlab/config/toml_vec6.hpp"
+#include "stewartlab/study/controller_names.hpp"
 #include "stewartlab/study/sampled_loop.hpp"
 #include "stewartlab/study/visited_inertia.hpp"
 #include "stewartlab/config/value_bounds.hpp"
@@ -505,7 +505,7 @@ void check_controller_names(const StudySpec& spec) {
     names.push_back(c.name);
   }
   try {
-    validate_group_names(names);
+    validate_controller_names(names);
   } catch (const InputError& err) {
     throw InputError(spec.source + ": " + err.what());
   }

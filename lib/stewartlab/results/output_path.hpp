@@ -25,8 +25,4 @@ constexpr const char* kLongestOutputSuffix = ".journal.tmp";
 // any name): writing the results would destroy what the study reads.
 void validate_not_an_input(const std::string& out, const std::vector<std::string>& inputs);
 
-// Controller names become HDF5 group names: letters, digits, '_', '-', '.' (not first) and the
-// '[', ']', '=', ',' and '+' of sweep variant names; at most 255 characters.
-void validate_group_names(const std::vector<std::string>& names);
-
 }  // namespace stewartlab

@@ -19,6 +19,7 @@
 #include "stewartlab/results/trial_journal.hpp"
 #include "stewartlab/results/writer_lock.hpp"
 #include "stewartlab/config/config_diff.hpp"
+#include "stewartlab/study/controller_names.hpp"
 
 namespace stewartlab {
 namespace {
@@ -686,7 +687,7 @@ namespace {
 std::unique_ptr<ResultsFile::Impl> start(const std::string& path, const ResultsHeader& header) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported as exceptions
   validate_output_path(path);
-  validate_group_names(header.controllers);
+  validate_controller_names(header.controllers);
   auto impl = std::make_unique<ResultsFile::Impl>(WriterLock::acquire(path));
   impl->path = path;
   impl->temp_path = path + ".tmp";
