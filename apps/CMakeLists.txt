@@ -4,6 +4,7 @@ add_executable(stewartlab-cli
   stewartlab/crosscheck_output.cpp
   stewartlab/export_command.cpp
   stewartlab/info_command.cpp
+  stewartlab/law_library_options.cpp
   stewartlab/laws_command.cpp
   stewartlab/merge_command.cpp
   stewartlab/model_command.cpp
@@ -40,6 +41,13 @@ target_compile_definitions(stewartlab-cli PRIVATE
   STEWARTLAB_PAPER_TABLE="${PROJECT_SOURCE_DIR}/data/paper-table1.csv"
   STEWARTLAB_PYTHON_PACKAGE_DIR="${PROJECT_SOURCE_DIR}/python"
   STEWARTLAB_ANALYSIS_PYTHON="${STEWARTLAB_ANALYSIS_PYTHON}")
+# Law plugins (stewartlab/laws/law_plugin.hpp) link none of the library: they call the command's
+# copy, so the command keeps every object of it (whole archive) and exports its symbols.
+set_target_properties(stewartlab-cli PROPERTIES ENABLE_EXPORTS ON
+  # Installed, it keeps the path of the Simbody it was built against: the system's (Debian's,
+  # without NDEBUG) would be found instead and crash it.
+  INSTALL_RPATH_USE_LINK_PATH ON)
 target_link_libraries(stewartlab-cli PRIVATE
-  stewartlab::stewartlab Boost::program_options nlohmann_json::nlohmann_json)
+  "$<LINK_LIBRARY:WHOLE_ARCHIVE,stewartlab::stewartlab>" Boost::program_options
+  nlohmann_json::nlohmann_json)
 install(TARGETS stewartlab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

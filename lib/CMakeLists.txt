@@ -20,11 +20,14 @@ add_library(stewartlab
   stewartlab/io/results_merge.cpp
   stewartlab/io/results_reader.cpp
   stewartlab/io/study_file.cpp
+  stewartlab/io/study_law_libraries.cpp
   stewartlab/io/study_sweep.cpp
   stewartlab/io/toml_reader.cpp
   stewartlab/io/trial_journal.cpp
   stewartlab/laws/computed_torque_law.cpp
   stewartlab/laws/ctsmc_law.cpp
+  stewartlab/laws/law_libraries.cpp
+  stewartlab/laws/law_plugin_loader.cpp
   stewartlab/laws/law_registry.cpp
   stewartlab/laws/leg_pid_law.cpp
   stewartlab/laws/robust_nonlinear_law.cpp
@@ -57,13 +60,31 @@ add_library(stewartlab
   stewartlab/study/visited_inertia.cpp
 )
 add_library(stewartlab::stewartlab ALIAS stewartlab)
-target_include_directories(stewartlab PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# stewartlab/version.hpp, generated (the release a law plugin's ABI stamp names).
+configure_file(stewartlab/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/stewartlab/version.hpp
+  @ONLY)
+set(STEWARTLAB_INCLUDE_DIRS $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(stewartlab PUBLIC ${STEWARTLAB_INCLUDE_DIRS})
 # Code including Simbody's headers must agree with the library on NDEBUG (the top-level
 # CMakeLists.txt): carried by the target, so that programs linking it, in the tree or installed
 # (cmake/stewartlabConfig.cmake.in), get it without asking.
 if(STEWARTLAB_SIMBODY_NDEBUG)
   target_compile_definitions(stewartlab PUBLIC NDEBUG)
+endif()
+
+# What a law plugin (stewartlab/laws/law_plugin.hpp) compiles against: the library's headers and
+# usage requirements, not its code, which the loading program provides (apps/CMakeLists.txt).
+# cmake/stewartlabLawPlugin.cmake's stewartlab_add_law_plugin() links it.
+add_library(stewartlab_law_plugin INTERFACE)
+add_library(stewartlab::law_plugin ALIAS stewartlab_law_plugin)
+set_target_properties(stewartlab_law_plugin PROPERTIES EXPORT_NAME law_plugin)
+target_include_directories(stewartlab_law_plugin INTERFACE ${STEWARTLAB_INCLUDE_DIRS})
+target_compile_features(stewartlab_law_plugin INTERFACE cxx_std_17)
+target_link_libraries(stewartlab_law_plugin INTERFACE
+  Eigen3::Eigen tomlplusplus::tomlplusplus SimTKsimbody)
+if(STEWARTLAB_SIMBODY_NDEBUG)
+  target_compile_definitions(stewartlab_law_plugin INTERFACE NDEBUG)
 endif()
 # -fno-math-errno: nothing here reads errno after a math call, so the compiler may inline sqrt
 # and compute an angle's sine and cosine together (same values, IEEE-rounded). -O3 on the
@@ -82,6 +103,9 @@ target_link_libraries(stewartlab
   # The journal of finished trials: CRC-32 from zlib, records in CBOR by nlohmann/json.
   PRIVATE $<BUILD_INTERFACE:ZLIB::ZLIB> "$<INSTALL_INTERFACE:${ZLIB_LIBRARIES}>"
   PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+  # Law libraries' content hashes (SHA-256); dlopen is in the C library (glibc 2.34 and later).
+  PRIVATE $<BUILD_INTERFACE:OpenSSL::Crypto> "$<INSTALL_INTERFACE:${OPENSSL_CRYPTO_LIBRARY}>"
+  ${CMAKE_DL_LIBS}
   # Boost.Random and Boost.Math are header-only and used inside the library alone.
   PRIVATE $<BUILD_INTERFACE:Boost::headers>
 )
@@ -98,12 +122,16 @@ set_source_files_properties(stewartlab/io/results_file.cpp PROPERTIES COMPILE_DE
 # only find_package(stewartlab) and target_link_libraries(x stewartlab::stewartlab).
 include(CMakePackageConfigHelpers)
 set(STEWARTLAB_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/stewartlab)
-install(TARGETS stewartlab EXPORT stewartlabTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS stewartlab stewartlab_law_plugin EXPORT stewartlabTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY stewartlab DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/stewartlab/version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stewartlab)
 install(EXPORT stewartlabTargets NAMESPACE stewartlab:: DESTINATION ${STEWARTLAB_CMAKE_DIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/stewartlabConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/stewartlabConfig.cmake INSTALL_DESTINATION ${STEWARTLAB_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/stewartlabConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)  # 0.x: a minor version may change the interface
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/stewartlabConfig.cmake
-  ${CMAKE_CURRENT_BINARY_DIR}/stewartlabConfigVersion.cmake DESTINATION ${STEWARTLAB_CMAKE_DIR})
+  ${CMAKE_CURRENT_BINARY_DIR}/stewartlabConfigVersion.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/stewartlabLawPlugin.cmake DESTINATION ${STEWARTLAB_CMAKE_DIR})

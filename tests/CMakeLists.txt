@@ -78,7 +78,7 @@ endif()
 set(python_only_modules report stats results_reader sweep_ratios viewer figures)
 foreach(module IN ITEMS results_file report stats uncertainty_designs results_format_doc
     crash_safety damaged_files output_paths results_reader study_sweeps shards mpi
-    actuators control_model sweep_ratios viewer figures slurm summary)
+    actuators control_model sweep_ratios viewer figures slurm summary law_plugins)
   if(module STREQUAL "mpi" AND NOT (STEWARTLAB_MPI AND MPI_C_FOUND))
     continue()  # a build without MPI (configure said so)
   endif()
@@ -124,6 +124,12 @@ if(TARGET stewartlab_python)
   set_tests_properties(python.doc_examples PROPERTIES COST 40)  # seconds, as the list below
 endif()
 
+add_subdirectory(plugins)
+if(TEST python.law_plugins)
+  set_property(TEST python.law_plugins APPEND PROPERTY ENVIRONMENT
+    "STEWARTLAB_TEST_PLUGINS=${CMAKE_CURRENT_BINARY_DIR}/plugins")
+endif()
+
 # The viewer's screenshots, kept for a person to look at.
 if(TEST python.viewer)
   set_property(TEST python.viewer APPEND PROPERTY ENVIRONMENT
@@ -157,8 +163,9 @@ endif()
 if(NOT STEWARTLAB_SANITIZE)
   add_test(NAME install.custom_law COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/custom_law_install -DCLI=$<TARGET_FILE:stewartlab-cli>
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/custom_law_install -DPYTHON=${STEWARTLAB_PYTHON}
     -DCXX=${CMAKE_CXX_COMPILER} -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+    "-DMPIEXEC=$<$<AND:$<BOOL:${STEWARTLAB_MPI}>,$<BOOL:${MPI_C_FOUND}>>:${MPIEXEC_EXECUTABLE}>"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/custom_law_test.cmake)
   set_tests_properties(install.custom_law PROPERTIES TIMEOUT 600)
 endif()
@@ -168,7 +175,7 @@ endif()
 # (the GoogleTest cases are discovered at test time and not listed).
 foreach(entry IN ITEMS python.report:150 python.damaged_files:110 python.crash_safety:90
     python.mpi:90 python.output_paths:60 python.slurm:60
-    install.custom_law:40 python.bindings:35 python.study_sweeps:30 python.sweep_ratios:25
+    install.custom_law:90 python.bindings:35 python.study_sweeps:30 python.sweep_ratios:25
     python.viewer:40 python.summary:60 python.figures:30)
   string(REPLACE ":" ";" entry "${entry}")
   list(GET entry 0 name)

@@ -9,6 +9,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "law_library_options.hpp"
 #include "stewartlab/io/model_file.hpp"
 #include "stewartlab/laws/law_registry.hpp"
 
@@ -76,6 +77,7 @@ int laws_command(const std::vector<std::string>& args) {
         ("model", po::value<std::string>()->default_value(STEWARTLAB_DEFAULT_MODEL),
          "model file, for defaults that depend on the model");
     // clang-format on
+    add_law_library_options(options);
     po::positional_options_description positional;
     positional.add("law", -1);
     po::variables_map vm;
@@ -85,6 +87,7 @@ int laws_command(const std::vector<std::string>& args) {
                       options, args, vm, &positional)) {
       return kExitOk;
     }
+    load_law_library_options(vm);
     const PlatformModel model = load_platform_model(vm["model"].as<std::string>());
     const LawRegistry& registry = law_registry();
     const std::vector<std::string> names =

@@ -5,6 +5,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "law_library_options.hpp"
 #include "stewartlab/error.hpp"
 #include "stewartlab/laws/law_registry.hpp"
 #include "study_output.hpp"
@@ -42,6 +43,7 @@ int simulate_command(const std::vector<std::string>& args) {
          "no [uncertainty] draws (trial 0's noise)")
         ("overwrite", "replace an existing results file");
     // clang-format on
+    add_law_library_options(options);
     po::variables_map vm;
     if (parse_options("simulate --controller NAME --out F.h5 [options]",
                       "One run of one control law with all signals kept: trial 0 of the study, "
@@ -55,6 +57,7 @@ int simulate_command(const std::vector<std::string>& args) {
       throw InputError("--trial and --nominal exclude each other");
     }
     StudyOverrides overrides;
+    read_law_library_options(vm, overrides);
     overrides.controllers = {vm["controller"].as<std::string>()};
     if (!vm.count("trial")) overrides.trials = 1;  // the trial's id must stay within the study's
     overrides.timeseries = -1;

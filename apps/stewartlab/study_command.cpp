@@ -1,6 +1,7 @@
 // `stewartlab study STUDY.toml --out F.h5`: a study on this machine's cores.
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "law_library_options.hpp"
 #include "mpi_study.hpp"
 #include "stewartlab/error.hpp"
 #include "study_output.hpp"
@@ -46,6 +47,7 @@ int study_command(const std::vector<std::string>& args) {
         ("log-trials", "instead of the progress bar or lines: one line per trial as it is "
          "written, \"[done/total] trial ID: NAME STATUS ...\"");
     // clang-format on
+    add_law_library_options(options);
     po::positional_options_description positional;
     positional.add("study", 1);
     po::variables_map vm;
@@ -78,6 +80,7 @@ int study_command(const std::vector<std::string>& args) {
       throw InputError("--quiet and --log-trials exclude each other");
     }
     StudyOverrides overrides;
+    read_law_library_options(vm, overrides);
     if (vm.count("set")) overrides.settings = vm["set"].as<std::vector<std::string>>();
     if (vm.count("controllers")) {
       overrides.controllers = controller_list(vm["controllers"].as<std::string>());

@@ -1,11 +1,12 @@
-// A PD with gravity compensation in task space, as a stewartlab law: the whole law in one file.
+// A PD with gravity compensation in task space, as a stewartlab law plugin: the whole law in one
+// file, loaded by `stewartlab study|simulate|laws --plugin libpd_gravity.so`.
 //   f = J^-T (G0(q') - Kp e' - Kd e_dot') + f_hat_f,   e' = q' - q^d,  e_dot' = q_dot' - q_dot^d
 // NominalFeedforward gives J^-T (M0 r_dot + C0 r + G0 + u) + f_hat_f; with r = r_dot = 0 that is
 // gravity compensation plus the PD's task-space force u.
 #include <stewartlab/control/nominal_feedforward.hpp>
 #include <stewartlab/control/parameter_checks.hpp>
 #include <stewartlab/io/toml_vec6.hpp>
-#include <stewartlab/laws/law_registry.hpp>
+#include <stewartlab/laws/law_plugin.hpp>
 
 namespace {
 
@@ -39,20 +40,26 @@ class PdGravity final : public Controller {
   NominalFeedforward feedforward_;
 };
 
-// Registered when the program starts, under the name studies use: law = "pd_gravity".
-const LawRegistrar registrar{
-    LawEntry{"pd_gravity",
-             "task-space PD with gravity compensation (examples/custom_law)",
-             {{"kp", "N/m", "diag of the PD's stiffness (six numbers or one)"},
-              {"kd", "N s/m", "diag of the PD's damping (six numbers or one)"},
-              {"friction_hat", "N", "nominal Coulomb friction per leg (six numbers or one)"}},
-             [](TomlReader& t, const PlatformModel&, const std::string& where) {
-               PdGravityParams p;
-               p.kp = vec6_or_scalar(t, "kp", p.kp);
-               p.kd = vec6_or_scalar(t, "kd", p.kd);
-               p.friction_hat = vec6_or_scalar(t, "friction_hat", p.friction_hat);
-               p.validate(where);
-               return std::make_shared<const ControllerSetup<PdGravity, PdGravityParams>>(p);
-             }}};
+// The registry entry, under the name studies use: law = "pd_gravity".
+LawEntry pd_gravity_law() {
+  return LawEntry{"pd_gravity",
+                  "task-space PD with gravity compensation (examples/custom_law)",
+                  {{"kp", "N/m", "diag of the PD's stiffness (six numbers or one)"},
+                   {"kd", "N s/m", "diag of the PD's damping (six numbers or one)"},
+                   {"friction_hat", "N", "nominal Coulomb friction per leg (six numbers or one)"}},
+                  [](TomlReader& t, const PlatformModel&, const std::string& where) {
+                    PdGravityParams p;
+                    p.kp = vec6_or_scalar(t, "kp", p.kp);
+                    p.kd = vec6_or_scalar(t, "kd", p.kd);
+                    p.friction_hat = vec6_or_scalar(t, "friction_hat", p.friction_hat);
+                    p.validate(where);
+                    return std::make_shared<const ControllerSetup<PdGravity, PdGravityParams>>(p);
+                  }};
+}
+
+std::vector<LawEntry> plugin_laws() { return {pd_gravity_law()}; }
 
 }  // namespace
+
+// The plugin's entry point: the laws it adds to the loading program's registry.
+STEWARTLAB_LAW_PLUGIN(plugin_laws)

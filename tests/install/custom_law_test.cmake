@@ -1,9 +1,11 @@
 # The installed package, as a project outside the tree uses it: installs the build into a fresh
-# prefix, configures and builds examples/custom_law against it (find_package(stewartlab) alone),
-# runs its study (its own law beside built-in ones) and reads the results file back with
-# `stewartlab info` and the report. Run by ctest: cmake -DBUILD_DIR=... -DSOURCE_DIR=...
-# -DWORK_DIR=... -DCLI=... -DCXX=... [-DLAUNCHER=ccache] -P custom_law_test.cmake
-foreach(var IN ITEMS BUILD_DIR SOURCE_DIR WORK_DIR CLI CXX)
+# prefix, builds examples/custom_law (a law plugin) against it with find_package(stewartlab) and
+# stewartlab_add_law_plugin() alone, and runs the *installed* command with it: `laws --plugin`
+# lists its parameters; its study on one thread, on two, under `mpirun -n 2` and as shards 1/2
+# + 2/2 merged gives the same file each time (scripts/compare-results.py); `info` and the
+# report read it. Run by ctest: cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DCXX=...
+# -DPYTHON=... [-DMPIEXEC=mpirun] [-DLAUNCHER=ccache] -P custom_law_test.cmake
+foreach(var IN ITEMS BUILD_DIR SOURCE_DIR WORK_DIR CXX PYTHON)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "custom_law_test.cmake needs -D${var}=...")
   endif()
@@ -31,25 +33,49 @@ file(REMOVE_RECURSE "${WORK_DIR}")
 set(prefix "${WORK_DIR}/prefix")
 run(${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}")
 foreach(installed IN ITEMS lib/cmake/stewartlab/stewartlabConfig.cmake
-        lib/cmake/stewartlab/stewartlabConfigVersion.cmake include/stewartlab/laws/law_registry.hpp)
+        lib/cmake/stewartlab/stewartlabConfigVersion.cmake
+        lib/cmake/stewartlab/stewartlabLawPlugin.cmake include/stewartlab/laws/law_plugin.hpp
+        include/stewartlab/version.hpp bin/stewartlab)
   if(NOT EXISTS "${prefix}/${installed}")
     message(FATAL_ERROR "not installed: ${installed}")
   endif()
 endforeach()
+set(cli "${prefix}/bin/stewartlab")
 
 set(example "${WORK_DIR}/build")
 run(${CMAKE_COMMAND} -S "${SOURCE_DIR}/examples/custom_law" -B "${example}"
   -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER})
 run(${CMAKE_COMMAND} --build "${example}")
+set(plugin "${example}/libpd_gravity.so")
 
-set(results "${WORK_DIR}/custom.h5")
-run("${example}/custom_law_study" "${SOURCE_DIR}/examples/custom_law/study.toml" --out "${results}")
-expect_in("${out}" "the example's output" "pd_gravity          pd_gravity"
-  "tsmc_prototype      tsmc_prototype" "computed_torque     computed_torque")
-run("${CLI}" info "${results}")
+run("${cli}" laws pd_gravity --plugin "${plugin}")
+expect_in("${out}" "stewartlab laws --plugin" "pd_gravity: task-space PD" "kp " "kd "
+  "friction_hat ")
+
+# Four trials of half a second: enough for two ranks and two shards to share.
+set(study "${SOURCE_DIR}/examples/custom_law/study.toml" --plugin "${plugin}" --trials 4
+  --set run.duration=0.5 --quiet)
+set(one "${WORK_DIR}/one.h5")
+run("${cli}" study ${study} --threads 1 --out "${one}")
+run("${cli}" study ${study} --threads 2 --out "${WORK_DIR}/threads.h5")
+set(same "${WORK_DIR}/threads.h5")
+if(MPIEXEC)
+  run("${MPIEXEC}" -n 2 --oversubscribe --allow-run-as-root "${cli}" study ${study} --threads 1
+    --out "${WORK_DIR}/mpi.h5")
+  list(APPEND same "${WORK_DIR}/mpi.h5")
+endif()
+run("${cli}" study ${study} --shard 1/2 --out "${WORK_DIR}/shard1.h5")
+run("${cli}" study ${study} --shard 2/2 --out "${WORK_DIR}/shard2.h5")
+run("${cli}" merge "${WORK_DIR}/merged.h5" "${WORK_DIR}/shard1.h5" "${WORK_DIR}/shard2.h5")
+list(APPEND same "${WORK_DIR}/merged.h5")
+foreach(other IN LISTS same)
+  run("${PYTHON}" "${SOURCE_DIR}/scripts/compare-results.py" "${one}" "${other}")
+endforeach()
+
+run("${cli}" info "${one}")
 expect_in("${out}" "stewartlab info" "study \"custom_law\"" "(complete)" "pd_gravity" "tsmc_prototype"
   "computed_torque")
-run("${SOURCE_DIR}/apps/report/stewartlab-report" "${results}" --out "${WORK_DIR}/report")
+run("${SOURCE_DIR}/apps/report/stewartlab-report" "${one}" --out "${WORK_DIR}/report")
 file(READ "${WORK_DIR}/report/index.html" html)
 expect_in("${html}" "the report" "<td>pd_gravity</td>" "<td>computed_torque</td>"
   "<td>TSMC prototype</td>")

@@ -10,6 +10,7 @@
 #include "stewartlab/io/key_override.hpp"
 #include "stewartlab/io/model_file.hpp"
 #include "stewartlab/io/output_path.hpp"
+#include "stewartlab/io/study_law_libraries.hpp"
 #include "stewartlab/io/study_sweep.hpp"
 #include "stewartlab/io/toml_reader.hpp"
 #include "stewartlab/io/toml_vec6.hpp"
@@ -469,6 +470,13 @@ toml::table parse_study_table(const std::string& path, int depth) {
   if (auto model = table["model"].value<std::string>()) {
     table.insert_or_assign("model", absolute_path(dir / *model));
   }
+  for (const char* key : {kPluginsKey, kPythonLawsKey}) {
+    if (toml::array* files = table[key].as_array()) {
+      for (toml::node& file : *files) {
+        if (auto* name = file.as_string()) name->get() = absolute_path(dir / name->get());
+      }
+    }
+  }
   const toml::node* extends = table.get("extends");
   if (!extends) return table;
   const auto base_name = extends->value<std::string>();
@@ -566,6 +574,9 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
     }
     table.insert_or_assign("controllers", std::move(kept));
   }
+  // Before the controllers are read: their laws may be the libraries' own.
+  const std::vector<LawLibrary> libraries =
+      load_study_law_libraries(table, path, overrides.plugins, overrides.python_laws);
   toml::table sweep;
   if (const toml::node* node = table.get("sweep")) {
     if (!node->is_table()) {
@@ -582,6 +593,7 @@ LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides)
   LoadedStudy study = read(table, overrides.controllers, config);
   if (!sweep.empty()) apply_sweep(table, sweep, path, read, study, config);
   check_controller_names(study.spec);
+  if (!libraries.empty()) config.insert("law_libraries", law_libraries_config(libraries));
   std::ostringstream text;
   text << config;
   study.spec.resolved_config = text.str();
@@ -614,6 +626,9 @@ LoadedStudy read_study_table(const toml::table& table, const std::string& path,
   PlatformModel model = platform_model_from_toml(TomlReader::parse_file(spec.model_path),
                                                  spec.model_path, &resolved_model);
 
+  // Loaded by load_study already; read here so that they are known keys, recorded.
+  root.strings_if_given(kPluginsKey);
+  root.strings_if_given(kPythonLawsKey);
   const std::int64_t seed = root.integer_or("seed", 1);
   if (seed < 0) root.fail("seed", "must be >= 0");
   spec.seed = static_cast<std::uint64_t>(seed);

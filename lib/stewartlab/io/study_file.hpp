@@ -34,6 +34,10 @@ struct StudyOverrides {
   std::vector<std::string> controllers;    // --controller(s): keep only these, in this order
   std::vector<std::string> settings;       // --set KEY=VALUE, applied first (io/key_override.hpp)
   bool nominal = false;  // --nominal: no [uncertainty] (every trial at the nominal conditions)
+  // --plugin and --python-law: law libraries added to the study's `plugins` and `python_laws`
+  // (io/study_law_libraries.hpp), relative to the working directory.
+  std::vector<std::string> plugins;
+  std::vector<std::string> python_laws;
 };
 
 LoadedStudy load_study(const std::string& path, const StudyOverrides& overrides = {});

@@ -258,6 +258,23 @@ std::string TomlReader::string_or(std::string_view key, std::string fallback) {
   return fallback;
 }
 
+std::vector<std::string> TomlReader::strings_if_given(std::string_view key) {
+  std::vector<std::string> values;
+  if (!has(key)) return values;
+  const toml::node& node = require(key);
+  const toml::array* array = node.as_array();
+  if (!array) fail(key, std::string("must be an array of strings, got ") + type_name(node));
+  toml::array recorded;
+  for (const toml::node& element : *array) {
+    auto v = element.as_string();
+    if (!v) fail(key, std::string("must hold strings only, found ") + type_name(element));
+    values.push_back(v->get());
+    recorded.push_back(v->get());
+  }
+  record(key, std::move(recorded));
+  return values;
+}
+
 std::int64_t TomlReader::integer_or(std::string_view key, std::int64_t fallback) {
   std::int64_t value = fallback;
   if (has(key)) {

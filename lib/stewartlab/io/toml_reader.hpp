@@ -46,6 +46,9 @@ class TomlReader {
                                                std::size_t inner);
   std::string string(std::string_view key);
   std::string string_or(std::string_view key, std::string fallback);
+  // An array of strings, or none when the key is absent (then nothing is recorded, so that an
+  // optional list leaves the resolved configuration as it was without it).
+  std::vector<std::string> strings_if_given(std::string_view key);
   std::int64_t integer_or(std::string_view key, std::int64_t fallback);
   bool boolean_or(std::string_view key, bool fallback);
   // A sub-table (required), or `section`: the sub-table if present, else an empty one, so that

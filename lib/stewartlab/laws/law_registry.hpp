@@ -8,10 +8,11 @@
 // Registration. Built-in laws are added by an explicit list in law_registry.cpp, not by static
 // objects in their own files: libstewartlab is a static library, and the linker drops archive
 // members nothing references, so self-registering objects there would silently vanish from
-// programs (or appear in some and not others). A law outside the library registers with a
-// static LawRegistrar in the program's own sources (object files given to the linker are always
-// kept), or by calling law_registry().add() before loading a study (how a law written in another
-// language would enter: a LawEntry whose reader wraps its table and returns a LawSetup).
+// programs (or appear in some and not others). A law outside the library comes in a plugin the
+// stewartlab command loads (law_plugin.hpp, law_libraries.hpp), registers with a static
+// LawRegistrar in a program's own sources (object files given to the linker are always kept),
+// or by calling law_registry().add() before loading a study (how a Python law enters: a
+// LawEntry whose reader wraps its table and returns a LawSetup).
 #include <functional>
 #include <map>
 #include <memory>
