@@ -29,6 +29,11 @@ else()
   message(STATUS "MPI: not used (STEWARTLAB_MPI=${STEWARTLAB_MPI}, found: ${MPI_C_FOUND}); "
     "building without it")
 endif()
+# Python laws (--python-law): python/bindings/CMakeLists.txt adds the embedded interpreter when
+# the bindings are built.
+if(NOT (STEWARTLAB_BUILD_PYTHON AND NOT STEWARTLAB_SANITIZE))
+  target_sources(stewartlab-cli PRIVATE stewartlab/python_law_host_none.cpp)
+endif()
 set_target_properties(stewartlab-cli PROPERTIES OUTPUT_NAME stewartlab)
 # `stewartlab export` runs the Python package's exporter (one reader of the results file).
 set(STEWARTLAB_ANALYSIS_PYTHON /usr/bin/python3 CACHE FILEPATH

@@ -78,9 +78,13 @@ endif()
 set(python_only_modules report stats results_reader sweep_ratios viewer figures)
 foreach(module IN ITEMS results_file report stats uncertainty_designs results_format_doc
     crash_safety damaged_files output_paths results_reader study_sweeps shards mpi
-    actuators control_model sweep_ratios viewer figures slurm summary law_plugins)
+    actuators control_model sweep_ratios viewer figures slurm summary law_plugins
+    python_law_command)
   if(module STREQUAL "mpi" AND NOT (STEWARTLAB_MPI AND MPI_C_FOUND))
     continue()  # a build without MPI (configure said so)
+  endif()
+  if(module STREQUAL "python_law_command" AND NOT (STEWARTLAB_BUILD_PYTHON AND NOT STEWARTLAB_SANITIZE))
+    continue()  # the command embeds Python only with the bindings
   endif()
   if(module STREQUAL "slurm" AND STEWARTLAB_SANITIZE)
     continue()  # the recipes' shell and Slurm's scheduling: no C++ path the plain pass misses
@@ -124,6 +128,14 @@ if(TARGET stewartlab_python)
   set_tests_properties(python.doc_examples PROPERTIES COST 40)  # seconds, as the list below
 endif()
 
+if(TEST python.python_law_command)
+  set_property(TEST python.python_law_command APPEND PROPERTY ENVIRONMENT
+    "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  if(STEWARTLAB_MPI AND MPI_C_FOUND)
+    set_property(TEST python.python_law_command APPEND PROPERTY ENVIRONMENT
+      "STEWARTLAB_MPIEXEC=${MPIEXEC_EXECUTABLE}")
+  endif()
+endif()
 add_subdirectory(plugins)
 if(TEST python.law_plugins)
   set_property(TEST python.law_plugins APPEND PROPERTY ENVIRONMENT

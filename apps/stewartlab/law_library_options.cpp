@@ -21,18 +21,24 @@ void add_law_library_options(po::options_description& options) {
   options.add_options()
       ("plugin", po::value<std::vector<std::string>>()->composing(),
        "LIB.so: load the control laws of this law plugin (stewartlab_add_law_plugin; "
-       "docs/guide/own-controller.md), recorded in the results file; repeatable");
+       "docs/guide/own-controller.md), recorded in the results file; repeatable")
+      ("python-law", po::value<std::vector<std::string>>()->composing(),
+       "FILE.py: import this Python file, which registers its laws with "
+       "stewartlab.register_law, in an interpreter embedded in the command; repeatable");
   // clang-format on
 }
 
 void read_law_library_options(const po::variables_map& vm, StudyOverrides& overrides) {
   overrides.plugins = given(vm, "plugin");
+  overrides.python_laws = given(vm, "python-law");
 }
 
 void load_law_library_options(const po::variables_map& vm) {
-  for (const std::string& file : given(vm, "plugin")) {
-    load_law_library(LawLibraryKind::plugin,
-                     std::filesystem::absolute(file).lexically_normal().string());
+  for (const auto& [option, kind] : {std::pair{"plugin", LawLibraryKind::plugin},
+                                     std::pair{"python-law", LawLibraryKind::python}}) {
+    for (const std::string& file : given(vm, option)) {
+      load_law_library(kind, std::filesystem::absolute(file).lexically_normal().string());
+    }
   }
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // The options that bring laws from outside the program into a command (laws/law_libraries.hpp):
-// --plugin LIB.so, repeatable, for `study`, `simulate` and `laws`.
+// --plugin LIB.so and --python-law FILE.py, repeatable, for `study`, `simulate` and `laws`.
 #include <boost/program_options.hpp>
 
 #include "stewartlab/io/study_file.hpp"

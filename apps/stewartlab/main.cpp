@@ -6,6 +6,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "python_law_host.hpp"
 #include "stewartlab/io/results_file.hpp"
 
 namespace {
@@ -48,6 +49,7 @@ void print_usage(std::ostream& out) {
 
 int main(int argc, char** argv) {
   stewartlab::skip_hdf5_cleanup_at_exit();  // a full disk is an error message, not a crash
+  stewartlab::cli::install_python_law_loader();
   if (argc < 2) {
     print_usage(std::cerr);
     return stewartlab::cli::kExitInvalidInput;

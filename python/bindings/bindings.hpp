@@ -5,6 +5,10 @@
 
 namespace stewartlab::python {
 
+// Every binding below, with the module's doc and exceptions: the module stewartlab._core
+// (module.cpp) and the stewartlab command's embedded one (apps/stewartlab/python_law_host.cpp).
+void bind_core(pybind11::module_& m);  // core.cpp
+
 void bind_model(pybind11::module_& m);       // model_bindings.cpp: model, kinematics, terms
 void bind_plants(pybind11::module_& m);      // plant_bindings.cpp: plants and the sensor
 // model_bindings.cpp: nominal_terms, full_terms (after the plants: they take PlantConditions)

@@ -1,24 +1,14 @@
-// stewartlab._core: the C++ library for Python. Errors cross as exceptions with the library's
-// messages: InputError (bad input, naming the key) as stewartlab.InputError, a ValueError;
-// KinematicsError as stewartlab.KinematicsError, a RuntimeError.
+// stewartlab._core: the C++ library for Python (core.cpp). Errors cross as exceptions with the
+// library's messages: InputError (bad input, naming the key) as stewartlab.InputError, a
+// ValueError; KinematicsError as stewartlab.KinematicsError, a RuntimeError. A study's
+// `python_laws` files are imported into this interpreter.
 #include <pybind11/pybind11.h>
 
 #include "bindings.hpp"
-#include "stewartlab/error.hpp"
-
-namespace py = pybind11;
+#include "law_file_import.hpp"
+#include "stewartlab/laws/law_libraries.hpp"
 
 PYBIND11_MODULE(_core, m) {
-  m.doc() =
-      "stewartlab's C++ library: models, kinematics, dynamics terms, plants, sensor, control "
-      "laws (built-in and Python ones, through one registry), trials and studies. Vectors are "
-      "NumPy arrays: task vectors [X, Y, Z, alpha, beta, gamma] (m, rad), leg vectors by leg.";
-  py::register_exception<stewartlab::InputError>(m, "InputError", PyExc_ValueError);
-  py::register_exception<stewartlab::KinematicsError>(m, "KinematicsError", PyExc_RuntimeError);
-  stewartlab::python::bind_model(m);
-  stewartlab::python::bind_plants(m);
-  stewartlab::python::bind_dynamics_terms(m);
-  stewartlab::python::bind_laws(m);
-  stewartlab::python::bind_trials(m);
-  stewartlab::python::bind_studies(m);
+  stewartlab::python::bind_core(m);
+  stewartlab::set_python_law_loader(stewartlab::python::import_python_law_file);
 }

@@ -126,7 +126,7 @@ void bind_runner(py::module_& m) {
          const std::string& plant, const std::vector<std::string>& controllers,
          const std::vector<std::string>& settings, bool nominal) {
         StudyOverrides o{model, trials,     seed,     timeseries, duration,
-                         control_rate, plant, controllers, settings, nominal};
+                         control_rate, plant, controllers, settings, nominal, {}, {}};
         py::gil_scoped_release release;  // a Python law's reader takes it back
         return load_study(path, o);
       },

@@ -3,6 +3,7 @@ results files dataset for dataset."""
 import os
 import subprocess
 import tempfile
+import tomllib
 import unittest
 
 import h5py
@@ -56,6 +57,12 @@ def trials_in(path):
             return f["trials/id"].shape[0]
     except (OSError, KeyError):
         return 0
+
+
+def config_of(path):
+    """The resolved configuration a results file keeps (its root attribute config), parsed."""
+    with h5py.File(path, "r") as f:
+        return tomllib.loads(f.attrs["config"])
 
 
 def differences(path_a, path_b):

@@ -13,11 +13,10 @@ import os
 import re
 import shutil
 import subprocess
-import tomllib
 
 import h5py
 
-from results_support import CLI, PLATE_STUDY, REPORT, TempDirTest, differences, run
+from results_support import CLI, PLATE_STUDY, REPORT, TempDirTest, config_of, differences, run
 
 PLUGINS = os.environ["STEWARTLAB_TEST_PLUGINS"]
 PD_GRAVITY = os.path.join(PLUGINS, "libtest_pd_gravity.so")
@@ -30,11 +29,6 @@ def study_text(plugins=None):
         lines.append("plugins = [" + ", ".join(f'"{p}"' for p in plugins) + "]")
     lines += ["[controllers.pd_gravity]", "[controllers.computed_torque]"]
     return "\n".join(lines) + "\n"
-
-
-def config_of(path):
-    with h5py.File(path, "r") as f:
-        return tomllib.loads(f.attrs["config"])
 
 
 class LawPluginTest(TempDirTest):

@@ -183,3 +183,21 @@ def test_run_studys_bad_arguments_are_value_errors_naming_them(tmp_path, argumen
         sl.run_study(study, str(out), **arguments)
     assert "must" in str(err.value) or "exclude" in str(err.value)
     assert not out.exists()
+
+
+def test_load_study_imports_the_studys_python_laws_files(tmp_path):
+    """A study's `python_laws` key is imported by load_study itself, as the command imports it,
+    and the file is recorded in the resolved configuration."""
+    law_file = os.path.join(LAW_DIR, "py_leg_pid.py")
+    study = tmp_path / "keyed.toml"
+    study.write_text(f'extends = "{PLATE_STUDY}"\npython_laws = ["{law_file}"]\n'
+                     "[controllers.py_leg_pid]\n")
+    done = python("""
+        import sys
+        import tomllib
+        import stewartlab as sl
+        config = tomllib.loads(sl.load_study(sys.argv[1]).resolved_config)
+        print(config["law_libraries"][sys.argv[2]]["laws"])
+        """, str(study), law_file)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "['py_leg_pid']"
