@@ -39,6 +39,13 @@ class TempDirTest(unittest.TestCase):
     def path(cls, name):
         return os.path.join(cls.tmp.name, name)
 
+    @classmethod
+    def write(cls, name, text):
+        """Writes `text` into the file `name` of the folder; returns its path."""
+        with open(cls.path(name), "w") as f:
+            f.write(text)
+        return cls.path(name)
+
 
 def run(*args, timeout=600):
     return subprocess.run([CLI, *args], capture_output=True, text=True, timeout=timeout)

@@ -35,9 +35,7 @@ class LawPluginTest(TempDirTest):
     @classmethod
     def setUpClass(cls):
         super().setUpClass()
-        cls.study = cls.path("study.toml")
-        with open(cls.study, "w") as f:
-            f.write(study_text())
+        cls.study = cls.write("study.toml", study_text())
 
     def refused(self, result, *needles):
         self.assertEqual(result.returncode, 2, result.stderr)

@@ -38,9 +38,7 @@ class PythonLawCommandTest(TempDirTest):
     @classmethod
     def setUpClass(cls):
         super().setUpClass()
-        cls.study = cls.path("study.toml")
-        with open(cls.study, "w") as f:
-            f.write(STUDY)
+        cls.study = cls.write("study.toml", STUDY)
         cls.one = cls.path("one.h5")
         result = run("study", cls.study, "--threads", "1", "--out", cls.one)
         assert result.returncode == 0, result.stderr
