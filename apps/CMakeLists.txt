@@ -4,6 +4,7 @@ add_executable(stewartlab-cli
   stewartlab/crosscheck_output.cpp
   stewartlab/export_command.cpp
   stewartlab/info_command.cpp
+  stewartlab/law_library_options.cpp
   stewartlab/laws_command.cpp
   stewartlab/merge_command.cpp
   stewartlab/model_command.cpp
@@ -13,6 +14,11 @@ add_executable(stewartlab-cli
   stewartlab/study_output.cpp
   stewartlab/study_summary.cpp
 )
+# Python laws (--python-law): python/bindings/CMakeLists.txt adds the embedded interpreter when
+# the bindings are built.
+if(NOT (STEWARTLAB_BUILD_PYTHON AND NOT STEWARTLAB_SANITIZE))
+  target_sources(stewartlab-cli PRIVATE stewartlab/python_law_host_none.cpp)
+endif()
 set_target_properties(stewartlab-cli PROPERTIES OUTPUT_NAME stewartlab)
 # `stewartlab export` runs the Python package's exporter (one reader of the results file).
 set(STEWARTLAB_ANALYSIS_PYTHON /usr/bin/python3 CACHE FILEPATH
@@ -25,6 +31,13 @@ target_compile_definitions(stewartlab-cli PRIVATE
   STEWARTLAB_PAPER_TABLE="${PROJECT_SOURCE_DIR}/data/paper-table1.csv"
   STEWARTLAB_PYTHON_PACKAGE_DIR="${PROJECT_SOURCE_DIR}/python"
   STEWARTLAB_ANALYSIS_PYTHON="${STEWARTLAB_ANALYSIS_PYTHON}")
+# Law plugins (stewartlab/laws/law_plugin.hpp) link none of the library: they call the command's
+# copy, so the command keeps every object of it (whole archive) and exports its symbols.
+set_target_properties(stewartlab-cli PROPERTIES ENABLE_EXPORTS ON
+  # Installed, it keeps the path of the Simbody it was built against: the system's (Debian's,
+  # without NDEBUG) would be found instead and crash it.
+  INSTALL_RPATH_USE_LINK_PATH ON)
 target_link_libraries(stewartlab-cli PRIVATE
-  stewartlab::stewartlab stewartlab::mpi Boost::program_options nlohmann_json::nlohmann_json)
+  "$<LINK_LIBRARY:WHOLE_ARCHIVE,stewartlab::stewartlab>" stewartlab::mpi Boost::program_options
+  nlohmann_json::nlohmann_json)
 install(TARGETS stewartlab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -17,6 +17,11 @@ foreach(header IN ITEMS types.hpp error.hpp)
 endforeach()
 target_include_directories(stewartlab_base INTERFACE ${STEWARTLAB_LAYER_ROOTS}/base)
 target_link_libraries(stewartlab_base INTERFACE ${STEWARTLAB_PUBLIC_DEPENDENCIES})
+# stewartlab/version.hpp, generated, is part of the base (the release a law plugin's ABI stamp
+# names).
+configure_file(stewartlab/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/stewartlab/version.hpp
+  @ONLY)
+target_include_directories(stewartlab_base INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/include)
 # Code including Simbody's headers must agree with the library on NDEBUG (the top-level
 # CMakeLists.txt): carried by the targets, so that programs linking them, in the tree or
 # installed (cmake/stewartlabConfig.cmake.in), get it without asking.
@@ -58,13 +63,15 @@ stewartlab_layer(plant ON nominal SOURCES actuator_stage.cpp closed_chain.cpp pl
   sensor.cpp simbody_plant.cpp task_space_plant.cpp task_space_terms.cpp)
 stewartlab_layer(control ON plant SOURCES computed_torque.cpp ctsmc.cpp leg_pid.cpp
   nominal_feedforward.cpp robust_nonlinear.cpp robust_term.cpp tsm_error.cpp tsmc_prototype.cpp)
-stewartlab_layer(laws ON control SOURCES computed_torque_law.cpp ctsmc_law.cpp law_registry.cpp
-  leg_pid_law.cpp robust_nonlinear_law.cpp shared_law_tables.cpp tsmc_prototype_law.cpp)
+stewartlab_layer(laws ON control SOURCES computed_torque_law.cpp ctsmc_law.cpp law_libraries.cpp
+  law_plugin_loader.cpp law_registry.cpp leg_pid_law.cpp robust_nonlinear_law.cpp
+  shared_law_tables.cpp tsmc_prototype_law.cpp)
 stewartlab_layer(sim ON laws SOURCES metrics.cpp run_status.cpp signal_log.cpp trajectory.cpp
   trial.cpp)
 stewartlab_layer(study ON sim SOURCES controller_names.cpp crosscheck.cpp distribution.cpp
   sampled_loop.cpp sampling_design.cpp trial_sampler.cpp uncertainty_spec.cpp visited_inertia.cpp)
-stewartlab_layer(parsers ON study SOURCES model_file.cpp study_file.cpp study_sweep.cpp)
+stewartlab_layer(parsers ON study SOURCES model_file.cpp study_file.cpp study_law_libraries.cpp
+  study_sweep.cpp)
 stewartlab_layer(results ON study SOURCES hdf5_support.cpp output_path.cpp results_file.cpp
   file_kind.cpp results_merge.cpp results_reader.cpp trial_journal.cpp writer_lock.cpp)
 stewartlab_layer(runner ON parsers results SOURCES run_scheduler.cpp shard.cpp study_context.cpp
@@ -73,6 +80,9 @@ stewartlab_layer(runner ON parsers results SOURCES run_scheduler.cpp shard.cpp s
 # Boost.Random and Boost.Math are header-only, used inside these layers alone.
 target_link_libraries(stewartlab_plant PRIVATE Boost::headers)
 target_link_libraries(stewartlab_study PRIVATE Boost::headers)
+# Law libraries' content hashes (SHA-256) and their loading (dlopen, in the C library from glibc
+# 2.34 on).
+target_link_libraries(stewartlab_laws PRIVATE OpenSSL::Crypto ${CMAKE_DL_LIBS})
 # The results store alone sees HDF5; its journal of finished trials takes CRC-32 from zlib and
 # writes its records in CBOR by nlohmann/json.
 target_link_libraries(stewartlab_results PRIVATE hdf5::hdf5 ZLIB::ZLIB nlohmann_json::nlohmann_json)
@@ -91,10 +101,24 @@ foreach(layer IN LISTS STEWARTLAB_OBJECT_LAYERS)
   target_sources(stewartlab PRIVATE $<TARGET_OBJECTS:${layer}>)
 endforeach()
 add_library(stewartlab::stewartlab ALIAS stewartlab)
-target_include_directories(stewartlab PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set(STEWARTLAB_INCLUDE_DIRS $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(stewartlab PUBLIC ${STEWARTLAB_INCLUDE_DIRS})
 if(STEWARTLAB_SIMBODY_NDEBUG)
   target_compile_definitions(stewartlab PUBLIC NDEBUG)
+endif()
+
+# What a law plugin (stewartlab/laws/law_plugin.hpp) compiles against: the library's headers and
+# usage requirements, not its code, which the loading program provides (apps/CMakeLists.txt).
+# cmake/stewartlabLawPlugin.cmake's stewartlab_add_law_plugin() links it.
+add_library(stewartlab_law_plugin INTERFACE)
+add_library(stewartlab::law_plugin ALIAS stewartlab_law_plugin)
+set_target_properties(stewartlab_law_plugin PROPERTIES EXPORT_NAME law_plugin)
+target_include_directories(stewartlab_law_plugin INTERFACE ${STEWARTLAB_INCLUDE_DIRS})
+target_compile_features(stewartlab_law_plugin INTERFACE cxx_std_17)
+target_link_libraries(stewartlab_law_plugin INTERFACE ${STEWARTLAB_PUBLIC_DEPENDENCIES})
+if(STEWARTLAB_SIMBODY_NDEBUG)
+  target_compile_definitions(stewartlab_law_plugin INTERFACE NDEBUG)
 endif()
 target_link_libraries(stewartlab
   PUBLIC ${STEWARTLAB_PUBLIC_DEPENDENCIES}
@@ -102,6 +126,9 @@ target_link_libraries(stewartlab
   # package need not run FindHDF5 (which wants the C language enabled).
   PRIVATE $<BUILD_INTERFACE:hdf5::hdf5> "$<INSTALL_INTERFACE:${HDF5_C_LIBRARIES}>"
   PRIVATE $<BUILD_INTERFACE:ZLIB::ZLIB> "$<INSTALL_INTERFACE:${ZLIB_LIBRARIES}>"
+  # Law libraries' content hashes (SHA-256).
+  PRIVATE $<BUILD_INTERFACE:OpenSSL::Crypto> "$<INSTALL_INTERFACE:${OPENSSL_CRYPTO_LIBRARY}>"
+  ${CMAKE_DL_LIBS}
 )
 # The MPI executor (`mpirun -n K stewartlab study ...`, stewartlab/mpi/mpi_study.hpp), for the
 # command line and any other program: with MPI when found; without it a study runs on one machine
@@ -135,7 +162,8 @@ set_source_files_properties(stewartlab/results/results_file.cpp PROPERTIES COMPI
 # only find_package(stewartlab) and target_link_libraries(x stewartlab::stewartlab).
 include(CMakePackageConfigHelpers)
 set(STEWARTLAB_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/stewartlab)
-install(TARGETS stewartlab EXPORT stewartlabTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS stewartlab stewartlab_law_plugin EXPORT stewartlabTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # The headers a law author, a plant author or an embedding program needs (docs/architecture.md),
 # each compiling alone (tests/install/custom_law_test.cmake). Not the internals: HDF5's handles,
 # the journal and lock of the results store, the Simbody closed chain, the built-in laws' shared
@@ -153,10 +181,13 @@ foreach(header IN LISTS internal_headers)
 endforeach()
 install(DIRECTORY stewartlab DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
   FILES_MATCHING PATTERN "*.hpp" ${excluded})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/stewartlab/version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stewartlab)
 install(EXPORT stewartlabTargets NAMESPACE stewartlab:: DESTINATION ${STEWARTLAB_CMAKE_DIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/stewartlabConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/stewartlabConfig.cmake INSTALL_DESTINATION ${STEWARTLAB_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/stewartlabConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)  # 0.x: a minor version may change the interface
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/stewartlabConfig.cmake
-  ${CMAKE_CURRENT_BINARY_DIR}/stewartlabConfigVersion.cmake DESTINATION ${STEWARTLAB_CMAKE_DIR})
+  ${CMAKE_CURRENT_BINARY_DIR}/stewartlabConfigVersion.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/stewartlabLawPlugin.cmake DESTINATION ${STEWARTLAB_CMAKE_DIR})

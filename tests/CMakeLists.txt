@@ -79,9 +79,13 @@ endif()
 set(python_only_modules report stats results_reader sweep_ratios viewer figures layering)
 foreach(module IN ITEMS results_file report stats uncertainty_designs results_format_doc
     crash_safety damaged_files output_paths results_reader study_sweeps shards mpi
-    actuators control_model sweep_ratios viewer figures slurm summary layering)
+    actuators control_model sweep_ratios viewer figures slurm summary layering law_plugins
+    python_law_command)
   if(module STREQUAL "mpi" AND NOT (STEWARTLAB_MPI AND MPI_C_FOUND))
     continue()  # a build without MPI (configure said so)
+  endif()
+  if(module STREQUAL "python_law_command" AND NOT (STEWARTLAB_BUILD_PYTHON AND NOT STEWARTLAB_SANITIZE))
+    continue()  # the command embeds Python only with the bindings
   endif()
   if(module STREQUAL "slurm" AND STEWARTLAB_SANITIZE)
     continue()  # the recipes' shell and Slurm's scheduling: no C++ path the plain pass misses
@@ -125,6 +129,20 @@ if(TARGET stewartlab_python)
   set_tests_properties(python.doc_examples PROPERTIES COST 40)  # seconds, as the list below
 endif()
 
+if(TEST python.python_law_command)
+  set_property(TEST python.python_law_command APPEND PROPERTY ENVIRONMENT
+    "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  if(STEWARTLAB_MPI AND MPI_C_FOUND)
+    set_property(TEST python.python_law_command APPEND PROPERTY ENVIRONMENT
+      "STEWARTLAB_MPIEXEC=${MPIEXEC_EXECUTABLE}")
+  endif()
+endif()
+add_subdirectory(plugins)
+if(TEST python.law_plugins)
+  set_property(TEST python.law_plugins APPEND PROPERTY ENVIRONMENT
+    "STEWARTLAB_TEST_PLUGINS=${CMAKE_CURRENT_BINARY_DIR}/plugins")
+endif()
+
 # The viewer's screenshots, kept for a person to look at.
 if(TEST python.viewer)
   set_property(TEST python.viewer APPEND PROPERTY ENVIRONMENT
@@ -158,8 +176,9 @@ endif()
 if(NOT STEWARTLAB_SANITIZE)
   add_test(NAME install.custom_law COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/custom_law_install -DCLI=$<TARGET_FILE:stewartlab-cli>
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/custom_law_install -DPYTHON=${STEWARTLAB_PYTHON}
     -DCXX=${CMAKE_CXX_COMPILER} -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+    "-DMPIEXEC=$<$<AND:$<BOOL:${STEWARTLAB_MPI}>,$<BOOL:${MPI_C_FOUND}>>:${MPIEXEC_EXECUTABLE}>"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/custom_law_test.cmake)
   set_tests_properties(install.custom_law PROPERTIES TIMEOUT 1200)
 endif()
@@ -169,7 +188,7 @@ endif()
 # (the GoogleTest cases are discovered at test time and not listed).
 foreach(entry IN ITEMS python.report:150 python.damaged_files:110 python.crash_safety:90
     python.mpi:90 python.output_paths:60 python.slurm:60
-    install.custom_law:40 python.bindings:35 python.study_sweeps:30 python.sweep_ratios:25
+    install.custom_law:90 python.bindings:35 python.study_sweeps:30 python.sweep_ratios:25
     python.viewer:40 python.summary:60 python.figures:30)
   string(REPLACE ":" ";" entry "${entry}")
   list(GET entry 0 name)

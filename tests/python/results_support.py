@@ -3,6 +3,7 @@ results files dataset for dataset."""
 import os
 import subprocess
 import tempfile
+import tomllib
 import unittest
 
 import h5py
@@ -38,6 +39,13 @@ class TempDirTest(unittest.TestCase):
     def path(cls, name):
         return os.path.join(cls.tmp.name, name)
 
+    @classmethod
+    def write(cls, name, text):
+        """Writes `text` into the file `name` of the folder; returns its path."""
+        with open(cls.path(name), "w") as f:
+            f.write(text)
+        return cls.path(name)
+
 
 def run(*args, timeout=600):
     return subprocess.run([CLI, *args], capture_output=True, text=True, timeout=timeout)
@@ -56,6 +64,12 @@ def trials_in(path):
             return f["trials/id"].shape[0]
     except (OSError, KeyError):
         return 0
+
+
+def config_of(path):
+    """The resolved configuration a results file keeps (its root attribute config), parsed."""
+    with h5py.File(path, "r") as f:
+        return tomllib.loads(f.attrs["config"])
 
 
 def differences(path_a, path_b):
