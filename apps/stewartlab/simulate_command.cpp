@@ -40,6 +40,9 @@ int simulate_command(const std::vector<std::string>& args) {
          "[uncertainty] ranges and its noise (default: trial 0)")
         ("nominal", "run at the nominal conditions: the study's [plant] and [sensor] values, "
          "no [uncertainty] draws (trial 0's noise)")
+        ("crosscheck", "on the task-space plant: repeat the run on Simbody and compare the two "
+         "(plant.crosscheck_tolerance); without it the run is not checked, whatever the study's "
+         "plant.crosscheck_every")
         ("overwrite", "replace an existing results file");
     // clang-format on
     po::variables_map vm;
@@ -59,7 +62,15 @@ int simulate_command(const std::vector<std::string>& args) {
     if (!vm.count("trial")) overrides.trials = 1;  // the trial's id must stay within the study's
     overrides.timeseries = -1;
     overrides.nominal = vm.count("nominal") > 0;
-    if (vm.count("set")) overrides.settings = vm["set"].as<std::vector<std::string>>();
+    // One run is checked only when asked: a study's crosscheck_every would check trial 0, a
+    // Simbody run several times the cost of the fast one the user chose. Before the --set
+    // values, so that an explicit plant.crosscheck_every still wins.
+    overrides.settings = {std::string("plant.crosscheck_every=") +
+                          (vm.count("crosscheck") ? "1" : "0")};
+    if (vm.count("set")) {
+      const auto& settings = vm["set"].as<std::vector<std::string>>();
+      overrides.settings.insert(overrides.settings.end(), settings.begin(), settings.end());
+    }
     if (vm.count("model")) overrides.model = non_empty_option(vm, "model", "a model file");
     if (vm.count("plant")) {
       overrides.plant = non_empty_option(vm, "plant", "simbody, task_space or plate");
@@ -70,6 +81,12 @@ int simulate_command(const std::vector<std::string>& args) {
       if (!(*overrides.duration > 0.0)) throw InputError("--duration must be > 0 s");
     }
     const LoadedStudy study = load_study(vm["study"].as<std::string>(), overrides);
+    if (vm.count("crosscheck") && study.spec.plant != PlantKind::task_space) {
+      throw InputError(
+          "--crosscheck checks the task-space plant against Simbody, and this run is on the " +
+          std::string(study.spec.plant == PlantKind::simbody ? "simbody" : "plate") +
+          " plant (add --plant task_space)");
+    }
     StudyOptions run;
     run.out = vm["out"].as<std::string>();
     // A path the writer refuses is said first, not as a file to --overwrite.

@@ -46,6 +46,27 @@ TEST(SimulateCommand, AnExistingFileIsRefusedWithoutSuggestingResume) {
   EXPECT_EQ(r.err.find("--resume"), std::string::npos) << r.err;
 }
 
+// short-study.toml's crosscheck_every (50) would check trial 0: one run on the fast plant would
+// cost a Simbody run besides. simulate checks only when asked, and only the fast plant.
+TEST(SimulateCommand, TheTaskSpacePlantIsCrossCheckedOnlyWhenAsked) {
+  const std::string out = temp_path("simulate-check.h5");
+  const std::string run = "simulate --controller tsmc_prototype --study " + kShort +
+                          " --duration 0.05 --overwrite --out " + out;
+  const Result unchecked = run_cli(run + " --plant task_space");
+  ASSERT_EQ(unchecked.exit_code, 0) << unchecked.err;
+  EXPECT_EQ(unchecked.out.find("cross-check"), std::string::npos) << unchecked.out;
+  const Result checked = run_cli(run + " --plant task_space --crosscheck");
+  ASSERT_EQ(checked.exit_code, 0) << checked.err;
+  EXPECT_NE(checked.out.find("cross-check against Simbody: 1 run(s) checked"), std::string::npos)
+      << checked.out;
+  EXPECT_NE(checked.out.find("0 above the tolerance"), std::string::npos) << checked.out;
+  const Result on_simbody = run_cli(run + " --plant simbody --crosscheck");
+  std::filesystem::remove(out);
+  EXPECT_EQ(on_simbody.exit_code, 2) << on_simbody.err;
+  EXPECT_NE(on_simbody.err.find("--crosscheck checks the task-space plant"), std::string::npos)
+      << on_simbody.err;
+}
+
 TEST(StudyCommand, ACrosscheckAboveItsToleranceIsReportedOnStderrInTheSummaryAndByInfo) {
   const std::string study = temp_path("crosscheck.toml"), out = temp_path("crosscheck.h5");
   // No two plants agree to 1e-300 m: every checked run (one per trial, the laws in turn) is

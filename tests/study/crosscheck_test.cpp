@@ -5,11 +5,15 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <string>
 #include <vector>
 
 #include "stewartlab/io/results_file.hpp"
+#include "stewartlab/plant/task_space_plant.hpp"
+#include "stewartlab/study/crosscheck.hpp"
 #include "stewartlab/study/study_runner.hpp"
+#include "support/test_model.hpp"
 
 namespace stewartlab {
 namespace {
@@ -99,6 +103,47 @@ TEST(Crosscheck, OnlyTheTaskSpacePlantIsChecked) {
   for (const auto& row : s.controllers.front().crosscheck_pose_error) {
     EXPECT_TRUE(row.array().isNaN().all()) << row.transpose();
   }
+}
+
+// The check can fail: a fast plant with a known error is reported, the real one is not. The
+// error: the upper legs' transverse inertia off by kInertiaError in the task-space plant alone,
+// which moves the pose of the paper's TSMC prototype run by about 1e-5 m from a tight Simbody
+// run over its start (measured here, independently of the check).
+TEST(Crosscheck, AFastPlantErrorOf1e5MIsReportedAndTheRealPlantPasses) {
+  constexpr double kInertiaError = 0.1;
+  StudyOverrides o;
+  o.controllers = {"tsmc_prototype"};
+  o.duration = 1.0;  // s: the start transient and the law's first switching
+  o.plant = "task_space";
+  LoadedStudy study = load_study(STEWARTLAB_SOURCE_DIR "/studies/paper.toml", o);
+  study.spec.crosscheck.every = 1;
+  const StudyContext context = study_context(study);
+  const TrialOutcome trial = prepare_trial(study.spec, 0);
+  PlatformModel wrong = study.model;
+  wrong.upper_leg.inertia_transverse *= 1.0 + kInertiaError;
+  const TaskSpacePlantMaker injected = [&wrong](const PlatformModel&, const PlantConditions& c) {
+    return std::unique_ptr<Plant>(new TaskSpacePlant(wrong, c));
+  };
+  const TrialResult real = run_controller(study, context, trial, 0).first;
+  const TrialResult off = run_controller(study, context, trial, 0, nullptr, &injected).first;
+  LoadedStudy tight = study;
+  tight.spec.plant = PlantKind::simbody;
+  tight.spec.integrator = testing::tight_integrator();
+  const TrialResult reference = run_controller(tight, context, trial, 0).first;
+  ASSERT_EQ(reference.status, RunStatus::ok) << reference.message;
+  const Vec6 injected_error = compare_runs(off.log, reference.log).pose;
+  const Vec6 real_error = compare_runs(real.log, reference.log).pose;
+  std::cout << "against the tight run: real " << real_error.maxCoeff() << ", injected "
+            << injected_error.maxCoeff() << "; the check: real "
+            << real.crosscheck_pose_error.maxCoeff() << ", injected "
+            << off.crosscheck_pose_error.maxCoeff() << " (m, rad; tolerance "
+            << CrosscheckSpec{}.tolerance << ")\n";
+  EXPECT_GE(injected_error.maxCoeff(), 1e-5) << "the injection is smaller than the error to catch";
+  EXPECT_LT(real_error.maxCoeff(), 1e-7);
+  EXPECT_TRUE(crosscheck_exceeds(off.crosscheck_pose_error, CrosscheckSpec{}.tolerance))
+      << off.crosscheck_pose_error.transpose();
+  EXPECT_FALSE(crosscheck_exceeds(real.crosscheck_pose_error, CrosscheckSpec{}.tolerance))
+      << real.crosscheck_pose_error.transpose();
 }
 
 }  // namespace

@@ -12,15 +12,14 @@ namespace stewartlab {
 
 struct CrosscheckSpec {
   std::int64_t every = 50;  // check a run of the trials whose id is a multiple of this (0: none)
-  // m for X, Y, Z and rad for the angles. The check runs Simbody with the study's integrator:
-  // the default (error-controlled RK2) is about 1e-7 m from a tight reference on a calm loop,
-  // but in a closed loop with friction and a switching law both plants' small integration
-  // errors grow to 1e-5 .. 1e-4 m (measured: 3.5e-5 m, 1.0e-4 m with fixed 1 ms steps, against
-  // 1.5e-9 m with a tight Simbody integrator), so a bound below that would blame Simbody's own
-  // error on the fast plant; 1e-3 leaves it a factor ten and still catches a wrong model (a
-  // missing leg mass moves the pose by centimetres). A study wanting a strict check sets a tight
-  // Simbody integrator and a small tolerance.
-  double tolerance = 1e-3;
+  // m for X, Y, Z and rad for the angles. The check runs Simbody with the study's integrator,
+  // whose default keeps the paper study's closed loops (friction, switching laws, the 0.25 m
+  // start) within 1e-6 m and 1e-6 rad of a tight reference, and the task-space plant is within
+  // about 3e-8 of it there (docs/validation/simbody-accuracy.md): the sum of the two errors is
+  // about 1e-6, so this bound leaves a factor five for Simbody's own error and reports a fast
+  // plant 1e-5 m off (tests/study/crosscheck_test.cpp injects one). A study that loosens the
+  // Simbody integrator loosens the check with it and should raise the tolerance.
+  double tolerance = 5e-6;
 };
 
 struct CrosscheckError {

@@ -82,7 +82,8 @@ TrialOutcome prepare_trial(const StudySpec& spec, std::int64_t id) {
 std::pair<TrialResult, TheoryBounds> run_controller(const LoadedStudy& study,
                                                     const StudyContext& context,
                                                     const TrialOutcome& trial, std::size_t c,
-                                                    const std::atomic<bool>* abandon) {
+                                                    const std::atomic<bool>* abandon,
+                                                    const TaskSpacePlantMaker* task_space) {
   // A variant of swept plant or sensor keys runs on its own plant and sensor: its setting, whose
   // draws are the trial's (same point of the design) around its own nominal values.
   const StudySpec& spec = study.spec.controllers[c].setting ? *study.spec.controllers[c].setting
@@ -102,7 +103,9 @@ std::pair<TrialResult, TheoryBounds> run_controller(const LoadedStudy& study,
   const LawSetup& law = *study.spec.controllers[c].setup;
   // A fresh plant, sensor (the same noise for every controller) and controller per run.
   auto run_on = [&](PlantKind kind, const TrialSpec& how) {
-    auto plant = make_plant(study.model, spec, kind, conditions);
+    auto plant = kind == PlantKind::task_space && task_space
+                     ? (*task_space)(study.model, conditions)
+                     : make_plant(study.model, spec, kind, conditions);
     Sensor sensor(trial_noise(spec, params), trial.seed);
     auto controller = law.make_varied(study.model, variation);
     return run_trial(study.model, *plant, sensor, *controller, *spec.trajectory, how, abandon);

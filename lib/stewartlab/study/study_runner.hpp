@@ -54,12 +54,16 @@ const StudyContext& controller_context(const StudyContext& context, const StudyS
 // Trial `id`'s realization: its seed, parameters and whether its signals are kept (no runs).
 TrialOutcome prepare_trial(const StudySpec& spec, std::int64_t id);
 
+// Makes a run's task-space plant in place of run_controller's own: a test seam, through which a
+// fast plant with a known error (a wrong leg inertia) shows what the cross-check reports.
+using TaskSpacePlantMaker =
+    std::function<std::unique_ptr<Plant>(const PlatformModel&, const PlantConditions&)>;
+
 // Runs controller `c` of the study on the prepared trial; returns its result and bounds.
-// `abandon`: see run_trial.
-std::pair<TrialResult, TheoryBounds> run_controller(const LoadedStudy& study,
-                                                    const StudyContext& context,
-                                                    const TrialOutcome& trial, std::size_t c,
-                                                    const std::atomic<bool>* abandon = nullptr);
+// `abandon`: see run_trial. `task_space`: see TaskSpacePlantMaker (null: the real plant).
+std::pair<TrialResult, TheoryBounds> run_controller(
+    const LoadedStudy& study, const StudyContext& context, const TrialOutcome& trial, std::size_t c,
+    const std::atomic<bool>* abandon = nullptr, const TaskSpacePlantMaker* task_space = nullptr);
 
 // Runs trial `id` of the study: every controller on the same realization.
 TrialOutcome run_study_trial(const LoadedStudy& study, const StudyContext& context,
