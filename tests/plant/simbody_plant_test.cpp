@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iostream>
 #include <thread>
 
 #include "stewartlab/plant/plate_plant.hpp"
@@ -90,8 +91,10 @@ TEST(SimbodyPlant, DemoPidStartWithLightLegsStaysClosedOnTheDefaultSetting) {
     SimbodyPlant plant(study.model, light_legs, integrator);
     return testing::run_paper_controller(study, plant, 0.1);
   };
-  IntegratorSpec fixed_1ms;
+  IntegratorSpec fixed_1ms;  // the default before error control, projection threshold included
+  fixed_1ms.kind = IntegratorKind::runge_kutta_2;
   fixed_1ms.fixed_step = 1e-3;
+  fixed_1ms.accuracy = 1e-3;
   const TrialResult fixed = run(fixed_1ms);
   EXPECT_EQ(fixed.status, RunStatus::diverged) << "fixed 1 ms steps must fail on this start";
 
@@ -110,6 +113,41 @@ TEST(SimbodyPlant, DemoPidStartWithLightLegsStaysClosedOnTheDefaultSetting) {
   EXPECT_LT(position, 3e-5);
   EXPECT_LT(angle, 5e-5);
   EXPECT_LT(loop_opening, 1e-7);  // a tenth of the bound at which a run ends as diverged
+}
+
+// The default on every law of studies/paper.toml (its friction, noise and reference) against a
+// tight run, over the start: the 0.25 m initial error's transient and the laws' first switching,
+// where the closed loops depart from the tight run most (kWindow below). The previous default,
+// RK2 at accuracy 1e-3, is run too: its deviation shows that the window sees the error this
+// default removes.
+TEST(SimbodyPlant, TheDefaultStaysWithin1e6OfATightRunOnEveryPaperLaw) {
+  constexpr double kWindow = 1.0;  // s
+  IntegratorSpec before;
+  before.accuracy = 1e-3;
+  before.kind = IntegratorKind::runge_kutta_2;
+  double worst_before = 0.0;
+  for (const char* law :
+       {"tsmc_prototype", "robust_nonlinear", "ctsmc", "leg_pid", "computed_torque"}) {
+    const LoadedStudy study = testing::paper_study(law);
+    const auto run = [&](const IntegratorSpec& integrator) {
+      SimbodyPlant plant(study.model, study.spec.conditions, integrator);
+      return testing::run_paper_controller(study, plant, kWindow);
+    };
+    const TrialResult tight = run(testing::tight_integrator());
+    const TrialResult ours = run(IntegratorSpec{});
+    const TrialResult old = run(before);
+    ASSERT_EQ(tight.status, RunStatus::ok) << law << ": " << tight.message;
+    ASSERT_EQ(ours.status, RunStatus::ok) << law << ": " << ours.message;
+    ASSERT_EQ(ours.log.size(), tight.log.size()) << law;
+    const auto [position, angle] = testing::largest_pose_deviation(ours.log, tight.log);
+    const auto [old_position, old_angle] = testing::largest_pose_deviation(old.log, tight.log);
+    std::cout << law << ": default " << position << " m, " << angle << " rad; accuracy 1e-3 "
+              << old_position << " m, " << old_angle << " rad\n";
+    EXPECT_LT(position, 1e-6) << law;
+    EXPECT_LT(angle, 1e-6) << law;
+    worst_before = std::max({worst_before, old_position, old_angle});
+  }
+  EXPECT_GT(worst_before, 1e-6) << "the window no longer shows the previous default's error";
 }
 
 // A 0.3 s run with changing forces, returning the final pose.
