@@ -107,10 +107,10 @@ TEST(Crosscheck, OnlyTheTaskSpacePlantIsChecked) {
 
 // The check can fail: a fast plant with a known error is reported, the real one is not. The
 // error: the upper legs' transverse inertia off by kInertiaError in the task-space plant alone,
-// which moves the pose of the paper's TSMC prototype run by about 1e-5 m from a tight Simbody
-// run over its start (measured here, independently of the check).
+// which moves the pose of the paper's TSMC prototype run by more than 1e-5 m from a tight
+// Simbody run over its start (measured here, independently of the check: 9.4e-6 m at 10 %).
 TEST(Crosscheck, AFastPlantErrorOf1e5MIsReportedAndTheRealPlantPasses) {
-  constexpr double kInertiaError = 0.1;
+  constexpr double kInertiaError = 0.15;
   StudyOverrides o;
   o.controllers = {"tsmc_prototype"};
   o.duration = 1.0;  // s: the start transient and the law's first switching
