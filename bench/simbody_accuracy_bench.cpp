@@ -28,12 +28,13 @@ struct Setting {
   IntegratorSpec integrator;
 };
 
-IntegratorSpec error_controlled(IntegratorKind kind, double accuracy) {
+IntegratorSpec error_controlled(IntegratorKind kind, double accuracy,
+                                double constraint_tolerance = 1e-8) {
   IntegratorSpec s;
   s.kind = kind;
   s.fixed_step = 0.0;
   s.accuracy = accuracy;
-  s.constraint_tolerance = 1e-8;
+  s.constraint_tolerance = constraint_tolerance;
   return s;
 }
 
@@ -66,11 +67,16 @@ int main(int argc, char** argv) {
       {"rk2, accuracy 1e-3 (the default before)",
        error_controlled(IntegratorKind::runge_kutta_2, 1e-3)},
       {"default", IntegratorSpec{}},
-      {"rk2, accuracy 1e-4", error_controlled(IntegratorKind::runge_kutta_2, 1e-4)},
       {"rk2, accuracy 1e-5", error_controlled(IntegratorKind::runge_kutta_2, 1e-5)},
-      {"rk3, accuracy 1e-4", error_controlled(IntegratorKind::runge_kutta_3, 1e-4)},
+      {"rk2, accuracy 3e-6", error_controlled(IntegratorKind::runge_kutta_2, 3e-6)},
+      {"rk3, accuracy 3e-5", error_controlled(IntegratorKind::runge_kutta_3, 3e-5)},
       {"rk3, accuracy 1e-5", error_controlled(IntegratorKind::runge_kutta_3, 1e-5)},
-      {"rk_merson, accuracy 1e-5", error_controlled(IntegratorKind::runge_kutta_merson, 1e-5)},
+      {"rk3, accuracy 1e-5, constraints 1e-6",
+       error_controlled(IntegratorKind::runge_kutta_3, 1e-5, 1e-6)},
+      {"rk_merson, accuracy 1e-4", error_controlled(IntegratorKind::runge_kutta_merson, 1e-4)},
+      {"semi_explicit_euler2, accuracy 1e-5",
+       error_controlled(IntegratorKind::semi_explicit_euler_2, 1e-5)},
+      {"verlet, accuracy 1e-5", error_controlled(IntegratorKind::verlet, 1e-5)},
   };
   IntegratorSpec tight = error_controlled(IntegratorKind::runge_kutta_merson, 1e-9);
   tight.constraint_tolerance = 1e-12;

@@ -334,7 +334,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadStudy{"FractionalDuration", "duration = 5.0", "duration = 5.0004",
                  "'run.duration': must be a whole number of control periods (1 / "
                  "run.control_rate = 0.001 s), got 5.0004 s = 5000.4 periods"},
-        BadStudy{"Integrator", "integrator = \"rk2\"", "integrator = \"rk9\"",
+        BadStudy{"Integrator", "integrator = \"rk3\"", "integrator = \"rk9\"",
                  "'plant.integrator': unknown integrator 'rk9'"},
         BadStudy{"Switching", "k = 0.1\nfriction_hat",
                  "k = 0.1\nswitching = \"sometimes\"\nfriction_hat",
