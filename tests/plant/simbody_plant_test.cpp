@@ -108,10 +108,11 @@ TEST(SimbodyPlant, DemoPidStartWithLightLegsStaysClosedOnTheDefaultSetting) {
       *std::max_element(ours.log.constraint_error.begin(), ours.log.constraint_error.end());
   std::cout << "default against the tight run over 0.1 s: " << position << " m, " << angle
             << " rad; loops closed to " << loop_opening << " m\n";
-  // Measured 1.7e-5 m and 3.0e-5 rad, while the plate moves 0.25 m (fixed 1 ms steps on the
-  // nominal legs, which they survive, are 3.7e-5 m and 7.8e-5 rad from it over 0.3 s).
-  EXPECT_LT(position, 3e-5);
-  EXPECT_LT(angle, 5e-5);
+  // Measured 2.0e-7 m and 3.7e-7 rad, while the plate moves 0.25 m (RK2 at accuracy 1e-3, the
+  // default before, was 1.7e-5 m and 3.0e-5 rad; fixed 1 ms steps on the nominal legs, which
+  // they survive, are 3.7e-5 m and 7.8e-5 rad from it over 0.3 s).
+  EXPECT_LT(position, 1e-6);
+  EXPECT_LT(angle, 1e-6);
   EXPECT_LT(loop_opening, 1e-7);  // a tenth of the bound at which a run ends as diverged
 }
 
