@@ -22,9 +22,9 @@ using nlohmann::json;
 constexpr const char* kJournalFormatName = "stewartlab-journal";
 constexpr std::size_t kFrameBytes = 8;             // payload length, then its CRC-32
 
-std::uint32_t crc32_of(const std::vector<std::uint8_t>& payload) {
+std::uint32_t crc32_of(const std::uint8_t* payload, std::size_t size) {
   return static_cast<std::uint32_t>(
-      crc32(crc32(0L, Z_NULL, 0), payload.data(), static_cast<uInt>(payload.size())));
+      crc32(crc32(0L, Z_NULL, 0), payload, static_cast<uInt>(size)));
 }
 
 void put_u32(unsigned char* at, std::uint32_t v) {
@@ -35,6 +35,15 @@ std::uint32_t get_u32(const unsigned char* at) {
   std::uint32_t v = 0;
   for (int k = 0; k < 4; ++k) v |= static_cast<std::uint32_t>(at[k]) << (8 * k);
   return v;
+}
+
+// The CBOR payload of `j` after kFrameBytes left for the frame, in a buffer sized for it
+// (`payload_bytes` or more: growing it would copy the signals again).
+std::vector<std::uint8_t> framed_cbor(const json& j, std::size_t payload_bytes) {
+  std::vector<std::uint8_t> record(kFrameBytes);
+  record.reserve(kFrameBytes + payload_bytes);
+  json::to_cbor(j, record);
+  return record;
 }
 
 }  // namespace
@@ -62,11 +71,14 @@ JournalWriter JournalWriter::create(const std::string& path, const JournalHeader
     throw std::runtime_error(path + ": creating the journal failed: " + std::strerror(errno));
   }
   JournalWriter writer(fd, path);
-  writer.write_record(json::to_cbor(json{{"format", kJournalFormatName},
-                                         {"format_version", kJournalFormatVersion},
-                                         {"study", header.study},
-                                         {"config", header.config},
-                                         {"seed", header.seed}}));
+  std::vector<std::uint8_t> record =
+      framed_cbor(json{{"format", kJournalFormatName},
+                       {"format_version", kJournalFormatVersion},
+                       {"study", header.study},
+                       {"config", header.config},
+                       {"seed", header.seed}},
+                  header.config.size() + header.study.size() + 256);
+  writer.write_record(record);
   return writer;
 }
 
@@ -89,25 +101,28 @@ JournalWriter::~JournalWriter() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-void JournalWriter::append(const JournalTrial& trial) {
+void JournalWriter::append(JournalTrial trial) {
   json rows = json::array();
-  for (const RowWrite& r : trial.rows) {
-    rows.push_back(json::array({r.dataset, static_cast<int>(r.type), r.count,
-                                json::binary(std::vector<std::uint8_t>(r.bytes.begin(),
-                                                                       r.bytes.end()))}));
+  std::size_t payload_bytes = 64;
+  for (RowWrite& r : trial.rows) {
+    // Each row's CBOR: its bytes plus a few for the array, the name and the numbers.
+    payload_bytes += r.bytes.size() + r.dataset.size() + 32;
+    rows.push_back(json::array({std::move(r.dataset), static_cast<int>(r.type), r.count,
+                                json::binary(std::move(r.bytes))}));
   }
-  write_record(json::to_cbor(
-      json{{"trial", trial.id}, {"keep_timeseries", trial.keep_timeseries}, {"rows", rows}}));
+  std::vector<std::uint8_t> record = framed_cbor(
+      json{{"trial", trial.id}, {"keep_timeseries", trial.keep_timeseries}, {"rows", std::move(rows)}},
+      payload_bytes);
+  write_record(record);
 }
 
 // One write(2) of frame and payload, so that a kill leaves the record whole or a torn tail
 // (which the reader detects by its length or CRC). No fsync: a killed process loses nothing the
 // kernel already has, and the results file is not synced either (a power loss is out of scope).
-void JournalWriter::write_record(const std::vector<std::uint8_t>& payload) {
-  std::vector<unsigned char> record(kFrameBytes + payload.size());
-  put_u32(record.data(), static_cast<std::uint32_t>(payload.size()));
-  put_u32(record.data() + 4, crc32_of(payload));
-  std::memcpy(record.data() + kFrameBytes, payload.data(), payload.size());
+void JournalWriter::write_record(std::vector<std::uint8_t>& record) {
+  const std::size_t payload = record.size() - kFrameBytes;
+  put_u32(record.data(), static_cast<std::uint32_t>(payload));
+  put_u32(record.data() + 4, crc32_of(record.data() + kFrameBytes, payload));
   for (std::size_t done = 0; done < record.size();) {
     const ssize_t n = ::write(fd_, record.data() + done, record.size() - done);
     if (n < 0 && errno == EINTR) continue;
@@ -179,7 +194,7 @@ bool JournalReader::next_payload(std::vector<std::uint8_t>& payload) {
     torn_ = "a torn record at its end";
     return false;
   }
-  if (crc32_of(payload) != get_u32(frame.data() + 4)) {
+  if (crc32_of(payload.data(), payload.size()) != get_u32(frame.data() + 4)) {
     torn_ = "a record whose CRC-32 does not match";
     return false;
   }

@@ -62,13 +62,16 @@ class JournalWriter {
   JournalWriter& operator=(const JournalWriter&) = delete;
   ~JournalWriter();
 
-  void append(const JournalTrial& trial);
+  // Takes the trial's rows: their bytes move into the record instead of being copied (a kept
+  // trial's signals are megabytes).
+  void append(JournalTrial trial);
   // The file was renamed (its temporary name onto the journal's): errors name it so.
   void renamed_to(std::string path) { path_ = std::move(path); }
 
  private:
   JournalWriter(int fd, std::string path) : fd_(fd), path_(std::move(path)) {}
-  void write_record(const std::vector<std::uint8_t>& payload);
+  // `record`: kFrameBytes left for the frame, then the payload.
+  void write_record(std::vector<std::uint8_t>& record);
   int fd_ = -1;
   std::string path_;
 };
