@@ -26,8 +26,8 @@ const char* integrator_kind_name(IntegratorKind kind);
 // control period, keeps every run of the paper study's five laws within 1e-6 m and 1e-6 rad of a
 // tight reference (RK-Merson at 1e-9; at most 5.2e-7 m, 3.5e-7 rad), start transient and
 // switching included, where RK2 at 1e-3 was 1e-5 .. 1.6e-4 m off and RK2 at 1e-5 still 4.7e-6
-// rad (bench/simbody_accuracy_bench.cpp, docs/validation/simbody-accuracy.md; it costs about 1.4
-// to 1.7 times RK2 at 1e-3). Where a step would lose accuracy, such as the demo PID's 770 kN
+// rad (bench/simbody_accuracy_bench.cpp, docs/validation/simbody-accuracy.md; it costs 1.3 to
+// 2.0 times RK2 at 1e-3). Where a step would lose accuracy, such as the demo PID's 770 kN
 // start, it is shortened and retried; a fixed step is accepted whatever its error, and Simbody
 // does not even project onto the constraints a step whose error estimate exceeds a few times
 // `accuracy`, so fixed 1 ms steps opened the loops there. A constraint tolerance of 1e-8 m costs
