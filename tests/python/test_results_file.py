@@ -128,7 +128,7 @@ class ResultsFileTest(unittest.TestCase):
                 self.assertEqual(g[name].shape, (2, n, 6), name)
                 self.assertEqual(len(g[name].attrs["units"]), 6, name)
                 self.assertEqual(len(g[name].attrs["columns"]), 6, name)
-                self.assertIsNone(g[name].compression, name)  # docs/validation/kept-signals.md
+                self.assertEqual(g[name].compression, "gzip", name)
                 self.assertTrue(g[name].fletcher32, name)
             np.testing.assert_allclose(g["e"][1], g["q"][1] - ts["q_des"][1], atol=1e-12)
             self.assertLess(np.max(g["constraint_error"][1]), 1e-6)

@@ -50,21 +50,21 @@ void describe(hid_t obj, Columns columns, const char* linear, const char* angula
   hdf5::set_strings(obj, "units", units);
 }
 
-// No dataset is compressed. Rows written one trial at a time cannot be: under SWMR every
-// trial's flush writes the chunk it fills anew, and a compressed chunk, whose size changes, goes
-// to a new place in the file (HDF5 does not reuse the space it leaves), while an uncompressed one
-// is rewritten in place. Measured on 1000 trials x 3 laws of 10 ms (`stewartlab study
-// studies/robustness.toml --plant task_space --trials 1000 --controllers
+// Whether a dataset's chunks are shuffled and deflated. Rows written one trial at a time are
+// not: under SWMR every trial's flush writes the chunk it fills anew, and a compressed chunk,
+// whose size changes, goes to a new place in the file (HDF5 does not reuse the space it
+// leaves), while an uncompressed one is rewritten in place. Measured on 1000 trials x 3 laws of
+// 10 ms (`stewartlab study studies/robustness.toml --plant task_space --trials 1000 --controllers
 // tsmc_prototype,robust_nonlinear,ctsmc --set run.duration=0.01 --threads 1`): compressed, the
 // file took 161 MB for 1.3 MB of rows and the writing 7.5 s of CPU; uncompressed, 3.7 MB and
-// 1.4 s (32-row chunks). The signals are not either: shuffle and deflate (level 1 to 4 alike)
-// shrank a kept 5 s run's 2.5 MB only 1.9 times (noisy doubles) and cost about 50 ms of CPU,
-// twice the run itself on the task-space plant (docs/validation/kept-signals.md).
+// 1.4 s (32-row chunks). The signals, a whole run per chunk written once, stay compressed.
+enum class Compression { deflate, none };
 
 // A chunked, checksummed dataset of rows: dims (rows, row...), first dimension extendible
 // (initially `initial_rows`).
 Handle create_dataset(hid_t group, const char* name, hid_t type, const std::vector<hsize_t>& row,
-                      hsize_t chunk_rows, hsize_t initial_rows = 0, bool extendible = true) {
+                      hsize_t chunk_rows, hsize_t initial_rows = 0, bool extendible = true,
+                      Compression compression = Compression::deflate) {
   std::vector<hsize_t> dims{initial_rows}, maxdims{extendible ? H5S_UNLIMITED : initial_rows},
       chunk{chunk_rows};
   for (hsize_t d : row) {
@@ -79,6 +79,10 @@ Handle create_dataset(hid_t group, const char* name, hid_t type, const std::vect
   const Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
   check(H5Pset_chunk(dcpl.get(), rank, chunk.data()), std::string("chunking ") + name);
   check(H5Pset_fletcher32(dcpl.get()), std::string("checksum of ") + name);
+  if (compression == Compression::deflate) {
+    check(H5Pset_shuffle(dcpl.get()), std::string("shuffle of ") + name);
+    check(H5Pset_deflate(dcpl.get(), 4), std::string("compression of ") + name);
+  }
   if (H5Tget_class(type) == H5T_FLOAT) {
     const double nan = std::numeric_limits<double>::quiet_NaN();  // runs that end early
     check(H5Pset_fill_value(dcpl.get(), H5T_NATIVE_DOUBLE, &nan), "fill value");
@@ -90,7 +94,7 @@ Handle create_dataset(hid_t group, const char* name, hid_t type, const std::vect
 // A dataset with a row per trial (of `row`'s shape), appended trial by trial.
 Handle create_trial_rows(hid_t group, const char* name, hid_t type,
                          const std::vector<hsize_t>& row = {}) {
-  return create_dataset(group, name, type, row, 32);
+  return create_dataset(group, name, type, row, 32, 0, true, Compression::none);
 }
 
 // Writes `count` leading elements along the second dimension (all of it when 0) of row `row`,
