@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "stewartlab/error.hpp"
-#include "stewartlab/sim/sampled_loop.hpp"
-#include "stewartlab/study/study_runner.hpp"
+#include "stewartlab/study/sampled_loop.hpp"
+#include "stewartlab/runner/study_runner.hpp"
 
 using namespace stewartlab;
 

@@ -17,7 +17,7 @@
 
 #include "stewartlab/plant/simbody_plant.hpp"
 #include "stewartlab/study/crosscheck.hpp"
-#include "stewartlab/study/study_runner.hpp"
+#include "stewartlab/runner/study_runner.hpp"
 
 using namespace stewartlab;
 

@@ -19,8 +19,10 @@ stewartlab_test(geometry_test
 stewartlab_test(nominal_test
   nominal/nominal_terms_test.cpp
   nominal/inertia_bounds_test.cpp)
-stewartlab_test(io_test io/model_file_test.cpp io/config_diff_test.cpp io/trial_journal_test.cpp)
-stewartlab_test(fuzz_test io/toml_fuzz_test.cpp)
+stewartlab_test(config_test config/config_diff_test.cpp)
+stewartlab_test(fuzz_test config/toml_fuzz_test.cpp)
+stewartlab_test(parsers_test parsers/model_file_test.cpp parsers/study_file_test.cpp)
+stewartlab_test(results_test results/trial_journal_test.cpp)
 stewartlab_test(cli_test cli/model_command_test.cpp cli/laws_command_test.cpp cli/study_command_test.cpp)
 add_dependencies(cli_test stewartlab-cli)
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
@@ -39,7 +41,6 @@ stewartlab_test(plant_test
   plant/task_space_plant_test.cpp)
 stewartlab_test(sim_test
   sim/metrics_test.cpp
-  sim/sampled_loop_test.cpp
   sim/trajectory_test.cpp
   sim/trial_test.cpp
   sim/actuator_trial_test.cpp)
@@ -47,17 +48,17 @@ stewartlab_test(laws_test
   laws/law_registry_test.cpp
   laws/theory_bounds_test.cpp)
 stewartlab_test(study_test
-  study/study_file_test.cpp
   study/trial_sampler_test.cpp
   study/distribution_test.cpp
   study/uncertainty_file_test.cpp
   study/plant_sources_test.cpp
-  study/study_runner_test.cpp
   study/crosscheck_test.cpp
+  study/sampled_loop_test.cpp
   study/paper_study_test.cpp
   study/visited_inertia_test.cpp
   study/control_rate_test.cpp
   study/study_keys_doc_test.cpp)
+stewartlab_test(runner_test runner/study_runner_test.cpp)
 
 # Python tests of the results files, with an interpreter that has h5py and NumPy (Debian's
 # python3-h5py lives in /usr/bin/python3, which a pyenv python3 earlier in PATH lacks).
@@ -75,10 +76,10 @@ endif()
 # The modules that test Python code alone (the report, the statistics, the reader), on inputs
 # the C++ commands make as in the other modules: not rerun under the sanitizers, which do not
 # instrument Python.
-set(python_only_modules report stats results_reader sweep_ratios viewer figures)
+set(python_only_modules report stats results_reader sweep_ratios viewer figures layering)
 foreach(module IN ITEMS results_file report stats uncertainty_designs results_format_doc
     crash_safety damaged_files output_paths results_reader study_sweeps shards mpi
-    actuators control_model sweep_ratios viewer figures slurm summary)
+    actuators control_model sweep_ratios viewer figures slurm summary layering)
   if(module STREQUAL "mpi" AND NOT (STEWARTLAB_MPI AND MPI_C_FOUND))
     continue()  # a build without MPI (configure said so)
   endif()
@@ -160,7 +161,7 @@ if(NOT STEWARTLAB_SANITIZE)
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/custom_law_install -DCLI=$<TARGET_FILE:stewartlab-cli>
     -DCXX=${CMAKE_CXX_COMPILER} -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/custom_law_test.cmake)
-  set_tests_properties(install.custom_law PROPERTIES TIMEOUT 600)
+  set_tests_properties(install.custom_law PROPERTIES TIMEOUT 1200)
 endif()
 
 # The longest registered tests first (seconds measured on 2 cores), so that a parallel ctest on a

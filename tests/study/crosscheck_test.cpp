@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "stewartlab/io/results_file.hpp"
+#include "stewartlab/results/results_file.hpp"
+#include "stewartlab/runner/study_runner.hpp"
 #include "stewartlab/plant/task_space_plant.hpp"
 #include "stewartlab/study/crosscheck.hpp"
-#include "stewartlab/study/study_runner.hpp"
 #include "support/test_model.hpp"
 
 namespace stewartlab {
