@@ -37,7 +37,10 @@ set_target_properties(stewartlab-cli PROPERTIES ENABLE_EXPORTS ON
   # Installed, it keeps the path of the Simbody it was built against: the system's (Debian's,
   # without NDEBUG) would be found instead and crash it.
   INSTALL_RPATH_USE_LINK_PATH ON)
-target_link_libraries(stewartlab-cli PRIVATE
-  "$<LINK_LIBRARY:WHOLE_ARCHIVE,stewartlab::stewartlab>" stewartlab::mpi Boost::program_options
-  nlohmann_json::nlohmann_json)
+target_link_libraries(stewartlab-cli PRIVATE stewartlab::stewartlab stewartlab::mpi
+  Boost::program_options nlohmann_json::nlohmann_json)
+# The whole archive ahead of the objects (stewartlab::mpi links the library too, without the
+# feature, which CMake's WHOLE_ARCHIVE feature would refuse); its later mention adds nothing.
+target_link_options(stewartlab-cli PRIVATE
+  "LINKER:--whole-archive" "$<TARGET_FILE:stewartlab>" "LINKER:--no-whole-archive")
 install(TARGETS stewartlab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

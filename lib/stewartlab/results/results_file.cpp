@@ -638,8 +638,8 @@ struct ResultsFile::Impl {
   }
 
   // Writes a trial's rows (its /trials/id row after a flush of the others), flushes, then
-  // journals it.
-  void write(const JournalTrial& t) {
+  // journals it (the journal takes the rows).
+  void write(JournalTrial t) {
     // Rows are in trial order (a study writes trial ids 0, 1, ...; `simulate --trial ID` one).
     if (trials > 0 && t.id <= last_id) {
       throw std::logic_error("trials must be appended in increasing id order");
@@ -664,7 +664,7 @@ struct ResultsFile::Impl {
     last_id = t.id;
     if (t.keep_timeseries) ++timeseries;
     try {
-      journal.append(t);
+      journal.append(std::move(t));
     } catch (const std::exception& err) {
       if (!on_path) throw;  // the temporary file goes with the failure (the old one stays)
       throw std::runtime_error("the trial is in the file, but its journal record is not (" +
@@ -750,7 +750,7 @@ void rebuild_from_journal(ResultsFile::Impl& impl, const std::string& damage) {
                                     journal_trial_count(impl.journal_path)));
   }
   try {
-    for (JournalTrial t; reader.next(t);) impl.write(t);
+    for (JournalTrial t; reader.next(t);) impl.write(std::move(t));
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& err) {
@@ -886,13 +886,13 @@ void ResultsFile::append_copy(const OpenedResults& source, std::int64_t id, std:
                               std::int64_t timeseries_row) {
   Impl& impl = *impl_;
   try {
-    const JournalTrial t = file_trial(source.file.get(), row_datasets(impl.file.get()),
+    JournalTrial t = file_trial(source.file.get(), row_datasets(impl.file.get()),
                                       static_cast<hsize_t>(row), timeseries_row, impl.types);
     if (t.id != id) {
       throw std::logic_error("row " + std::to_string(row) + " holds trial " +
                              std::to_string(t.id) + ", not " + std::to_string(id));
     }
-    impl.write(t);  // journalled too, like every trial the writer takes
+    impl.write(std::move(t));  // journalled too, like every trial the writer takes
   } catch (const std::exception& err) {
     impl.fail("copying trial " + std::to_string(id) + " failed", err);
   }
