@@ -18,6 +18,7 @@ add_library(stewartlab
   stewartlab/io/output_path.cpp
   stewartlab/io/results_file.cpp
   stewartlab/io/results_merge.cpp
+  stewartlab/io/requirements_file.cpp
   stewartlab/io/results_reader.cpp
   stewartlab/io/study_file.cpp
   stewartlab/io/study_sweep.cpp
@@ -41,6 +42,7 @@ add_library(stewartlab
   stewartlab/plant/task_space_plant.cpp
   stewartlab/plant/task_space_terms.cpp
   stewartlab/sim/metrics.cpp
+  stewartlab/sim/requirement_monitor.cpp
   stewartlab/sim/run_status.cpp
   stewartlab/sim/sampled_loop.cpp
   stewartlab/sim/signal_log.cpp

@@ -39,6 +39,7 @@ stewartlab_test(plant_test
   plant/task_space_plant_test.cpp)
 stewartlab_test(sim_test
   sim/metrics_test.cpp
+  sim/requirement_monitor_test.cpp
   sim/sampled_loop_test.cpp
   sim/trajectory_test.cpp
   sim/trial_test.cpp
@@ -78,7 +79,7 @@ endif()
 set(python_only_modules report stats results_reader sweep_ratios viewer figures)
 foreach(module IN ITEMS results_file report stats uncertainty_designs results_format_doc
     crash_safety damaged_files output_paths results_reader study_sweeps shards mpi
-    actuators control_model sweep_ratios viewer figures slurm summary)
+    actuators control_model sweep_ratios viewer figures slurm summary requirements)
   if(module STREQUAL "mpi" AND NOT (STEWARTLAB_MPI AND MPI_C_FOUND))
     continue()  # a build without MPI (configure said so)
   endif()

@@ -52,10 +52,25 @@ from stewartlab.figures.style import FORMATS, PAPER_LAWS  # noqa: E402
 from stewartlab.figures.sweeps import run_table  # noqa: E402
 from signal_figures import save, signal_figures  # noqa: E402
 from statistics_section import AXES, ITSE_UNITS, fmt, statistics_section  # noqa: E402
-from summary_table import HEADER as SUMMARY_HEADER, summary_rows  # noqa: E402
+from summary_table import (HEADER as SUMMARY_HEADER, REQUIREMENT_HEADER,  # noqa: E402
+                           requirement_rows, summary_rows)
 from worst_cases import worst_cases_section  # noqa: E402
 from sweep_figures import sweep_section  # noqa: E402
 from animation import animate_trial  # noqa: E402
+
+
+def requirement_section(results, controllers):
+    """The requirements' table, as `stewartlab info` prints it (none without [requirements])."""
+    if not results.requirements:
+        return []
+    return ["<h3>Requirements</h3>",
+            "<p>Runs that met each requirement (margin >= 0; a run cut short meets none), the "
+            "pass rate with its exact (Clopper-Pearson) 95 % interval, and the worst margin "
+            "(distance from violation in the requirement's units, negative: violated) with its "
+            "trial.</p>",
+            html_table(REQUIREMENT_HEADER, requirement_rows(results, controllers, label))]
+
+
 DEFAULT_PAPER_TABLE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
                                    "data", "paper-table1.csv")
 
@@ -185,6 +200,7 @@ def _write_report(path, out_dir, trial, paper_table_path, chosen, reference, ani
                 "the legs, wall time of every run; the failure rate with its exact "
                 "(Clopper-Pearson) 95 % interval.</p>",
                 html_table(SUMMARY_HEADER, summary_rows(results, controllers, label)),
+                *requirement_section(results, controllers),
                 "<h2>Theorem 1's bounds (medians of ok runs)</h2>",
                 html_table(["controller", "measured max ||s||, final", "Δ (Thm. 1)",
                             "t1 (s, Thm. 1)"], theory_rows(runs))]

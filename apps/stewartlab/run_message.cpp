@@ -68,6 +68,7 @@ void fields(Io& io, Result& r, Bounds& b) {
   io.raw(r.wall_time);
   io.raw(r.crosscheck_pose_error);
   io.raw(r.crosscheck_force_error);
+  io.vector(r.requirement_margins);
   io.raw(b);
   auto& log = r.log;
   io.vector(log.t);

@@ -20,10 +20,10 @@ constexpr std::int8_t kOk = static_cast<std::int8_t>(RunStatus::ok);
 
 // "k/n as a percentage (its exact 95 % interval)": Clopper-Pearson, from Boost.Math's binomial
 // bounds: it covers at least 95 % for any n. "-" for no run.
-std::string failure_rate_text(std::int64_t failures, std::int64_t runs) {
+std::string rate_text(std::int64_t count, std::int64_t runs) {
   if (runs == 0) return "-";
   using Binomial = boost::math::binomial_distribution<double>;
-  const auto n = static_cast<double>(runs), k = static_cast<double>(failures);
+  const auto n = static_cast<double>(runs), k = static_cast<double>(count);
   const double alpha = 0.05;
   const double low = Binomial::find_lower_bound_on_p(n, k, alpha / 2);
   const double high = Binomial::find_upper_bound_on_p(n, k, alpha / 2);
@@ -102,7 +102,7 @@ void print_controller_table(std::ostream& out, const ResultsSummary& s) {
     }
     out << std::setw(name_width) << c.name << std::setw(law_width) << c.law << std::setw(runs_width)
         << (std::to_string(runs - failures) + "/" + std::to_string(runs)) << std::setw(19)
-        << failure_rate_text(failures, runs);
+        << rate_text(failures, runs);
     for (int i = 0; i < 6; ++i) {
       std::vector<double> axis;
       for (const Vec6& v : c.itse) axis.push_back(v[i]);
@@ -111,6 +111,43 @@ void print_controller_table(std::ostream& out, const ResultsSummary& s) {
     out << std::setw(14) << median_text(of_ok_runs(c.final_error, c.status)) << std::setw(12)
         << median_text(of_ok_runs(c.peak_force, c.status)) << std::setw(9)
         << median_text(c.wall_time) << (failures == 0 ? "none" : by_status.str()) << "\n";
+  }
+  out << std::right;
+}
+
+// Per controller and requirement: how many runs met it, the pass rate with its exact interval,
+// the worst (smallest) margin and the first trial that gave it.
+void print_requirement_table(std::ostream& out, const ResultsSummary& s) {
+  out << "\nrequirements: runs that met each (margin >= 0; a run cut short meets none), the "
+         "pass rate in % with its exact (Clopper-Pearson) 95 % interval, the worst margin "
+         "(distance from violation, negative: violated) and its trial\n";
+  std::size_t name_width = 20, requirement_width = 13;
+  for (const auto& c : s.controllers) name_width = std::max(name_width, c.name.size() + 2);
+  for (const auto& r : s.requirements) {
+    requirement_width = std::max(requirement_width, r.name.size() + 2);
+  }
+  out << std::left << std::setw(name_width) << "controller" << std::setw(requirement_width)
+      << "requirement" << std::setw(11) << "pass/runs" << std::setw(19) << "pass % (95% CI)"
+      << std::setw(14) << "worst margin" << std::setw(7) << "units"
+      << "worst trial\n";
+  for (const auto& c : s.controllers) {
+    for (std::size_t q = 0; q < s.requirements.size(); ++q) {
+      std::int64_t passed = 0;
+      std::size_t worst = 0;
+      for (std::size_t k = 0; k < c.requirement_margin.size(); ++k) {
+        const double margin = c.requirement_margin[k][q];
+        if (margin >= 0.0) ++passed;
+        if (margin < c.requirement_margin[worst][q]) worst = k;
+      }
+      const auto runs = static_cast<std::int64_t>(c.requirement_margin.size());
+      std::ostringstream margin;
+      margin << std::setprecision(3) << c.requirement_margin[worst][q];
+      out << std::setw(name_width) << c.name << std::setw(requirement_width)
+          << s.requirements[q].name << std::setw(11)
+          << (std::to_string(passed) + "/" + std::to_string(runs)) << std::setw(19)
+          << rate_text(passed, runs) << std::setw(14) << margin.str() << std::setw(7)
+          << s.requirements[q].units << s.trial_ids[worst] << "\n";
+    }
   }
   out << std::right;
 }
@@ -229,6 +266,7 @@ void print_results_summary(std::ostream& out, const std::string& path, const Res
   }
   print_controller_table(out, s);
   print_first_failures(out, s);
+  if (!s.requirements.empty()) print_requirement_table(out, s);
   CrosscheckTally tally;
   for (const auto& c : s.controllers) {
     for (std::size_t k = 0; k < c.crosscheck_pose_error.size(); ++k) {

@@ -7,6 +7,7 @@
     r.timeseries(0)        # one kept trial's signals, one row per controller and sample
     r.config               # the resolved study and model (a dict, from the file's TOML)
     r.model, r.completeness, r.sweeps, r.controllers, r.laws
+    r.requirements         # the study's [requirements]: {name: units} (margins: r.metric)
 
 The file is opened as a single-writer/multiple-reader reader, so a running study's file and one
 whose writer was killed read too; only whole trials are read (the first len(/trials/id) rows).
@@ -246,6 +247,19 @@ class Results:
         with `trial_ids`): shape (trials,) or (trials, 6)."""
         self._check_controller(controller)
         return self._metrics[controller][name]
+
+    @property
+    def requirements(self):
+        """The study's requirements ([requirements] of its study file) as {name: units of its
+        margin}, in the study's order; {} for a study without any. Requirement k of controller
+        c: `metric(c, "requirement_margin")[:, k]` (its signed robustness margin, -inf for a run
+        cut short) and `metric(c, "requirement_pass")[:, k]` (1: met, margin >= 0); in `runs`,
+        their `axis` is the requirement's name."""
+        if not self.controllers or "requirement_margin" not in self._metrics[self.controllers[0]]:
+            return {}
+        c = self.controllers[0]
+        return dict(zip(self._metric_columns[c]["requirement_margin"],
+                        self._metric_units[c]["requirement_margin"]))
 
     def metric_names(self, controller):
         self._check_controller(controller)

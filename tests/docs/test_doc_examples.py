@@ -1,6 +1,7 @@
 """The documentation's examples run as written, and its list of laws is the registry's.
 
-Every ```sh / ```bash and ```python block of README.md and docs/guide/*.md runs, in order per
+Every ```sh / ```bash and ```python block of README.md, docs/guide/*.md and the study file's
+reference runs, in order per
 page, from the root of a scratch copy of the checkout in the state after the quick start (README):
 `build/` is this build, `results/paper.h5` is the paper study's file (what scripts/demo.sh
 writes; its report is not made), and `python3` is the interpreter with the package on its path,
@@ -22,7 +23,7 @@ from doc_blocks import RUNNABLE, Block, blocks, run_page
 SOURCE = os.environ["STEWARTLAB_SOURCE_DIR"]
 BUILD = os.environ["STEWARTLAB_BUILD_DIR"]
 CLI = os.environ["STEWARTLAB_CLI"]
-PAGES = ["README.md"] + sorted(
+PAGES = ["README.md", "docs/reference/study-file.md"] + sorted(
     os.path.relpath(p, SOURCE) for p in glob.glob(os.path.join(SOURCE, "docs", "guide", "*.md")))
 # What a checkout holds that the quick start makes or that is not the project's.
 NOT_COPIED = ("build", "results", "report", ".git")

@@ -31,6 +31,8 @@ def shape_of(ds, name):
             dims.append("kept" if name.startswith("/timeseries") else "trials")
         elif k == 1 and name.startswith("/timeseries") and len(ds.shape) > 1:
             dims.append("samples")
+        elif k == 1 and "/requirement_" in name:
+            dims.append("requirements")
         else:
             dims.append(str(d))
     return "(" + ", ".join(dims) + ")"
@@ -59,8 +61,13 @@ class FormatDocTest(unittest.TestCase):
         datasets = {r[0]: r[1:] for r in rows if r[0].startswith("/")}
         attributes = {r[0] for r in rows if not r[0].startswith("/")}
         with tempfile.TemporaryDirectory() as tmp:
+            # With a requirement, whose datasets only such a study writes.
+            study = os.path.join(tmp, "doc.toml")
+            with open(study, "w") as stream:
+                stream.write(f'extends = "{PLATE_STUDY}"\nname = "doc"\n'
+                             '[requirements.tracking]\nsignal = "e"\nbelow = 1e-3\n')
             out = os.path.join(tmp, "doc.h5")
-            done = run("study", PLATE_STUDY, "--out", out, "--trials", "2")
+            done = run("study", study, "--out", out, "--trials", "2")
             self.assertEqual(done.returncode, 0, done.stderr)
             with h5py.File(out, "r") as f:
                 controllers = list(f.attrs["controllers"])
@@ -82,7 +89,11 @@ class FormatDocTest(unittest.TestCase):
                     ds = written[path.replace("<c>", controllers[0])]
                     self.assertEqual(shape_of(ds, path), shape, path)
                     self.assertEqual(type_of(ds), dtype, path)
-                    self.assertEqual(units_of(ds), units, path)
+                    if "/requirement_" in path:  # a column's units are its requirement's
+                        self.assertLessEqual(set(units_of(ds).split(", ")),
+                                             set(units.split(", ")), path)
+                    else:
+                        self.assertEqual(units_of(ds), units, path)
                     self.assertTrue(meaning, path)
                 for name in written.values():
                     self.assertTrue(name.fletcher32, name.name)

@@ -41,7 +41,9 @@ void collect(const toml::table& table, const std::string& prefix, const std::str
       keys.insert({"[sweep]", ""});
     } else if (const auto* sub = node.as_table()) {
       const std::string inner_law = prefix == "controllers." ? (*sub)["law"].value_or(name) : law;
-      collect(*sub, prefix + name + ".", inner_law, keys);
+      // A requirement's name is the study's own: its keys are documented under NAME.
+      const std::string inner = prefix == "requirements." ? "NAME" : name;
+      collect(*sub, prefix + inner + ".", inner_law, keys);
     } else {
       keys.insert({law.empty() ? prefix + name : name, law});
     }
@@ -65,7 +67,10 @@ TEST(StudyKeysDoc, EveryKeyTheReaderAcceptsIsDocumented) {
       << "[controllers.bl]\nlaw = \"tsmc_prototype\"\n"
       << "switching = \"boundary_layer\"\nphi = 0.05\n"
       << "[controllers.lit]\nlaw = \"robust_nonlinear\"\nswitching = \"literal\"\n"
-      << "[sweep]\n\"controllers.bl.k1\" = [4000.0, 5000.0]\n";
+      << "[sweep]\n\"controllers.bl.k1\" = [4000.0, 5000.0]\n"
+      << "[requirements.a]\nsignal = \"e\"\nbelow = 1e-3\n"
+      << "[requirements.b]\nsignal = \"e\"\nsettled_by = 1.5\n"
+      << "[requirements.c]\nsignal = \"force\"\nbelow = 3e4\nwithin_after_pulse = 0.5\n";
   std::set<std::pair<std::string, std::string>> keys;
   for (const std::string& path :
        {std::string(STEWARTLAB_SOURCE_DIR "/studies/paper.toml"), child}) {

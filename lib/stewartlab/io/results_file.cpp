@@ -341,6 +341,27 @@ void write_points(hid_t group, const char* name, const LegPoints& points, const 
   hdf5::set_strings(ds.get(), "units", {"m", "m", "m"});
 }
 
+// The requirement datasets of a controller's group: one column per requirement.
+void write_requirement_layout(hid_t group, const std::vector<RequirementColumn>& requirements) {
+  std::vector<std::string> names, units;
+  for (const RequirementColumn& r : requirements) {
+    names.push_back(r.name);
+    units.push_back(r.units);
+  }
+  const std::vector<hsize_t> row{requirements.size()};
+  const Handle margin = create_trial_rows(group, "requirement_margin", H5T_NATIVE_DOUBLE, row);
+  hdf5::set_string(margin.get(), "description",
+                   "each requirement's robustness margin: how far the run's worst instant is "
+                   "from violating it (negative: violated; -inf: the run ended early)");
+  hdf5::set_strings(margin.get(), "columns", names);
+  hdf5::set_strings(margin.get(), "units", units);
+  const Handle pass = create_trial_rows(group, "requirement_pass", H5T_NATIVE_INT64, row);
+  hdf5::set_string(pass.get(), "description",
+                   "1 if the run met the requirement (margin >= 0), else 0");
+  hdf5::set_strings(pass.get(), "columns", names);
+  hdf5::set_strings(pass.get(), "units", std::vector<std::string>(names.size(), "1"));
+}
+
 // Every group, dataset and attribute of a version-2 file, with no trial in it.
 void write_layout(hid_t root, const ResultsHeader& header) {
   hdf5::set_string(root, "format", kResultsFormatName);
@@ -408,6 +429,7 @@ void write_layout(hid_t root, const ResultsHeader& header) {
       describe(create_trial_rows(group.get(), d.name, H5T_NATIVE_DOUBLE, row).get(), d.columns,
                d.units, d.angular_units, d.description);
     }
+    if (!header.requirements.empty()) write_requirement_layout(group.get(), header.requirements);
   }
 
   const Handle timeseries = hdf5::create_group(root, "timeseries");
@@ -520,6 +542,18 @@ JournalTrial trial_rows(const TrialRecord& record, const ResultsHeader& header) 
     for (const auto& d : kRunDatasets) {
       rows.push_back(row_of(group + d.name, RowType::float64, d.value(r, b),
                             d.columns == Columns::none ? 1 : 6));
+    }
+    if (!header.requirements.empty()) {
+      if (r.requirement_margins.size() != header.requirements.size()) {
+        throw std::logic_error("a run has " + std::to_string(r.requirement_margins.size()) +
+                               " requirement margins, the file " +
+                               std::to_string(header.requirements.size()));
+      }
+      std::vector<std::int64_t> pass;
+      for (double margin : r.requirement_margins) pass.push_back(margin >= 0.0 ? 1 : 0);
+      rows.push_back(row_of(group + "requirement_margin", RowType::float64,
+                            r.requirement_margins.data(), pass.size()));
+      rows.push_back(row_of(group + "requirement_pass", RowType::int64, pass.data(), pass.size()));
     }
   }
   if (record.keep_timeseries) {

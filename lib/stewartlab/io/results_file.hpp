@@ -38,6 +38,12 @@ struct ShardRecord {
 
 struct OpenedResults;
 
+// A column of /runs/<c>/requirement_margin and requirement_pass: a study's requirement
+// (sim/requirement.hpp), by name, and its margin's units.
+struct RequirementColumn {
+  std::string name, units;
+};
+
 struct ResultsHeader {
   std::string study;
   std::string config;  // resolved study and model, TOML ([study.controllers.<name>] tables)
@@ -53,6 +59,8 @@ struct ResultsHeader {
   double stroke_min = 0.0, stroke_max = 0.0;  // m
   std::vector<ParameterInfo> params;  // the columns of /trials/params
   ShardRecord shard;                  // the trials' shard (a shard's file: trials of it only)
+  // The study's [requirements]: none, and the file has no requirement datasets.
+  std::vector<RequirementColumn> requirements;
 };
 
 struct RunRecord {
@@ -97,12 +105,16 @@ struct ResultsSummary {
     std::vector<double> final_error;  // m, rad per trial: max |e| over the final window and axes
     std::vector<double> peak_force;   // N per trial: max |actuator force| over the legs
     std::vector<double> wall_time;    // s, per trial
+    // Per trial, one margin per requirement (ResultsSummary::requirements; -inf: a run cut
+    // short).
+    std::vector<std::vector<double>> requirement_margin;
     std::vector<FailedRun> first_failures;  // at most kFailuresRead, in row order
     // Per trial: the check against Simbody of a task-space study (NaN: not checked).
     std::vector<Vec6> crosscheck_pose_error;   // m, rad
     std::vector<Vec6> crosscheck_force_error;  // N
   };
   double crosscheck_tolerance = 0.0;  // m, rad: plant.crosscheck_tolerance of the study
+  std::vector<RequirementColumn> requirements;  // the study's, in its order
   std::vector<Controller> controllers;  // in the study file's order
 };
 

@@ -72,7 +72,13 @@ std::vector<T> read_rows(hid_t file, const std::string& name, hid_t memtype, hsi
   const Handle space(H5Dget_space(ds.get()), H5Sclose, "dataspace");
   const int rank = H5Sget_simple_extent_ndims(space.get());
   hsize_t offset[2] = {0, 0}, count[2] = {rows, per_row};
-  if (rank != (per_row > 1 ? 2 : 1)) throw std::runtime_error("/" + name + ": unexpected shape");
+  // One value per row, or a row of per_row columns (a table of one column among them: the
+  // requirements of a study with one).
+  hsize_t dims[2] = {0, 1};
+  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  if (rank < 1 || rank > 2 || (rank == 2 ? dims[1] : 1) != per_row) {
+    throw std::runtime_error("/" + name + ": unexpected shape");
+  }
   check(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, offset, nullptr, count, nullptr),
         "selection");
   const Handle mem(H5Screate_simple(rank, count, nullptr), H5Sclose, "memory space");
@@ -159,6 +165,22 @@ void verify_all_datasets(const std::string& path, hid_t id) {
 }
 
 ResultsSummary read_summary(const std::string& path, bool verify);
+
+// The requirement columns of a file (none: a study without [requirements]), from the first
+// controller's requirement_margin (every controller's has the same).
+std::vector<RequirementColumn> read_requirement_columns(hid_t file,
+                                                        const std::vector<std::string>& controllers) {
+  std::vector<RequirementColumn> columns;
+  if (controllers.empty()) return columns;
+  const std::string name = "runs/" + controllers.front() + "/requirement_margin";
+  if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0) return columns;
+  const Handle ds = hdf5::open_dataset(file, name);
+  const auto names = hdf5::get_strings(ds.get(), "columns");
+  const auto units = hdf5::get_strings(ds.get(), "units");
+  if (names.size() != units.size()) throw std::runtime_error(name + ": columns and units differ");
+  for (std::size_t k = 0; k < names.size(); ++k) columns.push_back({names[k], units[k]});
+  return columns;
+}
 
 }  // namespace
 
@@ -261,6 +283,7 @@ ResultsSummary read_summary(const std::string& path, bool verify) {
         config["study"]["plant"]["crosscheck_tolerance"].value_or(CrosscheckSpec{}.tolerance);
     s.study_trials = config["study"]["trials"].value_or(std::int64_t{0});
     s.final_window = config["study"]["run"]["final_window"].value_or(0.0);
+    s.requirements = read_requirement_columns(id, hdf5::get_strings(id, "controllers"));
     for (const std::string& name : hdf5::get_strings(id, "controllers")) {
       ResultsSummary::Controller c;
       c.name = name;
@@ -285,6 +308,14 @@ ResultsSummary read_summary(const std::string& path, bool verify) {
       read_task("crosscheck_pose_error", c.crosscheck_pose_error);
       read_task("crosscheck_force_error", c.crosscheck_force_error);
       c.wall_time = read_rows<double>(id, group + "wall_time", H5T_NATIVE_DOUBLE, trials, 1);
+      if (!s.requirements.empty()) {
+        const std::size_t n = s.requirements.size();
+        const auto v =
+            read_rows<double>(id, group + "requirement_margin", H5T_NATIVE_DOUBLE, trials, n);
+        for (std::size_t k = 0; k + n <= v.size(); k += n) {
+          c.requirement_margin.emplace_back(v.begin() + k, v.begin() + k + n);
+        }
+      }
       for (std::size_t k = 0;
            k < c.status.size() && c.first_failures.size() < ResultsSummary::kFailuresRead; ++k) {
         if (c.status[k] != static_cast<std::int8_t>(RunStatus::ok)) {
@@ -354,6 +385,7 @@ ResultsHeader read_results_header(const OpenedResults& opened, const std::string
                           hdf5::get_string(ds.get(), "distribution")});
     }
     h.shard = read_shard_record(id);
+    h.requirements = read_requirement_columns(id, h.controllers);
     return h;
   } catch (const std::exception& err) {
     throw InputError(path + ": damaged or incomplete results file: " + err.what());

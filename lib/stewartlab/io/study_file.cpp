@@ -11,6 +11,7 @@
 #include "stewartlab/io/model_file.hpp"
 #include "stewartlab/io/output_path.hpp"
 #include "stewartlab/io/study_sweep.hpp"
+#include "stewartlab/io/requirements_file.hpp"
 #include "stewartlab/io/toml_reader.hpp"
 #include "stewartlab/io/toml_vec6.hpp"
 #include "stewartlab/sim/sampled_loop.hpp"
@@ -642,6 +643,11 @@ LoadedStudy read_study_table(const toml::table& table, const std::string& path,
       read_trajectory(root.section("trajectory"), model, spec.trial.control_rate);
   check_reference_reachable(root, spec, model);
   read_uncertainty(root.section("uncertainty"), spec);
+  if (root.has("requirements")) {  // absent: nothing recorded, the resolved study as before
+    const bool has_pulse = spec.conditions.disturbance.magnitude.any() ||
+                           spec.uncertainty[Quantity::pulse_magnitude].given;
+    spec.trial.requirements = read_requirements(root.table("requirements"), spec.trial, has_pulse);
+  }
   {
     TomlReader controllers = root.table("controllers");
     // The file's order; --controller gives its own.

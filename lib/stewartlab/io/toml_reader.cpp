@@ -258,6 +258,27 @@ std::string TomlReader::string_or(std::string_view key, std::string fallback) {
   return fallback;
 }
 
+std::vector<std::string> TomlReader::strings_or(std::string_view key,
+                                               std::vector<std::string> fallback) {
+  if (has(key)) {
+    const toml::node& node = require(key);
+    const toml::array* array = node.as_array();
+    if (!array || array->empty()) {
+      fail(key, std::string("must be a non-empty array of strings, got ") + type_name(node));
+    }
+    fallback.clear();
+    for (const toml::node& element : *array) {
+      auto v = element.as_string();
+      if (!v) fail(key, std::string("must hold strings only, found ") + type_name(element));
+      fallback.push_back(v->get());
+    }
+  }
+  toml::array recorded;
+  for (const std::string& text : fallback) recorded.push_back(text);
+  record(key, std::move(recorded));
+  return fallback;
+}
+
 std::int64_t TomlReader::integer_or(std::string_view key, std::int64_t fallback) {
   std::int64_t value = fallback;
   if (has(key)) {

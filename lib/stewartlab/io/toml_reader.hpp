@@ -46,6 +46,8 @@ class TomlReader {
                                                std::size_t inner);
   std::string string(std::string_view key);
   std::string string_or(std::string_view key, std::string fallback);
+  // An array of strings (at least one); `fallback` when absent.
+  std::vector<std::string> strings_or(std::string_view key, std::vector<std::string> fallback);
   std::int64_t integer_or(std::string_view key, std::int64_t fallback);
   bool boolean_or(std::string_view key, bool fallback);
   // A sub-table (required), or `section`: the sub-table if present, else an empty one, so that

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "stewartlab/sim/requirement_monitor.hpp"
+
 namespace stewartlab {
 
 double control_steps(const TrialSpec& spec) {
@@ -53,6 +55,7 @@ TrialResult run_trial(const PlatformModel& model, Plant& plant, Sensor& sensor,
   const auto steps = static_cast<long>(control_steps(spec));
   result.log.reserve(log_samples(spec));
   MetricsAccumulator metrics(spec.metrics);
+  RequirementMonitor requirements(spec.requirements, spec.pulse_end);
   ActuatorStage actuators(spec.actuators);  // the plant holds what it delivers
 
   try {
@@ -84,6 +87,7 @@ TrialResult run_trial(const PlatformModel& model, Plant& plant, Sensor& sensor,
       const Vec6 e = state.q - ref.q;
       metrics.add(t, e, measurement.q - ref.q, measurement.q_dot - ref.q_dot, force, out.s);
       metrics.add_actuation(out.force, actuators.saturated(), k < steps ? dt : 0.0);
+      requirements.add(t, e, force, out.force);
       if (spec.log_every > 0 && k % spec.log_every == 0) {
         SignalLog& log = result.log;
         log.t.push_back(t);
@@ -120,6 +124,7 @@ TrialResult run_trial(const PlatformModel& model, Plant& plant, Sensor& sensor,
     result.message = err.what();
   }
   result.metrics = result.status == RunStatus::ok ? metrics.finish() : metrics.finish_cut_short();
+  result.requirement_margins = requirements.finish(result.status == RunStatus::ok);
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

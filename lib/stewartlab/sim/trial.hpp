@@ -6,12 +6,14 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "stewartlab/control/controller.hpp"
 #include "stewartlab/plant/actuator_stage.hpp"
 #include "stewartlab/plant/plant.hpp"
 #include "stewartlab/plant/sensor.hpp"
 #include "stewartlab/sim/metrics.hpp"
+#include "stewartlab/sim/requirement.hpp"
 #include "stewartlab/sim/run_status.hpp"
 #include "stewartlab/sim/signal_log.hpp"
 #include "stewartlab/sim/trajectory.hpp"
@@ -27,6 +29,8 @@ struct TrialSpec {
   MetricsSpec metrics;
   FaultLimits limits;
   ActuatorSpec actuators;  // delay and force limits between the controller and the plant
+  std::vector<RequirementSpec> requirements;  // margins computed on the control grid
+  double pulse_end = 0.0;  // s: the force pulse's end, where a recovery window opens
 };
 
 // What one run can do. A run has at least one control period and at most kMaxControlSteps (at
@@ -51,6 +55,7 @@ struct TrialResult {
   RunStatus status = RunStatus::ok;
   std::string message;  // why the run ended early, if it did
   Metrics metrics;
+  std::vector<double> requirement_margins;  // per TrialSpec::requirements (sim/requirement.hpp)
   SignalLog log;
   double wall_time = 0.0;  // s
   // A study's check of the task-space plant against Simbody (study/crosscheck.hpp): the largest

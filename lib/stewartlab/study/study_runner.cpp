@@ -99,6 +99,7 @@ std::pair<TrialResult, TheoryBounds> run_controller(const LoadedStudy& study,
   const LawVariation variation = trial_law_variation(spec, params);
   const ForcePulse& pulse = conditions.disturbance;
   if (pulse.magnitude.any() && pulse.end > pulse.start) run.metrics.disturbance_start = pulse.start;
+  run.pulse_end = pulse.end;
   const LawSetup& law = *study.spec.controllers[c].setup;
   // A fresh plant, sensor (the same noise for every controller) and controller per run.
   auto run_on = [&](PlantKind kind, const TrialSpec& how) {
@@ -155,12 +156,29 @@ constexpr auto kPollPeriod = std::chrono::milliseconds(100);  // for stop and ab
 
 }  // namespace
 
-StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
+ResultsHeader study_results_header(const LoadedStudy& study) {
   const StudySpec& spec = study.spec;
   ResultsHeader header;
   header.study = spec.name;
   header.config = spec.resolved_config;
   header.seed = spec.seed;
+  for (const auto& c : spec.controllers) header.controllers.push_back(c.name);
+  header.params = recorded_parameters(spec.uncertainty);
+  for (const RequirementSpec& r : spec.trial.requirements) {
+    header.requirements.push_back({r.name, r.units});
+  }
+  header.samples = static_cast<std::int64_t>(log_samples(spec.trial));
+  header.model_name = study.model.name;
+  header.base_points = study.model.base_points;
+  header.top_points = study.model.top_points;
+  header.stroke_min = study.model.stroke_min;
+  header.stroke_max = study.model.stroke_max;
+  return header;
+}
+
+StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
+  const StudySpec& spec = study.spec;
+  ResultsHeader header = study_results_header(study);
   if (options.trial && (*options.trial < 0 || *options.trial >= spec.trials)) {
     throw InputError("trial " + std::to_string(*options.trial) + " is not one of the study's " +
                      std::to_string(spec.trials) + " trials (0 .. " +
@@ -179,7 +197,6 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
                      "): split a study into at most as many shards as it has trials");
   }
   if (options.shard) header.shard = {shard.index, shard.count};
-  for (const auto& c : spec.controllers) header.controllers.push_back(c.name);
   // Runs are counted in 64 bits.
   const auto controller_count =
       static_cast<std::int64_t>(std::max<std::size_t>(spec.controllers.size(), 1));
@@ -189,15 +206,8 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
                      " controller(s) are more runs than 64-bit counts hold (trials times "
                      "controllers must be below 2^63)");
   }
-  header.params = recorded_parameters(spec.uncertainty);
   header.timeseries_trials = shard.trials_among(
       spec.timeseries < 0 ? spec.trials : std::min<std::int64_t>(spec.timeseries, spec.trials));
-  header.samples = static_cast<std::int64_t>(log_samples(spec.trial));
-  header.model_name = study.model.name;
-  header.base_points = study.model.base_points;
-  header.top_points = study.model.top_points;
-  header.stroke_min = study.model.stroke_min;
-  header.stroke_max = study.model.stroke_max;
   // Before the file: its preparation (Property 1 over the visited poses) takes a moment, and a
   // file that exists is one whose trials are under way.
   check_study_output(spec, options.out);

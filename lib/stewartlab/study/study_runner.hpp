@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "stewartlab/io/results_file.hpp"
 #include "stewartlab/io/study_file.hpp"
 #include "stewartlab/nominal/inertia_bounds.hpp"
 #include "stewartlab/sim/theorem1.hpp"
@@ -117,6 +118,10 @@ struct StudyReport {
 // (output_path.hpp: not a regular file, other names, too long a name), or the study or model
 // file itself. Run before the study's preparation, so that the refusal comes first.
 void check_study_output(const StudySpec& spec, const std::string& out);
+
+// The results file's header of a study, but for what depends on the trials it will hold:
+// `trials`, `timeseries_trials` and `shard` are left to the caller.
+ResultsHeader study_results_header(const LoadedStudy& study);
 
 StudyReport run_study(const LoadedStudy& study, const StudyOptions& options);
 
