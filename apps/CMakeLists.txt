@@ -9,10 +9,12 @@ add_executable(stewartlab-cli
   stewartlab/model_command.cpp
   stewartlab/progress_display.cpp
   stewartlab/run_message.cpp
+  stewartlab/search_command.cpp
   stewartlab/simulate_command.cpp
   stewartlab/study_command.cpp
   stewartlab/study_output.cpp
   stewartlab/study_summary.cpp
+  stewartlab/worst_case_search.cpp
 )
 # MPI (`mpirun -n K stewartlab study ...`, apps/stewartlab/mpi_study.hpp) when found; without it
 # the command runs on one machine (threads, --shard) and says so under mpirun.
@@ -41,5 +43,5 @@ target_compile_definitions(stewartlab-cli PRIVATE
   STEWARTLAB_PYTHON_PACKAGE_DIR="${PROJECT_SOURCE_DIR}/python"
   STEWARTLAB_ANALYSIS_PYTHON="${STEWARTLAB_ANALYSIS_PYTHON}")
 target_link_libraries(stewartlab-cli PRIVATE
-  stewartlab::stewartlab Boost::program_options nlohmann_json::nlohmann_json)
+  stewartlab::stewartlab Boost::program_options nlohmann_json::nlohmann_json Pagmo::pagmo)
 install(TARGETS stewartlab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

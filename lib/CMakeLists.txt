@@ -54,6 +54,8 @@ add_library(stewartlab
   stewartlab/study/trial_sampler.cpp
   stewartlab/study/distribution.cpp
   stewartlab/study/sampling_design.cpp
+  stewartlab/study/search_box.cpp
+  stewartlab/study/search_objective.cpp
   stewartlab/study/shard.cpp
   stewartlab/study/uncertainty_spec.cpp
   stewartlab/study/visited_inertia.cpp

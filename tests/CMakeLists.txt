@@ -79,7 +79,7 @@ endif()
 set(python_only_modules report stats results_reader sweep_ratios viewer figures)
 foreach(module IN ITEMS results_file report stats uncertainty_designs results_format_doc
     crash_safety damaged_files output_paths results_reader study_sweeps shards mpi
-    actuators control_model sweep_ratios viewer figures slurm summary requirements)
+    actuators control_model sweep_ratios viewer figures slurm summary requirements search)
   if(module STREQUAL "mpi" AND NOT (STEWARTLAB_MPI AND MPI_C_FOUND))
     continue()  # a build without MPI (configure said so)
   endif()

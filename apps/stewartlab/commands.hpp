@@ -11,6 +11,7 @@ int info_command(const std::vector<std::string>& args);
 int laws_command(const std::vector<std::string>& args);
 int merge_command(const std::vector<std::string>& args);
 int model_command(const std::vector<std::string>& args);
+int search_command(const std::vector<std::string>& args);
 int simulate_command(const std::vector<std::string>& args);
 int study_command(const std::vector<std::string>& args);
 

@@ -23,6 +23,8 @@ const Subcommand kSubcommands[] = {
      stewartlab::cli::simulate_command},
     {"study", "a study (the paper's comparison, Monte Carlo robustness) on all cores, to HDF5",
      stewartlab::cli::study_command},
+    {"search", "the worst realization of a study's uncertainty box for one controller",
+     stewartlab::cli::search_command},
     {"merge", "joins the results files of a study's shards (study --shard I/N) into one",
      stewartlab::cli::merge_command},
     {"info", "what a results file holds, and its summary table", stewartlab::cli::info_command},

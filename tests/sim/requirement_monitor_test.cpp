@@ -1,13 +1,13 @@
 // Requirement margins (STL quantitative semantics) on signals whose worst instants are known,
 // against values computed by hand: a pass, a fail and the boundary of each form. Times step by
 // 1/8 s and errors are multiples of 2^-n mm, so every value below is exact in binary.
+#include "stewartlab/sim/requirement_monitor.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
 #include <limits>
-
-#include "stewartlab/sim/requirement_monitor.hpp"
 
 namespace stewartlab {
 namespace {
@@ -80,9 +80,9 @@ Vec6 recovering(double t) {
 
 TEST(RequirementMonitor, RecoveryIsTheBestRestartInTheWindow) {
   // The best t' in [1, 1 + within] is its end (the room rises): 1 mm - |e_Z(1 + within)|.
-  const auto m = margins({recovery(2, 1e-3, 1.0),    // t' = 2: 1 - 0 mm: pass
-                          recovery(2, 1e-3, 0.75),   // t' = 1.75: 1 - 1 mm: the boundary
-                          recovery(2, 1e-3, 0.5)},   // t' = 1.5: 1 - 2 mm: fail
+  const auto m = margins({recovery(2, 1e-3, 1.0),   // t' = 2: 1 - 0 mm: pass
+                          recovery(2, 1e-3, 0.75),  // t' = 1.75: 1 - 1 mm: the boundary
+                          recovery(2, 1e-3, 0.5)},  // t' = 1.5: 1 - 2 mm: fail
                          recovering);
   EXPECT_EQ(m[0], 1e-3);
   EXPECT_EQ(m[1], 0.0);
@@ -110,7 +110,8 @@ TEST(RequirementMonitor, ForceBoundsEveryLegAtAllTimes) {
   RequirementSpec commanded = held;  // the monitor's command is twice the held force here
   commanded.signal = RequirementSignal::force_command;
   commanded.bound.setConstant(62000.0);
-  const auto m = margins({held, commanded}, [](double) { return Vec6::Zero(); }, forces);
+  const auto m = margins(
+      {held, commanded}, [](double) { return Vec6::Zero(); }, forces);
   EXPECT_EQ(m[0], -1000.0);
   EXPECT_EQ(m[1], 0.0);
 }

@@ -44,8 +44,9 @@ std::vector<int> read_axes(TomlReader& r, std::string& units) {
   const bool linear = axes.front() < 3;
   for (int axis : axes) {
     if ((axis < 3) != linear) {
-      r.fail("axes", "mixes X, Y, Z (m) with alpha, beta, gamma (rad): a margin has one unit; "
-                     "write two requirements");
+      r.fail("axes",
+             "mixes X, Y, Z (m) with alpha, beta, gamma (rad): a margin has one unit; "
+             "write two requirements");
     }
   }
   units = linear ? "m" : "rad";
@@ -123,8 +124,9 @@ RequirementSpec read_requirement(TomlReader r, const std::string& name, const Tr
     spec.form = RequirementForm::eventually_always;
     spec.within = r.positive("within_after_pulse");
     if (!has_pulse) {
-      r.fail("within_after_pulse", "needs a force pulse (plant.disturbance, or "
-                                   "uncertainty.pulse_magnitude), and the study has none");
+      r.fail("within_after_pulse",
+             "needs a force pulse (plant.disturbance, or "
+             "uncertainty.pulse_magnitude), and the study has none");
     }
   }
   if (spec.form == RequirementForm::always &&
@@ -145,8 +147,9 @@ std::vector<RequirementSpec> read_requirements(TomlReader requirements, const Tr
     if (name.empty() || std::any_of(name.begin(), name.end(), [](char ch) {
           return (ch >= 0 && ch < 0x20) || ch == '/' || ch == ',';
         })) {
-      requirements.fail(name, "a requirement's name is a results column: not empty, no control "
-                              "characters, '/' or ','");
+      requirements.fail(name,
+                        "a requirement's name is a results column: not empty, no control "
+                        "characters, '/' or ','");
     }
     specs.push_back(read_requirement(requirements.table(name), name, run, has_pulse));
   }

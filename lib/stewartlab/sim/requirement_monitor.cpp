@@ -30,11 +30,11 @@ void RequirementMonitor::add(double t, const Vec6& e, const Vec6& force,
   for (Tracked& r : tracked_) {
     const Vec6& x = r.spec.signal == RequirementSignal::error   ? e
                     : r.spec.signal == RequirementSignal::force ? force
-                                                                 : force_command;
+                                                                : force_command;
     // Channels not required stay +inf and never decide a minimum.
     Vec6 room = Vec6::Constant(kInf);
     for (int i : r.spec.channels) room[i] = r.spec.bound[i] - std::abs(x[i]);
-    const bool before = t < r.window_start - kTimeSlack, after = t > r.window_end + kTimeSlack;
+    const bool before = t<r.window_start - kTimeSlack, after = t> r.window_end + kTimeSlack;
     if (r.spec.form == RequirementForm::always) {
       if (!before && !after) r.always_min = r.always_min.cwiseMin(room);
     } else if (after) {

@@ -24,9 +24,9 @@ class RequirementMonitor {
   struct Tracked {
     RequirementSpec spec;
     double window_start = 0.0, window_end = 0.0;  // s: `always` interval, or the F window
-    Vec6 always_min;                 // min over the samples in the interval, per channel index
-    std::vector<Vec6> window;        // eventually_always: bound - |x| at each window sample
-    Vec6 after_window_min;           // eventually_always: min of bound - |x| after the window
+    Vec6 always_min;           // min over the samples in the interval, per channel index
+    std::vector<Vec6> window;  // eventually_always: bound - |x| at each window sample
+    Vec6 after_window_min;     // eventually_always: min of bound - |x| after the window
   };
   std::vector<Tracked> tracked_;
 };

@@ -156,6 +156,19 @@ constexpr auto kPollPeriod = std::chrono::milliseconds(100);  // for stop and ab
 
 }  // namespace
 
+TrialRecord trial_record(const StudySpec& spec, const TrialOutcome& outcome) {
+  TrialRecord record;
+  record.id = outcome.id;
+  record.seed = outcome.seed;
+  record.params = outcome.params;
+  record.disturbance = trial_conditions(spec, outcome.params).disturbance;
+  record.keep_timeseries = outcome.keep_timeseries;
+  for (std::size_t c = 0; c < outcome.runs.size(); ++c) {
+    record.runs.push_back({&outcome.runs[c], outcome.bounds[c]});
+  }
+  return record;
+}
+
 ResultsHeader study_results_header(const LoadedStudy& study) {
   const StudySpec& spec = study.spec;
   ResultsHeader header;
@@ -341,15 +354,7 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
     window.pop_front();
     space.notify_all();
     lock.unlock();
-    TrialRecord record;
-    record.id = outcome.id;
-    record.seed = outcome.seed;
-    record.params = outcome.params;
-    record.disturbance = trial_conditions(spec, outcome.params).disturbance;
-    record.keep_timeseries = outcome.keep_timeseries;
-    for (std::size_t c = 0; c < controllers; ++c) {
-      record.runs.push_back({&outcome.runs[c], outcome.bounds[c]});
-    }
+    const TrialRecord record = trial_record(spec, outcome);
     try {
       file.append(record);
     } catch (const std::exception& err) {

@@ -119,6 +119,9 @@ struct StudyReport {
 // file itself. Run before the study's preparation, so that the refusal comes first.
 void check_study_output(const StudySpec& spec, const std::string& out);
 
+// What the results file gets of a finished trial (its runs referenced, not copied).
+TrialRecord trial_record(const StudySpec& spec, const TrialOutcome& outcome);
+
 // The results file's header of a study, but for what depends on the trials it will hold:
 // `trials`, `timeseries_trials` and `shard` are left to the caller.
 ResultsHeader study_results_header(const LoadedStudy& study);

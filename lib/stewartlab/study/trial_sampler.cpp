@@ -25,8 +25,7 @@ std::uint64_t trial_seed(std::uint64_t study_seed, std::int64_t id) {
   return z ^ (z >> 31);
 }
 
-TrialParams sample_trial(const UncertaintySpec& u, std::uint64_t study_seed, std::int64_t id,
-                         std::int64_t trials) {
+int design_dimensions(const UncertaintySpec& u) {
   int dims = 0;
   for (int q = 0; q < kQuantityCount; ++q) {
     const UncertainQuantity& uq = u.quantities[q];
@@ -34,8 +33,10 @@ TrialParams sample_trial(const UncertaintySpec& u, std::uint64_t study_seed, std
       dims += draw_count(uq, kQuantities[q]);
     }
   }
-  const std::vector<double> point =
-      unit_point(u.sampling, study_seed, trial_seed(study_seed, id), id, trials, dims);
+  return dims;
+}
+
+TrialParams params_at(const UncertaintySpec& u, const std::vector<double>& point) {
   TrialParams p;
   std::size_t next = 0;
   for (int q = 0; q < kQuantityCount; ++q) {
@@ -57,6 +58,12 @@ TrialParams sample_trial(const UncertaintySpec& u, std::uint64_t study_seed, std
     }
   }
   return p;
+}
+
+TrialParams sample_trial(const UncertaintySpec& u, std::uint64_t study_seed, std::int64_t id,
+                         std::int64_t trials) {
+  return params_at(u, unit_point(u.sampling, study_seed, trial_seed(study_seed, id), id, trials,
+                                 design_dimensions(u)));
 }
 
 PlantConditions trial_conditions(const StudySpec& study, const TrialParams& p) {

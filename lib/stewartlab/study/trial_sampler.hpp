@@ -3,6 +3,7 @@
 // trial id only (and the planned trial count for a Latin hypercube), so results are the same
 // whatever the thread or rank count.
 #include <cstdint>
+#include <vector>
 
 #include "stewartlab/study/study_spec.hpp"
 
@@ -10,6 +11,14 @@ namespace stewartlab {
 
 // A well-mixed 64-bit seed for trial `id` of a study seeded `study_seed` (SplitMix64).
 std::uint64_t trial_seed(std::uint64_t study_seed, std::int64_t id);
+
+// The dimensions of the study's unit cube: one per drawn component (quantities that do not vary
+// take none), in the order of /trials/params.
+int design_dimensions(const UncertaintySpec& uncertainty);
+
+// The parameters at `point` of the unit cube (design_dimensions values in [0, 1]), each
+// distribution's quantile mapping its coordinates to values (whole numbers rounded).
+TrialParams params_at(const UncertaintySpec& uncertainty, const std::vector<double>& point);
 
 // Trial `id`'s parameters: the study's sampling design gives the trial a point of the unit
 // cube, one dimension per drawn component (quantities that do not vary take none), and each

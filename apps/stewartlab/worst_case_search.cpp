@@ -1,0 +1,227 @@
+#include "worst_case_search.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <pagmo/algorithms/pso_gen.hpp>
+#include <pagmo/batch_evaluators/member_bfe.hpp>
+#include <pagmo/bfe.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+#include <thread>
+
+#include "stewartlab/error.hpp"
+#include "stewartlab/io/results_file.hpp"
+#include "stewartlab/study/sampling_design.hpp"
+#include "stewartlab/study/study_runner.hpp"
+#include "stewartlab/study/trial_sampler.hpp"
+
+namespace stewartlab::cli {
+namespace {
+
+// Runs candidates as the file's next trials and keeps what they gave.
+class Evaluator {
+ public:
+  Evaluator(const LoadedStudy& study, const SearchOptions& options, const SearchBox& box,
+            ResultsFile& file)
+      : study_(study),
+        options_(options),
+        box_(box),
+        file_(file),
+        context_(study_context(study)),
+        seed_(trial_seed(study.spec.seed, 0)) {}
+
+  std::int64_t spent() const { return static_cast<std::int64_t>(evaluations_.size()); }
+  std::int64_t left() const { return options_.budget - spent(); }
+  const std::vector<SearchEvaluation>& evaluations() const { return evaluations_; }
+
+  // The badness of each point, run on all threads as trials spent(), spent() + 1, ...
+  std::vector<double> evaluate(const std::vector<std::vector<double>>& points) {
+    const StudySpec& spec = study_.spec;
+    std::vector<TrialOutcome> trials(points.size());
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      TrialOutcome& t = trials[k];
+      t.id = spent() + static_cast<std::int64_t>(k);
+      t.seed = seed_;  // common random numbers: trial 0's noise for every candidate
+      t.params = box_.params(spec.uncertainty, points[k]);
+      t.keep_timeseries = spec.timeseries < 0 || t.id < spec.timeseries;
+      t.runs.resize(1);
+      t.bounds.resize(1);
+    }
+    std::atomic<std::size_t> next{0};
+    std::mutex failure_mutex;
+    std::exception_ptr failure;
+    auto work = [&] {
+      for (std::size_t k; (k = next++) < trials.size();) {
+        try {
+          std::tie(trials[k].runs[0], trials[k].bounds[0]) =
+              run_controller(study_, context_, trials[k], 0);
+        } catch (...) {
+          const std::lock_guard<std::mutex> lock(failure_mutex);
+          if (!failure) failure = std::current_exception();
+        }
+      }
+    };
+    const int wanted = options_.threads > 0 ? options_.threads
+                                            : static_cast<int>(std::thread::hardware_concurrency());
+    std::vector<std::thread> threads;
+    for (int i = 1; i < std::min<int>(std::max(wanted, 1), static_cast<int>(trials.size())); ++i) {
+      threads.emplace_back(work);
+    }
+    work();
+    for (auto& t : threads) t.join();
+    if (failure) std::rethrow_exception(failure);
+
+    std::vector<double> badness;
+    for (const TrialOutcome& t : trials) {
+      file_.append(trial_record(spec, t));
+      const TrialResult& run = t.runs[0];
+      SearchEvaluation e;
+      e.trial = t.id;
+      e.values = box_.values(t.params);
+      e.status = run.status;
+      e.value = run.status == RunStatus::ok ? objective_value(options_.objective, run)
+                                            : std::numeric_limits<double>::quiet_NaN();
+      e.badness = stewartlab::badness(options_.objective, run);
+      e.margins = run.requirement_margins;
+      evaluations_.push_back(std::move(e));
+      badness.push_back(evaluations_.back().badness);
+    }
+    return badness;
+  }
+
+ private:
+  const LoadedStudy& study_;
+  const SearchOptions& options_;
+  const SearchBox& box_;
+  ResultsFile& file_;
+  const StudyContext context_;
+  const std::uint64_t seed_;
+  std::vector<SearchEvaluation> evaluations_;
+};
+
+// pagmo's view of the box: the unit cube, fitness = -badness (pagmo minimises), evaluated a
+// generation at a time through batch_fitness (member_bfe). Default-constructible as pagmo asks.
+struct BoxProblem {
+  Evaluator* evaluator = nullptr;
+  std::size_t dims = 1;
+
+  pagmo::vector_double fitness(const pagmo::vector_double& x) const {
+    return {-evaluator->evaluate({x}).front()};
+  }
+  pagmo::vector_double batch_fitness(const pagmo::vector_double& dvs) const {
+    std::vector<std::vector<double>> points;
+    for (std::size_t k = 0; k + dims <= dvs.size(); k += dims) {
+      points.emplace_back(dvs.begin() + static_cast<std::ptrdiff_t>(k),
+                          dvs.begin() + static_cast<std::ptrdiff_t>(k + dims));
+    }
+    pagmo::vector_double f;
+    for (double b : evaluator->evaluate(points)) f.push_back(-b);
+    return f;
+  }
+  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
+    return {pagmo::vector_double(dims, 0.0), pagmo::vector_double(dims, 1.0)};
+  }
+  pagmo::thread_safety get_thread_safety() const { return pagmo::thread_safety::none; }
+};
+
+std::vector<std::vector<double>> sobol_points(std::uint64_t seed, std::int64_t count, int dims) {
+  std::vector<std::vector<double>> points;
+  for (std::int64_t id = 0; id < count; ++id) {
+    points.push_back(unit_point(SamplingDesign::sobol, seed, 0, id, count, dims));
+  }
+  return points;
+}
+
+// The swarm's size: enough particles for the box's dimensions, at most the start points.
+std::size_t swarm_size(std::size_t start, std::size_t dims) {
+  const std::size_t size = std::min(start, std::max<std::size_t>(8, dims + 4));
+  return size >= 2 ? size : 0;
+}
+
+// `generations` of pagmo2's generational particle swarm from the best of the start points, a
+// generation (one batch of `size` evaluations) at a time.
+void optimise(Evaluator& evaluator, const std::vector<std::vector<double>>& start,
+              const std::vector<double>& start_badness, std::size_t dims, std::size_t size,
+              std::int64_t generations, std::uint64_t seed, const std::atomic<bool>* stop) {
+  if (generations == 0) return;
+  std::vector<std::size_t> order(start.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return start_badness[a] > start_badness[b];
+  });
+  BoxProblem udp;
+  udp.evaluator = &evaluator;
+  udp.dims = dims;
+  pagmo::population population(pagmo::problem(udp), 0u, static_cast<unsigned>(seed));
+  for (std::size_t k = 0; k < size; ++k) {
+    population.push_back(start[order[k]], {-start_badness[order[k]]});
+  }
+  // memory: the particles keep their velocities from one generation (evolve) to the next.
+  pagmo::pso_gen swarm(1u, 0.7298, 2.05, 2.05, 0.5, 5u, 2u,
+                       static_cast<unsigned>(std::min<std::size_t>(4, size - 1)), true,
+                       static_cast<unsigned>(seed));
+  swarm.set_bfe(pagmo::bfe(pagmo::member_bfe{}));
+  for (std::int64_t g = 0; g < generations && !(stop && stop->load()); ++g) {
+    population = swarm.evolve(population);
+  }
+}
+
+}  // namespace
+
+SearchOutcome run_search(const LoadedStudy& study, const SearchOptions& options) {
+  const StudySpec& spec = study.spec;
+  if (options.budget < 1) throw InputError("--budget must be at least 1 evaluation");
+  SearchOutcome outcome;
+  outcome.box = search_box(spec.uncertainty, spec.source);
+  const auto dims = outcome.box.dimensions.size();
+  check_study_output(spec, options.out);
+
+  // What the method evaluates, known before the file is made (its planned trials).
+  const auto corners =
+      cube_corners(static_cast<int>(dims), static_cast<std::size_t>(options.budget));
+  const bool every_corner = dims < 63 && corners.size() == (std::size_t{1} << dims);
+  std::vector<std::vector<double>> start;
+  std::size_t size = 0;
+  std::int64_t generations = 0;
+  if (options.method == SearchMethod::corners) {
+    start = corners;
+  } else if (options.method == SearchMethod::sobol) {
+    start = sobol_points(spec.seed, options.budget, static_cast<int>(dims));
+  } else {
+    const bool from_corners =
+        every_corner && static_cast<std::int64_t>(corners.size()) * 2 <= options.budget;
+    start = from_corners ? corners
+                         : sobol_points(spec.seed, std::max<std::int64_t>(options.budget / 4, 1),
+                                        static_cast<int>(dims));
+    size = swarm_size(start.size(), dims);
+    if (size > 0) {
+      generations = (options.budget - static_cast<std::int64_t>(start.size())) /
+                    static_cast<std::int64_t>(size);
+    }
+  }
+  const std::int64_t planned =
+      static_cast<std::int64_t>(start.size()) + generations * static_cast<std::int64_t>(size);
+
+  ResultsHeader header = study_results_header(study);
+  header.trials = planned;
+  header.timeseries_trials =
+      spec.timeseries < 0 ? planned : std::min<std::int64_t>(spec.timeseries, planned);
+  ResultsFile file = ResultsFile::create(options.out, header, options.overwrite, false);
+  Evaluator evaluator(study, options, outcome.box, file);
+  const std::vector<double> badness = evaluator.evaluate(start);
+  optimise(evaluator, start, badness, dims, size, generations, spec.seed, options.stop);
+  file.close();
+
+  outcome.evaluations = evaluator.evaluations();
+  for (std::size_t k = 1; k < outcome.evaluations.size(); ++k) {
+    if (outcome.evaluations[k].badness > outcome.evaluations[outcome.worst].badness) {
+      outcome.worst = k;
+    }
+  }
+  outcome.fixing_options = outcome.box.fixing_options(outcome.evaluations[outcome.worst].values);
+  return outcome;
+}
+
+}  // namespace stewartlab::cli

@@ -1,0 +1,155 @@
+"""`stewartlab search`: on the robustness study's box (task-space plant), the worst TSMC final
+error found with 40 evaluations is at least as bad as the worst of 200 random trials; the search
+file is an ordinary results file (every draw recorded, trial 0's seed for every evaluation) that
+`info` reads; the printed command replays the worst run to the same number; the file does not
+depend on the thread count; bad input is exit 2.
+
+Run by ctest with STEWARTLAB_CLI and STEWARTLAB_SOURCE_DIR set."""
+import os
+import re
+import shlex
+
+import h5py
+import numpy as np
+
+from results_support import CLI, SOURCE, TempDirTest, run
+
+ROBUSTNESS = os.path.join(SOURCE, "studies", "robustness.toml")
+
+
+def final_error(path, controller="tsmc_prototype"):
+    """Per trial: max |e| over the final window on X, Y, Z (the search's final_error)."""
+    with h5py.File(path, "r") as f:
+        return f[f"runs/{controller}/max_abs_error_final"][:, :3].max(axis=1)
+
+
+def worst_line(stdout):
+    return next(line for line in stdout.splitlines() if line.startswith("worst: "))
+
+
+class SearchTest(TempDirTest):
+    @classmethod
+    def setUpClass(cls):
+        super().setUpClass()
+        cls.out = cls.path("search.h5")
+        cls.done = run("search", ROBUSTNESS, "--law", "tsmc_prototype", "--objective",
+                       "final_error", "--budget", "40", "--plant", "task_space", "--out", cls.out)
+        assert cls.done.returncode == 0, cls.done.stderr
+
+    def test_the_search_beats_five_times_as_many_random_trials(self):
+        random = self.path("random.h5")
+        done = run("study", ROBUSTNESS, "--plant", "task_space", "--controllers",
+                   "tsmc_prototype", "--trials", "200", "--timeseries", "0", "--out", random,
+                   "--quiet")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        searched = final_error(self.out)
+        self.assertEqual(searched.size, 40)
+        self.assertGreaterEqual(searched.max(), final_error(random).max())
+        # The printed worst is the file's.
+        value = float(re.search(r"final_error = (\S+) m", worst_line(self.done.stdout)).group(1))
+        self.assertAlmostEqual(value, searched.max(), delta=1e-6 * searched.max())
+
+    def test_every_evaluation_is_an_ordinary_trial_with_common_noise(self):
+        with h5py.File(self.out, "r") as f:
+            self.assertEqual(list(f["trials/id"][:]), list(range(40)))
+            self.assertEqual(len(set(f["trials/seed"][:])), 1)
+            params = {name: f["trials/params"][name][:] for name in f["trials/params"]}
+        self.assertEqual(sorted(params), ["friction_coeff", "leg_mass_scale", "noise_std_scale",
+                                          "payload_mass"])
+        # Inside the box, and its corners visited (the optimiser starts there).
+        box = {"friction_coeff": (500, 1500), "payload_mass": (0, 300),
+               "noise_std_scale": (0.5, 3.0), "leg_mass_scale": (0.7, 1.3)}
+        for name, (low, high) in box.items():
+            self.assertTrue(((params[name] >= low) & (params[name] <= high)).all(), name)
+            self.assertIn(high, params[name])
+            self.assertIn(low, params[name])
+        info = run("info", self.out)
+        self.assertEqual(info.returncode, 0, info.stderr)
+        self.assertIn("trials: 40 of 40 (complete)", info.stdout)
+        # Trial 0's seed: the noise a simulate of the study's trial 0 has.
+        one = self.path("trial0.h5")
+        done = run("simulate", "--study", ROBUSTNESS, "--controller", "tsmc_prototype",
+                   "--plant", "task_space", "--duration", "0.01", "--out", one)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        with h5py.File(one, "r") as a, h5py.File(self.out, "r") as b:
+            self.assertEqual(a["trials/seed"][0], b["trials/seed"][0])
+
+    def test_the_printed_command_replays_the_worst(self):
+        line = next(line for line in self.done.stdout.splitlines() if line.startswith("replay: "))
+        words = shlex.split(line[len("replay: "):])
+        self.assertEqual(words[:2], ["stewartlab", "simulate"])
+        replay = self.path("worst.h5")
+        words[-1] = replay
+        done = run(*words[1:])
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertEqual(final_error(replay)[0], final_error(self.out).max())
+
+    def test_the_file_does_not_depend_on_the_thread_count(self):
+        files = []
+        for threads in ("1", "2"):
+            out = self.path(f"threads{threads}.h5")
+            done = run("search", ROBUSTNESS, "--law", "tsmc_prototype", "--objective", "itse",
+                       "--budget", "24", "--plant", "task_space", "--set", "run.duration=0.3",
+                       "--threads", threads, "--out", out, "--quiet")
+            self.assertEqual(done.returncode, 0, done.stderr)
+            files.append(out)
+        with h5py.File(files[0], "r") as a, h5py.File(files[1], "r") as b:
+            for name in ("trials/params/friction_coeff", "trials/params/payload_mass",
+                         "runs/tsmc_prototype/itse"):
+                self.assertTrue(np.array_equal(a[name][:], b[name][:]), name)
+            self.assertEqual(a["trials/id"].shape[0], 24)
+
+    def test_corners_and_sobol(self):
+        out = self.path("corners.h5")
+        done = run("search", ROBUSTNESS, "--law", "tsmc_prototype", "--objective", "peak_force",
+                   "--budget", "100", "--method", "corners", "--plant", "task_space",
+                   "--set", "run.duration=0.05", "--out", out, "--quiet")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        with h5py.File(out, "r") as f:
+            self.assertEqual(f["trials/id"].shape[0], 16)  # 2^4 corners, fewer than the budget
+            masses = f["trials/params/payload_mass"][:]
+        self.assertEqual(sorted(set(masses)), [0.0, 300.0])
+        self.assertIn("16 evaluation(s) of a budget of 100", done.stdout)
+
+    def test_a_requirements_margin_is_minimised(self):
+        out = self.path("requirement.h5")
+        study = os.path.join(SOURCE, "studies", "robustness-requirements.toml")
+        done = run("search", study, "--law", "tsmc_prototype", "--objective", "requirement",
+                   "force", "--budget", "6", "--method", "sobol", "--plant", "task_space",
+                   "--out", out, "--quiet")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        with h5py.File(out, "r") as f:
+            names = [str(n) for n in f["runs/tsmc_prototype/requirement_margin"].attrs["columns"]]
+            margins = f["runs/tsmc_prototype/requirement_margin"][:, names.index("force")]
+        value = float(re.search(r"force = (\S+) N", worst_line(done.stdout)).group(1))
+        self.assertAlmostEqual(value, margins.min(), delta=1e-5 * abs(margins.min()))
+        self.assertIn("margins there: final_error", done.stdout)
+
+    def test_bad_input_is_exit_2(self):
+        def child(name, uncertainty):
+            path = self.path(name + ".toml")
+            with open(path, "w") as stream:
+                stream.write(f'extends = "{ROBUSTNESS}"\nname = "{name}"\n[uncertainty]\n'
+                             + uncertainty + "\n")
+            return path
+        normal = child("normal", 'payload_mass = { dist = "normal", mean = 100, std = 10 }')
+        per_leg = child("per_leg", 'friction_coeff = { dist = "uniform", low = 500, high = 1500, '
+                        'shared = false }')
+        common = ["--law", "tsmc_prototype", "--plant", "task_space"]
+        cases = [
+            ([ROBUSTNESS, "--budget", "4", "--objective", "overshoot"], "unknown objective"),
+            ([ROBUSTNESS, "--budget", "4", "--objective", "requirement", "tracking"],
+             "no such requirement"),
+            ([ROBUSTNESS, "--budget", "4", "--objective", "itse", "--method", "grid"],
+             "--method 'grid'"),
+            ([ROBUSTNESS, "--budget", "0", "--objective", "itse"], "--budget"),
+            ([normal, "--budget", "4", "--objective", "itse"], "key 'uncertainty.payload_mass'"),
+            ([per_leg, "--budget", "4", "--objective", "itse"], "shared = true"),
+        ]
+        for k, (args, words) in enumerate(cases):
+            with self.subTest(words=words):
+                out = self.path(f"bad{k}.h5")
+                done = run("search", *args, *common, "--out", out)
+                self.assertEqual(done.returncode, 2, done.stderr)
+                self.assertIn(words, done.stderr)
+                self.assertFalse(os.path.exists(out))
