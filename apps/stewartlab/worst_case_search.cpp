@@ -9,7 +9,9 @@
 #include <pagmo/bfe.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
+#include <sstream>
 #include <thread>
+#include <toml++/toml.h>
 
 #include "stewartlab/error.hpp"
 #include "stewartlab/io/results_file.hpp"
@@ -168,6 +170,19 @@ void optimise(Evaluator& evaluator, const std::vector<std::vector<double>>& star
   }
 }
 
+// The search's table appended to the resolved configuration: it says how the trials were
+// chosen, and makes `study --resume` (which would add trials of the study's own design) refuse
+// the file as another configuration.
+std::string search_record(const SearchOptions& options) {
+  static const char* const kMethods[] = {"corners", "sobol", "optimizer"};
+  toml::table search{{"objective", options.objective.name},
+                     {"method", kMethods[static_cast<int>(options.method)]},
+                     {"budget", options.budget}};
+  std::ostringstream text;
+  text << toml::table{{"search", std::move(search)}};
+  return "\n" + text.str() + "\n";
+}
+
 }  // namespace
 
 SearchOutcome run_search(const LoadedStudy& study, const SearchOptions& options) {
@@ -205,6 +220,7 @@ SearchOutcome run_search(const LoadedStudy& study, const SearchOptions& options)
       static_cast<std::int64_t>(start.size()) + generations * static_cast<std::int64_t>(size);
 
   ResultsHeader header = study_results_header(study);
+  header.config += search_record(options);
   header.trials = planned;
   header.timeseries_trials =
       spec.timeseries < 0 ? planned : std::min<std::int64_t>(spec.timeseries, planned);

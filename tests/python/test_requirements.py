@@ -131,6 +131,16 @@ class RequirementsTest(TempDirTest):
             self.assertTrue((tsmc[:, 2] < 0).any())
             self.assertTrue((ct[:, 1] > 0).all())
 
+    def test_the_references_example_is_the_study_files(self):
+        with open(os.path.join(SOURCE, "docs", "reference", "study-file.md"),
+                  encoding="utf-8") as stream:
+            page = stream.read()
+        block = page[page.index("```toml\n[requirements.final_error]") + len("```toml\n"):]
+        block = block[:block.index("```")]
+        with open(os.path.join(SOURCE, "studies", "robustness-requirements.toml"),
+                  encoding="utf-8") as stream:
+            self.assertIn(block, stream.read())
+
     def test_a_study_without_requirements_has_no_requirement_datasets(self):
         with h5py.File(self.path("plain.h5"), "r") as f:
             self.assertNotIn("requirement_margin", f["runs/tsmc_prototype"])

@@ -74,6 +74,16 @@ class SearchTest(TempDirTest):
         with h5py.File(one, "r") as a, h5py.File(self.out, "r") as b:
             self.assertEqual(a["trials/seed"][0], b["trials/seed"][0])
 
+    def test_the_file_records_the_search_and_study_resume_refuses_it(self):
+        with h5py.File(self.out, "r") as f:
+            config = f.attrs["config"]
+        self.assertIn('[search]\nbudget = 40\nmethod = \'optimizer\'\nobjective = \'final_error\'',
+                      config)
+        done = run("study", ROBUSTNESS, "--plant", "task_space", "--controllers",
+                   "tsmc_prototype", "--resume", "--out", self.out)
+        self.assertEqual(done.returncode, 2, done.stderr)
+        self.assertIn("search", done.stderr)
+
     def test_the_printed_command_replays_the_worst(self):
         line = next(line for line in self.done.stdout.splitlines() if line.startswith("replay: "))
         words = shlex.split(line[len("replay: "):])
