@@ -14,9 +14,9 @@
 #include <toml++/toml.h>
 
 #include "stewartlab/error.hpp"
-#include "stewartlab/io/results_file.hpp"
+#include "stewartlab/results/results_file.hpp"
 #include "stewartlab/study/sampling_design.hpp"
-#include "stewartlab/study/study_runner.hpp"
+#include "stewartlab/runner/study_runner.hpp"
 #include "stewartlab/study/trial_sampler.hpp"
 
 namespace stewartlab::cli {
@@ -219,9 +219,8 @@ SearchOutcome run_search(const LoadedStudy& study, const SearchOptions& options)
   const std::int64_t planned =
       static_cast<std::int64_t>(start.size()) + generations * static_cast<std::int64_t>(size);
 
-  ResultsHeader header = study_results_header(study);
+  ResultsHeader header = results_header(study, planned, std::nullopt);
   header.config += search_record(options);
-  header.trials = planned;
   header.timeseries_trials =
       spec.timeseries < 0 ? planned : std::min<std::int64_t>(spec.timeseries, planned);
   ResultsFile file = ResultsFile::create(options.out, header, options.overwrite, false);

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "stewartlab/io/study_file.hpp"
+#include "stewartlab/parsers/study_file.hpp"
 #include "stewartlab/study/search_box.hpp"
 #include "stewartlab/study/search_objective.hpp"
 
