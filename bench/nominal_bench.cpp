@@ -9,8 +9,8 @@
 
 #include "allocation_counter.hpp"
 #include "stewartlab/geometry/universal_joint.hpp"
-#include "stewartlab/parsers/model_file.hpp"
 #include "stewartlab/nominal/nominal_terms.hpp"
+#include "stewartlab/parsers/model_file.hpp"
 #include "stewartlab/plant/task_space_terms.hpp"
 
 namespace {

@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "stewartlab/plant/simbody_plant.hpp"
-#include "stewartlab/study/crosscheck.hpp"
 #include "stewartlab/runner/study_runner.hpp"
+#include "stewartlab/study/crosscheck.hpp"
 
 using namespace stewartlab;
 

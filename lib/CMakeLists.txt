@@ -66,12 +66,13 @@ stewartlab_layer(control ON plant SOURCES computed_torque.cpp ctsmc.cpp leg_pid.
 stewartlab_layer(laws ON control SOURCES computed_torque_law.cpp ctsmc_law.cpp law_libraries.cpp
   law_plugin_loader.cpp law_registry.cpp leg_pid_law.cpp robust_nonlinear_law.cpp
   shared_law_tables.cpp tsmc_prototype_law.cpp)
-stewartlab_layer(sim ON laws SOURCES metrics.cpp run_status.cpp signal_log.cpp trajectory.cpp
-  trial.cpp)
+stewartlab_layer(sim ON laws SOURCES metrics.cpp requirement_monitor.cpp run_status.cpp
+  signal_log.cpp trajectory.cpp trial.cpp)
 stewartlab_layer(study ON sim SOURCES controller_names.cpp crosscheck.cpp distribution.cpp
-  sampled_loop.cpp sampling_design.cpp trial_sampler.cpp uncertainty_spec.cpp visited_inertia.cpp)
-stewartlab_layer(parsers ON study SOURCES model_file.cpp study_file.cpp study_law_libraries.cpp
-  study_sweep.cpp)
+  sampled_loop.cpp sampling_design.cpp search_box.cpp search_objective.cpp trial_sampler.cpp
+  uncertainty_spec.cpp visited_inertia.cpp)
+stewartlab_layer(parsers ON study SOURCES model_file.cpp requirements_file.cpp study_file.cpp
+  study_law_libraries.cpp study_sweep.cpp)
 stewartlab_layer(results ON study SOURCES hdf5_support.cpp output_path.cpp results_file.cpp
   file_kind.cpp results_merge.cpp results_reader.cpp trial_journal.cpp writer_lock.cpp)
 stewartlab_layer(runner ON parsers results SOURCES run_scheduler.cpp shard.cpp study_context.cpp

@@ -10,8 +10,8 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "law_library_options.hpp"
-#include "stewartlab/parsers/model_file.hpp"
 #include "stewartlab/laws/law_registry.hpp"
+#include "stewartlab/parsers/model_file.hpp"
 
 namespace po = boost::program_options;
 

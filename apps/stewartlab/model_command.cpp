@@ -6,8 +6,8 @@
 #include "commands.hpp"
 #include "stewartlab/error.hpp"
 #include "stewartlab/geometry/workspace.hpp"
-#include "stewartlab/parsers/model_file.hpp"
 #include "stewartlab/nominal/nominal_terms.hpp"
+#include "stewartlab/parsers/model_file.hpp"
 #include "stewartlab/plant/simbody_plant.hpp"
 
 namespace po = boost::program_options;

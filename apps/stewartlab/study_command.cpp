@@ -2,8 +2,8 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "law_library_options.hpp"
-#include "stewartlab/mpi/mpi_study.hpp"
 #include "stewartlab/error.hpp"
+#include "stewartlab/mpi/mpi_study.hpp"
 #include "study_output.hpp"
 
 namespace po = boost::program_options;

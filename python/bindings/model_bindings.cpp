@@ -8,8 +8,8 @@
 #include "conversions.hpp"
 #include "stewartlab/geometry/forward_kinematics.hpp"
 #include "stewartlab/geometry/leg_kinematics.hpp"
-#include "stewartlab/parsers/model_file.hpp"
 #include "stewartlab/nominal/nominal_terms.hpp"
+#include "stewartlab/parsers/model_file.hpp"
 #include "stewartlab/plant/task_space_terms.hpp"
 
 namespace py = pybind11;

@@ -11,8 +11,8 @@
 #include "bindings.hpp"
 #include "conversions.hpp"
 #include "python_law.hpp"
-#include "stewartlab/error.hpp"
 #include "stewartlab/config/value_bounds.hpp"
+#include "stewartlab/error.hpp"
 #include "stewartlab/sim/trial.hpp"
 
 namespace py = pybind11;

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "stewartlab/plant/task_space_plant.hpp"
 #include "stewartlab/results/results_file.hpp"
 #include "stewartlab/runner/study_runner.hpp"
-#include "stewartlab/plant/task_space_plant.hpp"
 #include "stewartlab/study/crosscheck.hpp"
 #include "support/test_model.hpp"
 

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <string>
 
-#include "stewartlab/parsers/study_file.hpp"
 #include "stewartlab/laws/law_registry.hpp"
+#include "stewartlab/parsers/study_file.hpp"
 #include "stewartlab/sim/trial.hpp"
 
 namespace stewartlab::testing {

@@ -49,6 +49,8 @@ class TomlReader {
   // An array of strings, or none when the key is absent (then nothing is recorded, so that an
   // optional list leaves the resolved configuration as it was without it).
   std::vector<std::string> strings_if_given(std::string_view key);
+  // An array of strings (at least one); `fallback` when absent.
+  std::vector<std::string> strings_or(std::string_view key, std::vector<std::string> fallback);
   std::int64_t integer_or(std::string_view key, std::int64_t fallback);
   bool boolean_or(std::string_view key, bool fallback);
   // A sub-table (required), or `section`: the sub-table if present, else an empty one, so that

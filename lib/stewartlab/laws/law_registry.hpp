@@ -27,8 +27,8 @@
 // both come with this header, so that a law includes no config/ header of its own.
 #include "stewartlab/config/toml_reader.hpp"
 #include "stewartlab/config/toml_vec6.hpp"
-#include "stewartlab/model/platform_model.hpp"
 #include "stewartlab/laws/theory_bounds.hpp"
+#include "stewartlab/model/platform_model.hpp"
 
 namespace stewartlab {
 

@@ -2,8 +2,8 @@
 // Remark 10's bounds, eq. (32)-(34).
 #include <cmath>
 
-#include "stewartlab/control/robust_nonlinear.hpp"
 #include "stewartlab/config/toml_vec6.hpp"
+#include "stewartlab/control/robust_nonlinear.hpp"
 #include "stewartlab/laws/builtin_laws.hpp"
 #include "stewartlab/laws/shared_law_tables.hpp"
 

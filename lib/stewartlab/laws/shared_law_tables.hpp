@@ -4,10 +4,10 @@
 // robust_nonlinear). Defaults are the parameter structs' own.
 #include <vector>
 
+#include "stewartlab/config/toml_reader.hpp"
 #include "stewartlab/control/nominal_feedforward.hpp"
 #include "stewartlab/control/robust_term.hpp"
 #include "stewartlab/control/tsm_error.hpp"
-#include "stewartlab/config/toml_reader.hpp"
 #include "stewartlab/laws/law_registry.hpp"
 
 namespace stewartlab {

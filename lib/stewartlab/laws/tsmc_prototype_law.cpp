@@ -3,8 +3,8 @@
 // the error bounds of eq. (30), (31) and the settling time t1 of eq. (26).
 #include <cmath>
 
-#include "stewartlab/control/tsmc_prototype.hpp"
 #include "stewartlab/config/toml_vec6.hpp"
+#include "stewartlab/control/tsmc_prototype.hpp"
 #include "stewartlab/laws/builtin_laws.hpp"
 #include "stewartlab/laws/shared_law_tables.hpp"
 

@@ -14,8 +14,8 @@
 #include <string>
 #include <thread>
 
-#include "stewartlab/mpi/run_message.hpp"
 #include "stewartlab/error.hpp"
+#include "stewartlab/mpi/run_message.hpp"
 
 namespace stewartlab {
 namespace {

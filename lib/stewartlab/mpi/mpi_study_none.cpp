@@ -2,8 +2,8 @@
 // plain process; under mpirun each rank would run the whole study, so that is refused.
 #include <cstdlib>
 
-#include "stewartlab/mpi/mpi_study.hpp"
 #include "stewartlab/error.hpp"
+#include "stewartlab/mpi/mpi_study.hpp"
 
 namespace stewartlab {
 

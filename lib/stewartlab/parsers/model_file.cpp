@@ -3,11 +3,11 @@
 #include <cmath>
 #include <sstream>
 
+#include "stewartlab/config/toml_reader.hpp"
+#include "stewartlab/config/value_bounds.hpp"
 #include "stewartlab/error.hpp"
 #include "stewartlab/geometry/leg_kinematics.hpp"
 #include "stewartlab/geometry/workspace.hpp"
-#include "stewartlab/config/toml_reader.hpp"
-#include "stewartlab/config/value_bounds.hpp"
 
 namespace stewartlab {
 namespace {

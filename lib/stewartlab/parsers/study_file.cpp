@@ -5,18 +5,19 @@
 #include <filesystem>
 #include <sstream>
 
-#include "stewartlab/error.hpp"
-#include "stewartlab/geometry/workspace.hpp"
 #include "stewartlab/config/key_override.hpp"
 #include "stewartlab/config/toml_reader.hpp"
 #include "stewartlab/config/toml_vec6.hpp"
+#include "stewartlab/config/value_bounds.hpp"
+#include "stewartlab/error.hpp"
+#include "stewartlab/geometry/workspace.hpp"
 #include "stewartlab/parsers/model_file.hpp"
+#include "stewartlab/parsers/requirements_file.hpp"
 #include "stewartlab/parsers/study_law_libraries.hpp"
 #include "stewartlab/parsers/study_sweep.hpp"
 #include "stewartlab/study/controller_names.hpp"
 #include "stewartlab/study/sampled_loop.hpp"
 #include "stewartlab/study/visited_inertia.hpp"
-#include "stewartlab/config/value_bounds.hpp"
 
 namespace stewartlab {
 namespace {
@@ -657,6 +658,11 @@ LoadedStudy read_study_table(const toml::table& table, const std::string& path,
       read_trajectory(root.section("trajectory"), model, spec.trial.control_rate);
   check_reference_reachable(root, spec, model);
   read_uncertainty(root.section("uncertainty"), spec);
+  if (root.has("requirements")) {  // absent: nothing recorded, the resolved study as before
+    const bool has_pulse = spec.conditions.disturbance.magnitude.any() ||
+                           spec.uncertainty[Quantity::pulse_magnitude].given;
+    spec.trial.requirements = read_requirements(root.table("requirements"), spec.trial, has_pulse);
+  }
   {
     TomlReader controllers = root.table("controllers");
     // The file's order; --controller gives its own.

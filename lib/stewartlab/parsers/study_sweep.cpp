@@ -8,8 +8,8 @@
 #include <optional>
 #include <set>
 
-#include "stewartlab/error.hpp"
 #include "stewartlab/config/key_override.hpp"
+#include "stewartlab/error.hpp"
 
 namespace stewartlab {
 namespace {

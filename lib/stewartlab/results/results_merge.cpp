@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <map>
 
-#include "stewartlab/error.hpp"
 #include "stewartlab/config/config_diff.hpp"
+#include "stewartlab/error.hpp"
 #include "stewartlab/results/results_file.hpp"
 #include "stewartlab/results/results_reader.hpp"
 

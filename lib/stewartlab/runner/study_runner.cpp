@@ -20,9 +20,6 @@ void check_study_output(const StudySpec& spec, const std::string& out) {
   validate_not_an_input(path, {spec.source, spec.model_path});
 }
 
-namespace {
-
-// The header of the study's results file: `trials` planned, of `shard` when given.
 ResultsHeader results_header(const LoadedStudy& study, std::int64_t trials,
                              const std::optional<Shard>& shard) {
   const StudySpec& spec = study.spec;
@@ -35,6 +32,9 @@ ResultsHeader results_header(const LoadedStudy& study, std::int64_t trials,
   if (shard) header.shard = {shard->index, shard->count};
   for (const auto& c : spec.controllers) header.controllers.push_back(c.name);
   header.params = recorded_parameters(spec.uncertainty);
+  for (const RequirementSpec& r : spec.trial.requirements) {
+    header.requirements.push_back({r.name, r.units});
+  }
   header.timeseries_trials = whole_or_part.trials_among(
       spec.timeseries < 0 ? spec.trials : std::min<std::int64_t>(spec.timeseries, spec.trials));
   header.samples = static_cast<std::int64_t>(log_samples(spec.trial));
@@ -46,7 +46,6 @@ ResultsHeader results_header(const LoadedStudy& study, std::int64_t trials,
   return header;
 }
 
-// The record of a written trial: its realization and every controller's run.
 TrialRecord trial_record(const StudySpec& spec, const TrialOutcome& outcome) {
   TrialRecord record;
   record.id = outcome.id;
@@ -59,8 +58,6 @@ TrialRecord trial_record(const StudySpec& spec, const TrialOutcome& outcome) {
   }
   return record;
 }
-
-}  // namespace
 
 StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
   const StudySpec& spec = study.spec;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "stewartlab/parsers/study_file.hpp"
+#include "stewartlab/results/results_file.hpp"
 #include "stewartlab/runner/shard.hpp"
 #include "stewartlab/runner/study_context.hpp"
 #include "stewartlab/runner/study_observer.hpp"
@@ -48,6 +49,13 @@ struct StudyReport {
 // (output_path.hpp: not a regular file, other names, too long a name), or the study or model
 // file itself. Run before the study's preparation, so that the refusal comes first.
 void check_study_output(const StudySpec& spec, const std::string& out);
+
+// The header of the study's results file: `trials` planned, of `shard` when given.
+ResultsHeader results_header(const LoadedStudy& study, std::int64_t trials,
+                             const std::optional<Shard>& shard);
+
+// The record of a written trial: its realization and every controller's run (referenced).
+TrialRecord trial_record(const StudySpec& spec, const TrialOutcome& outcome);
 
 StudyReport run_study(const LoadedStudy& study, const StudyOptions& options);
 

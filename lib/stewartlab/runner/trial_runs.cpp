@@ -54,6 +54,7 @@ std::pair<TrialResult, TheoryBounds> run_controller(const LoadedStudy& study,
   const LawVariation variation = trial_law_variation(spec, params);
   const ForcePulse& pulse = conditions.disturbance;
   if (pulse.magnitude.any() && pulse.end > pulse.start) run.metrics.disturbance_start = pulse.start;
+  run.pulse_end = pulse.end;
   const LawSetup& law = *study.spec.controllers[c].setup;
   // A fresh plant, sensor (the same noise for every controller) and controller per run.
   auto run_on = [&](PlantKind kind, const TrialSpec& how) {

@@ -12,9 +12,9 @@
 #include "stewartlab/plant/plant_conditions.hpp"
 #include "stewartlab/plant/sensor.hpp"
 #include "stewartlab/plant/simbody_plant.hpp"
-#include "stewartlab/study/crosscheck.hpp"
 #include "stewartlab/sim/trajectory.hpp"
 #include "stewartlab/sim/trial.hpp"
+#include "stewartlab/study/crosscheck.hpp"
 #include "stewartlab/study/uncertainty_spec.hpp"
 
 namespace stewartlab {
