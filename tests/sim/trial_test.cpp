@@ -6,11 +6,15 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <functional>
 #include <limits>
+#include <memory>
 
 #include "stewartlab/geometry/leg_kinematics.hpp"
 #include "stewartlab/plant/plate_plant.hpp"
 #include "stewartlab/plant/simbody_plant.hpp"
+#include "stewartlab/plant/task_space_plant.hpp"
 #include "support/test_model.hpp"
 
 namespace stewartlab {
@@ -154,6 +158,68 @@ TEST(Trial, StartOutsideTheWorkspaceIsAnErrorStatus) {
   EXPECT_EQ(r.status, RunStatus::error);
   EXPECT_NE(r.message.find("outside the stroke"), std::string::npos) << r.message;
 }
+
+// Every plant under forces or friction its integrator cannot follow (a 1e300 N command; the
+// largest friction a study takes, 1e9 N, sticking the legs within a stiff band): the run ends as
+// diverged within a few control periods' bounded work, never in an integration without end.
+struct StiffCase {
+  const char* plant;
+  std::function<std::unique_ptr<Plant>(const PlantConditions&)> make;
+};
+
+class StiffInput : public ::testing::TestWithParam<StiffCase> {};
+
+// Runs 0.05 s under `force`; returns the run's result after checking that it ended early, in a
+// bounded time.
+TrialResult expect_bounded_end(Plant& plant, const Vec6& force) {
+  Sensor sensor(VelocityNoiseSpec{}, 1);
+  ConstantForce push(force);
+  TrialSpec spec = two_seconds();
+  spec.duration = spec.metrics.duration = 0.05;
+  const auto start = std::chrono::steady_clock::now();
+  const TrialResult r = run_trial(default_model(), plant, sensor, push, at_home(), spec);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_NE(r.status, RunStatus::ok) << r.message;
+  EXPECT_LT(seconds, 10.0);
+  return r;
+}
+
+TEST_P(StiffInput, AHugeForceEndsTheRunEarly) {
+  // Diverged at the step limit, or as a non-finite state: either way it ends.
+  const auto plant = GetParam().make(PlantConditions{});
+  expect_bounded_end(*plant, Vec6::Constant(1e300));
+}
+
+TEST_P(StiffInput, TheLargestFrictionEndsTheRunAsDivergedQuickly) {
+  PlantConditions stiff;
+  stiff.friction.coulomb.setConstant(1e9);
+  stiff.friction.smoothing_velocity = 0.01;
+  const auto plant = GetParam().make(stiff);
+  // Its stiff band, 1e9 N / 0.01 m/s on a plate of 1217 kg, has an eigenvalue near 1e8 / s:
+  // explicit steps of about 1e-8 s, some 1e5 per control period.
+  const TrialResult r = expect_bounded_end(*plant, Vec6::Constant(4078.79));
+  EXPECT_EQ(r.status, RunStatus::diverged) << r.message;
+  EXPECT_NE(r.message.find("integration steps in one control period"), std::string::npos)
+      << r.message;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Trial, StiffInput,
+    ::testing::Values(
+        StiffCase{"plate",
+                  [](const PlantConditions& c) -> std::unique_ptr<Plant> {
+                    return std::make_unique<PlatePlant>(default_model(), c);
+                  }},
+        StiffCase{"task_space",
+                  [](const PlantConditions& c) -> std::unique_ptr<Plant> {
+                    return std::make_unique<TaskSpacePlant>(default_model(), c);
+                  }},
+        StiffCase{"simbody",
+                  [](const PlantConditions& c) -> std::unique_ptr<Plant> {
+                    return std::make_unique<SimbodyPlant>(default_model(), c);
+                  }}),
+    [](const auto& info) { return std::string(info.param.plant); });
 
 }  // namespace
 }  // namespace stewartlab

@@ -197,6 +197,20 @@ TEST(StudyFile, ExtendsReplacesATableOfAnotherType) {
   EXPECT_DOUBLE_EQ(load_study(plate.path).spec.conditions.friction.coulomb[0], 1000.0);
 }
 
+TEST(StudyFile, ExtendsReplacesATrajectoryWhoseBaseLeftTheTypeAtItsDefault) {
+  // tests/data/plate-study.toml gives an amplitude and no type (a sinusoid by default).
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("stewartlab-p2p-" + std::to_string(getpid()) + ".toml"))
+                               .string();
+  std::ofstream(path) << "extends = \"" STEWARTLAB_SOURCE_DIR "/tests/data/plate-study.toml\"\n"
+                      << "[trajectory]\ntype = \"point_to_point\"\nt1 = 0.1\n";
+  const LoadedStudy s = load_study(path);
+  std::filesystem::remove(path);
+  const auto& p2p = dynamic_cast<const PointToPointTrajectory&>(*s.spec.trajectory);
+  EXPECT_DOUBLE_EQ(p2p.t1, 0.1);
+  EXPECT_EQ(s.spec.resolved_config.find("amplitude"), std::string::npos);
+}
+
 TEST(StudyFile, ExtendsReplacesATableThatSaysReplace) {
   const ChildStudy child("replace", "[plant]\nreplace = true\ntype = \"simbody\"\n");
   const LoadedStudy s = load_study(child.path);
@@ -296,6 +310,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadStudy{"ZeroCrosscheckTolerance", "type = \"simbody\"",
                  "type = \"task_space\"\ncrosscheck_tolerance = 0.0",
                  "'plant.crosscheck_tolerance': must be a positive number"},
+        BadStudy{"HugePreload", "[controllers.leg_pid]", "[controllers.leg_pid]\npreload = 1e300",
+                 "parameter 'preload' = 1e+300 must be at most 1e+09 N in magnitude"},
         BadStudy{"UnknownKey", "duration = 5.0", "duration = 5.0\ndurration = 5.0",
                  "unknown key 'run.durration'"},
         BadStudy{"WrongType", "duration = 5.0", "duration = \"long\"",

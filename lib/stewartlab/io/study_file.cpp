@@ -211,9 +211,12 @@ void check_move_resolved(TomlReader& t, const PointToPointTrajectory& p, double 
   }
 }
 
+// [trajectory] type when a file leaves it out.
+constexpr const char* kDefaultTrajectoryType = "sinusoid";
+
 std::shared_ptr<const Trajectory> read_trajectory(TomlReader t, const PlatformModel& model,
                                                   double control_rate) {
-  const std::string type = t.string_or("type", "sinusoid");
+  const std::string type = t.string_or("type", kDefaultTrajectoryType);
   if (type == "sinusoid") {
     auto s = std::make_shared<SinusoidTrajectory>();
     s->offset = vec6_or_scalar(t, "offset", model.home_pose);
@@ -443,9 +446,11 @@ void merge_into(toml::table& base, toml::table& child, const std::string& path,
     toml::table* existing = base[key.str()].as_table();
     const bool replace = table && take_replace(*table, path + ": key '" + name + ".");
     if (existing && table && !replace && name != "controllers") {
-      const auto base_type = (*existing)["type"].value<std::string>();
+      // A base that leaves `type` out has the default type; a child that leaves it out keeps
+      // the base's.
+      const auto base_type = (*existing)["type"].value_or(std::string(kDefaultTrajectoryType));
       const auto child_type = (*table)["type"].value<std::string>();
-      if (name != "trajectory" || !base_type || !child_type || *base_type == *child_type) {
+      if (name != "trajectory" || !child_type || base_type == *child_type) {
         merge_into(*existing, *table, path, name + ".");
         continue;
       }

@@ -6,6 +6,7 @@
 #include "stewartlab/error.hpp"
 #include "stewartlab/geometry/workspace.hpp"
 #include "stewartlab/nominal/nominal_terms.hpp"
+#include "stewartlab/plant/step_limit.hpp"
 
 namespace stewartlab {
 
@@ -56,7 +57,18 @@ void PlatePlant::advance_to(double t) {
   };
   auto stepper = odeint::make_controlled(options_.absolute_tolerance, options_.relative_tolerance,
                                          odeint::runge_kutta_dopri5<OdeState>());
-  odeint::integrate_adaptive(stepper, rhs, x_, state_.t, t, (t - state_.t) / 10.0);
+  long steps = 0;
+  double reached = state_.t;
+  auto count_steps = [&](const OdeState&, double time) {
+    reached = time;
+    if (steps++ > kMaxPlantStepsPerAdvance) throw PlantStepLimit(step_limit_message(reached));
+  };
+  try {
+    odeint::integrate_adaptive(stepper, rhs, x_, state_.t, t, (t - state_.t) / 10.0, count_steps);
+  } catch (const PlantStepLimit&) {
+    update_state(reached, x_);  // the observer saw x_ at `reached`
+    throw;
+  }
   update_state(t, x_);
 }
 

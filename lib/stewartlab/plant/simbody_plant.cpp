@@ -4,6 +4,7 @@
 
 #include "stewartlab/error.hpp"
 #include "stewartlab/plant/closed_chain.hpp"
+#include "stewartlab/plant/step_limit.hpp"
 
 namespace stewartlab {
 
@@ -60,6 +61,8 @@ std::unique_ptr<SimTK::Integrator> make_integrator(const SimTK::System& system,
   if (spec.fixed_step > 0.0) integ->setFixedStepSize(spec.fixed_step);
   // Steps must end exactly on control instants: the held force changes there.
   integ->setAllowInterpolation(false);
+  // Each stepTo (one control period) returns after this many steps: advance_to ends the run.
+  integ->setInternalStepLimit(static_cast<int>(kMaxPlantStepsPerAdvance));
   return integ;
 }
 
@@ -115,6 +118,9 @@ void SimbodyPlant::advance_to(double t) {
   try {
     while (integ.getTime() < t - 1e-12) {
       const auto status = integ.stepTo(t);
+      if (status == SimTK::Integrator::ReachedStepLimit) {
+        throw PlantStepLimit(step_limit_message(integ.getTime()));
+      }
       if (status == SimTK::Integrator::EndOfSimulation || integ.isSimulationOver()) {
         throw std::runtime_error(
             "the Simbody integrator stopped at t = " + std::to_string(integ.getTime()) +

@@ -10,6 +10,7 @@
 #include "stewartlab/error.hpp"
 #include "stewartlab/geometry/universal_joint.hpp"
 #include "stewartlab/geometry/workspace.hpp"
+#include "stewartlab/plant/step_limit.hpp"
 #include "stewartlab/plant/task_space_terms.hpp"
 
 namespace stewartlab {
@@ -109,9 +110,12 @@ void TaskSpacePlant::integrate(double t_end) {
           options_.absolute_tolerance, options_.relative_tolerance));
 #pragma GCC diagnostic pop
   double dt = step_ > 0.0 ? step_ : t_end - t_;
-  constexpr int kMaxAttempts = 100000;
-  for (int attempt = 0; t_ < t_end; ++attempt) {
-    if (attempt == kMaxAttempts || !std::isfinite(x_[0])) {
+  for (long attempt = 0; t_ < t_end; ++attempt) {
+    if (attempt == kMaxPlantStepsPerAdvance) {
+      update_state(t_);
+      throw PlantStepLimit(step_limit_message(t_));
+    }
+    if (!std::isfinite(x_[0])) {
       throw std::runtime_error(
           "the task-space integrator made no progress at t = " + std::to_string(t_) + " s");
     }

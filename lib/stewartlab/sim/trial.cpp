@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "stewartlab/plant/step_limit.hpp"
+
 namespace stewartlab {
 
 double control_steps(const TrialSpec& spec) {
@@ -102,6 +104,10 @@ TrialResult run_trial(const PlatformModel& model, Plant& plant, Sensor& sensor,
       if (k < steps) {
         try {
           plant.advance_to((k + 1) * dt);
+        } catch (const PlantStepLimit& err) {
+          result.status = RunStatus::diverged;
+          result.message = err.what();
+          break;
         } catch (const std::exception& err) {
           // A plant that fails once its motion has left the platform's range (the Simbody plant
           // keeps its last state: a leg far out of its stroke) ends the run with that fault, as
