@@ -1,11 +1,14 @@
 #pragma once
 // The library's fixed arrays as NumPy-friendly Eigen matrices (copies, one row per item), and
-// what counts as a number among Python values.
+// what counts as a number among Python values, and the check that a pose is finite.
 #include <pybind11/pybind11.h>
 
 #include <Eigen/Core>
+#include <cmath>
+#include <string>
 #include <vector>
 
+#include "stewartlab/error.hpp"
 #include "stewartlab/types.hpp"
 
 namespace stewartlab::python {
@@ -36,6 +39,18 @@ inline bool is_number(pybind11::handle value) {
   return pybind11::isinstance<pybind11::float_>(value) ||
          pybind11::isinstance<pybind11::int_>(value) ||
          (PyNumber_Check(value.ptr()) && !PySequence_Check(value.ptr()));
+}
+
+// `v` itself, or an InputError naming `name` when an element is NaN or infinite: kinematics of
+// such a pose would return NaN and inf without a word.
+inline const Vec6& finite(const Vec6& v, const char* name) {
+  for (int i = 0; i < 6; ++i) {
+    if (!std::isfinite(v[i])) {
+      throw InputError(std::string(name) + "[" + std::to_string(i) + "] = " +
+                       std::to_string(v[i]) + ": must be finite");
+    }
+  }
+  return v;
 }
 
 }  // namespace stewartlab::python

@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
+#include "conversions.hpp"
 #include "python_law.hpp"
 #include "stewartlab/error.hpp"
 #include "stewartlab/laws/law_registry.hpp"
@@ -20,14 +21,32 @@ toml::table to_toml(const py::dict& values, const std::string& where);
 
 void append_toml(toml::array& out, py::handle value, const std::string& where);
 
+[[noreturn]] void refuse_value(py::handle value, const std::string& where) {
+  throw InputError(where + ": " + py::repr(value).cast<std::string>() +
+                   " is not a number, string, sequence or dict");
+}
+
+// A Python value as `T`; a value that does not convert (an int past 64 bits) is refused naming
+// it rather than with pybind11's bare cast error.
+template <class T>
+T converted(py::handle value, const std::string& where) {
+  try {
+    return py::reinterpret_borrow<py::object>(value).cast<T>();
+  } catch (const py::cast_error&) {
+    refuse_value(value, where);
+  } catch (const py::error_already_set&) {
+    refuse_value(value, where);
+  }
+}
+
 template <class Insert>
 void to_toml_value(py::handle value, const std::string& where, Insert&& insert) {
   if (py::isinstance<py::bool_>(value)) {
     insert(value.cast<bool>());
   } else if (py::isinstance<py::int_>(value)) {
-    insert(value.cast<std::int64_t>());
-  } else if (py::isinstance<py::float_>(value) || py::hasattr(value, "__float__")) {
-    insert(py::reinterpret_borrow<py::object>(value).cast<double>());
+    insert(converted<std::int64_t>(value, where));
+  } else if (is_number(value)) {
+    insert(converted<double>(value, where));
   } else if (py::isinstance<py::str>(value)) {
     insert(value.cast<std::string>());
   } else if (py::isinstance<py::dict>(value)) {
@@ -37,8 +56,7 @@ void to_toml_value(py::handle value, const std::string& where, Insert&& insert) 
     for (py::handle item : value) append_toml(array, item, where);
     insert(std::move(array));
   } else {
-    throw InputError(where + ": " + py::repr(value).cast<std::string>() +
-                     " is not a number, string, sequence or dict");
+    refuse_value(value, where);
   }
 }
 

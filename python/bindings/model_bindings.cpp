@@ -72,14 +72,19 @@ void bind_kinematics(py::module_& m) {
       "leg_kinematics",
       [](const PlatformModel& model, const Vec6& q) {
         LegKinematics out;
-        leg_kinematics(model, q, out);
+        leg_kinematics(model, finite(q, "q"), out);
         return out;
       },
       py::arg("model"), py::arg("q"),
       "LegKinematics (lengths, axes, J) at pose q = [X, Y, Z, alpha, beta, gamma].");
-  m.def("leg_lengths", &leg_lengths, py::arg("model"), py::arg("q"), "Leg lengths (m) at q.");
-  m.def("jacobian", &jacobian, py::arg("model"), py::arg("q"),
-        "The 6 x 6 leg Jacobian J at q (l_dot = J q_dot).");
+  m.def(
+      "leg_lengths",
+      [](const PlatformModel& model, const Vec6& q) { return leg_lengths(model, finite(q, "q")); },
+      py::arg("model"), py::arg("q"), "Leg lengths (m) at q.");
+  m.def(
+      "jacobian",
+      [](const PlatformModel& model, const Vec6& q) { return jacobian(model, finite(q, "q")); },
+      py::arg("model"), py::arg("q"), "The 6 x 6 leg Jacobian J at q (l_dot = J q_dot).");
   m.def("condition_number", &condition_number, py::arg("J"),
         "2-norm condition number of J (inf when singular).");
 
@@ -96,7 +101,8 @@ void bind_kinematics(py::module_& m) {
         ForwardKinematicsOptions options;
         options.tolerance = tolerance;
         options.max_iterations = max_iterations;
-        return forward_kinematics(model, lengths, guess.value_or(model.home_pose), options);
+        return forward_kinematics(model, finite(lengths, "lengths"),
+                                  finite(guess.value_or(model.home_pose), "guess"), options);
       },
       py::arg("model"), py::arg("lengths"), py::arg("guess") = py::none(),
       py::arg("tolerance") = ForwardKinematicsOptions{}.tolerance,
@@ -115,7 +121,7 @@ void bind_terms(py::module_& m) {
       "nominal_terms",
       [](const PlatformModel& model, const Vec6& q, const Vec6& q_dot) {
         NominalTerms out;
-        nominal_terms(model, q, q_dot, out);
+        nominal_terms(model, finite(q, "q"), finite(q_dot, "q_dot"), out);
         return out;
       },
       py::arg("model"), py::arg("q"), py::arg("q_dot"),
@@ -131,7 +137,7 @@ void bind_terms(py::module_& m) {
       [](const PlatformModel& model, const PlantConditions& conditions, const Vec6& q,
          const Vec6& q_dot) {
         FullTerms out;
-        full_terms(model, conditions, q, q_dot, out);
+        full_terms(model, conditions, finite(q, "q"), finite(q_dot, "q_dot"), out);
         return out;
       },
       py::arg("model"), py::arg("conditions"), py::arg("q"), py::arg("q_dot"),

@@ -169,6 +169,29 @@ def test_a_bad_value_of_a_python_laws_parameter_names_the_key(tmp_path):
         sl.load_study(path)
 
 
+def test_a_numpy_six_vector_is_a_laws_list_and_a_bad_value_names_the_key(model):
+    sl.make_law("tsmc_prototype", model, {"friction_hat": np.full(6, 900.0)}).make(model)
+    with pytest.raises(ValueError, match=r"'friction_hat\[2\]'"):  # read as a six-vector
+        sl.make_law("tsmc_prototype", model, {"friction_hat": np.array([900.0, -1.0] + [0.0] * 4)})
+    sl.make_law("tsmc_prototype", model, {"friction_hat": np.float64(900.0)})
+    with pytest.raises(ValueError, match="'friction_hat'"):
+        sl.make_law("tsmc_prototype", model, {"friction_hat": 2**70})
+    with pytest.raises(ValueError, match="'friction_hat'"):
+        sl.make_law("tsmc_prototype", model, {"friction_hat": object()})
+
+
+@pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
+def test_kinematics_of_a_pose_that_is_not_finite_is_refused(model, bad):
+    q = model.home_pose.copy()
+    q[3] = bad
+    for call in (lambda: sl.leg_kinematics(model, q), lambda: sl.jacobian(model, q),
+                 lambda: sl.leg_lengths(model, q), lambda: sl.nominal_terms(model, q, np.zeros(6)),
+                 lambda: sl.full_terms(model, sl.PlantConditions(), model.home_pose, q),
+                 lambda: sl.forward_kinematics(model, np.full(6, 3.0), guess=q)):
+        with pytest.raises(ValueError, match="must be finite"):
+            call()
+
+
 def test_registering_a_law_twice_is_an_error():
     with pytest.raises(ValueError, match='"py_leg_pid" is registered twice'):
         leg_pid.register("py_leg_pid")

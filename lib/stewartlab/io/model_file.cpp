@@ -38,7 +38,9 @@ LegPoints read_points(TomlReader& t) {
     const double radius = t.bounded("radius", t.positive("radius"), kMaxLength, "m");
     const auto angles = t.numbers("angles_deg", kLegCount);
     for (int i = 0; i < kLegCount; ++i) {
-      const double a = angles[i] * kPi / 180.0;
+      // One turn either way: past it an angle means nothing more, and past about 1e16 degrees
+      // the cosine of it is rounding noise.
+      const double a = t.bounded("angles_deg", angles[i], kMaxAngleDeg, "degrees") * kPi / 180.0;
       points[i] = Vec3(radius * std::cos(a), radius * std::sin(a), 0.0);
     }
   }

@@ -9,5 +9,6 @@ constexpr double kMaxMass = 1e9;      // kg
 constexpr double kMaxInertia = 1e12;  // kg m^2
 constexpr double kMaxGravity = 1e3;   // m/s^2
 constexpr double kMaxForce = 1e9;     // N
+constexpr double kMaxAngleDeg = 360.0;  // degrees (a model's attachment angles)
 
 }  // namespace stewartlab
