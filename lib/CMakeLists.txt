@@ -10,6 +10,7 @@ add_library(stewartlab
   stewartlab/geometry/forward_kinematics.cpp
   stewartlab/geometry/leg_kinematics.cpp
   stewartlab/geometry/workspace.cpp
+  stewartlab/io/attribute_checksum.cpp
   stewartlab/io/hdf5_support.cpp
   stewartlab/io/key_override.cpp
   stewartlab/io/config_diff.cpp

@@ -2,8 +2,9 @@
 """compare-results.py A.h5 B.h5: whether two results files hold the same numbers.
 
 Every group, dataset and attribute of the two files must match exactly (NaN equal to NaN),
-except what differs between any two runs: the root attribute created_utc and datasets named
-wall_time. For checking that a change to the code left a study's results alone. Prints each
+except what differs between any two runs: the root attribute created_utc, the attribute
+checksums attributes_crc32 (the root's covers created_utc; files from before them have none)
+and datasets named wall_time. For checking that a change to the code left a study's results alone. Prints each
 difference; exit 0 if there is none, 1 otherwise, 2 on bad arguments.
 """
 import sys
@@ -11,7 +12,7 @@ import sys
 import h5py
 import numpy as np
 
-IGNORED_ATTRIBUTES = {"created_utc"}
+IGNORED_ATTRIBUTES = {"created_utc", "attributes_crc32"}
 
 
 def same(a, b):
@@ -60,7 +61,7 @@ def main(argv):
     for line in found:
         print(line)
     print(f"{counted[0]} groups and datasets compared, {len(found)} differences "
-          "(created_utc and wall_time ignored)")
+          "(created_utc, attributes_crc32 and wall_time ignored)")
     return 1 if found else 0
 
 

@@ -23,11 +23,15 @@ ResultsSummary summary_or_repair_note(const std::string& path) {
     if (!std::filesystem::exists(journal)) throw;
     std::string note;
     try {
-      const JournalReader reader(journal);
-      note = "; its journal " + journal + " holds " + std::to_string(journal_trial_count(journal)) +
-             " finished trial(s) of study \"" + reader.header().study +
-             "\": `stewartlab study STUDY.toml --out " + path +
-             " --resume` will rebuild the file from them and continue";
+      // What a resume would take from it (ResultsFile::resume reads it the same way).
+      JournalReader reader(journal);
+      const UsableJournal usable = usable_journal_trials(reader);
+      const std::string repairs = usable.repairs();
+      note = "; its journal " + journal + " holds " + std::to_string(usable.trials.size()) +
+             " usable finished trial(s) of study \"" + reader.header().study + "\"" +
+             (repairs.empty() ? "" : " (" + repairs + ")") +
+             ": `stewartlab study STUDY.toml --out " + path +
+             " --resume` (the same study) will rebuild the file from them and continue";
     } catch (const InputError& journal_err) {
       note = std::string("; its journal cannot rebuild it: ") + journal_err.what();
     }

@@ -64,6 +64,10 @@ void print_header(std::ostream& out, const std::string& path, const ResultsSumma
         << s.shard.count << " == " << s.shard.index - 1 << ")";
   }
   out << "\n";
+  if (!s.attributes_checksummed) {
+    out << "attributes: not checksummed (a file from before attribute checksums: its datasets "
+           "were verified, its attributes could not be)\n";
+  }
 }
 
 void print_controller_table(std::ostream& out, const ResultsSummary& s) {

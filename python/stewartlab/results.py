@@ -10,6 +10,8 @@
 
 The file is opened as a single-writer/multiple-reader reader, so a running study's file and one
 whose writer was killed read too; only whole trials are read (the first len(/trials/id) rows).
+`open` first verifies the whole file (every dataset's and attribute's checksum) in a child
+process, so that damage raises InputError and never crashes the caller.
 Everything but the time series is read at open and the file closed again; `timeseries` opens it
 for the one trial asked for. The report (apps/report) and `stewartlab export` read through this
 module and nothing else.
@@ -20,6 +22,7 @@ import os
 import subprocess
 import sys
 import tomllib
+import zlib
 from dataclasses import dataclass
 
 import h5py
@@ -33,6 +36,8 @@ RUN_BOOKKEEPING = ("trial_id", "status", "message")
 SWEEP_ATTRIBUTES = ("base_controller", "sweep_keys", "sweep_values")
 # Signals stored once per trial, beside each controller's.
 SHARED_SIGNALS = ("t", "q_des", "disturbance")
+# Every object's CRC-32 of its other attributes (see attribute_checksum).
+ATTRIBUTE_CHECKSUM = "attributes_crc32"
 
 
 class InputError(Exception):
@@ -155,6 +160,9 @@ class Results:
 
     def __init__(self, path):
         self.path = os.fspath(path)
+        # Damage that HDF5 does not catch (a flipped byte in a variable-length attribute) can
+        # crash the reading process: the file is verified in a child first.
+        verify_in_child(self.path)
         with open_file(self.path) as f:
             self.attrs = {key: _attribute(value) for key, value in f.attrs.items()}
             self.config = tomllib.loads(self.attrs["config"])
@@ -197,7 +205,8 @@ class Results:
             if c not in f["runs"]:
                 raise DamagedError(f"no group /runs/{c} for controller {c}")
             g = f["runs"][c]
-            attrs = {key: _attribute(value) for key, value in g.attrs.items()}
+            attrs = {key: _attribute(value) for key, value in g.attrs.items()
+                     if key != ATTRIBUTE_CHECKSUM}
             self.laws[c] = attrs.get("law", "")
             self.parameters[c] = {k: v for k, v in attrs.items()
                                   if k != "law" and k not in SWEEP_ATTRIBUTES}
@@ -375,15 +384,47 @@ def open(path):  # noqa: A001 - the package's entry point reads as stewartlab.re
     return Results(path)
 
 
+def attribute_checksum(obj):
+    """The CRC-32 of an object's attributes but ATTRIBUTE_CHECKSUM, in the canonical form of
+    docs/results-format.md ("Attribute checksums"; lib/stewartlab/io/attribute_checksum.hpp)."""
+    canonical = bytearray()
+    names = sorted((n for n in obj.attrs if n != ATTRIBUTE_CHECKSUM), key=str.encode)
+    for name in names:
+        value = np.asarray(obj.attrs[name])
+        items = value.reshape(-1).tolist()
+        if value.dtype.kind in "OSU":
+            kind, elements = b"s", [_text(v).encode() for v in items]
+        elif value.dtype.kind in "iu" and value.dtype.itemsize == 8:
+            kind, elements = value.dtype.kind.encode(), [str(int(v)).encode() for v in items]
+        elif value.dtype.kind == "f" and value.dtype.itemsize == 8:
+            kind = b"f"
+            elements = [f"{v:016x}".encode() for v in value.reshape(-1).view(np.uint64).tolist()]
+        else:
+            raise DamagedError(f"attribute {name} is of a type not in the format")
+        canonical += name.encode() + b"\0" + kind + b"\0" + str(len(elements)).encode() + b"\0"
+        for element in elements:
+            canonical += element + b"\0"
+    return zlib.crc32(bytes(canonical))
+
+
 def verify(path):
-    """Reads every dataset and attribute of the file (checksums included); raises on damage."""
+    """Reads every dataset and attribute of the file, verifying the datasets' and the
+    attributes' checksums (a file written before attribute checksums has none to verify);
+    raises on damage."""
     with open_file(path) as f:
+        checksummed = ATTRIBUTE_CHECKSUM in f.attrs
+
         def read(name, obj):
             for key in obj.attrs:
                 obj.attrs[key]
             if isinstance(obj, h5py.Dataset):
                 obj[()]
-        read("/", f)
+            if checksummed:
+                stored = obj.attrs.get(ATTRIBUTE_CHECKSUM)
+                if stored is None or int(stored) != attribute_checksum(obj):
+                    raise DamagedError(f"{path}: the attributes of /{name} are damaged: they do "
+                                       f"not match their checksum ({ATTRIBUTE_CHECKSUM})")
+        read("", f)
         f.visititems(read)
 
 
@@ -403,12 +444,12 @@ def verify_in_child(path):
 
 
 def run_on_file(program, path, action, damaged=()):
-    """A command's work on a results file, `action()` (verified first), as its exit code: 0
+    """A command's work on a results file, `action()` (which opens it: `open` verifies it), as
+    its exit code: 0
     done; 2 for bad input or a damaged or incomplete file (also the `damaged` exception types a
     command adds); 1 for a system error (h5py reports unreadable data as OSError too; writing
     into a folder that turned unwritable). Errors go to stderr, prefixed with `program`."""
     try:
-        verify_in_child(path)
         action()
     except InputError as err:
         print(f"{program}: error: {err}", file=sys.stderr)

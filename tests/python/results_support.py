@@ -17,9 +17,10 @@ PLATE_STUDY = os.path.join(SOURCE, "tests", "data", "plate-study.toml")
 # sanitizers do not instrument the Python report: the loops are shorter there and the report is
 # not rerun.
 SANITIZED = os.environ.get("STEWARTLAB_SANITIZED") == "1"
-# Values that differ between two runs of the same study: when and how fast it ran.
+# Values that differ between two runs of the same study: when and how fast it ran (and the
+# attribute checksums, the root's of which covers created_utc).
 VOLATILE_DATASETS = ("wall_time",)
-VOLATILE_ATTRIBUTES = ("created_utc",)
+VOLATILE_ATTRIBUTES = ("created_utc", "attributes_crc32")
 
 
 class TempDirTest(unittest.TestCase):

@@ -5,10 +5,12 @@ Run by ctest with STEWARTLAB_CLI and STEWARTLAB_SOURCE_DIR set."""
 import os
 import random
 import signal
+import struct
 import subprocess
 import tempfile
 import time
 import unittest
+import zlib
 
 import numpy as np
 
@@ -25,6 +27,28 @@ def start(out, *extra):
                             stdout=subprocess.DEVNULL, stderr=err)
     proc.err_file = err
     return proc
+
+
+def journal_records(path):
+    """The payloads of a journal's records (docs/results-format.md), header first."""
+    with open(path, "rb") as stream:
+        data = stream.read()
+    records, at = [], 0
+    while at + 8 <= len(data):
+        length, _ = struct.unpack_from("<II", data, at)
+        records.append(data[at + 8:at + 8 + length])
+        at += 8 + length
+    return records
+
+
+def flip_text(path, old, new):
+    """Replaces the one occurrence of `old` in the file's bytes (an attribute's text in its
+    heap) by `new`, of the same length: the damage of a flipped bit or byte."""
+    with open(path, "r+b") as stream:
+        data = stream.read()
+        assert data.count(old) == 1 and len(old) == len(new), (path, old, data.count(old))
+        stream.seek(data.index(old))
+        stream.write(new)
 
 
 def reported_trials(out):
@@ -161,6 +185,43 @@ class JournalTest(unittest.TestCase):
         self.assertIn("differing keys: study.seed", again.stderr)
         self.assertTrue(os.path.exists(out + ".journal"))  # refused: nothing was changed
 
+    def test_damaged_config_attribute_is_rebuilt_from_the_journal_as_info_says(self):
+        out = self.stopped_study("config.h5")
+        flip_text(out, b"friction = 1000.0", b"friction = 9000.0")
+        info = run("info", out)
+        self.assertEqual(info.returncode, 2, info.stderr)
+        self.assertIn("attributes of / are damaged", info.stderr)
+        self.assertIn(f"holds {self.finished} usable finished trial(s)", info.stderr)
+        self.assert_rebuilt(out, self.finished)
+
+    def edited_journal(self, name, edit):
+        """A stopped study's file truncated (so that --resume reads its journal), its journal's
+        trial records edited by `edit(records) -> records`."""
+        out = self.stopped_study(name)
+        os.truncate(out, 1000)
+        header, *records = journal_records(out + ".journal")
+        with open(out + ".journal", "wb") as stream:
+            for payload in [header] + edit(records):
+                stream.write(struct.pack("<II", len(payload), zlib.crc32(payload)) + payload)
+        return out
+
+    def test_repeated_and_swapped_journal_records_are_repaired_as_info_says(self):
+        out = self.edited_journal("repeated.h5",
+                                  lambda r: [r[1], r[0], r[0]] + r[2:] + r[-1:])
+        info = run("info", out)
+        self.assertIn(f"holds {self.finished} usable finished trial(s)", info.stderr)
+        self.assertIn("ignored 2 repeated record(s)", info.stderr)
+        again = self.assert_rebuilt(out, self.finished)
+        self.assertIn("ignored 2 repeated record(s)", again.stderr)
+
+    def test_a_missing_journal_record_rebuilds_the_trials_before_it(self):
+        out = self.edited_journal("gap.h5", lambda r: r[:1] + r[2:])
+        info = run("info", out)
+        self.assertIn("holds 1 usable finished trial(s)", info.stderr)
+        self.assertIn("trial 1 is missing", info.stderr)
+        again = self.assert_rebuilt(out, 1)  # and completes: the gap is never written
+        self.assertIn(f"left out the {self.finished - 2} trial(s) after it", again.stderr)
+
     def test_overwrite_replaces_the_journal_with_its_file(self):
         out = self.stopped_study("replaced.h5", "--seed", "12")
         done = run("study", PLATE_STUDY, "--out", out, "--trials", self.TRIALS, "--overwrite")
@@ -168,6 +229,30 @@ class JournalTest(unittest.TestCase):
         self.assertEqual(differences(out, self.reference), [])
         self.assertFalse(os.path.exists(out + ".journal"))
 
+
+
+class ControllerCountTest(unittest.TestCase):
+    """A study of many controllers (a sweep of one key) writes, reads and resumes: the writer
+    used to abort with heap corruption past about 100 (HDF5's metadata cache evicting a chunk
+    index under SWMR)."""
+    CONTROLLERS = 300
+
+    def test_a_sweep_of_many_controllers_is_written_whole(self):
+        values = ",".join(str(k) for k in range(1, self.CONTROLLERS + 1))
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "many.h5")
+            args = ("study", PLATE_STUDY, "--out", out, "--trials", "2", "--timeseries", "1",
+                    "--set", "run.duration=0.01", "--set", f'sweep."controllers.tsmc_prototype.k1"=[{values}]')
+            done = run(*args)
+            self.assertEqual(done.returncode, 0, done.stderr[-2000:])
+            with open_results(out) as f:
+                # The sweep's variants and the study's computed_torque.
+                self.assertEqual(len(f.attrs["controllers"]), self.CONTROLLERS + 1)
+                self.assertEqual(f["trials/id"].shape[0], 2)
+                self.assertEqual(f[f"runs/tsmc_prototype[k1={self.CONTROLLERS}]/itse"].shape,
+                                 (2, 6))
+            info = run("info", out)
+            self.assertEqual(info.returncode, 0, info.stderr[-2000:])
 
 
 class WritersAndReadersTest(unittest.TestCase):

@@ -5,6 +5,7 @@ dataset's data is found by `info`, which names the dataset, and `--resume` refus
 import os
 import random
 import subprocess
+import sys
 import tempfile
 import unittest
 
@@ -84,6 +85,111 @@ class DamagedFileTest(unittest.TestCase):
         if not SANITIZED:
             rep = report(path, os.path.join(self.tmp.name, "rms_force_report"))
             self.assert_clean_exit(rep, "report of a damaged rms_force")
+
+
+def open_in_python(path):
+    """stewartlab.results.open(path) in a Python of its own: its exit (a signal is a crash)."""
+    code = ("import sys, stewartlab.results as sr\n"
+            "try:\n    sr.open(sys.argv[1])\n"
+            "except sr.InputError as err:\n    print(err, file=sys.stderr); sys.exit(2)\n")
+    return subprocess.run([sys.executable, "-c", code, path], capture_output=True, text=True,
+                          timeout=120)
+
+
+def heap_offsets(data):
+    """Byte offsets inside HDF5's global heap collections ("GCOL"), where variable-length
+    texts (config, units, columns, descriptions) live without a checksum of HDF5's own."""
+    offsets, at = [], data.find(b"GCOL")
+    while at >= 0:
+        size = int.from_bytes(data[at + 8:at + 16], "little")
+        offsets.extend(range(at + 16, min(at + size, len(data))))
+        at = data.find(b"GCOL", at + 4)
+    return offsets
+
+
+class DamagedAttributeTest(unittest.TestCase):
+    """A flipped byte in an attribute (its text in the global heap, or a number in a group's
+    attribute heap) is damage that every reader names: `info` exits 2, `stewartlab.results.open`
+    raises InputError (never a crash), a resume without a journal refuses."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.good = os.path.join(cls.tmp.name, "good.h5")
+        done = run("study", PLATE_STUDY, "--out", cls.good, "--trials", "3", "--timeseries", "2")
+        assert done.returncode == 0, done.stderr
+        with open(cls.good, "rb") as stream:
+            cls.bytes = stream.read()
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def damaged(self, name, old, new):
+        """The good file with the first occurrence of `old` replaced by `new`."""
+        self.assertIn(old, self.bytes)
+        path = os.path.join(self.tmp.name, name)
+        with open(path, "wb") as stream:
+            stream.write(self.bytes.replace(old, new, 1))
+        return path
+
+    def assert_named_by_every_reader(self, path, damaged_object):
+        """`damaged_object`: the end of the damaged object's path."""
+        info = run("info", path)
+        self.assertEqual(info.returncode, 2, info.stdout + info.stderr)
+        self.assertIn(f"{damaged_object} are damaged", info.stderr)
+        opened = open_in_python(path)
+        self.assertEqual(opened.returncode, 2, opened.stderr)
+        self.assertIn(f"{damaged_object} are damaged", opened.stderr)
+        resumed = run("study", PLATE_STUDY, "--out", path, "--trials", "3", "--timeseries", "2",
+                      "--resume")
+        self.assertEqual(resumed.returncode, 2, resumed.stderr)
+        self.assertIn("damaged", resumed.stderr)
+
+    def test_a_flipped_digit_of_the_config_is_named(self):
+        self.assert_named_by_every_reader(
+            self.damaged("config.h5", b"friction = 1000.0", b"friction = 9000.0"),
+            "the attributes of /")
+
+    def test_a_flipped_letter_of_a_unit_is_named(self):
+        path = self.damaged("unit.h5", b"rad^2 s", b"kad^2 s")
+        self.assert_named_by_every_reader(path, "/itse")
+
+    def test_a_byte_flipped_in_a_text_attribute_never_crashes_a_reader(self):
+        rng = random.Random(5)
+        offsets = heap_offsets(self.bytes)
+        self.assertTrue(offsets, "no global heap found")
+        for k in range(4 if SANITIZED else 10):
+            data = bytearray(self.bytes)
+            at = rng.choice(offsets)
+            data[at] ^= 1 << rng.randrange(8)
+            path = os.path.join(self.tmp.name, f"heap{k}.h5")
+            with open(path, "wb") as stream:
+                stream.write(bytes(data))
+            what = f"heap byte {at} flipped"  # free heap space reads fine: exit 0
+            info = run("info", path)
+            self.assertIn(info.returncode, (0, 2), f"{what}: {info.stdout}{info.stderr}")
+            opened = open_in_python(path)
+            self.assertEqual(opened.returncode, info.returncode, f"{what}: {opened.stderr}")
+            self.assertNotIn("Traceback", opened.stderr, what)
+
+    def test_the_columns_of_a_signal_flipped_in_the_heap_are_refused_by_open(self):
+        # The issue's case: a byte of /timeseries/<c>/friction's `columns` ("leg1" ...), which
+        # made stewartlab.results.open crash with a segmentation fault.
+        with h5py.File(self.good, "r") as f:
+            self.assertEqual(list(f["timeseries/tsmc_prototype/friction"].attrs["columns"]),
+                             [f"leg{k}" for k in range(1, 7)])
+        for k, at in enumerate(o for o in heap_offsets(self.bytes)
+                               if self.bytes[o:o + 4] == b"leg1"):
+            for delta in (-16, -8, -4):  # the heap object's length and id before its text
+                data = bytearray(self.bytes)
+                data[at + delta] ^= 0x40
+                path = os.path.join(self.tmp.name, f"columns{k}{delta}.h5")
+                with open(path, "wb") as stream:
+                    stream.write(bytes(data))
+                opened = open_in_python(path)
+                self.assertIn(opened.returncode, (0, 2), opened.stderr)
+                self.assertNotIn("Traceback", opened.stderr)
 
 
 if __name__ == "__main__":

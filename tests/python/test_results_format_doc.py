@@ -1,12 +1,15 @@
 """docs/reference/results-format.md against what the writer creates: every dataset it lists exists
 with that shape, type and units, every dataset the writer creates is listed, and so are the root
-attributes."""
+attributes, and the attribute checksums the doc defines."""
 import os
 import re
+import struct
 import tempfile
 import unittest
+import zlib
 
 import h5py
+import numpy as np
 
 from results_support import PLATE_STUDY, SOURCE, run
 
@@ -52,6 +55,23 @@ def units_of(ds):
     return ", ".join(units)
 
 
+def canonical_crc32(obj):
+    """The CRC-32 of an object's attributes as the doc's "Attribute checksums" defines it,
+    written here from the doc alone."""
+    out = b""
+    for name in sorted((n for n in obj.attrs if n != "attributes_crc32"), key=str.encode):
+        values = np.atleast_1d(np.asarray(obj.attrs[name]))
+        if values.dtype.kind in "OU":
+            kind, items = "s", [v.encode() if isinstance(v, str) else bytes(v) for v in values]
+        elif values.dtype == np.float64:
+            kind, items = "f", [struct.pack(">d", v).hex().encode() for v in values]
+        else:
+            kind, items = values.dtype.kind, [str(v).encode() for v in values.tolist()]
+        out += b"\0".join([name.encode(), kind.encode(), str(len(items)).encode()]) + b"\0"
+        out += b"".join(item + b"\0" for item in items)
+    return zlib.crc32(out)
+
+
 class FormatDocTest(unittest.TestCase):
     def test_doc_lists_what_the_writer_creates(self):
         with open(DOC, encoding="utf-8") as stream:
@@ -86,6 +106,11 @@ class FormatDocTest(unittest.TestCase):
                     self.assertTrue(meaning, path)
                 for name in written.values():
                     self.assertTrue(name.fletcher32, name.name)
+                objects = [f]
+                f.visititems(lambda name, obj: objects.append(obj))
+                for obj in objects:
+                    self.assertEqual(int(obj.attrs["attributes_crc32"]), canonical_crc32(obj),
+                                     obj.name)
                 written_attributes = set(f.attrs)
             # A shard's file (study --shard I/N) adds the attributes that say which shard.
             shard = os.path.join(tmp, "shard.h5")

@@ -23,6 +23,8 @@ class Handle {
   hid_t get() const { return id_; }
   // Closes now; returns false (and keeps quiet) when HDF5 reports a failure.
   bool close();
+  // Forgets the identifier without closing it (HDF5 keeps it open).
+  void abandon() { id_ = -1; }
 
  private:
   hid_t id_ = -1;

@@ -13,6 +13,7 @@
 #include <map>
 
 #include "stewartlab/error.hpp"
+#include "stewartlab/io/attribute_checksum.hpp"
 #include "stewartlab/io/hdf5_support.hpp"
 #include "stewartlab/io/output_path.hpp"
 #include "stewartlab/io/results_reader.hpp"
@@ -434,6 +435,7 @@ void write_layout(hid_t root, const ResultsHeader& header) {
                s.units, s.angular_units, s.description);
     }
   }
+  write_attribute_checksums(root);  // last: every attribute is in
 }
 
 // Paths of every row dataset of a layout (all but /model), found by walking the file.
@@ -604,6 +606,7 @@ struct ResultsFile::Impl {
   hsize_t trials = 0, timeseries = 0;  // rows written
   std::int64_t last_id = -1;           // the last trial's id
   std::string repair;                  // how a resume rebuilt a damaged file (empty: it did not)
+  bool write_failed = false;           // a write failed: HDF5 is not called again
   RowTypes types;
   // Datasets stay open while the file is: their chunk caches are written by H5Fflush, which
   // reports a failed write (closing a dataset would write them and swallow the error).
@@ -619,6 +622,14 @@ struct ResultsFile::Impl {
   explicit Impl(WriterLock held) : lock(std::move(held)) {}
 
   ~Impl() {
+    if (write_failed) {
+      // HDF5 may have been left inconsistent by the failure (closing a file whose metadata
+      // cache failed crashes inside HDF5 1.10): nothing more is asked of it. The trials before
+      // the failure were flushed and journalled; the program exits soon (its HDF5 exit
+      // handler is off: skip_hdf5_cleanup_at_exit).
+      for (auto& entry : datasets) entry.second.abandon();
+      file.abandon();
+    }
     datasets.clear();
     const bool closed = file.close();
     if (!on_path && !temp_path.empty()) std::remove(temp_path.c_str());
@@ -676,7 +687,8 @@ struct ResultsFile::Impl {
     }
   }
 
-  [[noreturn]] void fail(const std::string& what, const std::exception& err) const {
+  [[noreturn]] void fail(const std::string& what, const std::exception& err) {
+    write_failed = true;
     throw std::runtime_error(path + ": " + what + ": " + err.what());
   }
 };
@@ -684,6 +696,24 @@ struct ResultsFile::Impl {
 void skip_hdf5_cleanup_at_exit() { H5dont_atexit(); }
 
 namespace {
+
+// The writer's metadata cache never evicts: HDF5 1.10 cannot evict a dataset's chunk index
+// (its extensible array header) under SWMR writing ("H5C_destroy_flush_dependency(): Child
+// entry doesn't have a flush dependency parent array", then a crash in H5EA__hdr_dest when the
+// file closes). A study's first trial allocates the index of every row dataset, 36 per
+// controller: past about 100 controllers they no longer fit HDF5's default cache (at most
+// 32 MB) and the first eviction failed. Without evictions the cache holds the metadata of
+// every dataset, a few kB each (about 100 MB for 1000 controllers).
+void keep_metadata_in_cache(hid_t fapl) {
+  H5AC_cache_config_t config{};
+  config.version = H5AC__CURR_CACHE_CONFIG_VERSION;
+  check(H5Pget_mdc_config(fapl, &config), "metadata cache settings");
+  config.evictions_enabled = false;  // HDF5 requires fixed sizes with it:
+  config.incr_mode = H5C_incr__off;
+  config.flash_incr_mode = H5C_flash_incr__off;
+  config.decr_mode = H5C_decr__off;
+  check(H5Pset_mdc_config(fapl, &config), "metadata cache without evictions");
+}
 
 // Validates the output, takes the writer's lock and creates the temporary file with the whole
 // layout, ready to append (SWMR), and its journal.
@@ -703,11 +733,13 @@ std::unique_ptr<ResultsFile::Impl> start(const std::string& path, const ResultsH
   try {
     const Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "file access properties");
     check(H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_LATEST, H5F_LIBVER_LATEST), "format bounds");
+    keep_metadata_in_cache(fapl.get());
     impl->file = Handle(H5Fcreate(impl->temp_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()),
                         H5Fclose, "creating " + impl->temp_path);
     write_layout(impl->file.get(), header);
-    impl->journal =
-        JournalWriter::create(impl->journal_temp, {header.study, header.config, header.seed});
+    impl->journal = JournalWriter::create(impl->journal_temp,
+                                          {header.study, header.config, header.seed,
+                                           header.shard.index, header.shard.count});
   } catch (const std::exception& err) {
     impl->fail("creating the results file", err);
   }
@@ -752,17 +784,28 @@ void rebuild_from_journal(ResultsFile::Impl& impl, const std::string& damage) {
                      resume_refusal(impl.journal_path, stored.config, impl.header.config,
                                     journal_trial_count(impl.journal_path)));
   }
+  // A journal from before shards were recorded in it (count 0) is taken as the study's own.
+  if (stored.shard_count > 0 && (stored.shard_index != impl.header.shard.index ||
+                                 stored.shard_count != impl.header.shard.count)) {
+    throw InputError(damage + "; its journal " + impl.journal_path + " is of shard " +
+                     std::to_string(stored.shard_index) + "/" +
+                     std::to_string(stored.shard_count) + ": resume it with that --shard");
+  }
+  const UsableJournal usable =
+      usable_journal_trials(reader, impl.header.shard.index, impl.header.shard.count);
   try {
-    for (JournalTrial t; reader.next(t);) impl.write(t);
+    for (const JournalTrial& t : usable.trials) impl.write(t);
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& err) {
     throw InputError(impl.journal_path + ": rebuilding " + impl.path + " from it failed: " +
                      err.what());
   }
+  std::string notes = reader.torn().empty() ? "" : "it ended in " + reader.torn();
+  if (!usable.repairs().empty()) notes += (notes.empty() ? "" : "; ") + usable.repairs();
   impl.repair = damage + "; rebuilt its " + std::to_string(impl.trials) +
                 " finished trial(s) from " + impl.journal_path +
-                (reader.torn().empty() ? "" : " (which ended in " + reader.torn() + ")");
+                (notes.empty() ? "" : " (" + notes + ")");
 }
 
 }  // namespace
@@ -834,16 +877,16 @@ ResultsFile ResultsFile::resume(const std::string& given_path, const ResultsHead
     try {
       config = hdf5::get_string(old.file.get(), "config");
     } catch (const std::exception& err) {
-      throw InputError(path + ": damaged: " + err.what());
+      damage = path + ": damaged: " + err.what();
     }
-    if (config != header.config && !grows_study(config, header.config)) {
+    if (damage.empty() && config != header.config && !grows_study(config, header.config)) {
       // Every dataset was read above (verify_results_file): the trial count is there to take.
       const auto held = static_cast<std::int64_t>(
           hdf5::rows(hdf5::open_dataset(old.file.get(), "trials/id").get()));
       throw InputError(resume_refusal(path, config, header.config, held));
     }
     try {
-      copy_trials(*impl, old.file.get());
+      if (damage.empty()) copy_trials(*impl, old.file.get());
     } catch (const std::exception& err) {
       damage = path + " is damaged (" + err.what() + ")";
     }

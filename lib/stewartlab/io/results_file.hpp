@@ -75,6 +75,7 @@ struct TrialRecord {
 struct ResultsSummary {
   std::string study, stewartlab_version, git_revision, created_utc;
   int format_version = 0;
+  bool attributes_checksummed = false;  // false: a file written before attribute checksums
   std::uint64_t seed = 0;
   std::int64_t trials_planned = 0;
   std::int64_t study_trials = 0;        // the study's `trials` (a shard or one replayed trial
@@ -130,8 +131,8 @@ class ResultsFile {
                             bool resumable = true);
   // Continues a file (also one left by a kill): its config must equal `header`'s. Its whole
   // trials are copied into a fresh file that replaces it; a trial cut short runs again. A file
-  // that is damaged (or missing) is rebuilt from its journal, whose config must equal too. Paths
-  // as create().
+  // that is damaged (or missing) is rebuilt from its journal, whose config must equal too (its
+  // records repaired as usable_journal_trials says: never a file with a gap in its ids).
   static ResultsFile resume(const std::string& path, const ResultsHeader& header);
 
   ResultsFile(ResultsFile&&) noexcept;

@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "stewartlab/error.hpp"
+#include "stewartlab/io/attribute_checksum.hpp"
 #include "stewartlab/io/file_kind.hpp"
 #include "stewartlab/io/results_file.hpp"
 #include "stewartlab/study/crosscheck.hpp"
@@ -150,12 +151,19 @@ void survive_in_child(const std::string& path, Body body) {
   }
 }
 
-void verify_all_datasets(const std::string& path, hid_t id) {
+// Every dataset's data and every object's attributes against their checksums. Returns whether
+// the attributes had checksums (files written before them have none).
+bool verify_all_datasets(const std::string& path, hid_t id) {
   std::vector<std::string> datasets;
   if (H5Ovisit(id, H5_INDEX_NAME, H5_ITER_INC, collect_dataset, &datasets) < 0) {
     throw InputError(path + " is damaged: listing its datasets failed: " + hdf5::error_detail());
   }
   for (const auto& name : datasets) verify_dataset(id, name);
+  try {
+    return verify_attribute_checksums(id);
+  } catch (const std::exception& err) {
+    throw InputError(path + " is damaged: " + err.what());
+  }
 }
 
 ResultsSummary read_summary(const std::string& path, bool verify);
@@ -234,6 +242,7 @@ ResultsSummary read_summary(const std::string& path, bool verify) {
   if (verify) verify_all_datasets(path, id);
   try {
     ResultsSummary s;
+    s.attributes_checksummed = hdf5::has_attribute(id, kAttributeChecksumName);
     s.format_version = opened.format_version;
     s.study = hdf5::get_string(id, "study");
     s.stewartlab_version = hdf5::get_string(id, "stewartlab_version");

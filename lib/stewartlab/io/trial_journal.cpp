@@ -62,11 +62,16 @@ JournalWriter JournalWriter::create(const std::string& path, const JournalHeader
     throw std::runtime_error(path + ": creating the journal failed: " + std::strerror(errno));
   }
   JournalWriter writer(fd, path);
-  writer.write_record(json::to_cbor(json{{"format", kJournalFormatName},
-                                         {"format_version", kJournalFormatVersion},
-                                         {"study", header.study},
-                                         {"config", header.config},
-                                         {"seed", header.seed}}));
+  json head{{"format", kJournalFormatName},
+            {"format_version", kJournalFormatVersion},
+            {"study", header.study},
+            {"config", header.config},
+            {"seed", header.seed}};
+  if (header.shard_count > 0) {
+    head["shard_index"] = header.shard_index;
+    head["shard_count"] = header.shard_count;
+  }
+  writer.write_record(json::to_cbor(head));
   return writer;
 }
 
@@ -143,6 +148,15 @@ JournalReader::JournalReader(const std::string& path) : path_(path) {
     header_.study = head.at("study").get<std::string>();
     header_.config = head.at("config").get<std::string>();
     header_.seed = head.at("seed").get<std::uint64_t>();
+    header_.shard_index = head.value("shard_index", std::int64_t{0});
+    header_.shard_count = head.value("shard_count", std::int64_t{0});
+    if (header_.shard_count < 0 ||
+        (header_.shard_count > 0 &&
+         (header_.shard_index < 1 || header_.shard_index > header_.shard_count))) {
+      throw InputError(path + ": damaged journal header: shard " +
+                       std::to_string(header_.shard_index) + "/" +
+                       std::to_string(header_.shard_count));
+    }
   } catch (const json::exception& err) {
     throw InputError(path + ": damaged journal header: " + err.what());
   }
@@ -229,6 +243,50 @@ std::int64_t journal_trial_count(const std::string& path) {
     // Not a journal (0), or a record that does not decode: the trials before it.
   }
   return n;
+}
+
+}  // namespace stewartlab
+
+namespace stewartlab {
+
+UsableJournal usable_journal_trials(JournalReader& reader) {
+  return usable_journal_trials(reader, reader.header().shard_index, reader.header().shard_count);
+}
+
+UsableJournal usable_journal_trials(JournalReader& reader, std::int64_t shard_index,
+                                    std::int64_t shard_count) {
+  UsableJournal usable;
+  std::vector<JournalTrial> all;
+  for (JournalTrial t; reader.next(t);) all.push_back(std::move(t));
+  std::stable_sort(all.begin(), all.end(),
+                   [](const JournalTrial& a, const JournalTrial& b) { return a.id < b.id; });
+  const std::int64_t step = shard_count > 0 ? shard_count : 1;
+  std::int64_t expected = shard_count > 0 ? shard_index - 1 : 0;
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    if (!usable.trials.empty() && all[k].id == usable.trials.back().id) {
+      ++usable.duplicates;
+    } else if (usable.missing_id >= 0) {
+      ++usable.after_missing;
+    } else if (all[k].id != expected) {
+      usable.missing_id = expected;
+      ++usable.after_missing;
+    } else {
+      usable.trials.push_back(std::move(all[k]));
+      expected += step;
+    }
+  }
+  return usable;
+}
+
+std::string UsableJournal::repairs() const {
+  std::string out;
+  if (duplicates > 0) out = "ignored " + std::to_string(duplicates) + " repeated record(s)";
+  if (missing_id >= 0) {
+    out += (out.empty() ? "" : "; ") + std::string("trial ") + std::to_string(missing_id) +
+           " is missing: left out the " + std::to_string(after_missing) +
+           " trial(s) after it, which run again";
+  }
+  return out;
 }
 
 }  // namespace stewartlab

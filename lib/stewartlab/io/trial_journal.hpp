@@ -44,6 +44,9 @@ struct JournalHeader {
   std::string study;
   std::string config;  // the resolved study and model, as the results file's `config`
   std::uint64_t seed = 0;
+  // The shard its file holds (study --shard I/N), as the file's root attributes; count 0: the
+  // whole study (also every journal written before shards were recorded in it).
+  std::int64_t shard_index = 0, shard_count = 0;
 };
 
 std::string journal_path_for(const std::string& results_path);  // "F.h5.journal"
@@ -97,7 +100,27 @@ class JournalReader {
   std::string torn_;
 };
 
-// Whole trials in a journal: those a rebuild would read (0 when there is none or it is not one).
+// Whole trials in a journal (0 when there is none or it is not one).
 std::int64_t journal_trial_count(const std::string& path);
+
+// The trials of a journal that a results file can be rebuilt from, in id order. A writer
+// journals the ids first, first + step, ... in order, each once; a journal that was damaged or
+// edited may repeat a record (the first is kept), hold two in another order (sorted here), or
+// lack one: the trials after a missing one are left out, since a resume appends the missing
+// trial and ids must increase (they run again, to the same numbers).
+struct UsableJournal {
+  std::vector<JournalTrial> trials;
+  std::int64_t duplicates = 0;        // records of an id already read, ignored
+  std::int64_t missing_id = -1;       // the first id missing (-1: none)
+  std::int64_t after_missing = 0;     // trials left out after it
+  // What was repaired, for a message ("" when the journal was in order).
+  std::string repairs() const;
+};
+// Reads the rest of `reader`, whose trials are those of shard `shard_index`/`shard_count`
+// (count 0: the whole study, ids 0, 1, ...; shard I/N: I - 1, I - 1 + N, ...).
+UsableJournal usable_journal_trials(JournalReader& reader, std::int64_t shard_index,
+                                    std::int64_t shard_count);
+// The same, for the shard its header names.
+UsableJournal usable_journal_trials(JournalReader& reader);
 
 }  // namespace stewartlab
