@@ -1,7 +1,8 @@
 """Damaged results files (random byte flips and truncations, seeded) fed to `info`, `--resume`
 and the report: each ends with a message and exit code 1 or 2 (or reads fine when the damage
 missed everything that matters), never with a signal or a Python traceback. A flipped byte in a
-dataset's data is found by `info`, which names the dataset, and `--resume` refuses the file."""
+dataset's data is found by `info`, which names the dataset, and `--resume` refuses the file; so
+is a flipped byte in an attribute (its checksum), and `stewartlab.results.open` never crashes."""
 import os
 import random
 import subprocess
@@ -21,7 +22,9 @@ def report(path, out):
                           timeout=600)
 
 
-class DamagedFileTest(unittest.TestCase):
+class GoodFileTest(unittest.TestCase):
+    """Tests on damaged copies of one good file (cls.good, its bytes cls.bytes)."""
+
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory()
@@ -35,12 +38,15 @@ class DamagedFileTest(unittest.TestCase):
     def tearDownClass(cls):
         cls.tmp.cleanup()
 
+
     def write(self, name, data):
         path = os.path.join(self.tmp.name, name)
         with open(path, "wb") as stream:
             stream.write(data)
         return path
 
+
+class DamagedFileTest(GoodFileTest):
     def assert_clean_exit(self, done, what):
         self.assertIn(done.returncode, (0, 1, 2), f"{what}: {done.returncode}\n{done.stderr}")
         self.assertNotIn("Traceback", done.stderr, what)
@@ -107,31 +113,15 @@ def heap_offsets(data):
     return offsets
 
 
-class DamagedAttributeTest(unittest.TestCase):
-    """A flipped byte in an attribute (its text in the global heap, or a number in a group's
-    attribute heap) is damage that every reader names: `info` exits 2, `stewartlab.results.open`
-    raises InputError (never a crash), a resume without a journal refuses."""
-
-    @classmethod
-    def setUpClass(cls):
-        cls.tmp = tempfile.TemporaryDirectory()
-        cls.good = os.path.join(cls.tmp.name, "good.h5")
-        done = run("study", PLATE_STUDY, "--out", cls.good, "--trials", "3", "--timeseries", "2")
-        assert done.returncode == 0, done.stderr
-        with open(cls.good, "rb") as stream:
-            cls.bytes = stream.read()
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.tmp.cleanup()
+class DamagedAttributeTest(GoodFileTest):
+    """A flipped byte in an attribute (its text in the global heap) is damage that every reader
+    names: `info` exits 2, `stewartlab.results.open` raises InputError (never a crash), a
+    resume without a journal refuses."""
 
     def damaged(self, name, old, new):
         """The good file with the first occurrence of `old` replaced by `new`."""
         self.assertIn(old, self.bytes)
-        path = os.path.join(self.tmp.name, name)
-        with open(path, "wb") as stream:
-            stream.write(self.bytes.replace(old, new, 1))
-        return path
+        return self.write(name, self.bytes.replace(old, new, 1))
 
     def assert_named_by_every_reader(self, path, damaged_object):
         """`damaged_object`: the end of the damaged object's path."""
@@ -163,9 +153,7 @@ class DamagedAttributeTest(unittest.TestCase):
             data = bytearray(self.bytes)
             at = rng.choice(offsets)
             data[at] ^= 1 << rng.randrange(8)
-            path = os.path.join(self.tmp.name, f"heap{k}.h5")
-            with open(path, "wb") as stream:
-                stream.write(bytes(data))
+            path = self.write(f"heap{k}.h5", bytes(data))
             what = f"heap byte {at} flipped"  # free heap space reads fine: exit 0
             info = run("info", path)
             self.assertIn(info.returncode, (0, 2), f"{what}: {info.stdout}{info.stderr}")
@@ -184,9 +172,7 @@ class DamagedAttributeTest(unittest.TestCase):
             for delta in (-16, -8, -4):  # the heap object's length and id before its text
                 data = bytearray(self.bytes)
                 data[at + delta] ^= 0x40
-                path = os.path.join(self.tmp.name, f"columns{k}{delta}.h5")
-                with open(path, "wb") as stream:
-                    stream.write(bytes(data))
+                path = self.write(f"columns{k}{delta}.h5", bytes(data))
                 opened = open_in_python(path)
                 self.assertIn(opened.returncode, (0, 2), opened.stderr)
                 self.assertNotIn("Traceback", opened.stderr)
