@@ -151,7 +151,7 @@ class JournalTest(unittest.TestCase):
             stream.write(bytes([byte[0] ^ 0xFF]))
         info = run("info", out)
         self.assertEqual(info.returncode, 2, info.stderr)
-        self.assertIn(f"holds {self.finished} finished trial(s)", info.stderr)
+        self.assertIn(f"holds {self.finished} usable finished trial(s)", info.stderr)
         self.assertIn("--resume` will rebuild the file from them", info.stderr)
         self.assert_rebuilt(out, self.finished)
 

@@ -12,7 +12,7 @@ import unittest
 
 import h5py
 
-from results_support import PLATE_STUDY, REPORT, SANITIZED, run
+from results_support import PLATE_STUDY, REPORT, SANITIZED, SOURCE, run
 
 MUTATIONS = 24
 
@@ -95,10 +95,11 @@ class DamagedFileTest(GoodFileTest):
 
 def open_in_python(path):
     """stewartlab.results.open(path) in a Python of its own: its exit (a signal is a crash)."""
-    code = ("import sys, stewartlab.results as sr\n"
+    code = ("import sys\nsys.path.insert(0, sys.argv[2])\nimport stewartlab.results as sr\n"
             "try:\n    sr.open(sys.argv[1])\n"
             "except sr.InputError as err:\n    print(err, file=sys.stderr); sys.exit(2)\n")
-    return subprocess.run([sys.executable, "-c", code, path], capture_output=True, text=True,
+    return subprocess.run([sys.executable, "-c", code, path, os.path.join(SOURCE, "python")],
+                          capture_output=True, text=True,
                           timeout=120)
 
 

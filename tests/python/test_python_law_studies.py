@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 
 import stewartlab as sl
+import stewartlab.results as sr
 from results_support import PLATE_STUDY, SOURCE, differences, trials_in
 
 LAW_DIR = os.path.join(SOURCE, "examples", "python_law")
@@ -135,7 +136,20 @@ def stderr_at_end(proc, failure):
         pytest.fail(failure)
 
 
-@pytest.mark.parametrize("how", ["sleep", "spin", "huge_force"])
+def test_a_law_asking_for_1e300_newtons_ends_its_runs_as_diverged(tmp_path):
+    """The plate plant used to integrate such a run without end: its steps are bounded per
+    control period (lib/stewartlab/plant/step_limit.hpp), so the study ends by itself."""
+    study, out = stuck_study(tmp_path), str(tmp_path / "huge.h5")
+    done = python(textwrap.dedent(STUCK_LAW) + "sl.run_study(loaded, out, threads=1)\n",
+                  "huge_force", study, out)
+    assert done.returncode == 0, done.stderr
+    results = sr.open(out)
+    status, message = list(results.status("stuck")), list(results.message("stuck"))
+    assert status[:3] == ["ok"] * 3 and status[3:] == ["diverged"] * 17, status
+    assert all("integration steps in one control period" in m for m in message[3:]), message
+
+
+@pytest.mark.parametrize("how", ["sleep", "spin"])
 def test_ctrl_c_ends_run_study_within_stop_wait_when_a_run_is_stuck(tmp_path, how):
     """SIGINT while a run never ends: KeyboardInterrupt once stop_wait is over (it used to wait
     for the stuck run forever), the finished trials in the file, which resume completes."""

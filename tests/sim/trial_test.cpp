@@ -169,8 +169,10 @@ struct StiffCase {
 
 class StiffInput : public ::testing::TestWithParam<StiffCase> {};
 
-// Runs 0.05 s under `force`; returns the run's result after checking that it ended early, in a
-// bounded time.
+// Runs 0.05 s under `force`; returns the run's result after checking that it ended early and
+// soon: within the first control periods, each bounded to plant_step_limit steps (10000 at
+// 1 kHz). The wall-time bound is generous (a loaded machine): without the limit the plate plant
+// integrated these runs without end and Simbody took minutes.
 TrialResult expect_bounded_end(Plant& plant, const Vec6& force) {
   Sensor sensor(VelocityNoiseSpec{}, 1);
   ConstantForce push(force);
@@ -181,7 +183,8 @@ TrialResult expect_bounded_end(Plant& plant, const Vec6& force) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_NE(r.status, RunStatus::ok) << r.message;
-  EXPECT_LT(seconds, 10.0);
+  EXPECT_LT(r.log.t.size(), 5u) << r.message;  // ended in the first control periods
+  EXPECT_LT(seconds, 60.0);
   return r;
 }
 

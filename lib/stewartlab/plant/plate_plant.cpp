@@ -57,11 +57,14 @@ void PlatePlant::advance_to(double t) {
   };
   auto stepper = odeint::make_controlled(options_.absolute_tolerance, options_.relative_tolerance,
                                          odeint::runge_kutta_dopri5<OdeState>());
-  long steps = 0;
+  // The observer sees the start, then every step's end: past the limit, the run ends there.
+  const double interval = t - state_.t;
+  const long limit = plant_step_limit(interval);
+  long steps = -1;
   double reached = state_.t;
   auto count_steps = [&](const OdeState&, double time) {
     reached = time;
-    if (steps++ > kMaxPlantStepsPerAdvance) throw PlantStepLimit(step_limit_message(reached));
+    if (++steps > limit) throw PlantStepLimit(step_limit_message(reached, interval));
   };
   try {
     odeint::integrate_adaptive(stepper, rhs, x_, state_.t, t, (t - state_.t) / 10.0, count_steps);

@@ -61,8 +61,6 @@ std::unique_ptr<SimTK::Integrator> make_integrator(const SimTK::System& system,
   if (spec.fixed_step > 0.0) integ->setFixedStepSize(spec.fixed_step);
   // Steps must end exactly on control instants: the held force changes there.
   integ->setAllowInterpolation(false);
-  // Each stepTo (one control period) returns after this many steps: advance_to ends the run.
-  integ->setInternalStepLimit(static_cast<int>(kMaxPlantStepsPerAdvance));
   return integ;
 }
 
@@ -115,11 +113,13 @@ void SimbodyPlant::advance_to(double t) {
     integ.setMaximumStepSize(interval);
     impl_->max_step = interval;
   }
+  // stepTo returns after this many steps (ReachedStepLimit): advance_to then ends the run.
+  integ.setInternalStepLimit(static_cast<int>(plant_step_limit(interval)));
   try {
     while (integ.getTime() < t - 1e-12) {
       const auto status = integ.stepTo(t);
       if (status == SimTK::Integrator::ReachedStepLimit) {
-        throw PlantStepLimit(step_limit_message(integ.getTime()));
+        throw PlantStepLimit(step_limit_message(integ.getTime(), interval));
       }
       if (status == SimTK::Integrator::EndOfSimulation || integ.isSimulationOver()) {
         throw std::runtime_error(

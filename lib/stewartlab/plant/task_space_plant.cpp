@@ -110,10 +110,12 @@ void TaskSpacePlant::integrate(double t_end) {
           options_.absolute_tolerance, options_.relative_tolerance));
 #pragma GCC diagnostic pop
   double dt = step_ > 0.0 ? step_ : t_end - t_;
+  const double interval = t_end - t_;
+  const long limit = plant_step_limit(interval);  // attempts, rejected ones included
   for (long attempt = 0; t_ < t_end; ++attempt) {
-    if (attempt == kMaxPlantStepsPerAdvance) {
+    if (attempt == limit) {
       update_state(t_);
-      throw PlantStepLimit(step_limit_message(t_));
+      throw PlantStepLimit(step_limit_message(t_, interval));
     }
     if (!std::isfinite(x_[0])) {
       throw std::runtime_error(
