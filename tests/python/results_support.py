@@ -90,3 +90,14 @@ def differences(path_a, path_b):
                 if not same:
                     found.append(name)
     return found
+
+
+def reseal(obj):
+    """After a test's deliberate edit of `obj`'s attributes (an h5py group, dataset or file
+    opened r+), their checksum is recomputed as the writer's (attributes_crc32,
+    docs/reference/results-format.md); a file from before checksums is left without one."""
+    import sys
+    sys.path.insert(0, os.path.join(SOURCE, "python"))
+    import stewartlab.results as sr
+    if sr.ATTRIBUTE_CHECKSUM in obj.attrs:
+        obj.attrs[sr.ATTRIBUTE_CHECKSUM] = np.uint64(sr.attribute_checksum(obj))

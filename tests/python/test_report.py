@@ -15,6 +15,8 @@ import h5py
 import matplotlib.image
 import numpy as np
 
+from results_support import reseal
+
 CLI = os.environ["STEWARTLAB_CLI"]
 SOURCE = os.environ["STEWARTLAB_SOURCE_DIR"]
 REPORT = os.path.join(SOURCE, "apps", "report", "stewartlab-report")
@@ -99,6 +101,7 @@ class ReportTest(StudyCase):
             dst.write(src.read())
         with h5py.File(partial, "r+") as f:
             f.attrs["trials_planned"] = 5
+            reseal(f)
         out = os.path.join(self.tmp.name, "partial-report")
         self.assertEqual(self.report(partial, "--out", out).returncode, 0)
         with open(os.path.join(out, "index.html"), encoding="utf-8") as stream:
@@ -228,8 +231,10 @@ def make_sweep(path):
             g.attrs["base_controller"] = "tsmc_prototype"
             g.attrs["sweep_keys"] = np.array(["k1", "beta"], dtype=h5py.string_dtype())
             g.attrs["sweep_values"] = np.array([k1, beta])
+            reseal(g)
             names.append(new)
         f.attrs["controllers"] = np.array(names, dtype=h5py.string_dtype())
+        reseal(f)
 
 
 class SweepReportTest(StudyCase):

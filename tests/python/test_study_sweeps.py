@@ -13,7 +13,7 @@ import h5py
 import numpy as np
 
 from results_support import (CLI, PLATE_STUDY, REPORT, SOURCE, TempDirTest, differences,
-                             open_results, run)
+                             open_results, reseal, run)
 
 sys.path.insert(0, os.path.join(SOURCE, "python"))
 import stewartlab.results as sr  # noqa: E402
@@ -150,6 +150,7 @@ class SweepTest(TempDirTest):
             for k1, c in zip((1000.0, 5000.0), variants):
                 del f["runs"][c].attrs["sweep_values"]
                 f["runs"][c].attrs["sweep_values"] = k1
+                reseal(f["runs"][c])
         self.assertEqual(sweep_rows(out), expected)
 
     def test_bad_sweeps_exit_2_naming_the_key(self):
