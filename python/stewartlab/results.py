@@ -386,7 +386,7 @@ def open(path):  # noqa: A001 - the package's entry point reads as stewartlab.re
 
 def attribute_checksum(obj):
     """The CRC-32 of an object's attributes but ATTRIBUTE_CHECKSUM, in the canonical form of
-    docs/results-format.md ("Attribute checksums"; lib/stewartlab/io/attribute_checksum.hpp)."""
+    docs/reference/results-format.md ("Attribute checksums"; lib/stewartlab/results/attribute_checksum.hpp)."""
     canonical = bytearray()
     names = sorted((n for n in obj.attrs if n != ATTRIBUTE_CHECKSUM), key=str.encode)
     for name in names:

@@ -30,7 +30,7 @@ def start(out, *extra):
 
 
 def journal_records(path):
-    """The payloads of a journal's records (docs/results-format.md), header first."""
+    """The payloads of a journal's records (docs/reference/results-format.md), header first."""
     with open(path, "rb") as stream:
         data = stream.read()
     records, at = [], 0

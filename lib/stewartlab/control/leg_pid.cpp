@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "stewartlab/control/parameter_checks.hpp"
-#include "stewartlab/io/value_bounds.hpp"
+#include "stewartlab/config/value_bounds.hpp"
 
 namespace stewartlab {
 
@@ -17,7 +17,7 @@ void LegPidParams::validate(const std::string& where) const {
   require_non_negative(where, "kp", kp);
   require_positive(where, "ki", ki);
   require_non_negative(where, "kd", kd);
-  // An actuator force: bounded like every force of a study (io/value_bounds.hpp).
+  // An actuator force: bounded like every force of a study (config/value_bounds.hpp).
   if (!(std::abs(preload) <= kMaxForce)) {
     std::ostringstream rule;
     rule << "must be at most " << kMaxForce << " N in magnitude";
