@@ -311,7 +311,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "type = \"task_space\"\ncrosscheck_tolerance = 0.0",
                  "'plant.crosscheck_tolerance': must be a positive number"},
         BadStudy{"HugePreload", "[controllers.leg_pid]", "[controllers.leg_pid]\npreload = 1e300",
-                 "parameter 'preload' = 1e+300 must be at most 1e+09 N in magnitude"},
+                 "key 'controllers.leg_pid.preload': must be at most 1e+09 N in magnitude, got 1e+300"},
         BadStudy{"UnknownKey", "duration = 5.0", "duration = 5.0\ndurration = 5.0",
                  "unknown key 'run.durration'"},
         BadStudy{"WrongType", "duration = 5.0", "duration = \"long\"",

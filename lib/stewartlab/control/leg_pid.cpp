@@ -1,10 +1,8 @@
 #include "stewartlab/control/leg_pid.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "stewartlab/control/parameter_checks.hpp"
-#include "stewartlab/config/value_bounds.hpp"
 
 namespace stewartlab {
 
@@ -17,12 +15,7 @@ void LegPidParams::validate(const std::string& where) const {
   require_non_negative(where, "kp", kp);
   require_positive(where, "ki", ki);
   require_non_negative(where, "kd", kd);
-  // An actuator force: bounded like every force of a study (config/value_bounds.hpp).
-  if (!(std::abs(preload) <= kMaxForce)) {
-    std::ostringstream rule;
-    rule << "must be at most " << kMaxForce << " N in magnitude";
-    fail_parameter(where, "preload", preload, rule.str());
-  }
+  if (!std::isfinite(preload)) fail_parameter(where, "preload", preload, "must be finite");
 }
 
 LegPid::LegPid(const PlatformModel& model, const LegPidParams& params) : model_(model), p_(params) {

@@ -1,5 +1,6 @@
 // The MathWorks demo's PID per leg (control/leg_pid.hpp) as a study law; its preload defaults to
 // the demo's for the study's model.
+#include "stewartlab/config/value_bounds.hpp"
 #include "stewartlab/control/leg_pid.hpp"
 #include "stewartlab/laws/builtin_laws.hpp"
 
@@ -17,7 +18,9 @@ LawEntry leg_pid_law() {
             p.kp = t.number_or("kp", p.kp);
             p.ki = t.number_or("ki", p.ki);
             p.kd = t.number_or("kd", p.kd);
-            p.preload = t.number_or("preload", LegPidParams::demo_preload(model));
+            // An actuator force: bounded like every force of a study.
+            const double preload = t.number_or("preload", LegPidParams::demo_preload(model));
+            p.preload = t.bounded("preload", preload, kMaxForce, "N");
             p.validate(where);
             return std::make_shared<const ControllerSetup<LegPid, LegPidParams>>(p);
           }};
