@@ -152,7 +152,7 @@ class JournalTest(unittest.TestCase):
         info = run("info", out)
         self.assertEqual(info.returncode, 2, info.stderr)
         self.assertIn(f"holds {self.finished} usable finished trial(s)", info.stderr)
-        self.assertIn("--resume` will rebuild the file from them", info.stderr)
+        self.assertIn("--resume` (the same study) will rebuild the file from them", info.stderr)
         self.assert_rebuilt(out, self.finished)
 
     def test_truncated_file_is_rebuilt_from_the_journal(self):
