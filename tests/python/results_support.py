@@ -18,9 +18,10 @@ PLATE_STUDY = os.path.join(SOURCE, "tests", "data", "plate-study.toml")
 # sanitizers do not instrument the Python report: the loops are shorter there and the report is
 # not rerun.
 SANITIZED = os.environ.get("STEWARTLAB_SANITIZED") == "1"
-# Values that differ between two runs of the same study: when and how fast it ran.
+# Values that differ between two runs of the same study: when and how fast it ran (and the
+# attribute checksums, the root's of which covers created_utc).
 VOLATILE_DATASETS = ("wall_time",)
-VOLATILE_ATTRIBUTES = ("created_utc",)
+VOLATILE_ATTRIBUTES = ("created_utc", "attributes_crc32")
 
 
 class TempDirTest(unittest.TestCase):
@@ -103,3 +104,14 @@ def differences(path_a, path_b):
                 if not same:
                     found.append(name)
     return found
+
+
+def reseal(obj):
+    """After a test's deliberate edit of `obj`'s attributes (an h5py group, dataset or file
+    opened r+), their checksum is recomputed as the writer's (attributes_crc32,
+    docs/reference/results-format.md); a file from before checksums is left without one."""
+    import sys
+    sys.path.insert(0, os.path.join(SOURCE, "python"))
+    import stewartlab.results as sr
+    if sr.ATTRIBUTE_CHECKSUM in obj.attrs:
+        obj.attrs[sr.ATTRIBUTE_CHECKSUM] = np.uint64(sr.attribute_checksum(obj))

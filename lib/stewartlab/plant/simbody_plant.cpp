@@ -4,6 +4,7 @@
 
 #include "stewartlab/error.hpp"
 #include "stewartlab/plant/closed_chain.hpp"
+#include "stewartlab/plant/step_limit.hpp"
 
 namespace stewartlab {
 
@@ -112,9 +113,14 @@ void SimbodyPlant::advance_to(double t) {
     integ.setMaximumStepSize(interval);
     impl_->max_step = interval;
   }
+  // stepTo returns after this many steps (ReachedStepLimit): advance_to then ends the run.
+  integ.setInternalStepLimit(static_cast<int>(plant_step_limit(interval)));
   try {
     while (integ.getTime() < t - 1e-12) {
       const auto status = integ.stepTo(t);
+      if (status == SimTK::Integrator::ReachedStepLimit) {
+        throw PlantStepLimit(step_limit_message(integ.getTime(), interval));
+      }
       if (status == SimTK::Integrator::EndOfSimulation || integ.isSimulationOver()) {
         throw std::runtime_error(
             "the Simbody integrator stopped at t = " + std::to_string(integ.getTime()) +

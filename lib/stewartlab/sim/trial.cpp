@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "stewartlab/sim/requirement_monitor.hpp"
+#include "stewartlab/plant/step_limit.hpp"
 
 namespace stewartlab {
 
@@ -106,6 +107,10 @@ TrialResult run_trial(const PlatformModel& model, Plant& plant, Sensor& sensor,
       if (k < steps) {
         try {
           plant.advance_to((k + 1) * dt);
+        } catch (const PlantStepLimit& err) {
+          result.status = RunStatus::diverged;
+          result.message = err.what();
+          break;
         } catch (const std::exception& err) {
           // A plant that fails once its motion has left the platform's range (the Simbody plant
           // keeps its last state: a leg far out of its stroke) ends the run with that fault, as
