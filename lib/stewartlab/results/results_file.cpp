@@ -822,7 +822,7 @@ void rebuild_from_journal(ResultsFile::Impl& impl, const std::string& damage) {
                      std::to_string(stored.shard_index) + "/" +
                      std::to_string(stored.shard_count) + ": resume it with that --shard");
   }
-  const UsableJournal usable =
+  UsableJournal usable =
       usable_journal_trials(reader, impl.header.shard.index, impl.header.shard.count);
   try {
     for (JournalTrial& t : usable.trials) impl.write(std::move(t));

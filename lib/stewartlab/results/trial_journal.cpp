@@ -80,7 +80,9 @@ JournalWriter JournalWriter::create(const std::string& path, const JournalHeader
     head["shard_index"] = header.shard_index;
     head["shard_count"] = header.shard_count;
   }
-  writer.write_record(framed_cbor(head, header.config.size() + header.study.size() + 256));
+  std::vector<std::uint8_t> record =
+      framed_cbor(head, header.config.size() + header.study.size() + 256);
+  writer.write_record(record);
   return writer;
 }
 
