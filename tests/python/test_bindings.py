@@ -40,7 +40,10 @@ def test_run_trial_equals_the_command_lines_run_to_the_last_bit(tmp_path):
     out = str(tmp_path / "cli.h5")
     done = run("simulate", "--study", PLATE_STUDY, "--controller", "computed_torque", "--out", out)
     assert done.returncode == 0, done.stderr
-    study = sl.load_study(PLATE_STUDY, trials=1, timeseries=-1, controllers=["computed_torque"])
+    # simulate checks its run against Simbody only with --crosscheck, so it records
+    # crosscheck_every = 0; the same setting here.
+    study = sl.load_study(PLATE_STUDY, trials=1, timeseries=-1, controllers=["computed_torque"],
+                          settings=["plant.crosscheck_every=0"])
     model = study.model
     spec = study.run
     spec.start_pose = study.trial_start_pose(0)
