@@ -46,8 +46,8 @@ int main(int argc, char** argv) {
       for (std::size_t c = 0; c < t.runs.size(); ++c) {
         const RobustTermParams* robust = study.spec.controllers[c].setup->robust_term();
         if (!robust) continue;
-        const Metrics& m = t.runs[c].metrics;
-        const TheoryBounds& b = t.bounds[c];
+        const Metrics& m = t.runs[c].result.metrics;
+        const TheoryBounds& b = t.runs[c].bounds;
         const SampledLoopCheck check =
             sampled_loop_check(*robust, context.nominal.m_low, 1.0 / rate);
         std::printf(

@@ -16,7 +16,7 @@
 #include "stewartlab/parsers/model_file.hpp"
 #include "stewartlab/plant/simbody_plant.hpp"
 #include "stewartlab/plant/task_space_plant.hpp"
-#include "stewartlab/sim/trial.hpp"
+#include "stewartlab/sim/closed_loop.hpp"
 
 using namespace stewartlab;
 
@@ -53,7 +53,7 @@ IntegratorSpec spec(IntegratorKind kind, double step, double accuracy, double ct
 
 // With `logged`, every control period's signals are kept (for the deviations); the timed runs
 // keep none, as a study's runs do, so that the log's allocation is not counted as plant time.
-TrialResult run(const PlatformModel& model, const Setting& setting, bool logged) {
+RunResult run(const PlatformModel& model, const Setting& setting, bool logged) {
   PlantConditions conditions;
   conditions.friction.coulomb = Vec6::Constant(1000.0);
   conditions.friction.smoothing_velocity = 1e-2;
@@ -67,13 +67,13 @@ TrialResult run(const PlatformModel& model, const Setting& setting, bool logged)
   trajectory.amplitude << 0.25, 0.125, 0.125, 0.15, 0.15, 0.15;
   trajectory.frequency = Vec6::Constant(3.0);
   trajectory.phase[1] = 1.5707963267948966;
-  TrialSpec spec;
+  RunSpec spec;
   spec.duration = 5.0;
   spec.start_pose = trajectory.at(0.0).q;
   spec.start_rate = trajectory.at(0.0).q_dot;
   spec.metrics.duration = 5.0;
   spec.log_every = logged ? 1 : 0;
-  return run_trial(model, *plant, sensor, controller, trajectory, spec);
+  return run_closed_loop(model, *plant, sensor, controller, trajectory, spec);
 }
 
 }  // namespace
@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
   const int repeats = argc > 1 ? std::atoi(argv[1]) : 3;
   const PlatformModel model =
       load_platform_model(STEWARTLAB_SOURCE_DIR "/models/mathworks-stewart.toml");
-  const TrialResult reference =
+  const RunResult reference =
       run(model, simbody("reference", spec(IntegratorKind::runge_kutta_merson, 0.0, 1e-10, 1e-12)),
           true);
   if (reference.status != RunStatus::ok) {
@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
   // The repeats go round the settings (each setting once per round), so that a slow spell of the
   // machine falls on every setting alike and the ratios between rows hold within one run.
   std::vector<std::vector<double>> walls(settings.size()), cpus(settings.size());
-  std::vector<TrialResult> results(settings.size());
+  std::vector<RunResult> results(settings.size());
   for (int r = 0; r < repeats; ++r) {
     for (std::size_t i = 0; i < settings.size(); ++i) {
       const std::clock_t start = std::clock();
@@ -128,8 +128,8 @@ int main(int argc, char** argv) {
               "max |dangle| rad");
   for (std::size_t i = 0; i < settings.size(); ++i) {
     const Setting& s = settings[i];
-    const TrialResult& result = results[i];
-    const TrialResult logged = run(model, s, true);
+    const RunResult& result = results[i];
+    const RunResult logged = run(model, s, true);
     if (logged.status != result.status || logged.metrics.itse != result.metrics.itse) {
       std::fprintf(stderr, "%s: the logged run differs from the timed ones\n", s.label);
       return 1;

@@ -29,7 +29,7 @@ def best_time(model, make_controller, spec, repeat):
         plant, sensor = sl.TaskSpacePlant(model), sl.Sensor(sl.VelocityNoiseSpec(), 1)
         controller = make_controller()
         start = time.perf_counter()
-        result = sl.run_trial(model, plant, sensor, controller, trajectory, spec)
+        result = sl.run_closed_loop(model, plant, sensor, controller, trajectory, spec)
         times.append(time.perf_counter() - start)
         assert result.status == sl.RunStatus.ok, result.message
     return min(times)
@@ -41,7 +41,7 @@ def main():
     parser.add_argument("--duration", type=float, default=1.0, help="simulated s (default 1)")
     args = parser.parse_args()
     model = sl.load_model(os.path.join(SOURCE, "models", "mathworks-stewart.toml"))
-    spec = sl.TrialSpec()
+    spec = sl.RunSpec()
     spec.duration = args.duration
     spec.log_every = 0
     spec.start_pose = model.home_pose

@@ -44,7 +44,7 @@ LoadedStudy on_simbody(const LoadedStudy& study, const IntegratorSpec& integrato
   out.spec.plant = PlantKind::simbody;
   out.spec.integrator = integrator;
   out.spec.timeseries = -1;
-  out.spec.trial.log_every = 1;
+  out.spec.run.log_every = 1;
   return out;
 }
 
@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
   for (int id = 0; id < trials; ++id) {
     const TrialOutcome trial = prepare_trial(reference.spec, id);
     for (std::size_t c = 0; c < laws; ++c) {
-      const TrialResult tight_run = run_controller(reference, context, trial, c).first;
+      const RunResult tight_run = run_controller(reference, context, trial, c).result;
       if (tight_run.status != RunStatus::ok) {
         std::fprintf(stderr, "trial %d, %s: the tight run failed: %s\n", id,
                      study.spec.controllers[c].name.c_str(), tight_run.message.c_str());
@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
       for (int r = 0; r < repeats; ++r) {
         for (std::size_t s = 0; s < settings.size(); ++s) {
           const std::clock_t start = std::clock();
-          const TrialResult result = run_controller(runs[s], context, trial, c).first;
+          const RunResult result = run_controller(runs[s], context, trial, c).result;
           Row& row = rows[c][s];
           row.cpu[r] += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
           if (r > 0) continue;

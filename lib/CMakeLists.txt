@@ -67,7 +67,7 @@ stewartlab_layer(laws ON control SOURCES computed_torque_law.cpp ctsmc_law.cpp l
   law_plugin_loader.cpp law_registry.cpp leg_pid_law.cpp robust_nonlinear_law.cpp
   shared_law_tables.cpp tsmc_prototype_law.cpp)
 stewartlab_layer(sim ON laws SOURCES metrics.cpp requirement_monitor.cpp run_status.cpp
-  signal_log.cpp trajectory.cpp trial.cpp)
+  signal_log.cpp trajectory.cpp closed_loop.cpp)
 stewartlab_layer(study ON sim SOURCES controller_names.cpp crosscheck.cpp distribution.cpp
   sampled_loop.cpp sampling_design.cpp search_box.cpp search_objective.cpp trial_sampler.cpp
   uncertainty_spec.cpp visited_inertia.cpp)

@@ -38,12 +38,14 @@ if ((${#missing[@]})); then
   fi
   apt-get update -qq
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  echo "setup: packages installed after $SECONDS s"
 fi
 
 build_dir=${BUILD_DIR:-build}
 case "${STEWARTLAB_SIMBODY:-release}" in
   release)
     scripts/build-simbody.sh
+    echo "setup: Simbody ready after $SECONDS s"
     prefix=$(scripts/build-simbody.sh --print-prefix)
     simbody=(-DSimbody_DIR="$prefix/lib/cmake/simbody" -DSTEWARTLAB_SIMBODY_NDEBUG=ON) ;;
   system)

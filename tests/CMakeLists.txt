@@ -43,7 +43,7 @@ stewartlab_test(sim_test
   sim/metrics_test.cpp
   sim/requirement_monitor_test.cpp
   sim/trajectory_test.cpp
-  sim/trial_test.cpp
+  sim/closed_loop_test.cpp
   sim/actuator_trial_test.cpp)
 stewartlab_test(laws_test
   laws/law_registry_test.cpp

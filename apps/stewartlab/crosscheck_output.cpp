@@ -35,14 +35,13 @@ void print_crosscheck(std::ostream& out, const CrosscheckTally& tally, double to
 
 void warn_crosscheck(std::ostream& err, const StudySpec& spec, const TrialOutcome& trial) {
   for (std::size_t c = 0; c < trial.runs.size(); ++c) {
-    const TrialResult& r = trial.runs[c];
-    if (!crosscheck_exceeds(r.crosscheck_pose_error, spec.crosscheck.tolerance)) continue;
+    const CrosscheckError& r = trial.runs[c].crosscheck;
+    if (!crosscheck_exceeds(r.pose, spec.crosscheck.tolerance)) continue;
     err << std::setprecision(3) << "warning: trial " << trial.id << ", " << spec.controllers[c].name
         << ": the task-space plant is further from Simbody than plant.crosscheck_tolerance ("
         << spec.crosscheck.tolerance << " m, rad): pose discrepancy ";
-    print_pose(err, r.crosscheck_pose_error.head<3>().maxCoeff(),
-               r.crosscheck_pose_error.tail<3>().maxCoeff());
-    err << ", force " << r.crosscheck_force_error.maxCoeff() << " N\n";
+    print_pose(err, r.pose.head<3>().maxCoeff(), r.pose.tail<3>().maxCoeff());
+    err << ", force " << r.force.maxCoeff() << " N\n";
   }
 }
 

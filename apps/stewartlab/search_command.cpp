@@ -37,7 +37,7 @@ std::string shell_word(const std::string& word) {
 void print_outcome(std::ostream& out, const SearchOutcome& o, const SearchOptions& options,
                    const LoadedStudy& study, const std::string& replay) {
   const SearchEvaluation& worst = o.evaluations[o.worst];
-  const auto& requirements = study.spec.trial.requirements;
+  const auto& requirements = study.spec.run.requirements;
   out << std::setprecision(6) << "\nsearch: " << study.spec.controllers.front().name
       << ", objective " << options.objective.name << " (" << options.objective.units << "), "
       << o.evaluations.size() << " evaluation(s) of a budget of " << options.budget << "\n";
@@ -125,7 +125,7 @@ int search_command(const std::vector<std::string>& args) {
     search.overwrite = vm.count("overwrite") > 0;
     search.threads = threads;
     search.objective = parse_search_objective(vm["objective"].as<std::vector<std::string>>(),
-                                              study.spec.trial.requirements);
+                                              study.spec.run.requirements);
     search.method = parse_method(vm["method"].as<std::string>());
     search.budget = vm["budget"].as<std::int64_t>();
     search.stop = &install_stop_signals();

@@ -95,7 +95,7 @@ class ProgressReporter final : public StudyObserver {
 
   void repaired(const std::string& how) override { say("repaired: " + how); }
 
-  void run_done(const TrialResult& run, std::int64_t done, std::int64_t total) override {
+  void run_done(const RunResult& run, std::int64_t done, std::int64_t total) override {
     if (display_) display_->run_done(run.status != RunStatus::ok, done, total);
   }
 
@@ -106,16 +106,16 @@ class ProgressReporter final : public StudyObserver {
       std::cerr << "[" << done << "/" << total << "] trial " << t.id << ":";
       for (std::size_t c = 0; c < t.runs.size(); ++c) {
         std::cerr << " " << study_.spec.controllers[c].name << " "
-                  << run_status_name(t.runs[c].status);
+                  << run_status_name(t.runs[c].result.status);
       }
       std::cerr << std::fixed << std::setprecision(1) << "  (" << elapsed << " s elapsed)\n"
                 << std::defaultfloat;
     } else if (display_) {
       for (std::size_t c = 0; c < t.runs.size(); ++c) {
-        if (t.runs[c].status == RunStatus::ok) continue;
+        if (t.runs[c].result.status == RunStatus::ok) continue;
         if (++failures_listed_ > kFailuresListedLive) continue;
         say("failed: trial " + std::to_string(t.id) + ", " + study_.spec.controllers[c].name +
-            ": " + run_status_name(t.runs[c].status) + ": " + t.runs[c].message);
+            ": " + run_status_name(t.runs[c].result.status) + ": " + t.runs[c].result.message);
         if (failures_listed_ == kFailuresListedLive) {
           say("(further failed runs are counted in the progress line; the summary lists the "
               "first ten)");

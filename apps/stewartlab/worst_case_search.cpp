@@ -49,7 +49,6 @@ class Evaluator {
       t.params = box_.params(spec.uncertainty, points[k]);
       t.keep_timeseries = spec.timeseries < 0 || t.id < spec.timeseries;
       t.runs.resize(1);
-      t.bounds.resize(1);
     }
     std::atomic<std::size_t> next{0};
     std::mutex failure_mutex;
@@ -57,8 +56,7 @@ class Evaluator {
     auto work = [&] {
       for (std::size_t k; (k = next++) < trials.size();) {
         try {
-          std::tie(trials[k].runs[0], trials[k].bounds[0]) =
-              run_controller(study_, context_, trials[k], 0);
+          trials[k].runs[0] = run_controller(study_, context_, trials[k], 0);
         } catch (...) {
           const std::lock_guard<std::mutex> lock(failure_mutex);
           if (!failure) failure = std::current_exception();
@@ -78,7 +76,7 @@ class Evaluator {
     std::vector<double> badness;
     for (const TrialOutcome& t : trials) {
       file_.append(trial_record(spec, t));
-      const TrialResult& run = t.runs[0];
+      const RunResult& run = t.runs[0].result;
       SearchEvaluation e;
       e.trial = t.id;
       e.values = box_.values(t.params);

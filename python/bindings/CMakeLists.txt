@@ -13,7 +13,7 @@ add_library(stewartlab_bindings STATIC
   law_bindings.cpp
   law_file_import.cpp
   python_law.cpp
-  trial_bindings.cpp
+  closed_loop_bindings.cpp
   interruptible_study.cpp
   study_bindings.cpp)
 target_include_directories(stewartlab_bindings PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

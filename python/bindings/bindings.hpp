@@ -14,7 +14,8 @@ void bind_plants(pybind11::module_& m);      // plant_bindings.cpp: plants and t
 // model_bindings.cpp: nominal_terms, full_terms (after the plants: they take PlantConditions)
 void bind_dynamics_terms(pybind11::module_& m);
 void bind_laws(pybind11::module_& m);        // law_bindings.cpp: controllers and the registry
-void bind_trials(pybind11::module_& m);      // trial_bindings.cpp: trajectories and run_trial
+// closed_loop_bindings.cpp: trajectories and one closed-loop run (run_closed_loop)
+void bind_closed_loop(pybind11::module_& m);
 void bind_studies(pybind11::module_& m);     // study_bindings.cpp: study files and the runner
 
 }  // namespace stewartlab::python

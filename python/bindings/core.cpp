@@ -18,7 +18,7 @@ void bind_core(py::module_& m) {
   bind_plants(m);
   bind_dynamics_terms(m);
   bind_laws(m);
-  bind_trials(m);
+  bind_closed_loop(m);
   bind_studies(m);
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Control laws written in Python, behind the library's Controller and LawSetup, so that
-// run_trial and the study runner use them like the built-in ones.
+// run_closed_loop and the study runner use them like the built-in ones.
 //
 // The GIL. C++ work runs with the GIL released (the bindings' call guards); a Python law is
 // called from whichever thread runs it (a study's workers) and takes the GIL for each call, so

@@ -62,8 +62,8 @@ void bind_loaded_study(py::module_& m) {
                              "trial_conditions())")
       .def_property_readonly("noise", [](const LoadedStudy& s) { return s.spec.noise; },
                              "the nominal VelocityNoiseSpec")
-      .def_property_readonly("run", [](const LoadedStudy& s) { return s.spec.trial; },
-                             "its runs' TrialSpec (a trial's start pose: trial_start_pose())")
+      .def_property_readonly("run", [](const LoadedStudy& s) { return s.spec.run; },
+                             "its runs' RunSpec (a trial's start pose: trial_start_pose())")
       .def_property_readonly("log_rate", [](const LoadedStudy& s) { return s.spec.log_rate; },
                              "Hz")
       .def_property_readonly(
@@ -132,10 +132,11 @@ void bind_runner(py::module_& m) {
       },
       py::arg("path"), py::kw_only(), py::arg("model") = "", py::arg("trials") = py::none(),
       py::arg("seed") = py::none(), py::arg("timeseries") = py::none(),
-      py::arg("duration") = py::none(), py::arg("control_rate") = py::none(),
-      py::arg("plant") = "", py::arg("controllers") = std::vector<std::string>{},
+      py::arg("duration") = py::none(), py::arg("control_rate") = py::none(), py::arg("plant") = "",
+      py::arg("controllers") = std::vector<std::string>{},
       py::arg("settings") = std::vector<std::string>{}, py::arg("nominal") = false,
-      "Loads a study file (docs/reference/study-file.md), with the command line's overrides (--model, "
+      "Loads a study file (docs/reference/study-file.md), with the command line's overrides "
+      "(--model, "
       "--trials, ...; controllers: keep only these, in this order; settings: --set KEY=VALUE "
       "texts). Its controllers may name "
       "Python laws registered before. Bad input raises InputError (a ValueError) naming file "

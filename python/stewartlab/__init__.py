@@ -14,7 +14,7 @@
 
 # The compiled bindings (stewartlab._core, built by CMake into <build>/python/stewartlab/, which
 # scripts/setup.sh's .pth or PYTHONPATH puts on the path beside this directory): re-exported here
-# when built, so that `stewartlab.run_trial` etc. work; the analysis modules need none of it.
+# when built, so that `stewartlab.run_closed_loop` etc. work; the analysis modules need none of it.
 import pkgutil as _pkgutil
 
 __path__ = _pkgutil.extend_path(__path__, __name__)

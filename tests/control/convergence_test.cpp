@@ -17,7 +17,7 @@
 #include "stewartlab/control/robust_nonlinear.hpp"
 #include "stewartlab/control/tsmc_prototype.hpp"
 #include "stewartlab/plant/plate_plant.hpp"
-#include "stewartlab/sim/trial.hpp"
+#include "stewartlab/sim/closed_loop.hpp"
 #include "support/test_model.hpp"
 
 namespace stewartlab {
@@ -52,11 +52,11 @@ TEST_P(ConvergenceOnNominalPlant, ErrorEntersASmallSet) {
   trajectory.amplitude << 0.1, 0.25, 0.05, 0.05, 0.05, 0.05;
   trajectory.frequency = Vec6::Constant(3.0);
   trajectory.phase << 0.0, 1.5707963267948966, 0.0, 0.0, 0.0, 0.0;
-  TrialSpec spec;
+  RunSpec spec;
   spec.duration = 3.0;
   spec.start_pose = model.home_pose;
   spec.metrics.duration = 3.0;
-  const TrialResult result = run_trial(model, plant, sensor, *controller, trajectory, spec);
+  const RunResult result = run_closed_loop(model, plant, sensor, *controller, trajectory, spec);
   ASSERT_EQ(result.status, RunStatus::ok) << result.message;
   double worst = 0.0, worst_ratio = 0.0;
   for (std::size_t k = 0; k < result.log.size(); ++k) {

@@ -37,7 +37,7 @@ std::string read(const std::string& path) {
 TEST(StudyFile, PaperStudyHasThePapersSetUp) {
   const LoadedStudy s = load_study(kPaper);
   EXPECT_EQ(s.spec.name, "paper");
-  EXPECT_DOUBLE_EQ(s.spec.trial.duration, 5.0);
+  EXPECT_DOUBLE_EQ(s.spec.run.duration, 5.0);
   EXPECT_DOUBLE_EQ(s.spec.conditions.friction.coulomb[3], 1000.0);
   EXPECT_DOUBLE_EQ(s.spec.conditions.disturbance.magnitude[0], 15000.0);
   EXPECT_DOUBLE_EQ(s.spec.conditions.disturbance.start, 2.0);
@@ -88,7 +88,7 @@ TEST(StudyFile, OverridesReplaceTheFilesValues) {
   const LoadedStudy s = load_study(kPaper, o);
   EXPECT_EQ(s.spec.trials, 3);
   EXPECT_EQ(s.spec.seed, 99u);
-  EXPECT_DOUBLE_EQ(s.spec.trial.duration, 1.5);
+  EXPECT_DOUBLE_EQ(s.spec.run.duration, 1.5);
   ASSERT_EQ(s.spec.controllers.size(), 1u);
   EXPECT_EQ(s.spec.controllers[0].law, "ctsmc");
 }
@@ -133,10 +133,10 @@ TEST(StudyFile, ControlRateOverrideKeepsTheLogRateItDivides) {
   StudyOverrides o;
   o.control_rate = 20000.0;
   const LoadedStudy s = load_study(kPaper, o);
-  EXPECT_DOUBLE_EQ(s.spec.trial.control_rate, 20000.0);
-  EXPECT_EQ(s.spec.trial.log_every, 20);  // the file's 1 kHz log
+  EXPECT_DOUBLE_EQ(s.spec.run.control_rate, 20000.0);
+  EXPECT_EQ(s.spec.run.log_every, 20);  // the file's 1 kHz log
   o.control_rate = 500.0;                 // below the log rate: logged at the control rate
-  EXPECT_EQ(load_study(kPaper, o).spec.trial.log_every, 1);
+  EXPECT_EQ(load_study(kPaper, o).spec.run.log_every, 1);
 }
 
 // The bound on the reference's frequency (a fifth of the Nyquist rate) moves with the control

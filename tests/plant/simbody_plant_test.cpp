@@ -95,11 +95,11 @@ TEST(SimbodyPlant, DemoPidStartWithLightLegsStaysClosedOnTheDefaultSetting) {
   fixed_1ms.kind = IntegratorKind::runge_kutta_2;
   fixed_1ms.fixed_step = 1e-3;
   fixed_1ms.accuracy = 1e-3;
-  const TrialResult fixed = run(fixed_1ms);
+  const RunResult fixed = run(fixed_1ms);
   EXPECT_EQ(fixed.status, RunStatus::diverged) << "fixed 1 ms steps must fail on this start";
 
-  const TrialResult ours = run(IntegratorSpec{});
-  const TrialResult tight = run(testing::tight_integrator());
+  const RunResult ours = run(IntegratorSpec{});
+  const RunResult tight = run(testing::tight_integrator());
   ASSERT_EQ(ours.status, RunStatus::ok) << ours.message;
   ASSERT_EQ(tight.status, RunStatus::ok) << tight.message;
   ASSERT_EQ(ours.log.size(), tight.log.size());
@@ -134,9 +134,9 @@ TEST(SimbodyPlant, TheDefaultStaysWithin1e6OfATightRunOnEveryPaperLaw) {
       SimbodyPlant plant(study.model, study.spec.conditions, integrator);
       return testing::run_paper_controller(study, plant, kWindow);
     };
-    const TrialResult tight = run(testing::tight_integrator());
-    const TrialResult ours = run(IntegratorSpec{});
-    const TrialResult old = run(before);
+    const RunResult tight = run(testing::tight_integrator());
+    const RunResult ours = run(IntegratorSpec{});
+    const RunResult old = run(before);
     ASSERT_EQ(tight.status, RunStatus::ok) << law << ": " << tight.message;
     ASSERT_EQ(ours.status, RunStatus::ok) << law << ": " << ours.message;
     ASSERT_EQ(ours.log.size(), tight.log.size()) << law;

@@ -14,7 +14,7 @@
 #include "stewartlab/geometry/leg_kinematics.hpp"
 #include "stewartlab/geometry/workspace.hpp"
 #include "stewartlab/plant/simbody_plant.hpp"
-#include "stewartlab/sim/trial.hpp"
+#include "stewartlab/sim/closed_loop.hpp"
 #include "support/paper_run.hpp"
 #include "support/test_model.hpp"
 
@@ -122,7 +122,7 @@ testing::PoseDeviation paper_run(const std::string& controller_name, double leg_
   c.payload = with_payload(leg_mass_scale).payload;
   SimbodyPlant simbody(study.model, c, testing::tight_integrator());
   TaskSpacePlant fast(study.model, c);
-  const TrialResult a = testing::run_paper_controller(study, simbody, duration),
+  const RunResult a = testing::run_paper_controller(study, simbody, duration),
                     b = testing::run_paper_controller(study, fast, duration);
   EXPECT_EQ(a.status, RunStatus::ok) << a.message;
   EXPECT_EQ(b.status, RunStatus::ok) << b.message;

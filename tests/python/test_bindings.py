@@ -50,7 +50,7 @@ def test_run_trial_equals_the_command_lines_run_to_the_last_bit(tmp_path):
     plant = sl.PlatePlant(model, study.trial_conditions(0))
     sensor = sl.Sensor(study.trial_noise(0), study.trial_seed(0))
     controller = study.controllers[0]["setup"].make(model)
-    result = sl.run_trial(model, plant, sensor, controller, study.trajectory, spec)
+    result = sl.run_closed_loop(model, plant, sensor, controller, study.trajectory, spec)
     assert result.status == sl.RunStatus.ok, result.message
     with h5py.File(out, "r") as f:
         series = f["timeseries/computed_torque"]
@@ -64,7 +64,7 @@ def test_run_trial_equals_the_command_lines_run_to_the_last_bit(tmp_path):
 
 
 def test_trial_spec_actuators_equal_the_command_lines_run(tmp_path):
-    """TrialSpec.force_limit and control_delay: the actuator stage of plant.force_limit and
+    """RunSpec.force_limit and control_delay: the actuator stage of plant.force_limit and
     plant.control_delay, for a run set up in Python alone."""
     out = str(tmp_path / "cli.h5")
     done = run("simulate", "--study", PLATE_STUDY, "--controller", "computed_torque",
@@ -78,7 +78,7 @@ def test_trial_spec_actuators_equal_the_command_lines_run(tmp_path):
     spec.control_delay = 3
     assert spec.force_limit == (-300.0, 250.0) and spec.control_delay == 3
     spec.start_pose = study.trial_start_pose(0)
-    result = sl.run_trial(model, sl.PlatePlant(model, study.trial_conditions(0)),
+    result = sl.run_closed_loop(model, sl.PlatePlant(model, study.trial_conditions(0)),
                           sl.Sensor(study.trial_noise(0), study.trial_seed(0)),
                           study.controllers[0]["setup"].make(model), study.trajectory, spec)
     assert result.status == sl.RunStatus.ok, result.message
@@ -129,13 +129,13 @@ def test_python_law_equals_the_same_law_in_cpp_under_two_threads(tmp_path):
 def test_python_law_in_run_trial_and_its_failure(model):
     trajectory = sl.SinusoidTrajectory()
     trajectory.offset = model.home_pose
-    spec = sl.TrialSpec()
+    spec = sl.RunSpec()
     spec.duration = 0.05
     spec.start_pose = model.home_pose
     noise = sl.VelocityNoiseSpec()
 
     def run_with(controller):
-        return sl.run_trial(model, sl.TaskSpacePlant(model), sl.Sensor(noise, 1), controller,
+        return sl.run_closed_loop(model, sl.TaskSpacePlant(model), sl.Sensor(noise, 1), controller,
                             trajectory, spec)
 
     params = {"kp": 4e6, "ki": 1e6, "kd": 1e4, "preload": leg_pid.demo_preload(model)}

@@ -12,7 +12,7 @@
 #include "stewartlab/plant/plate_plant.hpp"
 #include "stewartlab/plant/simbody_plant.hpp"
 #include "stewartlab/plant/task_space_plant.hpp"
-#include "stewartlab/sim/trial.hpp"
+#include "stewartlab/sim/closed_loop.hpp"
 #include "support/test_model.hpp"
 
 namespace stewartlab {
@@ -27,8 +27,8 @@ struct PlantCase {
 
 void PrintTo(const PlantCase& c, std::ostream* os) { *os << c.name; }
 
-TrialSpec off_reference(double duration) {
-  TrialSpec spec;
+RunSpec off_reference(double duration) {
+  RunSpec spec;
   spec.duration = duration;
   spec.metrics.duration = duration;
   spec.metrics.final_window = duration / 2;
@@ -37,21 +37,21 @@ TrialSpec off_reference(double duration) {
   return spec;
 }
 
-TrialResult run_pid(Plant& plant, const TrialSpec& spec) {
+RunResult run_pid(Plant& plant, const RunSpec& spec) {
   Sensor sensor(VelocityNoiseSpec{}, 1);
   LegPidParams p;
   p.preload = LegPidParams::demo_preload(default_model());
   LegPid pid(default_model(), p);
   SinusoidTrajectory at_home;
   at_home.offset = default_model().home_pose;
-  return run_trial(default_model(), plant, sensor, pid, at_home, spec);
+  return run_closed_loop(default_model(), plant, sensor, pid, at_home, spec);
 }
 
 class ActuatorTrial : public ::testing::TestWithParam<PlantCase> {};
 
 TEST_P(ActuatorTrial, WithoutLimitOrDelayNothingSaturatesAndTheCommandIsHeld) {
   auto plant = GetParam().make();
-  const TrialResult r = run_pid(*plant, off_reference(0.2));
+  const RunResult r = run_pid(*plant, off_reference(0.2));
   ASSERT_EQ(r.status, RunStatus::ok) << r.message;
   EXPECT_EQ(r.metrics.saturation_time, Vec6::Zero());
   EXPECT_EQ(r.metrics.peak_demanded_force, r.metrics.peak_force);
@@ -61,11 +61,11 @@ TEST_P(ActuatorTrial, WithoutLimitOrDelayNothingSaturatesAndTheCommandIsHeld) {
 
 TEST_P(ActuatorTrial, ATightLimitSaturatesAndRecordsTheTimeAndTheDemand) {
   const double limit = 20000.0;  // N: five times the static load, a tenth of the first command
-  TrialSpec spec = off_reference(0.2);
+  RunSpec spec = off_reference(0.2);
   spec.actuators.force_min = -limit;
   spec.actuators.force_max = limit;
   auto plant = GetParam().make();
-  const TrialResult r = run_pid(*plant, spec);
+  const RunResult r = run_pid(*plant, spec);
   ASSERT_EQ(r.status, RunStatus::ok) << r.message;
   const double dt = 1.0 / spec.control_rate;
   Vec6 clipped_time = Vec6::Zero();
@@ -88,10 +88,10 @@ TEST_P(ActuatorTrial, ATightLimitSaturatesAndRecordsTheTimeAndTheDemand) {
 
 TEST_P(ActuatorTrial, ADelayedRunHoldsTheCommandsShiftedByTheDelay) {
   const int d = 3;
-  TrialSpec spec = off_reference(0.2);
+  RunSpec spec = off_reference(0.2);
   spec.actuators.delay = d;
   auto plant = GetParam().make();
-  const TrialResult r = run_pid(*plant, spec);
+  const RunResult r = run_pid(*plant, spec);
   ASSERT_EQ(r.status, RunStatus::ok) << r.message;
   ASSERT_GT(r.log.size(), 100u);
   for (std::size_t k = 0; k < r.log.size(); ++k) {

@@ -25,9 +25,9 @@ TEST(ControlRate, MeasuredSFallsWithThePeriodTowardsDelta) {
     const TrialOutcome t = run_study_trial(study, context, 0);
     ASSERT_EQ(t.runs.size(), 2u);
     for (std::size_t c = 0; c < 2; ++c) {
-      ASSERT_EQ(t.runs[c].status, RunStatus::ok) << t.runs[c].message;
-      const double measured = t.runs[c].metrics.s_bound_final;
-      const double delta = t.bounds[c].delta;
+      ASSERT_EQ(t.runs[c].result.status, RunStatus::ok) << t.runs[c].result.message;
+      const double measured = t.runs[c].result.metrics.s_bound_final;
+      const double delta = t.runs[c].bounds.delta;
       const RobustTermParams& v = *study.spec.controllers[c].setup->robust_term();
       const double switch_impulse = v.rho.rho0 / (1.0 - v.k) / rate;  // U T, N s
       std::cout << rate << " Hz " << study.spec.controllers[c].name << ": max ||s|| " << measured

@@ -124,26 +124,26 @@ TEST(Crosscheck, AFastPlantErrorOf1e5MIsReportedAndTheRealPlantPasses) {
   const TaskSpacePlantMaker injected = [&wrong](const PlatformModel&, const PlantConditions& c) {
     return std::unique_ptr<Plant>(new TaskSpacePlant(wrong, c));
   };
-  const TrialResult real = run_controller(study, context, trial, 0).first;
-  const TrialResult off = run_controller(study, context, trial, 0, nullptr, &injected).first;
+  const ControllerRun real = run_controller(study, context, trial, 0);
+  const ControllerRun off = run_controller(study, context, trial, 0, nullptr, &injected);
   LoadedStudy tight = study;
   tight.spec.plant = PlantKind::simbody;
   tight.spec.integrator = testing::tight_integrator();
-  const TrialResult reference = run_controller(tight, context, trial, 0).first;
+  const RunResult reference = run_controller(tight, context, trial, 0).result;
   ASSERT_EQ(reference.status, RunStatus::ok) << reference.message;
-  const Vec6 injected_error = compare_runs(off.log, reference.log).pose;
-  const Vec6 real_error = compare_runs(real.log, reference.log).pose;
+  const Vec6 injected_error = compare_runs(off.result.log, reference.log).pose;
+  const Vec6 real_error = compare_runs(real.result.log, reference.log).pose;
   std::cout << "against the tight run: real " << real_error.maxCoeff() << ", injected "
             << injected_error.maxCoeff() << "; the check: real "
-            << real.crosscheck_pose_error.maxCoeff() << ", injected "
-            << off.crosscheck_pose_error.maxCoeff() << " (m, rad; tolerance "
+            << real.crosscheck.pose.maxCoeff() << ", injected "
+            << off.crosscheck.pose.maxCoeff() << " (m, rad; tolerance "
             << CrosscheckSpec{}.tolerance << ")\n";
   EXPECT_GE(injected_error.maxCoeff(), 1e-5) << "the injection is smaller than the error to catch";
   EXPECT_LT(real_error.maxCoeff(), 1e-7);
-  EXPECT_TRUE(crosscheck_exceeds(off.crosscheck_pose_error, CrosscheckSpec{}.tolerance))
-      << off.crosscheck_pose_error.transpose();
-  EXPECT_FALSE(crosscheck_exceeds(real.crosscheck_pose_error, CrosscheckSpec{}.tolerance))
-      << real.crosscheck_pose_error.transpose();
+  EXPECT_TRUE(crosscheck_exceeds(off.crosscheck.pose, CrosscheckSpec{}.tolerance))
+      << off.crosscheck.pose.transpose();
+  EXPECT_FALSE(crosscheck_exceeds(real.crosscheck.pose, CrosscheckSpec{}.tolerance))
+      << real.crosscheck.pose.transpose();
 }
 
 }  // namespace

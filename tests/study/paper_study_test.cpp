@@ -14,15 +14,15 @@ TEST(PaperStudy, TsmcPrototypeBeatsRobustNonlinearOnEveryAxis) {
   const LoadedStudy study = load_study(STEWARTLAB_SOURCE_DIR "/studies/paper.toml", o);
   const TrialOutcome t = run_study_trial(study, study_context(study), 0);
   ASSERT_EQ(study.spec.controllers[0].name, "tsmc_prototype");  // the order asked for
-  ASSERT_EQ(t.runs[0].status, RunStatus::ok) << t.runs[0].message;
-  ASSERT_EQ(t.runs[1].status, RunStatus::ok) << t.runs[1].message;
-  const Vec6 tsmc = t.runs[0].metrics.itse, rn = t.runs[1].metrics.itse;
+  ASSERT_EQ(t.runs[0].result.status, RunStatus::ok) << t.runs[0].result.message;
+  ASSERT_EQ(t.runs[1].result.status, RunStatus::ok) << t.runs[1].result.message;
+  const Vec6 tsmc = t.runs[0].result.metrics.itse, rn = t.runs[1].result.metrics.itse;
   std::cout << "ITSE tsmc_prototype:   " << tsmc.transpose() << "\n"
             << "ITSE robust_nonlinear: " << rn.transpose() << "\n";
   for (int i = 0; i < 6; ++i) EXPECT_LT(tsmc[i], rn[i]) << "axis " << i;
   // Both settle after the pulse: the comparison is between working controllers.
-  EXPECT_LT(t.runs[0].metrics.max_abs_error_final.maxCoeff(), 1e-3);
-  EXPECT_LT(t.runs[1].metrics.max_abs_error_final.maxCoeff(), 0.05);
+  EXPECT_LT(t.runs[0].result.metrics.max_abs_error_final.maxCoeff(), 1e-3);
+  EXPECT_LT(t.runs[1].result.metrics.max_abs_error_final.maxCoeff(), 0.05);
 }
 
 }  // namespace

@@ -35,15 +35,16 @@ TrialOutcome run_trial_of(const LoadedStudy& study, std::int64_t id) {
 void expect_same_runs(const TrialOutcome& a, const TrialOutcome& b) {
   ASSERT_EQ(a.runs.size(), b.runs.size());
   for (std::size_t c = 0; c < a.runs.size(); ++c) {
-    EXPECT_EQ(a.runs[c].status, RunStatus::ok) << a.runs[c].message;
-    EXPECT_EQ(a.runs[c].metrics.itse, b.runs[c].metrics.itse) << "controller " << c;
-    EXPECT_EQ(a.runs[c].metrics.rms_force, b.runs[c].metrics.rms_force) << "controller " << c;
+    EXPECT_EQ(a.runs[c].result.status, RunStatus::ok) << a.runs[c].result.message;
+    EXPECT_EQ(a.runs[c].result.metrics.itse, b.runs[c].result.metrics.itse) << "controller " << c;
+    EXPECT_EQ(a.runs[c].result.metrics.rms_force, b.runs[c].result.metrics.rms_force)
+        << "controller " << c;
   }
 }
 
 bool same_runs(const TrialOutcome& a, const TrialOutcome& b) {
   for (std::size_t c = 0; c < a.runs.size(); ++c) {
-    if (a.runs[c].metrics.itse != b.runs[c].metrics.itse) return false;
+    if (a.runs[c].result.metrics.itse != b.runs[c].result.metrics.itse) return false;
   }
   return true;
 }

@@ -120,7 +120,7 @@ TEST(TrialSampler, DrawsReachThePlantTheStartAndTheSensor) {
   study.conditions.disturbance.magnitude.setConstant(15000.0);
   study.conditions.disturbance.start = 2.0;
   study.conditions.disturbance.end = 2.1;
-  study.trial.start_pose << 0.0, 0.0, 2.0, 0.0, 0.0, 0.0;
+  study.run.start_pose << 0.0, 0.0, 2.0, 0.0, 0.0, 0.0;
   UncertaintySpec& u = study.uncertainty;
   u = ranges();
   u[Quantity::leg_mass_scale] = {true, Distribution::uniform(0.5, 1.5), false};

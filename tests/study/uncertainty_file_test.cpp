@@ -68,9 +68,9 @@ control_delay = 2
   EXPECT_EQ(s.spec.noise.rate_bias[0], 0.001);
   EXPECT_EQ(s.spec.noise.pose_noise_std, Vec6::Constant(1e-4));
   EXPECT_EQ(s.spec.conditions.friction.viscous, Vec6::Constant(20.0));
-  EXPECT_EQ(s.spec.trial.actuators.force_min, -20000.0);
-  EXPECT_EQ(s.spec.trial.actuators.force_max, 30000.0);
-  EXPECT_EQ(s.spec.trial.actuators.delay, 2);
+  EXPECT_EQ(s.spec.run.actuators.force_min, -20000.0);
+  EXPECT_EQ(s.spec.run.actuators.force_max, 30000.0);
+  EXPECT_EQ(s.spec.run.actuators.delay, 2);
   EXPECT_FALSE(u[Quantity::friction_hat_scale].shared);
   // [0, 3] of a whole-number quantity draws 0, 1, 2, 3 equally often.
   EXPECT_EQ(u[Quantity::control_delay].distribution.text(), "uniform(low=-0.5, high=3.5)");
@@ -80,14 +80,14 @@ control_delay = 2
 TEST(UncertaintyFile, OneForceLimitIsSymmetricAndTheActuatorsAreOffByDefault) {
   LoadedStudy s;
   ASSERT_EQ(load_extended("[plant]\nforce_limit = 25000.0\n", &s), "");
-  EXPECT_EQ(s.spec.trial.actuators.force_min, -25000.0);
-  EXPECT_EQ(s.spec.trial.actuators.force_max, 25000.0);
-  EXPECT_EQ(s.spec.trial.actuators.delay, 0);
+  EXPECT_EQ(s.spec.run.actuators.force_min, -25000.0);
+  EXPECT_EQ(s.spec.run.actuators.force_max, 25000.0);
+  EXPECT_EQ(s.spec.run.actuators.delay, 0);
   // Absent, they are neither applied nor written into the resolved configuration (so that a
   // study without them keeps its configuration, and a file it started can be resumed).
   const LoadedStudy paper = load_study(STEWARTLAB_SOURCE_DIR "/studies/paper.toml");
-  EXPECT_TRUE(std::isinf(paper.spec.trial.actuators.force_max));
-  EXPECT_EQ(paper.spec.trial.actuators.delay, 0);
+  EXPECT_TRUE(std::isinf(paper.spec.run.actuators.force_max));
+  EXPECT_EQ(paper.spec.run.actuators.delay, 0);
   EXPECT_EQ(paper.spec.resolved_config.find("force_limit"), std::string::npos);
   EXPECT_EQ(paper.spec.resolved_config.find("control_delay"), std::string::npos);
 }

@@ -19,9 +19,9 @@ TEST(VisitedInertia, RangeIsTheSinusoidsExtremesAndTheStartPlusTheMargin) {
   for (int i = 0; i < 6; ++i) {
     // 5 s at 3 rad/s passes every extreme of the sine; the 1 ms samples come within 5e-6.
     const double low =
-        std::min(ref.offset[i] - std::abs(ref.amplitude[i]), s.spec.trial.start_pose[i]);
+        std::min(ref.offset[i] - std::abs(ref.amplitude[i]), s.spec.run.start_pose[i]);
     const double high =
-        std::max(ref.offset[i] + std::abs(ref.amplitude[i]), s.spec.trial.start_pose[i]);
+        std::max(ref.offset[i] + std::abs(ref.amplitude[i]), s.spec.run.start_pose[i]);
     EXPECT_NEAR(r.low[i], low - 0.01, 5e-6) << i;
     EXPECT_NEAR(r.high[i], high + 0.01, 5e-6) << i;
   }

@@ -8,7 +8,7 @@
 
 #include "stewartlab/laws/law_registry.hpp"
 #include "stewartlab/parsers/study_file.hpp"
-#include "stewartlab/sim/trial.hpp"
+#include "stewartlab/sim/closed_loop.hpp"
 
 namespace stewartlab::testing {
 
@@ -21,13 +21,13 @@ inline LoadedStudy paper_study(const std::string& controller) {
 
 // The study's controller on `plant` for `duration`, every control period logged, with the same
 // sensor noise whatever the plant.
-inline TrialResult run_paper_controller(const LoadedStudy& study, Plant& plant, double duration) {
-  TrialSpec run = study.spec.trial;
+inline RunResult run_paper_controller(const LoadedStudy& study, Plant& plant, double duration) {
+  RunSpec run = study.spec.run;
   run.duration = run.metrics.duration = duration;
   run.log_every = 1;
   Sensor sensor(study.spec.noise, 7);
   auto controller = study.spec.controllers[0].setup->make(study.model);
-  return run_trial(study.model, plant, sensor, *controller, *study.spec.trajectory, run);
+  return run_closed_loop(study.model, plant, sensor, *controller, *study.spec.trajectory, run);
 }
 
 // |a - b| per task axis; angles modulo 2 pi (Simbody reads them in (-pi, pi]).

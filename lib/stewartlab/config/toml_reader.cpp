@@ -278,17 +278,9 @@ std::vector<std::string> TomlReader::strings_if_given(std::string_view key) {
 std::vector<std::string> TomlReader::strings_or(std::string_view key,
                                                std::vector<std::string> fallback) {
   if (has(key)) {
-    const toml::node& node = require(key);
-    const toml::array* array = node.as_array();
-    if (!array || array->empty()) {
-      fail(key, std::string("must be a non-empty array of strings, got ") + type_name(node));
-    }
-    fallback.clear();
-    for (const toml::node& element : *array) {
-      auto v = element.as_string();
-      if (!v) fail(key, std::string("must hold strings only, found ") + type_name(element));
-      fallback.push_back(v->get());
-    }
+    std::vector<std::string> given = strings_if_given(key);
+    if (given.empty()) fail(key, "must be a non-empty array of strings, got an empty array");
+    return given;
   }
   toml::array recorded;
   for (const std::string& text : fallback) recorded.push_back(text);

@@ -116,7 +116,7 @@ struct MpiStudy::Impl {
     int rank = 0;
     bool sent = false, done = false;
     std::string error;
-    std::pair<TrialResult, TheoryBounds> result;
+    ControllerRun result;
   };
   std::mutex mutex;
   std::condition_variable answered;
@@ -126,8 +126,8 @@ struct MpiStudy::Impl {
   std::atomic<bool> quit{false};
   std::thread comm;
 
-  std::pair<TrialResult, TheoryBounds> run(int slot, const TrialOutcome& trial, std::size_t c,
-                                           const std::atomic<bool>* abandon);
+  ControllerRun run(int slot, const TrialOutcome& trial, std::size_t c,
+                    const std::atomic<bool>* abandon);
   void communicate();
   void end_rank0();
   void end_worker();
@@ -189,9 +189,8 @@ void MpiStudy::attach(const LoadedStudy& study, StudyOptions& options, int threa
   m.comm = std::thread([&m] { m.communicate(); });
 }
 
-std::pair<TrialResult, TheoryBounds> MpiStudy::Impl::run(int slot, const TrialOutcome& trial,
-                                                         std::size_t c,
-                                                         const std::atomic<bool>* abandon) {
+ControllerRun MpiStudy::Impl::run(int slot, const TrialOutcome& trial, std::size_t c,
+                                  const std::atomic<bool>* abandon) {
   const int to = slot_rank.at(static_cast<std::size_t>(slot));
   if (to == 0) return run_controller(*study, context, trial, c, abandon);
   std::unique_lock<std::mutex> lock(mutex);
@@ -354,10 +353,8 @@ int MpiStudy::serve(const LoadedStudy& study, int threads) {
       std::vector<char> body;
       try {
         const TrialOutcome trial = prepare_trial(study.spec, job.trial);
-        const auto [result, bounds] = run_controller(study, context, trial,
-                                                     static_cast<std::size_t>(job.controller),
-                                                     &abandon);
-        body = pack_run(result, bounds);
+        body = pack_run(run_controller(study, context, trial,
+                                       static_cast<std::size_t>(job.controller), &abandon));
       } catch (const std::exception& err) {
         job.failed = 1;
         const std::string text = err.what();

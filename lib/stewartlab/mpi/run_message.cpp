@@ -17,6 +17,7 @@ static_assert(std::is_standard_layout_v<Metrics> &&
 static_assert(sizeof(SignalLog) == 12 * sizeof(std::vector<double>),
               "SignalLog changed: update pack_run");
 static_assert(std::is_standard_layout_v<TheoryBounds>, "TheoryBounds must stay plain data");
+static_assert(std::is_standard_layout_v<CrosscheckError>, "CrosscheckError must stay plain data");
 
 class Writer {
  public:
@@ -61,15 +62,15 @@ class Reader {
 };
 
 // The same field list for both directions.
-template <class Io, class Result, class Bounds>
-void fields(Io& io, Result& r, Bounds& b) {
+template <class Io, class Run>
+void fields(Io& io, Run& run) {
+  auto& r = run.result;
   io.raw(r.status);
   io.raw(r.metrics);
   io.raw(r.wall_time);
-  io.raw(r.crosscheck_pose_error);
-  io.raw(r.crosscheck_force_error);
+  io.raw(run.crosscheck);
   io.vector(r.requirement_margins);
-  io.raw(b);
+  io.raw(run.bounds);
   auto& log = r.log;
   io.vector(log.t);
   io.vector(log.q);
@@ -87,20 +88,21 @@ void fields(Io& io, Result& r, Bounds& b) {
 
 }  // namespace
 
-std::vector<char> pack_run(const TrialResult& result, const TheoryBounds& bounds) {
+std::vector<char> pack_run(const ControllerRun& run) {
   Writer w;
-  fields(w, result, bounds);
-  w.vector(std::vector<char>(result.message.begin(), result.message.end()));
+  fields(w, run);
+  const std::string& message = run.result.message;
+  w.vector(std::vector<char>(message.begin(), message.end()));
   return std::move(w.bytes);
 }
 
-std::pair<TrialResult, TheoryBounds> unpack_run(const std::vector<char>& bytes) {
-  std::pair<TrialResult, TheoryBounds> out;
+ControllerRun unpack_run(const std::vector<char>& bytes) {
+  ControllerRun out;
   Reader r(bytes);
-  fields(r, out.first, out.second);
+  fields(r, out);
   std::vector<char> message;
   r.vector(message);
-  out.first.message.assign(message.begin(), message.end());
+  out.result.message.assign(message.begin(), message.end());
   return out;
 }
 

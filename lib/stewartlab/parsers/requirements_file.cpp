@@ -58,7 +58,7 @@ bool holds_control_instant(double from, double to, double rate) {
   return std::ceil(from * rate - 1e-9) <= std::floor(to * rate + 1e-9);
 }
 
-RequirementSpec read_requirement(TomlReader r, const std::string& name, const TrialSpec& run,
+RequirementSpec read_requirement(TomlReader r, const std::string& name, const RunSpec& run,
                                  bool has_pulse) {
   RequirementSpec spec;
   spec.name = name;
@@ -140,7 +140,7 @@ RequirementSpec read_requirement(TomlReader r, const std::string& name, const Tr
 
 }  // namespace
 
-std::vector<RequirementSpec> read_requirements(TomlReader requirements, const TrialSpec& run,
+std::vector<RequirementSpec> read_requirements(TomlReader requirements, const RunSpec& run,
                                                bool has_pulse) {
   std::vector<RequirementSpec> specs;
   for (const std::string& name : requirements.keys()) {

@@ -5,7 +5,7 @@
 
 #include "stewartlab/config/toml_reader.hpp"
 #include "stewartlab/sim/requirement.hpp"
-#include "stewartlab/sim/trial.hpp"
+#include "stewartlab/sim/closed_loop.hpp"
 
 namespace stewartlab {
 
@@ -13,7 +13,7 @@ namespace stewartlab {
 // duration, control rate and settling band). `has_pulse`: whether the study's runs have a force
 // pulse (plant.disturbance or a drawn pulse), without which a recovery has nothing to follow.
 // A bad one throws InputError naming its key.
-std::vector<RequirementSpec> read_requirements(TomlReader requirements, const TrialSpec& run,
+std::vector<RequirementSpec> read_requirements(TomlReader requirements, const RunSpec& run,
                                                bool has_pulse);
 
 }  // namespace stewartlab

@@ -73,8 +73,9 @@ void read_whole_number_draws(TomlReader& u, const char* key, Distribution& d) {
       std::ostringstream got;
       got << (range ? "[" : "") << low;
       if (range) got << ", " << high << "]";
-      u.fail(key, "must be a whole number of control periods or [low, high] of whole numbers, got " +
-                      got.str());
+      u.fail(key,
+             "must be a whole number of control periods or [low, high] of whole numbers, got " +
+                 got.str());
     }
     if (range) d = Distribution::uniform(low - 0.5, high + 0.5);
   }
@@ -315,13 +316,13 @@ void read_plant(TomlReader t, StudySpec& spec) {
   c.friction.viscous = vec6_or_scalar(t, "viscous_friction", Vec6::Zero());
   if (!(c.friction.viscous.minCoeff() >= 0.0)) t.fail("viscous_friction", "must be >= 0");
   c.leg_mass_scale.setConstant(t.non_negative_or("leg_mass_scale", 1.0));
-  read_actuators(t, spec.trial.actuators);
+  read_actuators(t, spec.run.actuators);
   // No command would ever reach the actuators: the run would end `ok` on the plant's own motion.
-  const double delay_time = spec.trial.actuators.delay / spec.trial.control_rate;
-  if (spec.trial.actuators.delay > 0 && delay_time >= spec.trial.duration) {
+  const double delay_time = spec.run.actuators.delay / spec.run.control_rate;
+  if (spec.run.actuators.delay > 0 && delay_time >= spec.run.duration) {
     std::ostringstream why;
-    why << "must be shorter than the run: " << spec.trial.actuators.delay << " control periods are "
-        << delay_time << " s, run.duration is " << spec.trial.duration
+    why << "must be shorter than the run: " << spec.run.actuators.delay << " control periods are "
+        << delay_time << " s, run.duration is " << spec.run.duration
         << " s (no command would reach the actuators)";
     t.fail("control_delay", why.str());
   }
@@ -354,51 +355,51 @@ void read_plant(TomlReader t, StudySpec& spec) {
 }
 
 void read_run(TomlReader t, StudySpec& spec, const PlatformModel& model) {
-  TrialSpec& trial = spec.trial;
-  trial.duration = t.positive_or("duration", 5.0);
-  trial.control_rate = t.positive_or("control_rate", 1000.0);
-  trial.log_every = 0;  // the run's own bounds first, the log's once its rate is known
-  if (auto violation = trial_spec_violation(trial)) t.fail(violation->key, violation->message);
+  RunSpec& run = spec.run;
+  run.duration = t.positive_or("duration", 5.0);
+  run.control_rate = t.positive_or("control_rate", 1000.0);
+  run.log_every = 0;  // the run's own bounds first, the log's once its rate is known
+  if (auto violation = run_spec_violation(run)) t.fail(violation->key, violation->message);
   // A run simulates a whole number of control periods (control_steps rounds): another duration
   // would run longer or shorter than the file says, and its metrics would cover that span.
-  const double periods = trial.duration * trial.control_rate;
+  const double periods = run.duration * run.control_rate;
   if (std::abs(periods - std::round(periods)) > kPeriodRoundingTolerance) {
     t.fail("duration", "must be a whole number of control periods (1 / run.control_rate = " +
-                           number_text(1.0 / trial.control_rate) + " s), got " +
-                           number_text(trial.duration) + " s = " + number_text(periods) +
+                           number_text(1.0 / run.control_rate) + " s), got " +
+                           number_text(run.duration) + " s = " + number_text(periods) +
                            " periods");
   }
-  spec.log_rate = t.positive_or("log_rate", trial.control_rate);
-  const double ratio = trial.control_rate / spec.log_rate;
+  spec.log_rate = t.positive_or("log_rate", run.control_rate);
+  const double ratio = run.control_rate / spec.log_rate;
   if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1.0) {
     t.fail("log_rate", "must be at most control_rate and divide it (log every k-th control "
                        "period), got " + number_text(spec.log_rate) + " Hz with control_rate " +
-                       number_text(trial.control_rate) + " Hz");
+                       number_text(run.control_rate) + " Hz");
   }
-  trial.log_every = static_cast<int>(std::min(std::round(ratio), kMaxControlSteps));
-  TrialSpec logged = trial;  // a study that keeps no signals logs nothing
+  run.log_every = static_cast<int>(std::min(std::round(ratio), kMaxControlSteps));
+  RunSpec logged = run;  // a study that keeps no signals logs nothing
   if (spec.timeseries == 0) logged.log_every = 0;
-  if (auto violation = trial_spec_violation(logged)) t.fail(violation->key, violation->message);
-  trial.start_pose = vec6_or_scalar(t, "start_pose", model.home_pose);
+  if (auto violation = run_spec_violation(logged)) t.fail(violation->key, violation->message);
+  run.start_pose = vec6_or_scalar(t, "start_pose", model.home_pose);
   try {
-    reachable_leg_kinematics(model, trial.start_pose, "is not a pose the platform can take");
+    reachable_leg_kinematics(model, run.start_pose, "is not a pose the platform can take");
   } catch (const KinematicsError& err) {
     t.fail("start_pose", err.what());
   }
-  trial.start_rate = vec6_or_scalar(t, "start_rate", Vec6::Zero());
-  trial.metrics.duration = trial.duration;
-  trial.metrics.settling_band = vec6_or_scalar(t, "settling_band", trial.metrics.settling_band);
-  if (!(trial.metrics.settling_band.minCoeff() >= 0.0)) {
+  run.start_rate = vec6_or_scalar(t, "start_rate", Vec6::Zero());
+  run.metrics.duration = run.duration;
+  run.metrics.settling_band = vec6_or_scalar(t, "settling_band", run.metrics.settling_band);
+  if (!(run.metrics.settling_band.minCoeff() >= 0.0)) {
     t.fail("settling_band", "must be >= 0 (m for X, Y, Z; rad for angles)");
   }
-  trial.metrics.final_window = t.positive_or("final_window", std::min(1.0, trial.duration));
-  if (trial.metrics.final_window > trial.duration) {
+  run.metrics.final_window = t.positive_or("final_window", std::min(1.0, run.duration));
+  if (run.metrics.final_window > run.duration) {
     t.fail("final_window", "must not be longer than the run (duration)");
   }
-  trial.limits.max_constraint_error =
-      t.positive_or("max_constraint_error", trial.limits.max_constraint_error);
-  trial.limits.max_condition_number =
-      t.positive_or("max_condition_number", trial.limits.max_condition_number);
+  run.limits.max_constraint_error =
+      t.positive_or("max_constraint_error", run.limits.max_constraint_error);
+  run.limits.max_condition_number =
+      t.positive_or("max_condition_number", run.limits.max_condition_number);
   t.reject_unknown_keys();
 }
 
@@ -410,10 +411,10 @@ constexpr double kMaxReferenceChecks = 1e5;
 // (sampled on the control grid), so that no trial starts a run that cannot be tracked.
 void check_reference_reachable(TomlReader& root, const StudySpec& spec,
                                const PlatformModel& model) {
-  const double steps = control_steps(spec.trial);
+  const double steps = control_steps(spec.run);
   const double stride = std::max(1.0, std::ceil(steps / kMaxReferenceChecks));
   for (double k = 0.0; k <= steps; k += stride) {
-    const double t = std::min(k, steps) / spec.trial.control_rate;
+    const double t = std::min(k, steps) / spec.run.control_rate;
     try {
       reachable_leg_kinematics(model, spec.trajectory->at(t).q, "");
     } catch (const KinematicsError& err) {
@@ -660,13 +661,13 @@ LoadedStudy read_study_table(const toml::table& table, const std::string& path,
     s.reject_unknown_keys();
   }
   spec.trajectory =
-      read_trajectory(root.section("trajectory"), model, spec.trial.control_rate);
+      read_trajectory(root.section("trajectory"), model, spec.run.control_rate);
   check_reference_reachable(root, spec, model);
   read_uncertainty(root.section("uncertainty"), spec);
   if (root.has("requirements")) {  // absent: nothing recorded, the resolved study as before
     const bool has_pulse = spec.conditions.disturbance.magnitude.any() ||
                            spec.uncertainty[Quantity::pulse_magnitude].given;
-    spec.trial.requirements = read_requirements(root.table("requirements"), spec.trial, has_pulse);
+    spec.run.requirements = read_requirements(root.table("requirements"), spec.run, has_pulse);
   }
   {
     TomlReader controllers = root.table("controllers");
@@ -697,7 +698,7 @@ LoadedStudy read_study_table(const toml::table& table, const std::string& path,
     // M0's m_low over the visited poses: the plant's own is at least as large (legs add
     // inertia), so a configuration flagged here is beyond the limit on either plant.
     const double m_low = nominal_inertia_bounds(model, visited_poses(spec)).m_low;
-    const double period = 1.0 / spec.trial.control_rate;
+    const double period = 1.0 / spec.run.control_rate;
     for (const ControllerSpec& c : spec.controllers) {
       const std::string warning = sampled_loop_warning(c, m_low, period);
       if (warning.empty()) continue;

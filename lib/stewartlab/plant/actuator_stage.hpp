@@ -2,9 +2,9 @@
 // What stands between a controller's command and the force the actuators hold: a transport delay
 // of whole control periods (plant.control_delay), then the actuators' force limits
 // (plant.force_limit). Both are off by default, and then the command is held as it is, bit for
-// bit. The trial runner (sim/trial.cpp) passes every command through one ActuatorStage on its way
-// to Plant::set_actuator_forces, so the Simbody, task-space and plate plants share this one piece
-// of code; a stage belongs to one run (it holds the commands in flight).
+// bit. The closed loop (sim/closed_loop.cpp) passes every command through one ActuatorStage on its
+// way to Plant::set_actuator_forces, so the Simbody, task-space and plate plants share this one
+// piece of code; a stage belongs to one run (it holds the commands in flight).
 #include <cstddef>
 #include <limits>
 #include <vector>

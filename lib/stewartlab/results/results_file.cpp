@@ -149,14 +149,13 @@ struct RunDataset {
   const char* units;          // of X, Y, Z, of the legs, or of the one value
   const char* angular_units;  // of alpha, beta, gamma
   const char* description;
-  const double* (*value)(const TrialResult&, const TheoryBounds&);
+  const double* (*value)(const RunRecord&);
 };
 
-#define METRIC(field) [](const TrialResult& r, const TheoryBounds&) { return &r.metrics.field[0]; }
-#define METRIC_SCALAR(field) \
-  [](const TrialResult& r, const TheoryBounds&) { return &r.metrics.field; }
-#define BOUND(field) [](const TrialResult&, const TheoryBounds& b) { return &b.field[0]; }
-#define BOUND_SCALAR(field) [](const TrialResult&, const TheoryBounds& b) { return &b.field; }
+#define METRIC(field) [](const RunRecord& r) { return &r.result->metrics.field[0]; }
+#define METRIC_SCALAR(field) [](const RunRecord& r) { return &r.result->metrics.field; }
+#define BOUND(field) [](const RunRecord& r) { return &r.bounds.field[0]; }
+#define BOUND_SCALAR(field) [](const RunRecord& r) { return &r.bounds.field; }
 
 const RunDataset kRunDatasets[] = {
     {"itse", Columns::task, "m^2 s", "rad^2 s",
@@ -182,7 +181,7 @@ const RunDataset kRunDatasets[] = {
     {"theory_e_bound", Columns::task, "m", "rad",
      "paper's bound on |e_i|: eq. (30), or (34) for [10]", BOUND(e_bound)},
     {"wall_time", Columns::none, "s", "", "wall-clock time of the run",
-     [](const TrialResult& r, const TheoryBounds&) { return &r.wall_time; }},
+     [](const RunRecord& r) { return &r.result->wall_time; }},
     {"duration", Columns::none, "s", "",
      "simulated time reached (less than planned if the run ended early)", METRIC_SCALAR(duration)},
     {"s_initial", Columns::none, "m/s, rad/s (norm over mixed axes)", "", "||s(0)||",
@@ -198,11 +197,11 @@ const RunDataset kRunDatasets[] = {
     {"crosscheck_pose_error", Columns::task, "m", "rad",
      "task-space plant only: max |q - q_simbody| over the same run repeated on Simbody, on the "
      "control grid (NaN: not checked; inf: one run ended before the other)",
-     [](const TrialResult& r, const TheoryBounds&) { return r.crosscheck_pose_error.data(); }},
+     [](const RunRecord& r) { return r.crosscheck.pose.data(); }},
     {"crosscheck_force_error", Columns::legs, "N", "",
      "task-space plant only: max |f - f_simbody| over the same run repeated on Simbody (NaN: "
      "not checked; inf: one run ended before the other)",
-     [](const TrialResult& r, const TheoryBounds&) { return r.crosscheck_force_error.data(); }},
+     [](const RunRecord& r) { return r.crosscheck.force.data(); }},
     // The actuators (plant.force_limit, plant.control_delay): peak_force above is the delivered.
     {"saturation_time", Columns::legs, "s", "",
      "time the actuator force was held at its limit, plant.force_limit (0 without one)",
@@ -531,15 +530,14 @@ JournalTrial trial_rows(const TrialRecord& record, const ResultsHeader& header) 
   auto& rows = t.rows;
   for (std::size_t c = 0; c < header.controllers.size(); ++c) {
     const std::string group = "runs/" + header.controllers[c] + "/";
-    const TrialResult& r = *record.runs[c].result;
-    const TheoryBounds& b = record.runs[c].bounds;
+    const RunResult& r = *record.runs[c].result;
     rows.push_back(row_of(group + "trial_id", RowType::int64, &record.id, 1));
     const auto code = static_cast<std::int8_t>(r.status);
     rows.push_back(row_of(group + "status", RowType::status, &code, 1));
     const auto text = fixed_message(r.message);
     rows.push_back(row_of(group + "message", RowType::message, text.data(), text.size()));
     for (const auto& d : kRunDatasets) {
-      rows.push_back(row_of(group + d.name, RowType::float64, d.value(r, b),
+      rows.push_back(row_of(group + d.name, RowType::float64, d.value(record.runs[c]),
                             d.columns == Columns::none ? 1 : 6));
     }
     if (!header.requirements.empty()) {
@@ -564,7 +562,8 @@ JournalTrial trial_rows(const TrialRecord& record, const ResultsHeader& header) 
     rows.push_back(row_of("timeseries/trial_id", RowType::int64, &record.id, 1));
     const std::size_t n = std::min(longest->size(), capacity);
     std::vector<Vec6> disturbance;
-    for (std::size_t k = 0; k < n; ++k) disturbance.push_back(record.disturbance.force(longest->t[k]));
+    for (std::size_t k = 0; k < n; ++k)
+      disturbance.push_back(record.disturbance.force(longest->t[k]));
     rows.push_back(signal_row("timeseries/t", longest->t.data(), n, 1));
     rows.push_back(signal_row("timeseries/q_des", flat(longest->q_des), n, 6));
     rows.push_back(signal_row("timeseries/disturbance", flat(disturbance), n, 6));

@@ -22,7 +22,8 @@
 
 #include "stewartlab/laws/theory_bounds.hpp"
 #include "stewartlab/plant/plant_conditions.hpp"
-#include "stewartlab/sim/trial.hpp"
+#include "stewartlab/sim/closed_loop.hpp"
+#include "stewartlab/study/crosscheck.hpp"
 #include "stewartlab/study/study_spec.hpp"
 
 namespace stewartlab {
@@ -64,8 +65,9 @@ struct ResultsHeader {
 };
 
 struct RunRecord {
-  const TrialResult* result;
+  const RunResult* result;
   TheoryBounds bounds;
+  CrosscheckError crosscheck;  // NaN: not checked
 };
 
 struct TrialRecord {

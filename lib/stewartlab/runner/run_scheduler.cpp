@@ -80,13 +80,12 @@ void RunScheduler::work() {
     TrialOutcome& trial = slot->outcome;
     lock.unlock();
     try {
-      auto [result, bounds] = executor_.run(executor_slot, trial, c, &abandon_);
+      ControllerRun run = executor_.run(executor_slot, trial, c, &abandon_);
       lock.lock();
-      trial.runs[c] = std::move(result);
-      trial.bounds[c] = bounds;
+      trial.runs[c] = std::move(run);
       ++slot->done;
       ++runs_done_;
-      if (!abandon_) observer_.run_done(trial.runs[c], runs_done_, runs_total_);
+      if (!abandon_) observer_.run_done(trial.runs[c].result, runs_done_, runs_total_);
     } catch (const std::exception& err) {
       lock.lock();
       failure_ = "trial " + std::to_string(trial.id) + ", controller " +

@@ -14,7 +14,7 @@ class StudyObserver {
   virtual ~StudyObserver() = default;
   // After each run, from a worker thread under the runner's lock (keep it short): the runs done
   // so far, those already in the file included, and the runs planned.
-  virtual void run_done(const TrialResult& /*run*/, std::int64_t /*runs_done*/,
+  virtual void run_done(const RunResult& /*run*/, std::int64_t /*runs_done*/,
                         std::int64_t /*runs_total*/) {}
   // In trial order, after each trial is written: the trials in the file and those planned.
   virtual void trial_written(const TrialOutcome& /*trial*/, std::int64_t /*trials_done*/,

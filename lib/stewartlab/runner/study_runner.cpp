@@ -32,12 +32,12 @@ ResultsHeader results_header(const LoadedStudy& study, std::int64_t trials,
   if (shard) header.shard = {shard->index, shard->count};
   for (const auto& c : spec.controllers) header.controllers.push_back(c.name);
   header.params = recorded_parameters(spec.uncertainty);
-  for (const RequirementSpec& r : spec.trial.requirements) {
+  for (const RequirementSpec& r : spec.run.requirements) {
     header.requirements.push_back({r.name, r.units});
   }
   header.timeseries_trials = whole_or_part.trials_among(
       spec.timeseries < 0 ? spec.trials : std::min<std::int64_t>(spec.timeseries, spec.trials));
-  header.samples = static_cast<std::int64_t>(log_samples(spec.trial));
+  header.samples = static_cast<std::int64_t>(log_samples(spec.run));
   header.model_name = study.model.name;
   header.base_points = study.model.base_points;
   header.top_points = study.model.top_points;
@@ -54,7 +54,8 @@ TrialRecord trial_record(const StudySpec& spec, const TrialOutcome& outcome) {
   record.disturbance = trial_conditions(spec, outcome.params).disturbance;
   record.keep_timeseries = outcome.keep_timeseries;
   for (std::size_t c = 0; c < outcome.runs.size(); ++c) {
-    record.runs.push_back({&outcome.runs[c], outcome.bounds[c]});
+    const ControllerRun& run = outcome.runs[c];
+    record.runs.push_back({&run.result, run.bounds, run.crosscheck});
   }
   return record;
 }

@@ -5,24 +5,31 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
-#include <utility>
 #include <vector>
 
 #include "stewartlab/laws/theory_bounds.hpp"
 #include "stewartlab/parsers/study_file.hpp"
 #include "stewartlab/plant/plant.hpp"
 #include "stewartlab/runner/study_context.hpp"
-#include "stewartlab/sim/trial.hpp"
+#include "stewartlab/sim/closed_loop.hpp"
+#include "stewartlab/study/crosscheck.hpp"
 
 namespace stewartlab {
+
+// One controller's run in a trial, as the study records it: the closed-loop run, the law's
+// Theorem 1 bounds for it, and the check of the task-space plant against Simbody.
+struct ControllerRun {
+  RunResult result;
+  TheoryBounds bounds;
+  CrosscheckError crosscheck;  // NaN: the run was not checked
+};
 
 // Everything one trial produced: every controller on the same realization.
 struct TrialOutcome {
   std::int64_t id = 0;
   std::uint64_t seed = 0;
   TrialParams params;
-  std::vector<TrialResult> runs;     // one per controller, in the study's order
-  std::vector<TheoryBounds> bounds;  // likewise
+  std::vector<ControllerRun> runs;  // one per controller, in the study's order
   bool keep_timeseries = false;
 };
 
@@ -34,9 +41,9 @@ TrialOutcome prepare_trial(const StudySpec& spec, std::int64_t id);
 using TaskSpacePlantMaker =
     std::function<std::unique_ptr<Plant>(const PlatformModel&, const PlantConditions&)>;
 
-// Runs controller `c` of the study on the prepared trial; returns its result and bounds.
-// `abandon`: see run_trial. `task_space`: see TaskSpacePlantMaker (null: the real plant).
-std::pair<TrialResult, TheoryBounds> run_controller(
+// Runs controller `c` of the study on the prepared trial.
+// `abandon`: see run_closed_loop. `task_space`: see TaskSpacePlantMaker (null: the real plant).
+ControllerRun run_controller(
     const LoadedStudy& study, const StudyContext& context, const TrialOutcome& trial, std::size_t c,
     const std::atomic<bool>* abandon = nullptr, const TaskSpacePlantMaker* task_space = nullptr);
 
@@ -49,9 +56,8 @@ TrialOutcome run_study_trial(const LoadedStudy& study, const StudyContext& conte
 // thread has run(k, trial, c, abandon) do run_controller's job.
 struct RunExecutor {
   int slots = 1;
-  std::function<std::pair<TrialResult, TheoryBounds>(int slot, const TrialOutcome& trial,
-                                                     std::size_t c,
-                                                     const std::atomic<bool>* abandon)>
+  std::function<ControllerRun(int slot, const TrialOutcome& trial, std::size_t c,
+                              const std::atomic<bool>* abandon)>
       run;
 };
 

@@ -4,6 +4,7 @@
 // forces' law, and the two trajectories are compared sample by sample on the control grid.
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 
 #include "stewartlab/sim/signal_log.hpp"
 #include "stewartlab/types.hpp"
@@ -22,9 +23,12 @@ struct CrosscheckSpec {
   double tolerance = 5e-6;
 };
 
+// NaN (the default) for a run that was not checked.
 struct CrosscheckError {
-  Vec6 pose;   // max over the run of |q_fast - q_simbody| per axis (m, rad)
-  Vec6 force;  // max over the run of |f_fast - f_simbody| per leg (N)
+  // max over the run of |q_fast - q_simbody| per axis (m, rad)
+  Vec6 pose = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
+  // max over the run of |f_fast - f_simbody| per leg (N)
+  Vec6 force = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 // Whether the run of controller `c` (of `controllers`) in trial `id` is checked. Only a study on

@@ -59,7 +59,7 @@ SearchObjective parse_search_objective(const std::vector<std::string>& words,
   throw InputError("--objective '" + given + "': unknown objective (" + kAllowed + ")");
 }
 
-double objective_value(const SearchObjective& o, const TrialResult& run) {
+double objective_value(const SearchObjective& o, const RunResult& run) {
   const Metrics& m = run.metrics;
   switch (o.kind) {
     case SearchObjective::Kind::requirement:
@@ -75,7 +75,7 @@ double objective_value(const SearchObjective& o, const TrialResult& run) {
   }
 }
 
-double badness(const SearchObjective& o, const TrialResult& run) {
+double badness(const SearchObjective& o, const RunResult& run) {
   if (run.status != RunStatus::ok) return std::numeric_limits<double>::max();
   const double v = objective_value(o, run);
   return o.kind == SearchObjective::Kind::requirement ? -v : v;

@@ -4,14 +4,14 @@
 #include <string>
 #include <vector>
 
-#include "stewartlab/sim/trial.hpp"
+#include "stewartlab/sim/closed_loop.hpp"
 
 namespace stewartlab {
 
 struct SearchObjective {
   enum class Kind { requirement, final_error, itse, peak_force, saturation_time };
   Kind kind = Kind::final_error;
-  std::size_t requirement = 0;  // Kind::requirement: its index in TrialSpec::requirements
+  std::size_t requirement = 0;  // Kind::requirement: its index in RunSpec::requirements
   std::string name;             // "final_error", ..., or the requirement's name
   std::string units;            // of value()
 };
@@ -24,10 +24,10 @@ SearchObjective parse_search_objective(const std::vector<std::string>& words,
 // The objective's value of a run, in its units: the requirement's margin (worse: lower), or the
 // metric (worse: higher) - final_error the largest max |e| over the final window on X, Y, Z, itse
 // the sum over X, Y, Z, peak_force and saturation_time the largest over the legs.
-double objective_value(const SearchObjective& objective, const TrialResult& run);
+double objective_value(const SearchObjective& objective, const RunResult& run);
 
 // How bad the value is, for the optimiser to maximise: the metric, or the margin negated. A run
 // cut short is the worst there is (the largest finite number), whatever its metrics so far.
-double badness(const SearchObjective& objective, const TrialResult& run);
+double badness(const SearchObjective& objective, const RunResult& run);
 
 }  // namespace stewartlab

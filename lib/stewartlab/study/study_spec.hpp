@@ -1,7 +1,7 @@
 #pragma once
 // A study: the plant, sensing, reference and control laws of a set of runs, and how many
-// uncertainty realizations (trials) to draw. Loaded from a study file (parsers/study_file.hpp); every
-// controller of the study runs on the same realization of each trial (paired comparison).
+// uncertainty realizations (trials) to draw. Loaded from a study file (parsers/study_file.hpp);
+// every controller of the study runs on the same realization of each trial (paired comparison).
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -13,7 +13,7 @@
 #include "stewartlab/plant/sensor.hpp"
 #include "stewartlab/plant/simbody_plant.hpp"
 #include "stewartlab/sim/trajectory.hpp"
-#include "stewartlab/sim/trial.hpp"
+#include "stewartlab/sim/closed_loop.hpp"
 #include "stewartlab/study/crosscheck.hpp"
 #include "stewartlab/study/uncertainty_spec.hpp"
 
@@ -25,8 +25,8 @@ struct ControllerSpec {
   std::string name;                       // the study's name for it (a section name; HDF5 group)
   std::string law;                        // its law's name in the registry (laws/law_registry.hpp)
   std::shared_ptr<const LawSetup> setup;  // the law with its parameters, read and validated
-  // A variant of a [sweep] (parsers/study_sweep.hpp): the study's controller it varies, and the swept
-  // keys as written in [sweep] with this variant's values. Empty for a controller not swept.
+  // A variant of a [sweep] (parsers/study_sweep.hpp): the study's controller it varies, and the
+  // swept keys as written in [sweep] with this variant's values. Empty for a controller not swept.
   std::string base_controller;
   std::vector<std::string> sweep_keys;
   std::vector<double> sweep_values;
@@ -54,7 +54,7 @@ struct StudySpec {
   VelocityNoiseSpec noise;
   UncertaintySpec uncertainty;
 
-  TrialSpec trial;           // duration, control rate, start, metrics, limits
+  RunSpec run;               // duration, control rate, start, metrics, limits
   double log_rate = 1000.0;  // Hz
   std::shared_ptr<const Trajectory> trajectory;
   std::vector<ControllerSpec> controllers;

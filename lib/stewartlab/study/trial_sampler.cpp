@@ -100,7 +100,7 @@ PlantConditions trial_conditions(const StudySpec& study, const TrialParams& p) {
 }
 
 Vec6 trial_start_pose(const StudySpec& study, const TrialParams& p) {
-  Vec6 pose = study.trial.start_pose;
+  Vec6 pose = study.run.start_pose;
   pose.head<3>() += p[Quantity::start_position_error].head<3>();
   pose.tail<3>() += p[Quantity::start_angle_error].head<3>();
   return pose;
@@ -119,7 +119,7 @@ VelocityNoiseSpec trial_noise(const StudySpec& study, const TrialParams& p) {
 }
 
 ActuatorSpec trial_actuators(const StudySpec& study, const TrialParams& p) {
-  ActuatorSpec actuators = study.trial.actuators;
+  ActuatorSpec actuators = study.run.actuators;
   if (study.uncertainty[Quantity::control_delay].given) {
     actuators.delay = static_cast<int>(p[Quantity::control_delay][0]);
   }

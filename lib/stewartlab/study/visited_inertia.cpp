@@ -8,11 +8,11 @@
 namespace stewartlab {
 
 PoseRange visited_poses(const StudySpec& spec, const Vec6& margin) {
-  PoseRange r{spec.trial.start_pose, spec.trial.start_pose};
+  PoseRange r{spec.run.start_pose, spec.run.start_pose};
   const double step = 1e-3;  // s: fine beside any reference a platform can follow
-  const int steps = static_cast<int>(std::ceil(spec.trial.duration / step));
+  const int steps = static_cast<int>(std::ceil(spec.run.duration / step));
   for (int k = 0; k <= steps; ++k) {
-    const Vec6 q = spec.trajectory->at(std::min(k * step, spec.trial.duration)).q;
+    const Vec6 q = spec.trajectory->at(std::min(k * step, spec.run.duration)).q;
     r.low = r.low.cwiseMin(q);
     r.high = r.high.cwiseMax(q);
   }
@@ -29,9 +29,9 @@ InertiaBounds nominal_inertia_bounds(const PlatformModel& model, const PoseRange
 InertiaBounds full_inertia_bounds(const PlatformModel& model, const StudySpec& spec,
                                   const PoseRange& range, int samples) {
   const SimbodyPlant plant(model, spec.conditions, spec.integrator);
-  std::vector<Vec6> poses{spec.trial.start_pose};
+  std::vector<Vec6> poses{spec.run.start_pose};
   for (int k = 0; k < samples; ++k) {
-    poses.push_back(spec.trajectory->at(spec.trial.duration * k / std::max(1, samples - 1)).q);
+    poses.push_back(spec.trajectory->at(spec.run.duration * k / std::max(1, samples - 1)).q);
   }
   const std::vector<Vec6> drawn = sample_poses(range.low, range.high, samples, 1);
   poses.insert(poses.end(), drawn.begin(), drawn.end());

@@ -20,7 +20,7 @@
 
 namespace stewartlab {
 
-struct TrialSpec {
+struct RunSpec {
   double duration = 5.0;         // s
   double control_rate = 1000.0;  // Hz: forces are held for 1 / control_rate
   int log_every = 1;             // log one sample every this many control periods (0: no log)
@@ -41,38 +41,33 @@ constexpr double kMaxControlSteps = 1e8;  // control periods per run
 constexpr double kMaxLogSamples = 1e6;    // samples per run
 
 // The number of control periods of `spec` (duration * control_rate, rounded).
-double control_steps(const TrialSpec& spec);
+double control_steps(const RunSpec& spec);
 
-struct TrialSpecViolation {
+struct RunSpecViolation {
   const char* key;  // the study file's key of [run] to blame: control_rate, duration, log_rate
   std::string message;
 };
 
 // Why `spec` is beyond what a run can do (the limits above), or nothing.
-std::optional<TrialSpecViolation> trial_spec_violation(const TrialSpec& spec);
+std::optional<RunSpecViolation> run_spec_violation(const RunSpec& spec);
 
-struct TrialResult {
+struct RunResult {
   RunStatus status = RunStatus::ok;
   std::string message;  // why the run ended early, if it did
   Metrics metrics;
-  std::vector<double> requirement_margins;  // per TrialSpec::requirements (sim/requirement.hpp)
+  std::vector<double> requirement_margins;  // per RunSpec::requirements (sim/requirement.hpp)
   SignalLog log;
   double wall_time = 0.0;  // s
-  // A study's check of the task-space plant against Simbody (study/crosscheck.hpp): the largest
-  // discrepancies of the pose (m, rad) and the forces (N) from the same run on Simbody; NaN when
-  // the run was not checked.
-  Vec6 crosscheck_pose_error = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
-  Vec6 crosscheck_force_error = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 // Samples of a run's signal log when it reaches its end (0 when nothing is logged).
-std::size_t log_samples(const TrialSpec& spec);
+std::size_t log_samples(const RunSpec& spec);
 
-// Throws std::invalid_argument when trial_spec_violation(spec) finds the run cannot be done.
+// Throws std::invalid_argument when run_spec_violation(spec) finds the run cannot be done.
 // `abandon`, when given and set (by another thread), ends the run at the next control step with
 // status error: a study that stops gives up its running trials this way.
-TrialResult run_trial(const PlatformModel& model, Plant& plant, Sensor& sensor,
-                      Controller& controller, const Trajectory& trajectory, const TrialSpec& spec,
+RunResult run_closed_loop(const PlatformModel& model, Plant& plant, Sensor& sensor,
+                      Controller& controller, const Trajectory& trajectory, const RunSpec& spec,
                       const std::atomic<bool>* abandon = nullptr);
 
 }  // namespace stewartlab

@@ -1,4 +1,4 @@
-// Reference trajectories, one closed-loop run (run_trial) with its log and metrics.
+// Reference trajectories, one closed-loop run (run_closed_loop) with its log and metrics.
 #include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -13,7 +13,7 @@
 #include "python_law.hpp"
 #include "stewartlab/config/value_bounds.hpp"
 #include "stewartlab/error.hpp"
-#include "stewartlab/sim/trial.hpp"
+#include "stewartlab/sim/closed_loop.hpp"
 
 namespace py = pybind11;
 
@@ -43,13 +43,13 @@ void bind_trajectories(py::module_& m) {
 
 // The actuator stage (plant/actuator_stage.hpp) as a study file's plant.force_limit and
 // plant.control_delay, checked as the study reader checks them.
-py::object force_limit(const TrialSpec& spec) {
+py::object force_limit(const RunSpec& spec) {
   const ActuatorSpec& a = spec.actuators;
   if (std::isinf(a.force_min) && std::isinf(a.force_max)) return py::none();
   return py::make_tuple(a.force_min, a.force_max);
 }
 
-void set_force_limit(TrialSpec& spec, py::handle value) {
+void set_force_limit(RunSpec& spec, py::handle value) {
   constexpr double kNone = std::numeric_limits<double>::infinity();
   double low = -kNone, high = kNone;
   bool ok = true;
@@ -71,7 +71,7 @@ void set_force_limit(TrialSpec& spec, py::handle value) {
   }
   if (!ok) {
     std::ostringstream msg;
-    msg << "TrialSpec.force_limit: must be None (no limit), one force L > 0 (N: the limits "
+    msg << "RunSpec.force_limit: must be None (no limit), one force L > 0 (N: the limits "
            "-L .. L) or (min, max) with min < max, each at most "
         << kMaxForce << " N in magnitude, got " << py::repr(value).cast<std::string>();
     throw InputError(msg.str());
@@ -80,7 +80,7 @@ void set_force_limit(TrialSpec& spec, py::handle value) {
   spec.actuators.force_max = high;
 }
 
-void set_control_delay(TrialSpec& spec, py::handle value) {
+void set_control_delay(RunSpec& spec, py::handle value) {
   long long delay = -1;  // refused unless a whole number in range
   if (!py::isinstance<py::bool_>(value) && PyIndex_Check(value.ptr())) {
     const auto index = py::reinterpret_steal<py::object>(PyNumber_Index(value.ptr()));
@@ -92,7 +92,7 @@ void set_control_delay(TrialSpec& spec, py::handle value) {
     }
   }
   if (delay < 0 || delay > kMaxControlDelay) {
-    throw InputError("TrialSpec.control_delay: must be a whole number of control periods, 0 .. " +
+    throw InputError("RunSpec.control_delay: must be a whole number of control periods, 0 .. " +
                      std::to_string(kMaxControlDelay) + ", got " +
                      py::repr(value).cast<std::string>());
   }
@@ -111,20 +111,20 @@ void bind_specs(py::module_& m) {
       .def_readwrite("max_constraint_error", &FaultLimits::max_constraint_error, "m")
       .def_readwrite("max_condition_number", &FaultLimits::max_condition_number,
                      "largest condition number of J before a run is singular");
-  py::class_<TrialSpec>(m, "TrialSpec", "One run's duration, control rate, log and start.")
+  py::class_<RunSpec>(m, "RunSpec", "One run's duration, control rate, log and start.")
       .def(py::init<>())
-      .def_readwrite("duration", &TrialSpec::duration, "s")
-      .def_readwrite("control_rate", &TrialSpec::control_rate, "Hz")
-      .def_readwrite("log_every", &TrialSpec::log_every, "control periods per log sample; 0: none")
-      .def_readwrite("start_pose", &TrialSpec::start_pose, "true pose at t = 0 (m, rad)")
-      .def_readwrite("start_rate", &TrialSpec::start_rate, "m/s, rad/s")
-      .def_readwrite("metrics", &TrialSpec::metrics, "MetricsSpec")
-      .def_readwrite("limits", &TrialSpec::limits, "FaultLimits")
+      .def_readwrite("duration", &RunSpec::duration, "s")
+      .def_readwrite("control_rate", &RunSpec::control_rate, "Hz")
+      .def_readwrite("log_every", &RunSpec::log_every, "control periods per log sample; 0: none")
+      .def_readwrite("start_pose", &RunSpec::start_pose, "true pose at t = 0 (m, rad)")
+      .def_readwrite("start_rate", &RunSpec::start_rate, "m/s, rad/s")
+      .def_readwrite("metrics", &RunSpec::metrics, "MetricsSpec")
+      .def_readwrite("limits", &RunSpec::limits, "FaultLimits")
       .def_property("force_limit", &force_limit, &set_force_limit,
                     "N: the actuators' force range, as plant.force_limit: (min, max), set as "
                     "one force L (-L .. L) or a pair; None: no limit")
       .def_property(
-          "control_delay", [](const TrialSpec& s) { return s.actuators.delay; },
+          "control_delay", [](const RunSpec& s) { return s.actuators.delay; },
           &set_control_delay,
           "control periods from a command to the force it becomes, as plant.control_delay "
           "(0 .. 10000)");
@@ -170,17 +170,17 @@ void bind_results(py::module_& m) {
       .def_readonly("constraint_error", &SignalLog::constraint_error, "m")
       .def_readonly("energy", &SignalLog::energy, "J")
       .def("__len__", &SignalLog::size);
-  py::class_<TrialResult>(m, "TrialResult", "One run's outcome.")
-      .def_readonly("status", &TrialResult::status, "RunStatus")
-      .def_readonly("message", &TrialResult::message, "why the run ended early, if it did")
-      .def_readonly("metrics", &TrialResult::metrics, "Metrics")
-      .def_readonly("log", &TrialResult::log, "SignalLog")
-      .def_readonly("wall_time", &TrialResult::wall_time, "s");
+  py::class_<RunResult>(m, "RunResult", "One run's outcome.")
+      .def_readonly("status", &RunResult::status, "RunStatus")
+      .def_readonly("message", &RunResult::message, "why the run ended early, if it did")
+      .def_readonly("metrics", &RunResult::metrics, "Metrics")
+      .def_readonly("log", &RunResult::log, "SignalLog")
+      .def_readonly("wall_time", &RunResult::wall_time, "s");
 }
 
-TrialResult run_trial_binding(const PlatformModel& model, Plant& plant, Sensor& sensor,
+RunResult run_trial_binding(const PlatformModel& model, Plant& plant, Sensor& sensor,
                               py::object controller, const Trajectory& trajectory,
-                              const TrialSpec& spec) {
+                              const RunSpec& spec) {
   // A C++ controller (Law.make()) as it is; any other object as a Python law.
   std::optional<PythonController> adapter;
   Controller* law = nullptr;
@@ -190,20 +190,20 @@ TrialResult run_trial_binding(const PlatformModel& model, Plant& plant, Sensor& 
     law = &adapter.emplace(controller, py::str(py::type::of(controller).attr("__name__")));
   }
   py::gil_scoped_release release;
-  return run_trial(model, plant, sensor, *law, trajectory, spec);
+  return run_closed_loop(model, plant, sensor, *law, trajectory, spec);
 }
 
 }  // namespace
 
-void bind_trials(py::module_& m) {
+void bind_closed_loop(py::module_& m) {
   bind_trajectories(m);
   bind_specs(m);
   bind_results(m);
-  m.def("run_trial", &run_trial_binding, py::arg("model"), py::arg("plant"), py::arg("sensor"),
-        py::arg("controller"), py::arg("trajectory"), py::arg("spec"),
+  m.def("run_closed_loop", &run_trial_binding, py::arg("model"), py::arg("plant"),
+        py::arg("sensor"), py::arg("controller"), py::arg("trajectory"), py::arg("spec"),
         "One closed-loop run: plant + sensor + controller (a Controller from Law.make(), or a "
         "Python object with compute(measurement, reference, dt) and optionally reset(t0)) with "
-        "a zero-order hold at spec.control_rate; returns its TrialResult. Runs without the GIL "
+        "a zero-order hold at spec.control_rate; returns its RunResult. Runs without the GIL "
         "(a Python controller takes it for each call). A run that fails, in the plant or in the "
         "controller, ends with status error and the message; a spec beyond what a run can do "
         "raises ValueError.");

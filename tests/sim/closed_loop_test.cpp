@@ -2,7 +2,7 @@
 // crash: a plate left without forces falls out of the stroke; a controller giving NaN forces is
 // caught; a too-tight constraint bound is reported as divergence; a plant that fails once its
 // motion has left the stroke ends the run at the stroke limit.
-#include "stewartlab/sim/trial.hpp"
+#include "stewartlab/sim/closed_loop.hpp"
 
 #include <gtest/gtest.h>
 
@@ -30,8 +30,8 @@ struct ConstantForce final : Controller {
   }
 };
 
-TrialSpec two_seconds() {
-  TrialSpec spec;
+RunSpec two_seconds() {
+  RunSpec spec;
   spec.duration = 2.0;
   spec.metrics.duration = 2.0;
   spec.start_pose = default_model().home_pose;
@@ -48,7 +48,8 @@ TEST(Trial, FallingPlateEndsAtTheStrokeLimitWithMetricsSoFar) {
   PlatePlant plant(default_model(), PlantConditions{});
   Sensor sensor(VelocityNoiseSpec{}, 1);
   ConstantForce none(Vec6::Zero());
-  const TrialResult r = run_trial(default_model(), plant, sensor, none, at_home(), two_seconds());
+  const RunResult r =
+      run_closed_loop(default_model(), plant, sensor, none, at_home(), two_seconds());
   EXPECT_EQ(r.status, RunStatus::stroke_limit);
   EXPECT_NE(r.message.find("outside the stroke"), std::string::npos) << r.message;
   // Free fall: z = 2 - g t^2 / 2 reaches the base plane at 0.64 s; a leg leaves its stroke around
@@ -64,7 +65,8 @@ TEST(Trial, NonFiniteForceIsReportedAsDivergence) {
   PlatePlant plant(default_model(), PlantConditions{});
   Sensor sensor(VelocityNoiseSpec{}, 1);
   ConstantForce nan(Vec6::Constant(std::numeric_limits<double>::quiet_NaN()));
-  const TrialResult r = run_trial(default_model(), plant, sensor, nan, at_home(), two_seconds());
+  const RunResult r =
+      run_closed_loop(default_model(), plant, sensor, nan, at_home(), two_seconds());
   EXPECT_EQ(r.status, RunStatus::diverged);
   EXPECT_NE(r.message.find("not finite"), std::string::npos) << r.message;
   // Diverged at t = 0: nothing was simulated, so no metric may look like perfect tracking.
@@ -78,14 +80,14 @@ TEST(Trial, ARunThatWouldSimulateNothingIsRefused) {
   PlatePlant plant(default_model(), PlantConditions{});
   Sensor sensor(VelocityNoiseSpec{}, 1);
   ConstantForce none(Vec6::Zero());
-  TrialSpec spec = two_seconds();
+  RunSpec spec = two_seconds();
   spec.duration = 1e-7;
-  EXPECT_THROW(run_trial(default_model(), plant, sensor, none, at_home(), spec),
+  EXPECT_THROW(run_closed_loop(default_model(), plant, sensor, none, at_home(), spec),
                std::invalid_argument);
   spec.duration = 1e300;
-  EXPECT_THROW(run_trial(default_model(), plant, sensor, none, at_home(), spec),
+  EXPECT_THROW(run_closed_loop(default_model(), plant, sensor, none, at_home(), spec),
                std::invalid_argument);
-  EXPECT_FALSE(trial_spec_violation(two_seconds()).has_value());
+  EXPECT_FALSE(run_spec_violation(two_seconds()).has_value());
 }
 
 TEST(Trial, AnAbandonedRunEndsAtOnce) {
@@ -93,8 +95,8 @@ TEST(Trial, AnAbandonedRunEndsAtOnce) {
   Sensor sensor(VelocityNoiseSpec{}, 1);
   ConstantForce none(Vec6::Zero());
   const std::atomic<bool> abandon{true};
-  const TrialResult r =
-      run_trial(default_model(), plant, sensor, none, at_home(), two_seconds(), &abandon);
+  const RunResult r =
+      run_closed_loop(default_model(), plant, sensor, none, at_home(), two_seconds(), &abandon);
   EXPECT_EQ(r.status, RunStatus::error);
   EXPECT_NE(r.message.find("abandoned"), std::string::npos) << r.message;
   EXPECT_DOUBLE_EQ(r.metrics.duration, 0.0);
@@ -104,10 +106,10 @@ TEST(Trial, ConstraintErrorAboveItsBoundIsReportedAsDivergence) {
   SimbodyPlant plant(default_model(), PlantConditions{});
   Sensor sensor(VelocityNoiseSpec{}, 1);
   ConstantForce hold(Vec6::Constant(4078.79));
-  TrialSpec spec = two_seconds();
+  RunSpec spec = two_seconds();
   spec.limits.max_constraint_error = 1e-300;  // any error at all
   spec.start_rate[0] = 0.3;
-  const TrialResult r = run_trial(default_model(), plant, sensor, hold, at_home(), spec);
+  const RunResult r = run_closed_loop(default_model(), plant, sensor, hold, at_home(), spec);
   EXPECT_EQ(r.status, RunStatus::diverged);
   EXPECT_NE(r.message.find("constraint error"), std::string::npos) << r.message;
 }
@@ -136,14 +138,15 @@ TEST(Trial, APlantFailingOutsideTheStrokeEndsTheRunAtTheStrokeLimit) {
   Sensor sensor(VelocityNoiseSpec{}, 1);
   ConstantForce none(Vec6::Zero());
   FailingPlant out(6.0);  // the stroke ends at 4.73 m
-  const TrialResult r = run_trial(default_model(), out, sensor, none, at_home(), two_seconds());
+  const RunResult r = run_closed_loop(default_model(), out, sensor, none, at_home(), two_seconds());
   EXPECT_EQ(r.status, RunStatus::stroke_limit);
   EXPECT_NE(r.message.find("leg 3 length 6 m is outside the stroke"), std::string::npos)
       << r.message;
   EXPECT_NE(r.message.find("cannot advance"), std::string::npos) << r.message;
   // Within its range, the failure is the plant's: an error.
   FailingPlant inside(3.0);
-  const TrialResult e = run_trial(default_model(), inside, sensor, none, at_home(), two_seconds());
+  const RunResult e =
+      run_closed_loop(default_model(), inside, sensor, none, at_home(), two_seconds());
   EXPECT_EQ(e.status, RunStatus::error);
   EXPECT_EQ(e.message, "cannot advance");
 }
@@ -152,9 +155,9 @@ TEST(Trial, StartOutsideTheWorkspaceIsAnErrorStatus) {
   PlatePlant plant(default_model(), PlantConditions{});
   Sensor sensor(VelocityNoiseSpec{}, 1);
   ConstantForce none(Vec6::Zero());
-  TrialSpec spec = two_seconds();
+  RunSpec spec = two_seconds();
   spec.start_pose[2] = 5.0;
-  const TrialResult r = run_trial(default_model(), plant, sensor, none, at_home(), spec);
+  const RunResult r = run_closed_loop(default_model(), plant, sensor, none, at_home(), spec);
   EXPECT_EQ(r.status, RunStatus::error);
   EXPECT_NE(r.message.find("outside the stroke"), std::string::npos) << r.message;
 }
@@ -173,13 +176,13 @@ class StiffInput : public ::testing::TestWithParam<StiffCase> {};
 // soon: within the first control periods, each bounded to plant_step_limit steps (10000 at
 // 1 kHz). The wall-time bound is generous (a loaded machine): without the limit the plate plant
 // integrated these runs without end and Simbody took minutes.
-TrialResult expect_bounded_end(Plant& plant, const Vec6& force) {
+RunResult expect_bounded_end(Plant& plant, const Vec6& force) {
   Sensor sensor(VelocityNoiseSpec{}, 1);
   ConstantForce push(force);
-  TrialSpec spec = two_seconds();
+  RunSpec spec = two_seconds();
   spec.duration = spec.metrics.duration = 0.05;
   const auto start = std::chrono::steady_clock::now();
-  const TrialResult r = run_trial(default_model(), plant, sensor, push, at_home(), spec);
+  const RunResult r = run_closed_loop(default_model(), plant, sensor, push, at_home(), spec);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_NE(r.status, RunStatus::ok) << r.message;
@@ -201,7 +204,7 @@ TEST_P(StiffInput, TheLargestFrictionEndsTheRunAsDivergedQuickly) {
   const auto plant = GetParam().make(stiff);
   // Its stiff band, 1e9 N / 0.01 m/s on a plate of 1217 kg, has an eigenvalue near 1e8 / s:
   // explicit steps of about 1e-8 s, some 1e5 per control period.
-  const TrialResult r = expect_bounded_end(*plant, Vec6::Constant(4078.79));
+  const RunResult r = expect_bounded_end(*plant, Vec6::Constant(4078.79));
   EXPECT_EQ(r.status, RunStatus::diverged) << r.message;
   EXPECT_NE(r.message.find("integration steps in one control period"), std::string::npos)
       << r.message;

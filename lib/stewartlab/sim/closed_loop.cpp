@@ -1,4 +1,4 @@
-#include "stewartlab/sim/trial.hpp"
+#include "stewartlab/sim/closed_loop.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -10,11 +10,11 @@
 
 namespace stewartlab {
 
-double control_steps(const TrialSpec& spec) {
+double control_steps(const RunSpec& spec) {
   return std::round(spec.duration * spec.control_rate);
 }
 
-std::optional<TrialSpecViolation> trial_spec_violation(const TrialSpec& spec) {
+std::optional<RunSpecViolation> run_spec_violation(const RunSpec& spec) {
   std::ostringstream why;
   const char* key = nullptr;
   const double steps = control_steps(spec);
@@ -36,21 +36,21 @@ std::optional<TrialSpecViolation> trial_spec_violation(const TrialSpec& spec) {
   } else {
     return std::nullopt;
   }
-  return TrialSpecViolation{key, why.str()};
+  return RunSpecViolation{key, why.str()};
 }
 
-std::size_t log_samples(const TrialSpec& spec) {
+std::size_t log_samples(const RunSpec& spec) {
   return spec.log_every > 0 ? static_cast<std::size_t>(control_steps(spec) / spec.log_every + 1)
                             : 0;
 }
 
-TrialResult run_trial(const PlatformModel& model, Plant& plant, Sensor& sensor,
-                      Controller& controller, const Trajectory& trajectory, const TrialSpec& spec,
+RunResult run_closed_loop(const PlatformModel& model, Plant& plant, Sensor& sensor,
+                      Controller& controller, const Trajectory& trajectory, const RunSpec& spec,
                       const std::atomic<bool>* abandon) {
   const auto wall_start = std::chrono::steady_clock::now();
-  TrialResult result;
-  if (auto why = trial_spec_violation(spec)) {
-    throw std::invalid_argument(std::string("run_trial: ") + why->key + ": " + why->message);
+  RunResult result;
+  if (auto why = run_spec_violation(spec)) {
+    throw std::invalid_argument(std::string("run_closed_loop: ") + why->key + ": " + why->message);
   }
   const double dt = 1.0 / spec.control_rate;
   const auto steps = static_cast<long>(control_steps(spec));
