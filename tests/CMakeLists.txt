@@ -77,11 +77,12 @@ endif()
 # The modules that test Python code alone (the report, the statistics, the reader), on inputs
 # the C++ commands make as in the other modules: not rerun under the sanitizers, which do not
 # instrument Python.
-set(python_only_modules report stats results_reader sweep_ratios viewer figures layering)
+set(python_only_modules report stats results_reader sweep_ratios viewer figures layering
+    search_report)
 foreach(module IN ITEMS results_file report stats uncertainty_designs results_format_doc
     crash_safety damaged_files output_paths results_reader study_sweeps shards mpi
     actuators control_model sweep_ratios viewer figures slurm summary layering law_plugins
-    python_law_command requirements search)
+    python_law_command requirements search search_report)
   if(module STREQUAL "mpi" AND NOT (STEWARTLAB_MPI AND MPI_C_FOUND))
     continue()  # a build without MPI (configure said so)
   endif()
@@ -190,7 +191,7 @@ endif()
 foreach(entry IN ITEMS python.report:150 python.damaged_files:110 python.crash_safety:90
     python.mpi:90 python.output_paths:60 python.slurm:60
     install.custom_law:90 python.bindings:35 python.study_sweeps:30 python.sweep_ratios:25
-    python.viewer:40 python.summary:60 python.figures:30)
+    python.viewer:40 python.summary:60 python.figures:30 python.search_report:50)
   string(REPLACE ":" ";" entry "${entry}")
   list(GET entry 0 name)
   list(GET entry 1 seconds)

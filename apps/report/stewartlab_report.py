@@ -15,6 +15,9 @@ stewartlab.figures):
   itse-ecdf.png   with several trials: empirical CDFs of ITSE, one panel per axis;
   sweep-<base>.png, pareto.png   for a sweep: each metric against each swept value, and the
                   Pareto fronts of ITSE against peak force and against chattering;
+  search-convergence.png, search-signals.png   for a search file (`stewartlab search`: a
+                  [search] table): the objective of each evaluation with the worst so far, and
+                  the worst evaluation's signals beside a reference's (search_section.py);
   study.toml      the file's resolved study, which the worst cases' replay commands run;
   animation-trial<ID>.mp4 (or .gif)   with --animate ID: the platform moving;
   viewer-trial<ID>.html   with --viewer: the platform of the signals' trial in 3-D in the
@@ -45,6 +48,7 @@ import numpy as np  # noqa: E402
 # from the source tree without an install.
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
 import stewartlab.results as sr  # noqa: E402
+import stewartlab.search as ss  # noqa: E402
 import stewartlab.viewer as viewer  # noqa: E402
 from stewartlab.results import InputError  # noqa: E402
 import stewartlab.figures as sf  # noqa: E402
@@ -54,7 +58,8 @@ from signal_figures import save, signal_figures  # noqa: E402
 from statistics_section import AXES, ITSE_UNITS, fmt, statistics_section  # noqa: E402
 from summary_table import (HEADER as SUMMARY_HEADER, REQUIREMENT_HEADER,  # noqa: E402
                            requirement_rows, summary_rows)
-from worst_cases import worst_cases_section  # noqa: E402
+from worst_cases import worst_cases_section, write_replay_study  # noqa: E402
+from search_section import search_section  # noqa: E402
 from sweep_figures import sweep_section  # noqa: E402
 from animation import animate_trial  # noqa: E402
 
@@ -193,6 +198,11 @@ def _write_report(path, out_dir, trial, paper_table_path, chosen, reference, ani
                         "Robustness over the trials: ITSE X+Y+Z per controller and against "
                         "each drawn parameter (red x: failed runs)"))
 
+    study_path = write_replay_study(results, out_dir)
+    search = ss.read(results)
+    # A search file's section (its figures inside it) follows the summary it qualifies.
+    search_html = [] if search is None else [search_section(
+        results, search, study_path, out_dir, html_table, label, formats)]
     final_window = results.config["study"]["run"]["final_window"]
     sections = [f"<h2>Summary over {len(ids)} trial(s)</h2>",
                 "<p>As <code>stewartlab info</code> prints it: medians over the ok runs ('-': "
@@ -201,6 +211,7 @@ def _write_report(path, out_dir, trial, paper_table_path, chosen, reference, ani
                 "(Clopper-Pearson) 95 % interval.</p>",
                 html_table(SUMMARY_HEADER, summary_rows(results, controllers, label)),
                 *requirement_section(results, controllers),
+                *search_html,
                 "<h2>Theorem 1's bounds (medians of ok runs)</h2>",
                 html_table(["controller", "measured max ||s||, final", "Δ (Thm. 1)",
                             "t1 (s, Thm. 1)"], theory_rows(runs))]
@@ -224,7 +235,7 @@ def _write_report(path, out_dir, trial, paper_table_path, chosen, reference, ani
                                         label, html_table, out_dir, formats)
         sections.append(text)
         figures += more
-    sections.append(worst_cases_section(results, runs, out_dir, html_table, label))
+    sections.append(worst_cases_section(results, runs, study_path, html_table, label, search))
     if not results.sweeps.empty:
         text, more = sweep_section(results, runs, out_dir, html_table, label, reference,
                                    formats)

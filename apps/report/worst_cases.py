@@ -5,9 +5,11 @@ Worst means a failed run first (diverged, singular, ...: no ITSE), then the larg
 over the six axes (m² s + rad² s: a ranking, not a physical quantity; the per-axis values are in
 the file). The replay runs `stewartlab simulate` on study.toml, the file's own resolved study
 (every default filled in) written beside the report, so it needs nothing but the results file
-and gives the same numbers. In study.toml a sweep variant is a controller of its own (its
-resolved table holds its controller values, as the same variant written by hand would), and its
-replay command sets the variant's plant and sensor values (--set)."""
+and gives the same numbers; a search file's trial is replayed as trial 0 with its point fixed
+(replay_options), since its draws are the search's, not the study's design's. In study.toml a
+sweep variant is a controller of its own (its resolved table holds its controller values, as
+the same variant written by hand would), and its replay command sets the variant's plant and
+sensor values (--set)."""
 import os
 import shlex
 
@@ -69,14 +71,25 @@ def worst_trials(run, count=WORST_COUNT):
     return order[:count]
 
 
-def replay_command(study_path, controller, trial_id, settings=()):
+def replay_options(search, row, trial_id=None):
+    """The simulate options that pick a trial's realization: `--trial ID` of the study's
+    design; for a search's evaluation (a point the search chose, not a draw of the design)
+    trial 0, whose noise every evaluation has, with each drawn value fixed by --set as
+    `stewartlab search` prints it (repr: the value read back exactly)."""
+    if search is None:
+        return ["--trial", str(trial_id)]
+    return [word for d, value in zip(search.box, search.points[row])
+            for word in ("--set", f"uncertainty.{d.key}={float(value)!r}")]
+
+
+def replay_command(study_path, controller, trial_id, options, settings=()):
     return " ".join(shlex.quote(p) for p in [
         "stewartlab", "simulate", "--study", study_path, "--controller", controller,
-        *settings, "--trial", str(trial_id), "--out", f"replay-{trial_id}.h5"])
+        *settings, *options, "--out", f"replay-{trial_id}.h5"])
 
 
-def worst_cases_section(results, runs, out_dir, html_table, label):
-    study_path = write_replay_study(results, out_dir)
+def worst_cases_section(results, runs, study_path, html_table, label, search=None):
+    """The table of the worst trials; replays from study_path (write_replay_study's)."""
     params = [c for c in results.trials.columns if c not in ("trial_id", "seed")]
     header = (["controller", "rank", "trial", "status", "ITSE summed over axes"]
               + [f"{p} ({results.trial_units[p]})" for p in params] + ["seed", "replay"])
@@ -91,7 +104,8 @@ def worst_cases_section(results, runs, out_dir, html_table, label):
                          fmt(float(np.sum(run["itse"][k]))) if status == "ok" else "–"]
                         + [fmt(float(trial[p])) for p in params]
                         + [int(results.trials["seed"].iloc[k]),
-                           replay_command(study_path, controller, trial_id, settings)])
+                           replay_command(study_path, controller, trial_id,
+                                          replay_options(search, k, trial_id), settings)])
     return (f"<h2>Worst trials per controller (at most {WORST_COUNT})</h2>"
             "<p>Failed runs first, then the largest ITSE summed over the six axes. Each replay "
             f"command runs the trial again, signals kept, from {REPLAY_STUDY} (this file's "

@@ -2,6 +2,8 @@
 
     import stewartlab.results as sr
     r = sr.open("results/paper.h5")        # tidy runs, trials, timeseries(trial), config, model
+    import stewartlab.search as ss
+    ss.read(r)                             # a search file's objective values, worst and box
     import stewartlab.stats as st
     st.describe(values)                    # median, IQR, 5th/95th percentiles
     st.wilson_interval(failures, runs)     # a rate with its Wilson 95 % interval

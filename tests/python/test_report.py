@@ -76,6 +76,9 @@ class ReportTest(StudyCase):
                      "computed_torque", "<td>4/4</td>"):
             self.assertIn(text, page)
         self.assertNotIn("Incomplete", page)
+        # Not a search's file (no [search] table): no search section (python.search_report).
+        self.assertNotIn("Worst-case search", page)
+        self.assertFalse(os.path.exists(os.path.join(out, "search-convergence.png")))
 
     def test_paper_laws_and_baselines_have_figures_of_their_own(self):
         out = os.path.join(self.tmp.name, "split")

@@ -14,6 +14,8 @@ sweep variants and a researcher's own laws on distinct colours and line styles; 
 `labels` ({controller: name}) or readable defaults (`label_of`).
 """
 from stewartlab.figures.layout import legend_below, problems
+from stewartlab.figures.search import convergence as search_convergence
+from stewartlab.figures.search import worst_beside_reference
 from stewartlab.figures.signals import errors, forces
 from stewartlab.figures.statistics import itse_bars, itse_ecdf, robustness, sensitivity
 from stewartlab.figures.style import (ONE_COLUMN, TWO_COLUMN, label_of, looks, paper_style,
@@ -22,4 +24,5 @@ from stewartlab.figures.sweeps import pareto, ratios, sweep
 
 __all__ = ["ONE_COLUMN", "TWO_COLUMN", "errors", "forces", "itse_bars", "itse_ecdf",
            "label_of", "legend_below", "looks", "paper_style", "pareto", "problems", "ratios",
-           "report_style", "robustness", "save", "sensitivity", "sweep"]
+           "report_style", "robustness", "save", "search_convergence", "sensitivity", "sweep",
+           "worst_beside_reference"]
