@@ -30,15 +30,19 @@ def reference_evaluation(search, kept, worst_row):
     """(row, how it was chosen) of the evaluation to show beside the worst: the kept one at the
     box's centre, else the kept one nearest to it (the first of equals); None when no other
     evaluation kept its signals."""
+    distance = np.array([np.linalg.norm(search.unit_point(k) - 0.5)
+                         for k in range(search.trial_ids.size)])
     rows = [k for k, t in enumerate(search.trial_ids) if int(t) in kept and k != worst_row]
     if not rows:
         return None
-    distance = [float(np.linalg.norm(search.unit_point(k) - 0.5)) for k in rows]
-    row = rows[int(np.argmin(distance))]
-    if min(distance) <= CENTRE_TOLERANCE:
+    row = min(rows, key=lambda k: distance[k])
+    if distance[row] <= CENTRE_TOLERANCE:
         return row, "the evaluation at the box's centre"
-    return row, ("no evaluation is at the box's centre: the kept evaluation nearest to it "
-                 f"(distance {min(distance):.3g} in the unit cube of the box)")
+    centre = np.flatnonzero(distance <= CENTRE_TOLERANCE)
+    why = (f"the evaluation at the box's centre (trial {int(search.trial_ids[centre[0]])}) kept "
+           "no signals" if centre.size else "no evaluation is at the box's centre")
+    return row, (f"{why}: the kept evaluation nearest to it (distance {distance[row]:.3g} in "
+                 "the unit cube of the box)")
 
 
 def outcome_text(search, row, status):
@@ -142,10 +146,9 @@ def search_section(results, search, study_path, out_dir, html_table, label, form
         names = (f"worst: trial {worst_trial}", f"reference: trial {reference_trial}")
         fig = sf.worst_beside_reference(
             results, search, worst_trial, reference_trial, names,
-            title=f"{label(controller)}: the worst evaluation beside the reference (grey: force "
-                  "pulse)")
+            title=f"{label(controller)}: the worst evaluation beside the reference")
         name = save(fig, out_dir, "search-signals", formats)
         parts.append(figure_html(name, f"The worst evaluation's signals (trial {worst_trial}) "
                                        f"beside the reference's (trial {reference_trial}, "
-                                       f"{chosen[1]}); grey: the force pulse"))
+                                       f"{chosen[1]})"))
     return "".join(parts)

@@ -6,6 +6,7 @@ import textwrap
 
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.ticker import MaxNLocator
 from scipy.ndimage import uniform_filter1d
 
 from stewartlab.figures.layout import legend_below, title_above
@@ -55,6 +56,7 @@ def convergence(results, search, labels=None, width=TWO_COLUMN, title=None):
             verdict = "every ok evaluation violates it (margins < 0)" if high < 0 else \
                 "every ok evaluation meets it (margins > 0)"
             ax.plot([], [], " ", label=verdict)
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.set_xlabel("evaluation (trial id, in the order the search ran them)")
     ax.set_ylabel(objective_label(search))
     ax.grid(True, alpha=0.3)
@@ -74,7 +76,8 @@ def worst_beside_reference(results, search, worst_trial, reference_trial, names,
                            width=TWO_COLUMN, title=None):
     """The worst evaluation's tracking errors per axis and largest leg force |f| over the legs
     (its moving average bold over the raw trace, as in `forces`) beside a reference
-    evaluation's (both kept trials of the search's controller), the force pulse shaded.
+    evaluation's (both kept trials of the search's controller), the force pulse shaded (and
+    named in the title, when the runs have one).
     names: (worst's legend text, reference's). Returns the Matplotlib figure."""
     fig = plt.figure(figsize=(width, 0.95 * width))
     grid = fig.add_gridspec(4, 2)
@@ -99,7 +102,7 @@ def worst_beside_reference(results, search, worst_trial, reference_trial, names,
     for k, ax in enumerate(panels):
         ax.set_ylabel(f"e$_{{{AXIS_SYMBOLS[k]}}}$ ({AXIS_UNITS[k]})")
         ax.grid(True, alpha=0.3)
-        ax.tick_params(labelbottom=False)
+        ax.tick_params(labelbottom=k % 3 == 2)  # times under each column's last panel
     for ax in [*panels, force_ax]:
         if window:
             ax.axvspan(*window, color="0.88", zorder=0, linewidth=0)
@@ -111,6 +114,6 @@ def worst_beside_reference(results, search, worst_trial, reference_trial, names,
     force_ax.set_xlabel("t (s)")
     force_ax.grid(True, alpha=0.3)
     bottom = legend_below(fig, handles, list(names))
-    top = title_above(fig, title)
+    top = title_above(fig, f"{title} (grey: force pulse)" if title and window else title)
     fig.tight_layout(rect=(0, bottom, 1, top), h_pad=0.4, w_pad=0.8)
     return fig
