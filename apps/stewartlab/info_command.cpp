@@ -1,4 +1,6 @@
-// `stewartlab info F.h5`: what a results file holds, and its summary (study_summary.hpp).
+// `stewartlab info F.h5`: what a results file holds, and its summary (study_summary.hpp);
+// with --require-complete, also the check a batch script runs after `mpirun --enable-recovery`,
+// whose own exit code does not say whether the study completed (docs/guide/mpi-exit-codes.md).
 #include <filesystem>
 #include <iostream>
 
@@ -46,18 +48,31 @@ int info_command(const std::vector<std::string>& args) {
     po::options_description options("options");
     // One option per line, as Boost.Program_options reads best.
     // clang-format off
-    options.add_options()("file", po::value<std::string>()->required(), "results file (HDF5)");
+    options.add_options()
+        ("file", po::value<std::string>()->required(), "results file (HDF5)")
+        ("require-complete", "exit 1 (after the summary, with a message on stderr) when the "
+         "file does not hold every trial it plans: the check of a batch script, whose mpirun "
+         "may exit 0 for a study that did not complete");
     // clang-format on
     po::positional_options_description positional;
     positional.add("file", 1);
     po::variables_map vm;
-    if (parse_options("info F.h5",
+    if (parse_options("info F.h5 [--require-complete]",
                       "What a results file holds, and its summary: the one `study` prints.",
                       options, args, vm, &positional)) {
       return kExitOk;
     }
     const std::string path = vm["file"].as<std::string>();
-    print_results_summary(std::cout, path, summary_or_repair_note(path), STEWARTLAB_PAPER_TABLE);
+    const ResultsSummary summary = summary_or_repair_note(path);
+    print_results_summary(std::cout, path, summary, STEWARTLAB_PAPER_TABLE);
+    if (vm.count("require-complete") && !summary.complete) {
+      std::cout.flush();
+      std::cerr << "stewartlab info: " << path << " is incomplete (" << summary.trial_ids.size()
+                << " of " << summary.trials_planned
+                << " trials): `stewartlab study STUDY.toml --out " << path
+                << " --resume` (the same study) completes it\n";
+      return kExitFailure;
+    }
     return kExitOk;
   });
 }

@@ -1,7 +1,9 @@
 """A study under mpirun (rank 0 writes, every rank runs (trial, controller) runs handed out one at
 a time): the file is the single-process file dataset for dataset (wall times aside) whatever
 the rank and thread counts; Ctrl-C on mpirun, or a worker rank killed with kill -9, leaves a
-valid file that --resume completes to the same numbers.
+valid file that --resume completes to the same numbers, and that `info --require-complete`
+calls incomplete (exit 1) until then; mpirun's exit codes are those
+docs/guide/mpi-exit-codes.md documents.
 
 Run by ctest with STEWARTLAB_CLI, STEWARTLAB_SOURCE_DIR and STEWARTLAB_MPIEXEC (mpirun) set, and
 OMPI_ALLOW_RUN_AS_ROOT(_CONFIRM) for CI's root.
@@ -92,10 +94,17 @@ class MpiStudyTest(TempDirTest):
         held = trials_in(out)
         self.assertGreaterEqual(held, 5)
         self.assertLess(held, LONG_TRIALS)
+        # The check a batch script runs after mpirun, whatever mpirun exited with.
+        check = run("info", out, "--require-complete")
+        self.assertEqual(check.returncode, 1, check.stderr)
+        self.assertIn(f"{out} is incomplete ({held} of {LONG_TRIALS} trials)", check.stderr)
+        self.assertIn("--resume", check.stderr)
         resumed = run("study", PLATE_STUDY, "--out", out, "--threads", "2", "--resume", *LONG)
         self.assertEqual(resumed.returncode, 0, resumed.stderr)
         self.assertEqual(differences(self.uninterrupted_long_study(), out), [])
-        return err
+        check = run("info", out, "--require-complete")
+        self.assertEqual(check.returncode, 0, check.stderr)
+        return proc.returncode, err
 
     @classmethod
     def uninterrupted_long_study(cls):
@@ -144,9 +153,15 @@ class MpiStudyTest(TempDirTest):
             workers = [p for p in children(proc.pid) if rank_of(p) == 2]
             os.kill(workers[0], signal.SIGKILL)
 
-        err = self.interrupted_then_resumed("lost.h5", kill_worker,
-                                            launcher=("--enable-recovery",))
+        code, err = self.interrupted_then_resumed("lost.h5", kill_worker,
+                                                  launcher=("--enable-recovery",))
         self.assertIn("MPI rank 2 was lost", err)
+        self.assertIn("--resume completes it", err)
+        # Rank 0 calls MPI_Abort(1), yet mpirun 4.1 exits 0 (docs/guide/mpi-exit-codes.md, which
+        # sends batch scripts to `info --require-complete`, checked above): should an Open MPI
+        # release pass the failure on, this fails and the page needs its table row changed.
+        self.assertEqual(code, 0, "mpirun --enable-recovery exit code changed: update "
+                         "docs/guide/mpi-exit-codes.md\n" + err)
 
 
 if __name__ == "__main__":
