@@ -57,10 +57,10 @@ void verify_dataset(hid_t file, const std::string& name) {
 template <class T>
 std::vector<T> read_rows(hid_t file, const std::string& name, hid_t memtype, hsize_t rows,
                          std::size_t per_row) {
+  // Not refreshed (H5Drefresh, costly: the summary of 1000 controllers spent half its time in
+  // it): read_summary counts the trials of a running study's file, in a handle of its own,
+  // before it opens any other dataset, so this one's metadata is no older than the count.
   const Handle ds = hdf5::open_dataset(file, name);
-  // A reader of a running study may hold this dataset's metadata from before the trial count was
-  // read (its cache): refreshed, it has at least the rows of the trials counted.
-  check(H5Drefresh(ds.get()), "refreshing /" + name);
   if (hdf5::rows(ds.get()) < rows) throw std::runtime_error("/" + name + " has too few rows");
   std::vector<T> values(rows * per_row);
   if (rows == 0) return values;
@@ -90,8 +90,7 @@ std::vector<T> read_rows(hid_t file, const std::string& name, hid_t memtype, hsi
 
 // Row `row` of a fixed-length string dataset (/runs/<c>/message), up to its padding.
 std::string read_text_row(hid_t file, const std::string& name, hsize_t row) {
-  const Handle ds = hdf5::open_dataset(file, name);
-  check(H5Drefresh(ds.get()), "refreshing /" + name);
+  const Handle ds = hdf5::open_dataset(file, name);  // not refreshed: as read_rows
   if (hdf5::rows(ds.get()) <= row) throw std::runtime_error("/" + name + " has too few rows");
   const Handle type(H5Dget_type(ds.get()), H5Tclose, "type");
   if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) != 0) {
@@ -247,47 +246,56 @@ ResultsSummary read_results_summary(const std::string& path, bool verify) {
 
 namespace {
 
-ResultsSummary read_summary(const std::string& path, bool verify) {
-  const OpenedResults opened = open_results_for_reading(path);
+// The file opened for reading, refused unless it is of this format version.
+OpenedResults open_this_version(const std::string& path) {
+  OpenedResults opened = open_results_for_reading(path);
   if (opened.format_version != kResultsFormatVersion) {
     throw InputError(path + ": results format version " + std::to_string(opened.format_version) +
                      "; this stewartlab reads version " + std::to_string(kResultsFormatVersion) +
                      " (run the study again to write one)");
   }
+  return opened;
+}
+
+ResultsSummary read_summary(const std::string& path, bool verify) {
+  if (verify) {
+    // In a handle of its own: the metadata it caches of a running study's file would be older
+    // than the trial count read below.
+    const OpenedResults verified = open_this_version(path);
+    verify_all_datasets(path, verified.file.get());
+  }
+  const OpenedResults opened = open_this_version(path);
   const hid_t id = opened.file.get();
-  if (verify) verify_all_datasets(path, id);
   try {
     ResultsSummary s;
+    // Counted before any other dataset's metadata is in this handle's cache, so that every
+    // dataset read below has at least the rows counted (read_rows does not refresh). A file
+    // being written (or left by a kill) may hold part of the next trial: whole trials are
+    // those with an id row.
+    const hsize_t trials = hdf5::rows(hdf5::open_dataset(id, "trials/id").get());
+    const ResultsHeader header = read_results_header(opened, path);
     s.attributes_checksummed = hdf5::has_attribute(id, kAttributeChecksumName);
     s.format_version = opened.format_version;
-    s.study = hdf5::get_string(id, "study");
+    s.study = header.study;
     s.stewartlab_version = hdf5::get_string(id, "stewartlab_version");
     s.git_revision = hdf5::get_string(id, "git_revision");
     s.created_utc = hdf5::get_string(id, "created_utc");
-    s.seed = hdf5::get_uint64(id, "seed");
-    s.trials_planned = hdf5::get_int64(id, "trials_planned");
-    const std::int64_t kept_planned = hdf5::get_int64(id, "timeseries_trials_planned");
-    // A file being written (or left by a kill) may hold part of the next trial: whole trials
-    // are those with an id row.
-    const hsize_t trials = [&] {
-      const Handle ids = hdf5::open_dataset(id, "trials/id");
-      check(H5Drefresh(ids.get()), "refreshing /trials/id");
-      return hdf5::rows(ids.get());
-    }();
+    s.seed = header.seed;
+    s.trials_planned = header.trials;
     s.trial_ids = read_rows<std::int64_t>(id, "trials/id", H5T_NATIVE_INT64, trials, 1);
     s.complete = static_cast<std::int64_t>(trials) == s.trials_planned;
     s.timeseries_trials =
-        std::min<std::int64_t>({static_cast<std::int64_t>(trials), kept_planned,
+        std::min<std::int64_t>({static_cast<std::int64_t>(trials), header.timeseries_trials,
                                 static_cast<std::int64_t>(hdf5::rows(
                                     hdf5::open_dataset(id, "timeseries/trial_id").get()))});
-    s.shard = read_shard_record(id);
-    const toml::table config = toml::parse(hdf5::get_string(id, "config"));
+    s.shard = header.shard;
+    const toml::table config = toml::parse(header.config);
     s.crosscheck_tolerance =
         config["study"]["plant"]["crosscheck_tolerance"].value_or(CrosscheckSpec{}.tolerance);
     s.study_trials = config["study"]["trials"].value_or(std::int64_t{0});
     s.final_window = config["study"]["run"]["final_window"].value_or(0.0);
-    s.requirements = read_requirement_columns(id, hdf5::get_strings(id, "controllers"));
-    for (const std::string& name : hdf5::get_strings(id, "controllers")) {
+    s.requirements = header.requirements;
+    for (const std::string& name : header.controllers) {
       ResultsSummary::Controller c;
       c.name = name;
       const std::string group = "runs/" + name + "/";
@@ -328,6 +336,8 @@ ResultsSummary read_summary(const std::string& path, bool verify) {
       s.controllers.push_back(std::move(c));
     }
     return s;
+  } catch (const InputError&) {
+    throw;  // read_results_header's, naming the file already
   } catch (const std::exception& err) {
     throw InputError(path + ": damaged or incomplete results file: " + err.what());
   }
