@@ -2,6 +2,7 @@
 writers meet on one file, when a reader opens a running study, and when the disk fills up.
 
 Run by ctest with STEWARTLAB_CLI and STEWARTLAB_SOURCE_DIR set."""
+import concurrent.futures
 import os
 import random
 import signal
@@ -72,32 +73,45 @@ class KillTest(unittest.TestCase):
 
     def test_kill_9_at_random_instants_then_resume_equals_an_uninterrupted_run(self):
         rng = random.Random(20261215)
-        killed_with_trials = 0
-        for k in range(KILLS):
+        instants = [rng.uniform(0.0, self.wall) for _ in range(KILLS)]
+
+        def kill_then_resume(k):
+            """Kill k: what it found (the failures as messages, for the test's thread)."""
             out = os.path.join(self.tmp.name, f"killed{k}.h5")
             proc = start(out)
-            time.sleep(rng.uniform(0.0, self.wall))
+            time.sleep(instants[k])
             proc.send_signal(signal.SIGKILL)
             proc.wait()
             proc.err_file.close()
             finished = reported_trials(out)
+            failures = []
             if os.path.exists(out):
                 # Every trial reported finished is readable before any repair.
                 with open_results(out) as f:
-                    self.assertGreaterEqual(f["trials/id"].shape[0], finished, f"kill {k}")
-                killed_with_trials += finished > 0
+                    if f["trials/id"].shape[0] < finished:
+                        failures.append(f"{f['trials/id'].shape[0]} trials, {finished} reported")
                 again = run("study", PLATE_STUDY, "--out", out, "--resume")
             else:  # killed before its header was in
-                self.assertEqual(finished, 0)
+                if finished != 0:
+                    failures.append(f"no file, {finished} trials reported")
                 again = run("study", PLATE_STUDY, "--out", out)
             # Also a kill inside one of HDF5's metadata flushes, which can tear a block of the
             # file: --resume then rebuilds it from its journal of finished trials.
-            self.assertEqual(again.returncode, 0, f"kill {k}: {again.stderr}")
-            self.assertEqual(differences(out, self.reference), [], f"kill {k}")
-            for left in (".tmp", ".lock", ".journal", ".journal.tmp"):
-                self.assertFalse(os.path.exists(out + left), f"kill {k}: {left}")
-        self.assertGreater(killed_with_trials, 0, "no kill landed after a finished trial")
+            if again.returncode != 0:
+                failures.append(f"exit {again.returncode}: {again.stderr}")
+            else:
+                failures += differences(out, self.reference)
+            failures += [f"{left} left" for left in (".tmp", ".lock", ".journal", ".journal.tmp")
+                         if os.path.exists(out + left)]
+            return failures, finished
 
+        # Two kills at a time: each mostly waits (its instant, the processes' start-up).
+        with concurrent.futures.ThreadPoolExecutor(2) as pool:
+            outcomes = list(pool.map(kill_then_resume, range(KILLS)))
+        for k, (failures, _) in enumerate(outcomes):
+            self.assertEqual(failures, [], f"kill {k}")
+        self.assertGreater(sum(finished > 0 for _, finished in outcomes), 0,
+                           "no kill landed after a finished trial")
 
 
 class JournalTest(unittest.TestCase):
@@ -337,6 +351,9 @@ class WritersAndReadersTest(unittest.TestCase):
         done = run("study", PLATE_STUDY, "--out", self.out, "--trials", "2")
         self.assertEqual(done.returncode, 0, done.stderr)
         self.assertFalse(os.path.exists(self.out + ".lock"))
+        check = run("info", self.out, "--require-complete")  # complete: the check passes
+        self.assertEqual(check.returncode, 0, check.stderr)
+        self.assertEqual(check.stderr, "")
 
     def test_refused_overwrite_keeps_the_old_file_and_a_stopped_one_too(self):
         self.assertEqual(run("study", PLATE_STUDY, "--out", self.out, "--trials", "2")
@@ -362,6 +379,10 @@ class WritersAndReadersTest(unittest.TestCase):
                 info = run("info", self.out)
                 self.assertEqual(info.returncode, 0, info.stderr)
                 self.assertIn("incomplete", info.stdout)
+                # A batch script's check after the study (docs/guide/mpi-exit-codes.md).
+                check = run("info", self.out, "--require-complete")
+                self.assertEqual(check.returncode, 1, check.stderr)
+                self.assertIn(f"{self.out} is incomplete (", check.stderr)
                 with open_results(self.out) as f:
                     n = f["trials/id"].shape[0]
                     self.assertGreaterEqual(n, 2)

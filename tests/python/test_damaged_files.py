@@ -3,6 +3,7 @@ and the report: each ends with a message and exit code 1 or 2 (or reads fine whe
 missed everything that matters), never with a signal or a Python traceback. A flipped byte in a
 dataset's data is found by `info`, which names the dataset, and `--resume` refuses the file; so
 is a flipped byte in an attribute (its checksum), and `stewartlab.results.open` never crashes."""
+import concurrent.futures
 import os
 import random
 import subprocess
@@ -17,9 +18,25 @@ from results_support import PLATE_STUDY, REPORT, SANITIZED, SOURCE, run
 MUTATIONS = 24
 
 
+# The report's program itself, with this Python (which has the report's modules: ctest's
+# STEWARTLAB_PYTHON): its wrapper REPORT would first start a Python of its own only to check
+# that the modules import, a second of Matplotlib's start-up per report.
+REPORT_PROGRAM = os.path.join(os.path.dirname(REPORT), "stewartlab_report.py")
+# The damaged files are checked two at a time: each check is a few processes that mostly wait
+# on their start-up.
+WORKERS = 2
+
+
+def in_parallel(check, items):
+    """check(item) for every item, WORKERS at a time: the results in the items' order (for the
+    test's thread to assert on)."""
+    with concurrent.futures.ThreadPoolExecutor(WORKERS) as pool:
+        return list(pool.map(check, items))
+
+
 def report(path, out):
-    return subprocess.run([REPORT, path, "--out", out], capture_output=True, text=True,
-                          timeout=600)
+    return subprocess.run([sys.executable, REPORT_PROGRAM, path, "--out", out],
+                          capture_output=True, text=True, timeout=600)
 
 
 class GoodFileTest(unittest.TestCase):
@@ -55,6 +72,7 @@ class DamagedFileTest(GoodFileTest):
 
     def test_random_flips_and_truncations_end_cleanly(self):
         rng = random.Random(7)
+        mutations = []
         for k in range(MUTATIONS):
             data = bytearray(self.bytes)
             if k % 3 == 2:
@@ -65,13 +83,22 @@ class DamagedFileTest(GoodFileTest):
                 for at in offsets:
                     data[at] ^= 1 << rng.randrange(8)
                 what = f"mutation {k}: bits flipped at {offsets}"
-            path = self.write(f"damaged{k}.h5", bytes(data))
-            self.assert_clean_exit(run("info", path), what + " (info)")
+            mutations.append((k, self.write(f"damaged{k}.h5", bytes(data)), what))
+
+        def commands(mutation):
+            """The mutation's commands, in order (the resume last: it may change the file)."""
+            k, path, what = mutation
+            done = [(run("info", path), what + " (info)")]
             if k % 2 == 0 and not SANITIZED:  # the slow one (a Python start and Matplotlib)
-                self.assert_clean_exit(report(path, os.path.join(self.tmp.name, f"report{k}")),
-                                       what + " (report)")
-            self.assert_clean_exit(run("study", PLATE_STUDY, "--out", path, "--trials", "3",
-                                       "--timeseries", "2", "--resume"), what + " (resume)")
+                done.append((report(path, os.path.join(self.tmp.name, f"report{k}")),
+                             what + " (report)"))
+            done.append((run("study", PLATE_STUDY, "--out", path, "--trials", "3",
+                             "--timeseries", "2", "--resume"), what + " (resume)"))
+            return done
+
+        for done in in_parallel(commands, mutations):
+            for result, what in done:
+                self.assert_clean_exit(result, what)
 
     def test_flipped_data_byte_is_named_and_not_resumed(self):
         with h5py.File(self.good, "r") as f:
@@ -150,15 +177,17 @@ class DamagedAttributeTest(GoodFileTest):
         rng = random.Random(5)
         offsets = heap_offsets(self.bytes)
         self.assertTrue(offsets, "no global heap found")
+        flipped = []
         for k in range(4 if SANITIZED else 10):
             data = bytearray(self.bytes)
             at = rng.choice(offsets)
             data[at] ^= 1 << rng.randrange(8)
-            path = self.write(f"heap{k}.h5", bytes(data))
-            what = f"heap byte {at} flipped"  # free heap space reads fine: exit 0
-            info = run("info", path)
+            flipped.append((self.write(f"heap{k}.h5", bytes(data)), f"heap byte {at} flipped"))
+        for (info, opened), (_, what) in zip(
+                in_parallel(lambda f: (run("info", f[0]), open_in_python(f[0])), flipped),
+                flipped):
+            # Free heap space reads fine: exit 0.
             self.assertIn(info.returncode, (0, 2), f"{what}: {info.stdout}{info.stderr}")
-            opened = open_in_python(path)
             self.assertEqual(opened.returncode, info.returncode, f"{what}: {opened.stderr}")
             self.assertNotIn("Traceback", opened.stderr, what)
 
@@ -168,15 +197,17 @@ class DamagedAttributeTest(GoodFileTest):
         with h5py.File(self.good, "r") as f:
             self.assertEqual(list(f["timeseries/tsmc_prototype/friction"].attrs["columns"]),
                              [f"leg{k}" for k in range(1, 7)])
+        paths = []
         for k, at in enumerate(o for o in heap_offsets(self.bytes)
                                if self.bytes[o:o + 4] == b"leg1"):
             for delta in (-16, -8, -4):  # the heap object's length and id before its text
                 data = bytearray(self.bytes)
                 data[at + delta] ^= 0x40
-                path = self.write(f"columns{k}{delta}.h5", bytes(data))
-                opened = open_in_python(path)
-                self.assertIn(opened.returncode, (0, 2), opened.stderr)
-                self.assertNotIn("Traceback", opened.stderr)
+                paths.append(self.write(f"columns{k}{delta}.h5", bytes(data)))
+        self.assertTrue(paths, "no column text found")
+        for opened in in_parallel(open_in_python, paths):
+            self.assertIn(opened.returncode, (0, 2), opened.stderr)
+            self.assertNotIn("Traceback", opened.stderr)
 
 
 if __name__ == "__main__":
