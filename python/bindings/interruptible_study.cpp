@@ -27,13 +27,15 @@ constexpr auto kCloseGrace = std::chrono::seconds(1);
 // It observes its study to know the trials in the file, in case the study's thread is left behind.
 struct StudyRun : StudyObserver {
   explicit StudyRun(const LoadedStudy& s) : study(s) {}
-  void trial_written(const TrialOutcome&, std::int64_t done, std::int64_t) override {
+  void trial_written(const TrialOutcome&, std::int64_t done, std::int64_t total) override {
+    trials_planned = total;
     trials_in_file = done;
   }
   const LoadedStudy study;  // a copy: the caller's Study may be gone before a stuck thread
   StudyOptions options;
   std::atomic<bool> stop{false}, abort{false}, done{false};
   std::atomic<std::int64_t> trials_in_file{-1};  // -1: none written by this call yet
+  std::atomic<std::int64_t> trials_planned{0};   // set before trials_in_file
   StudyReport report;
   std::exception_ptr failure;
 };
@@ -58,7 +60,8 @@ std::string stop_message(const StudyOptions& options, std::int64_t trials, bool 
 
 }  // namespace
 
-StudyReport run_study_until_interrupted(const LoadedStudy& study, StudyOptions options) {
+StudyReport run_study_until_interrupted(const LoadedStudy& study, StudyOptions options,
+                                        const py::object& progress) {
   auto run = std::make_shared<StudyRun>(study);
   options.stop = &run->stop;
   options.abort = &run->abort;
@@ -66,6 +69,7 @@ StudyReport run_study_until_interrupted(const LoadedStudy& study, StudyOptions o
   run->options = std::move(options);
   std::optional<py::error_already_set> interruption;  // the first signal's exception
   bool left_behind = false;
+  std::int64_t told = -1;  // the trials in the file progress was last told of
   {
     py::gil_scoped_release release;
     std::thread runner([run] {
@@ -84,7 +88,18 @@ StudyReport run_study_until_interrupted(const LoadedStudy& study, StudyOptions o
         break;
       }
       py::gil_scoped_acquire acquire;
-      if (PyErr_CheckSignals() == 0) continue;
+      bool raised = PyErr_CheckSignals() != 0;
+      const std::int64_t in_file = run->trials_in_file;
+      if (!raised && !interruption && !progress.is_none() && in_file > told) {
+        told = in_file;
+        try {
+          progress(in_file, run->trials_planned.load());
+        } catch (py::error_already_set& err) {
+          err.restore();  // fetched below as a signal's exception is
+          raised = true;
+        }
+      }
+      if (!raised) continue;
       if (!interruption) {
         interruption.emplace();  // fetches the exception, to be raised once the study has ended
         run->stop = true;
@@ -113,6 +128,10 @@ StudyReport run_study_until_interrupted(const LoadedStudy& study, StudyOptions o
     throw py::error_already_set();
   }
   if (run->failure) std::rethrow_exception(run->failure);
+  // The last trials are written after the last poll (or none, resuming a complete file).
+  if (!progress.is_none() && run->report.trials_in_file != told) {
+    progress(run->report.trials_in_file, run->report.trials_total);
+  }
   return std::move(run->report);
 }
 

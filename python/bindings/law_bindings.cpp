@@ -4,6 +4,10 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <map>
+#include <optional>
+#include <utility>
+
 #include "bindings.hpp"
 #include "conversions.hpp"
 #include "python_law.hpp"
@@ -126,6 +130,33 @@ std::shared_ptr<LawSetup> make_law(const std::string& name, const PlatformModel&
   return std::const_pointer_cast<LawSetup>(setup);
 }
 
+// Where each Python law was registered: the module whose import registered it (its name and
+// file), so that a study on several processes (stewartlab.run_study's processes) imports the
+// same module in each. It is the innermost frame running a module's top level ("<module>"): a
+// file that calls a helper of another module which calls register_law is the one to import.
+// "__main__" (a script, an interactive session, a notebook's cell) cannot be imported again
+// without running it. Read and written under the GIL.
+std::map<std::string, std::pair<std::string, std::optional<std::string>>>& law_origins() {
+  static std::map<std::string, std::pair<std::string, std::optional<std::string>>> origins;
+  return origins;
+}
+
+std::pair<std::string, std::optional<std::string>> registering_module() {
+  py::object frame = py::module_::import("sys").attr("_getframe")(0);
+  for (; !frame.is_none(); frame = frame.attr("f_back")) {
+    if (frame.attr("f_code").attr("co_name").cast<std::string>() != "<module>") continue;
+    const py::dict globals = frame.attr("f_globals");
+    std::optional<std::string> file;
+    if (globals.contains("__file__") && py::isinstance<py::str>(globals["__file__"])) {
+      file = globals["__file__"].cast<std::string>();
+    }
+    const std::string module =
+        globals.contains("__name__") ? py::str(globals["__name__"]).cast<std::string>() : "?";
+    return {module, file};
+  }
+  return {"__main__", std::nullopt};  // called from no module's code: a C++ embedding program
+}
+
 void register_law(const std::string& name, py::object factory, const py::dict& params,
                   const std::string& summary) {
   if (name.empty()) {
@@ -143,6 +174,13 @@ void register_law(const std::string& name, py::object factory, const py::dict& p
   }
   law_registry().add(python_law_entry(name, summary.empty() ? "a law written in Python" : summary,
                                       std::move(factory), std::move(parameters)));
+  law_origins()[name] = registering_module();
+}
+
+py::object law_origin(const std::string& name) {
+  const auto found = law_origins().find(name);
+  if (found == law_origins().end()) return py::none();
+  return py::make_tuple(found->second.first, found->second.second);
 }
 
 void bind_registry(py::module_& m) {
@@ -168,6 +206,9 @@ void bind_registry(py::module_& m) {
         "(default, unit, meaning); a study's table gives a vector as that many numbers or one "
         "number for all. An empty or registered name, a bad key or a bad default raises "
         "InputError (a ValueError) naming it, and registers nothing.");
+  m.def("_law_origin", &law_origin, py::arg("name"),
+        "(module name, file or None) of the module whose import registered the Python law "
+        "`name`; None for a law not registered from Python. For run_study's processes.");
 }
 
 }  // namespace

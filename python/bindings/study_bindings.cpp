@@ -1,6 +1,7 @@
 // Study files and the study runner: load a study (with the command line's overrides), look at
 // what it resolved, run it into a results file. Runs without the GIL; a study's Python laws take
 // it for each call from the worker threads (python_law.hpp).
+#include <filesystem>
 #include <string>
 
 #include <pybind11/eigen.h>
@@ -11,6 +12,7 @@
 #include "interruptible_study.hpp"
 #include "stewartlab/error.hpp"
 #include "stewartlab/parsers/study_file.hpp"
+#include "stewartlab/results/results_merge.hpp"
 #include "stewartlab/runner/study_runner.hpp"
 #include "stewartlab/study/trial_sampler.hpp"
 
@@ -41,7 +43,9 @@ std::shared_ptr<Trajectory> trajectory_copy(const Trajectory& t) {
 }
 
 void bind_loaded_study(py::module_& m) {
-  py::class_<LoadedStudy>(m, "Study",
+  // dynamic_attr: load_study keeps its arguments on the Study (_load_arguments, and the working
+  // directory: _load_directory), with which run_study's processes load it again.
+  py::class_<LoadedStudy>(m, "Study", py::dynamic_attr(),
                           "A loaded study file: its model and what it resolved (from "
                           "load_study()).")
       .def_readonly("model", &LoadedStudy::model, "its PlatformModel")
@@ -113,6 +117,10 @@ void bind_loaded_study(py::module_& m) {
 void bind_runner(py::module_& m) {
   py::class_<StudyReport>(m, "StudyReport",
                           "What run_study did; the results are in the file (stewartlab.results).")
+      .def(py::init([](std::int64_t total, std::int64_t in_file, std::int64_t run,
+                       bool interrupted) { return StudyReport{total, in_file, run, interrupted}; }),
+           py::kw_only(), py::arg("trials_total"), py::arg("trials_in_file"),
+           py::arg("trials_run"), py::arg("interrupted"))
       .def_readonly("trials_total", &StudyReport::trials_total, "trials the study plans")
       .def_readonly("trials_in_file", &StudyReport::trials_in_file, "trials written")
       .def_readonly("trials_run", &StudyReport::trials_run,
@@ -127,8 +135,19 @@ void bind_runner(py::module_& m) {
          const std::vector<std::string>& settings, bool nominal) {
         StudyOverrides o{model, trials,     seed,     timeseries, duration,
                          control_rate, plant, controllers, settings, nominal, {}, {}};
-        py::gil_scoped_release release;  // a Python law's reader takes it back
-        return load_study(path, o);
+        py::object study = py::cast([&] {
+          py::gil_scoped_release release;  // a Python law's reader takes it back
+          return load_study(path, o);
+        }());
+        study.attr("_load_arguments") = py::dict(
+            py::arg("path") = path, py::arg("model") = model, py::arg("trials") = trials,
+            py::arg("seed") = seed, py::arg("timeseries") = timeseries,
+            py::arg("duration") = duration, py::arg("control_rate") = control_rate,
+            py::arg("plant") = plant, py::arg("controllers") = controllers,
+            py::arg("settings") = settings, py::arg("nominal") = nominal);
+        // Against which its relative paths (the study file, --model, the python laws) resolve.
+        study.attr("_load_directory") = std::filesystem::current_path().string();
+        return study;
       },
       py::arg("path"), py::kw_only(), py::arg("model") = "", py::arg("trials") = py::none(),
       py::arg("seed") = py::none(), py::arg("timeseries") = py::none(),
@@ -143,7 +162,8 @@ void bind_runner(py::module_& m) {
   m.def(
       "run_study",
       [](const LoadedStudy& study, const std::string& out, int threads, bool resume,
-         bool overwrite, std::optional<std::int64_t> trial, double stop_wait) {
+         bool overwrite, std::optional<std::int64_t> trial, std::optional<std::string> shard,
+         double stop_wait, const py::object& progress) {
         // The command line's bounds (study_command.cpp), with the argument's name.
         if (threads < 0) {
           throw InputError("run_study: threads must be 0 (one per core) or more, got " +
@@ -157,27 +177,59 @@ void bind_runner(py::module_& m) {
           throw InputError("run_study: resume and overwrite exclude each other (resume adds the "
                            "missing trials to the file, overwrite replaces it)");
         }
+        if (trial && shard) {
+          throw InputError("run_study: trial and shard exclude each other (trial runs one "
+                           "trial, shard a share of them)");
+        }
+        if (!progress.is_none() && !PyCallable_Check(progress.ptr())) {
+          throw InputError("run_study: progress must be None or callable as "
+                           "progress(trials_in_file, trials_planned)");
+        }
         StudyOptions options;
         options.out = out;
         options.threads = threads;
         options.resume = resume;
         options.overwrite = overwrite;
         options.trial = trial;
+        if (shard) options.shard = parse_shard(*shard, "run_study: shard");
         options.stop_wait = stop_wait;
-        return run_study_until_interrupted(study, options);
+        return run_study_until_interrupted(study, options, progress);
       },
       py::arg("study"), py::arg("out"), py::kw_only(), py::arg("threads") = 0,
       py::arg("resume") = false, py::arg("overwrite") = false, py::arg("trial") = py::none(),
-      py::arg("stop_wait") = 30.0,
+      py::arg("shard") = py::none(), py::arg("stop_wait") = 30.0,
+      py::arg("progress") = py::none(),
       "Runs a Study into the results file `out` (docs/reference/results-format.md), as `stewartlab "
-      "study` does: threads (0: one per core), resume, overwrite, trial (run that trial "
-      "alone). Python laws are called from the worker threads, one at a time under the GIL. "
-      "Ctrl-C (KeyboardInterrupt) stops it as on the command line: no new trial starts, the "
-      "running ones get at most stop_wait seconds (0 .. 1e6; a second Ctrl-C: none), the "
+      "study` does, in this process: threads (0: one per core), resume, overwrite, trial (run "
+      "that trial alone), shard (\"I/N\": the trials whose id % N == I - 1, as --shard; "
+      "merge_results joins the N files). Python laws are called from the worker threads, one at "
+      "a time under the GIL (stewartlab.run_study's processes runs a study on several "
+      "processes). progress(trials_in_file, trials_planned), if given, is called as trials are "
+      "written. Ctrl-C (KeyboardInterrupt) stops it as on the command line: no new trial starts, "
+      "the running ones get at most stop_wait seconds (0 .. 1e6; a second Ctrl-C: none), the "
       "finished ones stay in the file (resume completes it), and the KeyboardInterrupt is "
       "raised, saying what the file holds; a run that never returns (a law that sleeps) is left "
       "on its thread. threads >= 0; resume and overwrite exclude each other (ValueError). "
       "Returns a StudyReport.");
+  m.def(
+      "_check_study_output",
+      [](const LoadedStudy& study, const std::string& out) {
+        check_study_output(study.spec, out);
+      },
+      py::arg("study"), py::arg("out"),
+      "Raises InputError unless `out` can take the study's results (run_study's check of its "
+      "path, before anything is written); for run_study's processes.");
+  m.def(
+      "merge_results",
+      [](const std::string& out, const std::vector<std::string>& shards, bool overwrite) {
+        py::gil_scoped_release release;
+        return merge_results(out, shards, overwrite).trials;
+      },
+      py::arg("out"), py::arg("shards"), py::kw_only(), py::arg("overwrite") = false,
+      "Joins the results files of a study's shards (run_study(..., shard=\"I/N\") or "
+      "`stewartlab study --shard I/N`, every I once) into `out`, the file one process writes, "
+      "as `stewartlab merge` does; returns the trials merged. Shards of different "
+      "configurations, missing, repeated or incomplete ones raise InputError naming the file.");
 }
 
 }  // namespace
