@@ -15,12 +15,14 @@
 # The compiled bindings (stewartlab._core, built by CMake into <build>/python/stewartlab/, which
 # scripts/setup.sh's .pth or PYTHONPATH puts on the path beside this directory): re-exported here
 # when built, so that `stewartlab.run_trial` etc. work; the analysis modules need none of it.
+# Its run_study is study_processes': the bindings' one, on one process or on several.
 import pkgutil as _pkgutil
 
 __path__ = _pkgutil.extend_path(__path__, __name__)
 try:
     from ._core import *  # noqa: F401,F403 (the bindings' names, each with its docstring)
     HAVE_BINDINGS = True
+    from .study_processes import run_study  # noqa: F401
 except ModuleNotFoundError as _missing:
     if _missing.name != __name__ + "._core":
         raise  # the module is there but needs something missing: say so
