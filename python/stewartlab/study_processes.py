@@ -35,7 +35,8 @@ def run_study(study, out, *, processes=1, threads=0, resume=False, overwrite=Fal
 
     processes: 1 (default) runs it in this process (stewartlab._core.run_study, below); N > 1
     runs its trials on N child processes (at most one per trial), each with `threads` worker
-    threads (0: one per core), and merges their files into `out`: the same file as one process.
+    threads (0: this process's cores shared among them), and merges their files into `out`: the
+    same file as one process.
     The children import again every module whose import registered a Python law the study uses
     (register_law), and load the study again from its file with the same arguments (a study file
     edited since load_study is refused); a law registered in __main__ (a script, an interactive
@@ -67,8 +68,10 @@ def run_study(study, out, *, processes=1, threads=0, resume=False, overwrite=Fal
             raise _core.InputError(f"run_study: {name} runs in one process: pass processes=1 "
                                    f"with {name}={value!r}")
     _core._check_study_output(study, out)
-    job = shard_job(study, threads, stop_wait)
     count = min(processes, study.trials)
+    if threads == 0:  # the cores this process may use, shared out (the file is the same)
+        threads = max(1, len(os.sched_getaffinity(0)) // count)
+    job = shard_job(study, threads, stop_wait)
     parts = os.path.abspath(out) + ".parts"
     shard_files = [os.path.join(parts, f"shard-{i}-of-{count}.h5") for i in range(1, count + 1)]
     if resume and not os.path.isdir(parts):
