@@ -121,6 +121,7 @@ def test_a_law_registered_in_main_is_refused_naming_it(tmp_path):
     ({"processes": 2, "resume": True, "overwrite": True}, "exclude each other"),
     ({"processes": 2, "trial": 0}, "trial runs in one process"),
     ({"processes": 2, "progress": 3}, "progress must be None, True or callable"),
+    ({"processes": 2, "threads": -1}, "threads must be 0 (one per core) or more, got -1"),
 ])
 def test_bad_values_are_input_errors(tmp_path, arguments, needle):
     study = sl.load_study(PLATE_STUDY, trials=2)
