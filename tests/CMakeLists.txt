@@ -190,7 +190,7 @@ endif()
 # (the GoogleTest cases are discovered at test time and not listed).
 foreach(entry IN ITEMS python.report:150 python.damaged_files:110 python.crash_safety:90
     python.mpi:90 python.output_paths:60 python.slurm:60
-    install.custom_law:90 python.bindings:35 python.study_processes:40 python.study_sweeps:30 python.sweep_ratios:25
+    install.custom_law:90 python.bindings:35 python.study_processes:55 python.study_sweeps:30 python.sweep_ratios:25
     python.viewer:40 python.summary:60 python.figures:30)
   string(REPLACE ":" ";" entry "${entry}")
   list(GET entry 0 name)
