@@ -1,12 +1,16 @@
 // `stewartlab search STUDY --law L --objective OBJ --budget N`: the worst realization of a
 // study's uncertainty box for one controller (worst_case_search.hpp).
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <optional>
+#include <sstream>
 
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "stewartlab/error.hpp"
+#include "stewartlab/mpi/mpi_study.hpp"
 #include "study_output.hpp"
 #include "study_summary.hpp"
 #include "worst_case_search.hpp"
@@ -21,6 +25,15 @@ SearchMethod parse_method(const std::string& name) {
   if (name == "sobol") return SearchMethod::sobol;
   if (name == "optimizer") return SearchMethod::optimizer;
   throw InputError("--method '" + name + "': unknown (allowed: corners, sobol, optimizer)");
+}
+
+const char* plant_name(PlantKind kind) {
+  switch (kind) {
+    case PlantKind::task_space: return "task_space";
+    case PlantKind::plate: return "plate";
+    case PlantKind::simbody: break;
+  }
+  return "simbody";
 }
 
 // A shell word: quoted when it holds anything but safe characters.
@@ -61,10 +74,58 @@ void print_outcome(std::ostream& out, const SearchOutcome& o, const SearchOption
   out << "replay: " << replay << "\n";
 }
 
+// A re-run's value, or how it ended when cut short.
+std::string rerun_text(const SearchRerun& r, const SearchObjective& objective) {
+  std::ostringstream text;
+  text << std::setprecision(6);
+  if (r.status == RunStatus::ok) {
+    text << r.value << " " << objective.units;
+  } else {
+    text << "the run " << run_status_name(r.status);
+  }
+  return text.str();
+}
+
+void print_reruns(std::ostream& out, const SearchOutcome& o, const SearchOptions& options,
+                  const std::string& search_plant) {
+  const SearchObjective& objective = options.objective;
+  const SearchEvaluation& worst = o.evaluations[o.worst];
+  if (!o.noise_reruns.empty()) {
+    std::vector<double> values;
+    for (const SearchRerun& r : o.noise_reruns) {
+      if (r.status == RunStatus::ok) values.push_back(r.value);
+    }
+    out << std::setprecision(6) << "noise seeds: " << objective.name << " over "
+        << o.noise_reruns.size() << " seed(s) (trials 0.." << o.noise_reruns.size() - 1
+        << "'s; the search's is 0): ";
+    if (values.empty()) {
+      out << "every run cut short\n";
+    } else {
+      std::sort(values.begin(), values.end());
+      const std::size_t n = values.size();
+      const double median = n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+      out << "min " << values.front() << ", median " << median << ", max " << values.back()
+          << " " << objective.units;
+      if (n < o.noise_reruns.size()) out << " (" << o.noise_reruns.size() - n << " cut short)";
+      out << "\n";
+    }
+  }
+  if (o.verified) {
+    const SearchRerun search{worst.value, worst.status, worst.margins};
+    out << "verify: " << objective.name << " on " << options.verify_name << " "
+        << rerun_text(*o.verified, objective) << ", on " << search_plant << " (the search's) "
+        << rerun_text(search, objective) << "\n";
+  }
+}
+
 }  // namespace
 
 int search_command(const std::vector<std::string>& args) {
+  // Under mpirun: every rank runs this command; rank 0 searches and writes, the others run the
+  // batches' candidates it sends them (mpi_study.hpp).
+  std::unique_ptr<MpiStudy> mpi;
   return run_guarded("search", [&] {
+    mpi = std::make_unique<MpiStudy>();
     po::options_description options("options");
     // clang-format off
     options.add_options()
@@ -79,6 +140,12 @@ int search_command(const std::vector<std::string>& args) {
         ("method", po::value<std::string>()->default_value("optimizer"),
          "corners, sobol or optimizer (the corners or a Sobol start, then pagmo2's "
          "generational particle swarm)")
+        ("noise-seeds", po::value<std::int64_t>()->default_value(10),
+         "K: re-run the worst point on the noise of trials 0..K-1 (trial 0's is the search's) and "
+         "print the objective's min, median and max over them; 0: no re-runs")
+        ("verify", po::value<std::string>(),
+         "PLANT: re-run the worst point on this plant (simbody: the closed chain; task_space or "
+         "plate) and print its value beside the search plant's")
         ("out", po::value<std::string>(), "results file to write (default: search.h5)")
         ("model", po::value<std::string>(), "model file, replacing the study's 'model'")
         ("plant", po::value<std::string>(),
@@ -97,7 +164,10 @@ int search_command(const std::vector<std::string>& args) {
                       "controller worst.\nEvery evaluation is a trial of an ordinary results file "
                       "(its draws in /trials/params), all with\ntrial 0's velocity noise (common "
                       "random numbers); prints the worst value, its point, the requirement\n"
-                      "margins there, and the `stewartlab simulate` command that replays it.",
+                      "margins there, and the `stewartlab simulate` command that replays it.\n"
+                      "Under `mpirun -n K` each batch (the corners, the Sobol points, a swarm's "
+                      "generation) is shared by\nthe ranks' threads; rank 0 writes the same file "
+                      "as one process.",
                       options, args, vm, &positional)) {
       return kExitOk;
     }
@@ -117,17 +187,37 @@ int search_command(const std::vector<std::string>& args) {
                        ": names a controller with a [sweep]; search one variant at a time "
                        "(its name, e.g. tsmc_prototype[k1=1000])");
     }
-    for (const std::string& warning : study.spec.warnings) {
-      std::cerr << "warning: " << warning << "\n";
-    }
     SearchOptions search;
-    search.out = vm.count("out") ? vm["out"].as<std::string>() : "search.h5";
-    search.overwrite = vm.count("overwrite") > 0;
-    search.threads = threads;
+    search.noise_seeds = vm["noise-seeds"].as<std::int64_t>();
+    if (search.noise_seeds < 0) {
+      throw InputError("--noise-seeds " + std::to_string(search.noise_seeds) +
+                       ": must be >= 0 (0: no re-runs of the worst point)");
+    }
+    std::optional<LoadedStudy> verify;
+    if (vm.count("verify")) {
+      search.verify_name = vm["verify"].as<std::string>();
+      if (search.verify_name != "simbody" && search.verify_name != "task_space" &&
+          search.verify_name != "plate") {
+        throw InputError("--verify '" + search.verify_name +
+                         "': unknown plant (allowed: simbody, task_space, plate)");
+      }
+      StudyOverrides verify_overrides = overrides;
+      verify_overrides.plant = search.verify_name;
+      verify = load_study(study_path, verify_overrides);
+      search.verify = &*verify;
+    }
     search.objective = parse_search_objective(vm["objective"].as<std::vector<std::string>>(),
                                               study.spec.trial.requirements);
     search.method = parse_method(vm["method"].as<std::string>());
     search.budget = vm["budget"].as<std::int64_t>();
+    if (mpi->is_worker()) return mpi->serve(study, threads);
+    search.executor = mpi->attach(study, threads);
+    for (const std::string& warning : study.spec.warnings) {
+      std::cerr << "warning: " << warning << "\n";
+    }
+    search.out = vm.count("out") ? vm["out"].as<std::string>() : "search.h5";
+    search.overwrite = vm.count("overwrite") > 0;
+    search.threads = threads;
     search.stop = &install_stop_signals();
     const SearchOutcome outcome = run_search(study, search);
 
@@ -147,6 +237,7 @@ int search_command(const std::vector<std::string>& args) {
                             STEWARTLAB_PAPER_TABLE);
     }
     print_outcome(std::cout, outcome, search, study, replay);
+    print_reruns(std::cout, outcome, search, plant_name(study.spec.plant));
     const bool stopped = search.stop->load();
     std::cerr << (stopped ? "stopped: " : "wrote ") << search.out << " ("
               << outcome.evaluations.size() << " evaluations)\n";

@@ -106,7 +106,7 @@ int study_command(const std::vector<std::string>& args) {
 
     if (mpi->is_worker()) return mpi->serve(study, threads);
     StudyOptions run;
-    mpi->attach(study, run, threads);
+    run.executor = mpi->attach(study, threads);
     run.out = vm["out"].as<std::string>();
     run.threads = threads;
     run.stop_wait = stop_wait;

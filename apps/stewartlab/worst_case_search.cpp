@@ -22,6 +22,64 @@
 namespace stewartlab::cli {
 namespace {
 
+// Runs each trial's one controller through `executor`, a slot per thread (at most one per trial).
+void run_batch(std::vector<TrialOutcome>& trials, const RunExecutor& executor) {
+  std::atomic<std::size_t> next{0};
+  std::mutex failure_mutex;
+  std::exception_ptr failure;
+  auto work = [&](int slot) {
+    for (std::size_t k; (k = next++) < trials.size();) {
+      try {
+        std::tie(trials[k].runs[0], trials[k].bounds[0]) =
+            executor.run(slot, trials[k], 0, nullptr);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  const int slots = std::min<int>(std::max(executor.slots, 1), static_cast<int>(trials.size()));
+  for (int slot = 1; slot < slots; ++slot) threads.emplace_back(work, slot);
+  work(0);
+  for (auto& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+// run_controller on this process's threads (0: one per core).
+RunExecutor local_executor(const LoadedStudy& study, const StudyContext& context, int threads) {
+  const int wanted =
+      threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
+  return RunExecutor{std::max(wanted, 1),
+                     [&study, &context](int, const TrialOutcome& trial, std::size_t c,
+                                        const std::atomic<bool>* abandon) {
+                       return run_controller(study, context, trial, c, abandon);
+                     }};
+}
+
+// Trial `id` of the search at `point`, on noise seed `seed`: one controller, not yet run.
+TrialOutcome search_trial(const StudySpec& spec, const SearchBox& box, std::int64_t id,
+                          std::uint64_t seed, const std::vector<double>& point) {
+  TrialOutcome t;
+  t.id = id;
+  t.seed = seed;
+  t.params = box.params(spec.uncertainty, point);
+  t.keep_timeseries = spec.timeseries < 0 || id < spec.timeseries;
+  t.runs.resize(1);
+  t.bounds.resize(1);
+  return t;
+}
+
+// The objective's value of a run; NaN for one cut short (its metrics stop part way).
+double value_or_nan(const SearchObjective& objective, const TrialResult& run) {
+  return run.status == RunStatus::ok ? objective_value(objective, run)
+                                     : std::numeric_limits<double>::quiet_NaN();
+}
+
+SearchRerun rerun_record(const SearchObjective& objective, const TrialResult& run) {
+  return {value_or_nan(objective, run), run.status, run.requirement_margins};
+}
+
 // Runs candidates as the file's next trials and keeps what they gave.
 class Evaluator {
  public:
@@ -32,6 +90,8 @@ class Evaluator {
         box_(box),
         file_(file),
         context_(study_context(study)),
+        executor_(options.executor ? *options.executor
+                                   : local_executor(study, context_, options.threads)),
         seed_(trial_seed(study.spec.seed, 0)) {}
 
   std::int64_t spent() const { return static_cast<std::int64_t>(evaluations_.size()); }
@@ -41,50 +101,25 @@ class Evaluator {
   // The badness of each point, run on all threads as trials spent(), spent() + 1, ...
   std::vector<double> evaluate(const std::vector<std::vector<double>>& points) {
     const StudySpec& spec = study_.spec;
-    std::vector<TrialOutcome> trials(points.size());
+    std::vector<TrialOutcome> trials;
     for (std::size_t k = 0; k < points.size(); ++k) {
-      TrialOutcome& t = trials[k];
-      t.id = spent() + static_cast<std::int64_t>(k);
-      t.seed = seed_;  // common random numbers: trial 0's noise for every candidate
-      t.params = box_.params(spec.uncertainty, points[k]);
-      t.keep_timeseries = spec.timeseries < 0 || t.id < spec.timeseries;
-      t.runs.resize(1);
-      t.bounds.resize(1);
+      // Common random numbers: trial 0's noise for every candidate.
+      trials.push_back(
+          search_trial(spec, box_, spent() + static_cast<std::int64_t>(k), seed_, points[k]));
     }
-    std::atomic<std::size_t> next{0};
-    std::mutex failure_mutex;
-    std::exception_ptr failure;
-    auto work = [&] {
-      for (std::size_t k; (k = next++) < trials.size();) {
-        try {
-          std::tie(trials[k].runs[0], trials[k].bounds[0]) =
-              run_controller(study_, context_, trials[k], 0);
-        } catch (...) {
-          const std::lock_guard<std::mutex> lock(failure_mutex);
-          if (!failure) failure = std::current_exception();
-        }
-      }
-    };
-    const int wanted = options_.threads > 0 ? options_.threads
-                                            : static_cast<int>(std::thread::hardware_concurrency());
-    std::vector<std::thread> threads;
-    for (int i = 1; i < std::min<int>(std::max(wanted, 1), static_cast<int>(trials.size())); ++i) {
-      threads.emplace_back(work);
-    }
-    work();
-    for (auto& t : threads) t.join();
-    if (failure) std::rethrow_exception(failure);
+    run_batch(trials, executor_);
 
     std::vector<double> badness;
-    for (const TrialOutcome& t : trials) {
+    for (std::size_t k = 0; k < trials.size(); ++k) {
+      const TrialOutcome& t = trials[k];
       file_.append(trial_record(spec, t));
       const TrialResult& run = t.runs[0];
       SearchEvaluation e;
       e.trial = t.id;
+      e.point = points[k];
       e.values = box_.values(t.params);
       e.status = run.status;
-      e.value = run.status == RunStatus::ok ? objective_value(options_.objective, run)
-                                            : std::numeric_limits<double>::quiet_NaN();
+      e.value = value_or_nan(options_.objective, run);
       e.badness = stewartlab::badness(options_.objective, run);
       e.margins = run.requirement_margins;
       evaluations_.push_back(std::move(e));
@@ -93,12 +128,30 @@ class Evaluator {
     return badness;
   }
 
+  // The evaluation run again on trials 0..count-1's noise seeds (not written, no signals
+  // kept): the spread the noise gives; on seed 0 it is the evaluation itself.
+  std::vector<SearchRerun> noise_reruns(const SearchEvaluation& e, std::int64_t count) {
+    std::vector<TrialOutcome> trials;
+    for (std::int64_t id = 0; id < count; ++id) {
+      trials.push_back(
+          search_trial(study_.spec, box_, e.trial, trial_seed(study_.spec.seed, id), e.point));
+      trials.back().keep_timeseries = false;
+    }
+    run_batch(trials, executor_);
+    std::vector<SearchRerun> reruns;
+    for (const TrialOutcome& t : trials) {
+      reruns.push_back(rerun_record(options_.objective, t.runs[0]));
+    }
+    return reruns;
+  }
+
  private:
   const LoadedStudy& study_;
   const SearchOptions& options_;
   const SearchBox& box_;
   ResultsFile& file_;
   const StudyContext context_;
+  const RunExecutor executor_;
   const std::uint64_t seed_;
   std::vector<SearchEvaluation> evaluations_;
 };
@@ -177,7 +230,9 @@ std::string search_record(const SearchOptions& options) {
   static const char* const kMethods[] = {"corners", "sobol", "optimizer"};
   toml::table search{{"objective", options.objective.name},
                      {"method", kMethods[static_cast<int>(options.method)]},
-                     {"budget", options.budget}};
+                     {"budget", options.budget},
+                     {"noise_seeds", options.noise_seeds}};
+  if (options.verify) search.insert("verify", options.verify_name);
   std::ostringstream text;
   text << toml::table{{"search", std::move(search)}};
   return "\n" + text.str() + "\n";
@@ -235,7 +290,20 @@ SearchOutcome run_search(const LoadedStudy& study, const SearchOptions& options)
       outcome.worst = k;
     }
   }
-  outcome.fixing_options = outcome.box.fixing_options(outcome.evaluations[outcome.worst].values);
+  const SearchEvaluation& worst = outcome.evaluations[outcome.worst];
+  outcome.fixing_options = outcome.box.fixing_options(worst.values);
+  if (options.stop && options.stop->load()) return outcome;
+  outcome.noise_reruns = evaluator.noise_reruns(worst, options.noise_seeds);
+  if (options.verify) {
+    // On this process: the executor's ranks run the search's study, not this one.
+    const LoadedStudy& verify = *options.verify;
+    const StudyContext context = study_context(verify);
+    TrialOutcome trial =
+        search_trial(verify.spec, outcome.box, worst.trial, trial_seed(spec.seed, 0), worst.point);
+    trial.keep_timeseries = false;
+    outcome.verified =
+        rerun_record(options.objective, run_controller(verify, context, trial, 0).first);
+  }
   return outcome;
 }
 

@@ -4,14 +4,21 @@
 // (study/search_objective.hpp). Every evaluation is a trial of an ordinary results file (its
 // draws in /trials/params), all of them with trial 0's seed, so that the velocity noise is the
 // same for every candidate (common random numbers) and the search compares the box's points
-// alone. Candidates are evaluated a batch at a time on all threads and appended in order, so
-// the file is the same whatever the thread count.
+// alone. Candidates are evaluated a batch at a time on all threads (and, under mpirun, every
+// rank's: SearchOptions::executor) and appended in order, so the file is the same whatever the
+// thread and rank counts.
+//
+// After the search, the worst point is run again, never into the file: on K noise seeds (trials
+// 0..K-1's seeds of the study, trial 0's being the search's own, so the range holds the value the
+// search found) and, with a verifying study, on that study's plant (the Simbody closed chain).
 #include <atomic>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "stewartlab/parsers/study_file.hpp"
+#include "stewartlab/runner/trial_runs.hpp"
 #include "stewartlab/study/search_box.hpp"
 #include "stewartlab/study/search_objective.hpp"
 
@@ -31,11 +38,25 @@ struct SearchOptions {
   SearchObjective objective;
   SearchMethod method = SearchMethod::optimizer;
   std::int64_t budget = 0;                  // evaluations at most
+  std::int64_t noise_seeds = 0;             // the worst point's re-runs on noise seeds (0: none)
+  // The study whose plant re-runs the worst point (the study with plant.type = simbody), with
+  // its name for the record; null: no verification.
+  const LoadedStudy* verify = nullptr;
+  std::string verify_name;
+  std::optional<RunExecutor> executor;      // unset: run_controller on `threads` threads
   const std::atomic<bool>* stop = nullptr;  // set: no new batch starts
+};
+
+// One run of the worst point outside the search: its objective's value and requirement margins.
+struct SearchRerun {
+  double value = 0.0;  // NaN for a run cut short
+  RunStatus status = RunStatus::ok;
+  std::vector<double> margins;
 };
 
 struct SearchEvaluation {
   std::int64_t trial = 0;
+  std::vector<double> point;   // in the unit cube
   std::vector<double> values;  // the box's dimensions, in their units
   double value = 0.0;          // the objective's (NaN for a run cut short)
   double badness = 0.0;        // what the search maximises (study/search_objective.hpp)
@@ -48,6 +69,8 @@ struct SearchOutcome {
   std::vector<SearchEvaluation> evaluations;  // in trial order
   std::size_t worst = 0;                      // of evaluations: the first of the largest badness
   std::vector<std::string> fixing_options;    // --set options that replay the worst
+  std::vector<SearchRerun> noise_reruns;      // on seeds 0..K-1 (none when stopped)
+  std::optional<SearchRerun> verified;        // on the verifying study's plant
 };
 
 // Throws InputError for a box that cannot be searched, a budget below 1 or an output refused.

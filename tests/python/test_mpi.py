@@ -1,7 +1,8 @@
 """A study under mpirun (rank 0 writes, every rank runs (trial, controller) runs handed out one at
 a time): the file is the single-process file dataset for dataset (wall times aside) whatever
 the rank and thread counts; Ctrl-C on mpirun, or a worker rank killed with kill -9, leaves a
-valid file that --resume completes to the same numbers.
+valid file that --resume completes to the same numbers. A search under mpirun (its batches
+shared by the ranks) writes the single-process file too.
 
 Run by ctest with STEWARTLAB_CLI, STEWARTLAB_SOURCE_DIR and STEWARTLAB_MPIEXEC (mpirun) set, and
 OMPI_ALLOW_RUN_AS_ROOT(_CONFIRM) for CI's root.
@@ -12,7 +13,7 @@ import subprocess
 import time
 import unittest
 
-from results_support import (CLI, PLATE_STUDY, SANITIZED, TempDirTest, differences, run,
+from results_support import (CLI, PLATE_STUDY, SANITIZED, SOURCE, TempDirTest, differences, run,
                              trials_in)
 
 MPIEXEC = os.environ["STEWARTLAB_MPIEXEC"]
@@ -73,6 +74,27 @@ class MpiStudyTest(TempDirTest):
             self.assertEqual(differences(self.reference, out), [], (ranks, threads))
             # Rank 0 alone prints.
             self.assertEqual(result.stdout.count("medians"), 1, result.stdout)
+
+    def test_a_search_writes_the_single_process_file(self):
+        # 16 corners and two swarm generations of 8: three batches, each spread over the ranks.
+        search = ("search", os.path.join(SOURCE, "studies", "robustness.toml"), "--law",
+                  "tsmc_prototype", "--objective", "itse", "--budget", "32", "--plant",
+                  "task_space", "--set", "run.duration=0.2", "--noise-seeds", "3", "--threads",
+                  "1", "--quiet")
+        one = self.path("search-one.h5")
+        alone = run(*search, "--out", one)
+        self.assertEqual(alone.returncode, 0, alone.stderr)
+        for ranks in (2, 3):
+            out = self.path(f"search-mpi-{ranks}.h5")
+            result = mpirun(ranks, *search, "--out", out)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertEqual(differences(one, out), [], ranks)
+            # Rank 0 alone prints, the same worst and noise range (the re-runs shared too).
+            def outcome(stdout, path):
+                return [line.replace(path, "F") for line in stdout.splitlines()
+                        if line.startswith(("worst: ", "noise seeds: "))]
+            self.assertEqual(outcome(result.stdout, out), outcome(alone.stdout, one))
+            self.assertEqual(len(outcome(result.stdout, out)), 2, result.stdout)
 
     def interrupted_then_resumed(self, name, interrupt, launcher=()):
         out = self.path(name)

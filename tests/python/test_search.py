@@ -2,7 +2,9 @@
 error found with 40 evaluations is at least as bad as the worst of 200 random trials; the search
 file is an ordinary results file (every draw recorded, trial 0's seed for every evaluation) that
 `info` reads; the printed command replays the worst run to the same number; the file does not
-depend on the thread count; bad input is exit 2.
+depend on the thread count; the worst point's re-runs on K noise seeds are a study's trials
+0..K-1 at that point, and `--verify simbody` is the replay on the closed chain; bad input is
+exit 2.
 
 Run by ctest with STEWARTLAB_CLI and STEWARTLAB_SOURCE_DIR set."""
 import os
@@ -25,6 +27,21 @@ def final_error(path, controller="tsmc_prototype"):
 
 def worst_line(stdout):
     return next(line for line in stdout.splitlines() if line.startswith("worst: "))
+
+
+def noise_line(stdout):
+    return next(line for line in stdout.splitlines() if line.startswith("noise seeds: "))
+
+
+def noise_range(line):
+    """(min, median, max) of a "noise seeds:" line."""
+    found = re.search(r"min (\S+), median (\S+), max (\S+) ", line)
+    return tuple(float(v) for v in found.groups())
+
+
+def replay_words(stdout):
+    line = next(line for line in stdout.splitlines() if line.startswith("replay: "))
+    return shlex.split(line[len("replay: "):])
 
 
 class SearchTest(TempDirTest):
@@ -77,16 +94,16 @@ class SearchTest(TempDirTest):
     def test_the_file_records_the_search_and_study_resume_refuses_it(self):
         with h5py.File(self.out, "r") as f:
             config = f.attrs["config"]
-        self.assertIn('[search]\nbudget = 40\nmethod = \'optimizer\'\nobjective = \'final_error\'',
-                      config)
+        self.assertIn("[search]\nbudget = 40\nmethod = 'optimizer'\nnoise_seeds = 10\n"
+                      "objective = 'final_error'", config)
+        self.assertNotIn("verify", config)
         done = run("study", ROBUSTNESS, "--plant", "task_space", "--controllers",
                    "tsmc_prototype", "--resume", "--out", self.out)
         self.assertEqual(done.returncode, 2, done.stderr)
         self.assertIn("search", done.stderr)
 
     def test_the_printed_command_replays_the_worst(self):
-        line = next(line for line in self.done.stdout.splitlines() if line.startswith("replay: "))
-        words = shlex.split(line[len("replay: "):])
+        words = replay_words(self.done.stdout)
         self.assertEqual(words[:2], ["stewartlab", "simulate"])
         replay = self.path("worst.h5")
         words[-1] = replay
@@ -135,6 +152,69 @@ class SearchTest(TempDirTest):
         self.assertAlmostEqual(value, margins.min(), delta=1e-5 * abs(margins.min()))
         self.assertIn("margins there: final_error", done.stdout)
 
+    def test_the_noise_seeds_are_the_studys_trials_at_the_worst_point(self):
+        # The default, 10 seeds: the range holds the value the search found (seed 0's).
+        value = float(re.search(r"final_error = (\S+) m", worst_line(self.done.stdout)).group(1))
+        line = noise_line(self.done.stdout)
+        self.assertIn("over 10 seed(s)", line)
+        low, _, high = noise_range(line)
+        self.assertLessEqual(low, value)
+        self.assertGreaterEqual(high, value)
+        self.assertLess(low, high)  # the noise matters at this point
+        # Independently: a study of 3 trials at the worst point (the replay's --set options
+        # fix every draw) runs it on trials 0..2's seeds.
+        out = self.path("seeds.h5")
+        done = run("search", ROBUSTNESS, "--law", "tsmc_prototype", "--objective",
+                   "final_error", "--budget", "4", "--method", "sobol", "--plant", "task_space",
+                   "--set", "run.duration=0.3", "--set", "run.final_window=0.1",
+                   "--noise-seeds", "3", "--out", out, "--quiet")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        fixing = replay_words(done.stdout)
+        sets = [w for k, w in enumerate(fixing) if k > 0 and fixing[k - 1] == "--set"]
+        study = self.path("at-worst.h5")
+        args = ["study", ROBUSTNESS, "--controllers", "tsmc_prototype", "--plant", "task_space",
+                "--trials", "3", "--timeseries", "0", "--out", study, "--quiet"]
+        for word in sets:
+            args += ["--set", word]
+        ran = run(*args)
+        self.assertEqual(ran.returncode, 0, ran.stderr)
+        errors = np.sort(final_error(study))
+        expected = (errors[0], errors[1], errors[2])
+        for got, want in zip(noise_range(noise_line(done.stdout)), expected):
+            self.assertAlmostEqual(got, want, delta=1e-5 * want)
+        # K = 0: no re-runs.
+        none = run("search", ROBUSTNESS, "--law", "tsmc_prototype", "--objective",
+                   "final_error", "--budget", "2", "--method", "sobol", "--plant", "task_space",
+                   "--set", "run.duration=0.1", "--noise-seeds", "0", "--out",
+                   self.path("none.h5"), "--quiet")
+        self.assertEqual(none.returncode, 0, none.stderr)
+        self.assertNotIn("noise seeds", none.stdout)
+
+    def test_verify_simbody_is_the_replay_on_the_closed_chain(self):
+        out = self.path("verify.h5")
+        done = run("search", ROBUSTNESS, "--law", "tsmc_prototype", "--objective",
+                   "final_error", "--budget", "2", "--method", "sobol", "--plant", "task_space",
+                   "--set", "run.duration=0.3", "--set", "run.final_window=0.1",
+                   "--noise-seeds", "0", "--verify", "simbody", "--out", out, "--quiet")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        line = next(l for l in done.stdout.splitlines() if l.startswith("verify: "))
+        found = re.match(r"verify: final_error on simbody (\S+) m, on task_space \(the "
+                         r"search's\) (\S+) m$", line)
+        self.assertTrue(found, line)
+        on_simbody, on_search = float(found.group(1)), float(found.group(2))
+        self.assertAlmostEqual(on_search, final_error(out).max(), delta=1e-5 * on_search)
+        # The printed replay with --plant simbody gives the same number.
+        words = replay_words(done.stdout)
+        words[words.index("--plant") + 1] = "simbody"
+        words[-1] = self.path("worst-simbody.h5")
+        replayed = run(*words[1:])
+        self.assertEqual(replayed.returncode, 0, replayed.stderr)
+        self.assertAlmostEqual(on_simbody, final_error(words[-1])[0], delta=1e-5 * on_simbody)
+        # Another plant indeed (at full precision: the two agree to about 1e-6 m).
+        self.assertNotEqual(final_error(words[-1])[0], final_error(out).max())
+        with h5py.File(out, "r") as f:
+            self.assertIn("verify = 'simbody'", f.attrs["config"])
+
     def test_bad_input_is_exit_2(self):
         def child(name, uncertainty):
             path = self.path(name + ".toml")
@@ -155,6 +235,10 @@ class SearchTest(TempDirTest):
             ([ROBUSTNESS, "--budget", "0", "--objective", "itse"], "--budget"),
             ([normal, "--budget", "4", "--objective", "itse"], "key 'uncertainty.payload_mass'"),
             ([per_leg, "--budget", "4", "--objective", "itse"], "shared = true"),
+            ([ROBUSTNESS, "--budget", "4", "--objective", "itse", "--noise-seeds", "-1"],
+             "--noise-seeds -1"),
+            ([ROBUSTNESS, "--budget", "4", "--objective", "itse", "--verify", "rigid"],
+             "--verify 'rigid'"),
         ]
         for k, (args, words) in enumerate(cases):
             with self.subTest(words=words):

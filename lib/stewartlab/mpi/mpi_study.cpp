@@ -22,8 +22,8 @@ namespace {
 
 enum Tag : int { kHello = 1, kJob, kResult, kAlive, kStop, kBye };
 
-// A run handed to a rank (kJob), and the head of its answer (kResult, then the packed run, or
-// the error's text when failed).
+// A run handed to a rank (kJob, then the packed trial), and the head of its answer (kResult,
+// then the packed run, or the error's text when failed).
 struct JobMessage {
   std::int64_t slot = 0, trial = 0, controller = 0, failed = 0;
 };
@@ -113,6 +113,7 @@ struct MpiStudy::Impl {
   std::vector<int> slot_rank;  // the rank running each slot (0: a thread of this one)
   struct Pending {
     JobMessage job;
+    std::vector<char> trial;  // pack_trial's
     int rank = 0;
     bool sent = false, done = false;
     std::string error;
@@ -167,9 +168,9 @@ MpiStudy::~MpiStudy() {
 
 bool MpiStudy::is_worker() const { return impl_->started && impl_->rank > 0; }
 
-void MpiStudy::attach(const LoadedStudy& study, StudyOptions& options, int threads) {
+std::optional<RunExecutor> MpiStudy::attach(const LoadedStudy& study, int threads) {
   Impl& m = *impl_;
-  if (!m.started || m.size < 2) return;
+  if (!m.started || m.size < 2) return std::nullopt;
   m.study = &study;
   m.context = study_context(study);
   m.slot_rank.assign(static_cast<std::size_t>(threads_per_rank(threads)), 0);
@@ -181,12 +182,12 @@ void MpiStudy::attach(const LoadedStudy& study, StudyOptions& options, int threa
     m.slot_rank.insert(m.slot_rank.end(),
                        static_cast<std::size_t>(kSlotsPerWorkerThread * worker_threads), r);
   }
-  options.executor = RunExecutor{
+  m.comm = std::thread([&m] { m.communicate(); });
+  return RunExecutor{
       static_cast<int>(m.slot_rank.size()),
       [&m](int slot, const TrialOutcome& trial, std::size_t c, const std::atomic<bool>* abandon) {
         return m.run(slot, trial, c, abandon);
       }};
-  m.comm = std::thread([&m] { m.communicate(); });
 }
 
 std::pair<TrialResult, TheoryBounds> MpiStudy::Impl::run(int slot, const TrialOutcome& trial,
@@ -198,6 +199,7 @@ std::pair<TrialResult, TheoryBounds> MpiStudy::Impl::run(int slot, const TrialOu
   Pending& p = pending[slot];
   p = Pending{};
   p.job = {slot, trial.id, static_cast<std::int64_t>(c), 0};
+  p.trial = pack_trial(trial);
   p.rank = to;
   while (!p.done && p.error.empty()) {
     if (abandon && abandon->load()) {
@@ -229,8 +231,11 @@ void MpiStudy::Impl::communicate() {
         if (p.sent || lost.count(p.rank)) continue;
         p.sent = true;
         busy = true;
-        if (MPI_Send(&p.job, sizeof p.job, MPI_BYTE, p.rank, kJob, MPI_COMM_WORLD) !=
-            MPI_SUCCESS) {
+        std::vector<char> message(sizeof p.job);
+        std::memcpy(message.data(), &p.job, sizeof p.job);
+        message.insert(message.end(), p.trial.begin(), p.trial.end());
+        if (MPI_Send(message.data(), static_cast<int>(message.size()), MPI_BYTE, p.rank, kJob,
+                     MPI_COMM_WORLD) != MPI_SUCCESS) {
           lost.insert(p.rank);
         }
       }
@@ -339,7 +344,7 @@ int MpiStudy::serve(const LoadedStudy& study, int threads) {
 
   std::mutex mutex;
   std::condition_variable wake;
-  std::deque<JobMessage> jobs;
+  std::deque<std::pair<JobMessage, TrialOutcome>> jobs;
   std::deque<std::vector<char>> answers;  // JobMessage head, then the run or the error
   std::atomic<bool> abandon{false};
   bool quit = false;
@@ -348,12 +353,11 @@ int MpiStudy::serve(const LoadedStudy& study, int threads) {
     while (true) {
       wake.wait(lock, [&] { return quit || !jobs.empty(); });
       if (quit) return;
-      JobMessage job = jobs.front();
+      auto [job, trial] = std::move(jobs.front());
       jobs.pop_front();
       lock.unlock();
       std::vector<char> body;
       try {
-        const TrialOutcome trial = prepare_trial(study.spec, job.trial);
         const auto [result, bounds] = run_controller(study, context, trial,
                                                      static_cast<std::size_t>(job.controller),
                                                      &abandon);
@@ -382,11 +386,12 @@ int MpiStudy::serve(const LoadedStudy& study, int threads) {
     if (receive(0, source, tag, bytes)) {
       busy = true;
       if (tag == kStop) break;
-      if (tag == kJob && bytes.size() == sizeof(JobMessage)) {
+      if (tag == kJob && bytes.size() >= sizeof(JobMessage)) {
         JobMessage job;
         std::memcpy(&job, bytes.data(), sizeof job);
+        TrialOutcome trial = unpack_trial(bytes, sizeof job, study.spec.controllers.size());
         std::lock_guard<std::mutex> lock(mutex);
-        jobs.push_back(job);
+        jobs.emplace_back(job, std::move(trial));
         wake.notify_one();
       }
     }

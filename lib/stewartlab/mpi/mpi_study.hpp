@@ -13,6 +13,7 @@
 // MPI cannot end normally with a lost rank. Usually mpirun ends the job first (it kills every
 // rank when one dies); the file is crash-safe either way.
 #include <memory>
+#include <optional>
 
 #include "stewartlab/parsers/study_file.hpp"
 #include "stewartlab/runner/study_runner.hpp"
@@ -28,9 +29,12 @@ class MpiStudy {
 
   bool is_worker() const;  // a rank other than 0: it serves, writes nothing, prints nothing
 
-  // Rank 0 of several: options.executor spreads the runs over `threads` local threads (0: this
-  // node's cores shared by its ranks) and every worker's. Otherwise leaves `options` alone.
-  void attach(const LoadedStudy& study, StudyOptions& options, int threads);
+  // Rank 0 of several: the executor that spreads runs over `threads` local threads (0: this
+  // node's cores shared by its ranks) and every worker's (a study's StudyOptions::executor, or
+  // a search's batches). Otherwise none: run on this process alone. A worker is sent each run's
+  // trial (its seed and draws), so it runs whatever rank 0 chose, a study's trials or a search's
+  // candidates alike.
+  std::optional<RunExecutor> attach(const LoadedStudy& study, int threads);
 
   // A worker: runs what rank 0 sends on `threads` threads (0: as attach; rank 0 keeps two runs
   // per thread handed out, so that the next is queued when one ends) until it says stop;

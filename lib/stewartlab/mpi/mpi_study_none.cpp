@@ -19,7 +19,7 @@ MpiStudy::MpiStudy() {
 }
 MpiStudy::~MpiStudy() = default;
 bool MpiStudy::is_worker() const { return false; }
-void MpiStudy::attach(const LoadedStudy&, StudyOptions&, int) {}
+std::optional<RunExecutor> MpiStudy::attach(const LoadedStudy&, int) { return std::nullopt; }
 int MpiStudy::serve(const LoadedStudy&, int) { return 0; }
 
 }  // namespace stewartlab

@@ -17,6 +17,10 @@ static_assert(std::is_standard_layout_v<Metrics> &&
 static_assert(sizeof(SignalLog) == 12 * sizeof(std::vector<double>),
               "SignalLog changed: update pack_run");
 static_assert(std::is_standard_layout_v<TheoryBounds>, "TheoryBounds must stay plain data");
+// TrialParams: its Vec6 array and one vector, padded likewise.
+static_assert(sizeof(TrialParams) ==
+                  (sizeof(TrialParams::values) + sizeof(std::vector<double>) + 15) / 16 * 16,
+              "TrialParams changed: update pack_trial");
 
 class Writer {
  public:
@@ -36,7 +40,7 @@ class Writer {
 
 class Reader {
  public:
-  explicit Reader(const std::vector<char>& b) : bytes_(b) {}
+  explicit Reader(const std::vector<char>& b, std::size_t at = 0) : bytes_(b), at_(at) {}
   template <class T>
   void raw(T& value) {
     take(static_cast<void*>(&value), sizeof(T));
@@ -57,7 +61,7 @@ class Reader {
     at_ += n;
   }
   const std::vector<char>& bytes_;
-  std::size_t at_ = 0;
+  std::size_t at_;
 };
 
 // The same field list for both directions.
@@ -85,7 +89,32 @@ void fields(Io& io, Result& r, Bounds& b) {
   io.vector(log.energy);
 }
 
+template <class Io, class Trial>
+void trial_fields(Io& io, Trial& t) {
+  io.raw(t.id);
+  io.raw(t.seed);
+  io.raw(t.params.values);
+  io.vector(t.params.recorded);
+  io.raw(t.keep_timeseries);
+}
+
 }  // namespace
+
+std::vector<char> pack_trial(const TrialOutcome& trial) {
+  Writer w;
+  trial_fields(w, trial);
+  return std::move(w.bytes);
+}
+
+TrialOutcome unpack_trial(const std::vector<char>& bytes, std::size_t offset,
+                          std::size_t controllers) {
+  TrialOutcome out;
+  Reader r(bytes, offset);
+  trial_fields(r, out);
+  out.runs.resize(controllers);
+  out.bounds.resize(controllers);
+  return out;
+}
 
 std::vector<char> pack_run(const TrialResult& result, const TheoryBounds& bounds) {
   Writer w;
