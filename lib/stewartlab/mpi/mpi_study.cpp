@@ -13,6 +13,7 @@
 #include <set>
 #include <string>
 #include <thread>
+#include <utility>
 
 #include "stewartlab/error.hpp"
 #include "stewartlab/mpi/run_message.hpp"
@@ -126,6 +127,10 @@ struct MpiStudy::Impl {
   std::set<int> lost;
   std::atomic<bool> quit{false};
   std::thread comm;
+  // Jobs on their way (the communication thread's alone): sent without blocking, since a job
+  // (its head and trial) may be too long for MPI to buffer, and a blocking send to a lost rank
+  // would then never return. Each buffer lives until its send completes, or until the end.
+  std::deque<std::pair<MPI_Request, std::vector<char>>> sending;
 
   std::pair<TrialResult, TheoryBounds> run(int slot, const TrialOutcome& trial, std::size_t c,
                                            const std::atomic<bool>* abandon);
@@ -231,14 +236,19 @@ void MpiStudy::Impl::communicate() {
         if (p.sent || lost.count(p.rank)) continue;
         p.sent = true;
         busy = true;
-        std::vector<char> message(sizeof p.job);
+        auto& [request, message] = sending.emplace_back(MPI_REQUEST_NULL, sizeof p.job);
         std::memcpy(message.data(), &p.job, sizeof p.job);
         message.insert(message.end(), p.trial.begin(), p.trial.end());
-        if (MPI_Send(message.data(), static_cast<int>(message.size()), MPI_BYTE, p.rank, kJob,
-                     MPI_COMM_WORLD) != MPI_SUCCESS) {
+        if (MPI_Isend(message.data(), static_cast<int>(message.size()), MPI_BYTE, p.rank, kJob,
+                      MPI_COMM_WORLD, &request) != MPI_SUCCESS) {
           lost.insert(p.rank);
         }
       }
+    }
+    for (auto it = sending.begin(); it != sending.end();) {
+      int done = 0;
+      MPI_Test(&it->first, &done, MPI_STATUS_IGNORE);
+      it = done ? sending.erase(it) : it + 1;
     }
     int source = 0, tag = 0;
     if (receive(MPI_ANY_SOURCE, source, tag, bytes)) {
@@ -292,6 +302,11 @@ void MpiStudy::Impl::communicate() {
 void MpiStudy::Impl::end_rank0() {
   quit = true;
   if (comm.joinable()) comm.join();
+  // Jobs still on their way complete on their own (a live worker takes them before kStop);
+  // their buffers stay until MPI_Finalize, which `sending` outlives.
+  for (auto& send : sending) {
+    if (send.first != MPI_REQUEST_NULL) MPI_Request_free(&send.first);
+  }
   if (!lost.empty()) {
     // MPI cannot end normally with a lost rank; the file is closed already.
     MPI_Abort(MPI_COMM_WORLD, 1);
