@@ -13,6 +13,7 @@
 #include <set>
 #include <string>
 #include <thread>
+#include <utility>
 
 #include "stewartlab/error.hpp"
 #include "stewartlab/mpi/run_message.hpp"
@@ -22,8 +23,8 @@ namespace {
 
 enum Tag : int { kHello = 1, kJob, kResult, kAlive, kStop, kBye };
 
-// A run handed to a rank (kJob), and the head of its answer (kResult, then the packed run, or
-// the error's text when failed).
+// A run handed to a rank (kJob, then the packed trial), and the head of its answer (kResult,
+// then the packed run, or the error's text when failed).
 struct JobMessage {
   std::int64_t slot = 0, trial = 0, controller = 0, failed = 0;
 };
@@ -113,6 +114,7 @@ struct MpiStudy::Impl {
   std::vector<int> slot_rank;  // the rank running each slot (0: a thread of this one)
   struct Pending {
     JobMessage job;
+    std::vector<char> trial;  // pack_trial's
     int rank = 0;
     bool sent = false, done = false;
     std::string error;
@@ -125,6 +127,10 @@ struct MpiStudy::Impl {
   std::set<int> lost;
   std::atomic<bool> quit{false};
   std::thread comm;
+  // Jobs on their way (the communication thread's alone): sent without blocking, since a job
+  // (its head and trial) may be too long for MPI to buffer, and a blocking send to a lost rank
+  // would then never return. Each buffer lives until its send completes, or until the end.
+  std::deque<std::pair<MPI_Request, std::vector<char>>> sending;
 
   ControllerRun run(int slot, const TrialOutcome& trial, std::size_t c,
                     const std::atomic<bool>* abandon);
@@ -167,9 +173,9 @@ MpiStudy::~MpiStudy() {
 
 bool MpiStudy::is_worker() const { return impl_->started && impl_->rank > 0; }
 
-void MpiStudy::attach(const LoadedStudy& study, StudyOptions& options, int threads) {
+std::optional<RunExecutor> MpiStudy::attach(const LoadedStudy& study, int threads) {
   Impl& m = *impl_;
-  if (!m.started || m.size < 2) return;
+  if (!m.started || m.size < 2) return std::nullopt;
   m.study = &study;
   m.context = study_context(study);
   m.slot_rank.assign(static_cast<std::size_t>(threads_per_rank(threads)), 0);
@@ -181,12 +187,12 @@ void MpiStudy::attach(const LoadedStudy& study, StudyOptions& options, int threa
     m.slot_rank.insert(m.slot_rank.end(),
                        static_cast<std::size_t>(kSlotsPerWorkerThread * worker_threads), r);
   }
-  options.executor = RunExecutor{
+  m.comm = std::thread([&m] { m.communicate(); });
+  return RunExecutor{
       static_cast<int>(m.slot_rank.size()),
       [&m](int slot, const TrialOutcome& trial, std::size_t c, const std::atomic<bool>* abandon) {
         return m.run(slot, trial, c, abandon);
       }};
-  m.comm = std::thread([&m] { m.communicate(); });
 }
 
 ControllerRun MpiStudy::Impl::run(int slot, const TrialOutcome& trial, std::size_t c,
@@ -197,6 +203,7 @@ ControllerRun MpiStudy::Impl::run(int slot, const TrialOutcome& trial, std::size
   Pending& p = pending[slot];
   p = Pending{};
   p.job = {slot, trial.id, static_cast<std::int64_t>(c), 0};
+  p.trial = pack_trial(trial);
   p.rank = to;
   while (!p.done && p.error.empty()) {
     if (abandon && abandon->load()) {
@@ -228,11 +235,19 @@ void MpiStudy::Impl::communicate() {
         if (p.sent || lost.count(p.rank)) continue;
         p.sent = true;
         busy = true;
-        if (MPI_Send(&p.job, sizeof p.job, MPI_BYTE, p.rank, kJob, MPI_COMM_WORLD) !=
-            MPI_SUCCESS) {
+        auto& [request, message] = sending.emplace_back(MPI_REQUEST_NULL, sizeof p.job);
+        std::memcpy(message.data(), &p.job, sizeof p.job);
+        message.insert(message.end(), p.trial.begin(), p.trial.end());
+        if (MPI_Isend(message.data(), static_cast<int>(message.size()), MPI_BYTE, p.rank, kJob,
+                      MPI_COMM_WORLD, &request) != MPI_SUCCESS) {
           lost.insert(p.rank);
         }
       }
+    }
+    for (auto it = sending.begin(); it != sending.end();) {
+      int done = 0;
+      MPI_Test(&it->first, &done, MPI_STATUS_IGNORE);
+      it = done ? sending.erase(it) : it + 1;
     }
     int source = 0, tag = 0;
     if (receive(MPI_ANY_SOURCE, source, tag, bytes)) {
@@ -286,6 +301,11 @@ void MpiStudy::Impl::communicate() {
 void MpiStudy::Impl::end_rank0() {
   quit = true;
   if (comm.joinable()) comm.join();
+  // Jobs still on their way complete on their own (a live worker takes them before kStop);
+  // their buffers stay until MPI_Finalize, which `sending` outlives.
+  for (auto& send : sending) {
+    if (send.first != MPI_REQUEST_NULL) MPI_Request_free(&send.first);
+  }
   if (!lost.empty()) {
     // MPI cannot end normally with a lost rank; the file is closed already.
     MPI_Abort(MPI_COMM_WORLD, 1);
@@ -338,7 +358,7 @@ int MpiStudy::serve(const LoadedStudy& study, int threads) {
 
   std::mutex mutex;
   std::condition_variable wake;
-  std::deque<JobMessage> jobs;
+  std::deque<std::pair<JobMessage, TrialOutcome>> jobs;
   std::deque<std::vector<char>> answers;  // JobMessage head, then the run or the error
   std::atomic<bool> abandon{false};
   bool quit = false;
@@ -347,12 +367,11 @@ int MpiStudy::serve(const LoadedStudy& study, int threads) {
     while (true) {
       wake.wait(lock, [&] { return quit || !jobs.empty(); });
       if (quit) return;
-      JobMessage job = jobs.front();
+      auto [job, trial] = std::move(jobs.front());
       jobs.pop_front();
       lock.unlock();
       std::vector<char> body;
       try {
-        const TrialOutcome trial = prepare_trial(study.spec, job.trial);
         body = pack_run(run_controller(study, context, trial,
                                        static_cast<std::size_t>(job.controller), &abandon));
       } catch (const std::exception& err) {
@@ -379,11 +398,12 @@ int MpiStudy::serve(const LoadedStudy& study, int threads) {
     if (receive(0, source, tag, bytes)) {
       busy = true;
       if (tag == kStop) break;
-      if (tag == kJob && bytes.size() == sizeof(JobMessage)) {
+      if (tag == kJob && bytes.size() >= sizeof(JobMessage)) {
         JobMessage job;
         std::memcpy(&job, bytes.data(), sizeof job);
+        TrialOutcome trial = unpack_trial(bytes, sizeof job, study.spec.controllers.size());
         std::lock_guard<std::mutex> lock(mutex);
-        jobs.push_back(job);
+        jobs.emplace_back(job, std::move(trial));
         wake.notify_one();
       }
     }
