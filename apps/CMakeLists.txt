@@ -13,6 +13,7 @@ add_executable(stewartlab-cli
   stewartlab/simulate_command.cpp
   stewartlab/study_command.cpp
   stewartlab/study_output.cpp
+  stewartlab/study_override_options.cpp
   stewartlab/study_summary.cpp
   stewartlab/worst_case_search.cpp
 )

@@ -12,6 +12,7 @@
 #include "stewartlab/error.hpp"
 #include "stewartlab/mpi/mpi_study.hpp"
 #include "study_output.hpp"
+#include "study_override_options.hpp"
 #include "study_summary.hpp"
 #include "worst_case_search.hpp"
 
@@ -147,15 +148,11 @@ int search_command(const std::vector<std::string>& args) {
          "PLANT: re-run the worst point on this plant (simbody: the closed chain; task_space or "
          "plate) and print its value beside the search plant's")
         ("out", po::value<std::string>(), "results file to write (default: search.h5)")
-        ("model", po::value<std::string>(), "model file, replacing the study's 'model'")
-        ("plant", po::value<std::string>(),
-         "simbody, task_space or plate, replacing the study's 'plant.type'")
-        ("set", po::value<std::vector<std::string>>()->composing(),
-         "KEY=VALUE: replace one study key (as `study --set`); repeatable")
         ("threads", po::value<int>()->default_value(0), "worker threads (0: one per core)")
         ("overwrite", "replace an existing results file")
         ("quiet", "print only the outcome, not the file's summary");
     // clang-format on
+    add_study_override_options(options);
     po::positional_options_description positional;
     positional.add("study", 1);
     po::variables_map vm;
@@ -173,11 +170,7 @@ int search_command(const std::vector<std::string>& args) {
     }
     StudyOverrides overrides;
     overrides.controllers = {vm["law"].as<std::string>()};
-    if (vm.count("set")) overrides.settings = vm["set"].as<std::vector<std::string>>();
-    if (vm.count("model")) overrides.model = non_empty_option(vm, "model", "a model file");
-    if (vm.count("plant")) {
-      overrides.plant = non_empty_option(vm, "plant", "simbody, task_space or plate");
-    }
+    read_study_override_options(vm, overrides);
     const int threads = vm["threads"].as<int>();
     if (threads < 0) throw InputError("--threads must be >= 0");
     const std::string study_path = vm["study"].as<std::string>();

@@ -9,6 +9,7 @@
 #include "stewartlab/error.hpp"
 #include "stewartlab/laws/law_registry.hpp"
 #include "study_output.hpp"
+#include "study_override_options.hpp"
 
 namespace po = boost::program_options;
 
@@ -28,13 +29,7 @@ int simulate_command(const std::vector<std::string>& args) {
         ("out", po::value<std::string>()->required(), "results file to write (HDF5)")
         ("study", po::value<std::string>()->default_value(STEWARTLAB_DEFAULT_STUDY),
          "study file giving the plant, sensing, reference and the law's parameters")
-        ("model", po::value<std::string>(), "model file, replacing the study's 'model'")
-        ("plant", po::value<std::string>(),
-         "simbody, task_space or plate, replacing the study's 'plant.type'")
         ("duration", po::value<double>(), "simulated time (s), replacing the study's")
-        ("set", po::value<std::vector<std::string>>()->composing(),
-         "KEY=VALUE: replace one study key (dotted, e.g. plant.friction=500; VALUE in TOML "
-         "syntax); repeatable")
         ("seed", po::value<std::int64_t>(), "study seed (the trials' draws and noise), "
          "replacing the study's")
         ("trial", po::value<std::int64_t>(), "run this trial of the study: its draws of the "
@@ -46,6 +41,7 @@ int simulate_command(const std::vector<std::string>& args) {
          "plant.crosscheck_every")
         ("overwrite", "replace an existing results file");
     // clang-format on
+    add_study_override_options(options);
     add_law_library_options(options);
     po::variables_map vm;
     if (parse_options("simulate --controller NAME --out F.h5 [options]",
@@ -70,14 +66,7 @@ int simulate_command(const std::vector<std::string>& args) {
     // values, so that an explicit plant.crosscheck_every still wins.
     overrides.settings = {std::string("plant.crosscheck_every=") +
                           (vm.count("crosscheck") ? "1" : "0")};
-    if (vm.count("set")) {
-      const auto& settings = vm["set"].as<std::vector<std::string>>();
-      overrides.settings.insert(overrides.settings.end(), settings.begin(), settings.end());
-    }
-    if (vm.count("model")) overrides.model = non_empty_option(vm, "model", "a model file");
-    if (vm.count("plant")) {
-      overrides.plant = non_empty_option(vm, "plant", "simbody, task_space or plate");
-    }
+    read_study_override_options(vm, overrides);
     if (vm.count("seed")) overrides.seed = vm["seed"].as<std::int64_t>();
     if (vm.count("duration")) {
       overrides.duration = vm["duration"].as<double>();

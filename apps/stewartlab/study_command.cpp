@@ -5,6 +5,7 @@
 #include "stewartlab/error.hpp"
 #include "stewartlab/mpi/mpi_study.hpp"
 #include "study_output.hpp"
+#include "study_override_options.hpp"
 
 namespace po = boost::program_options;
 
@@ -21,16 +22,10 @@ int study_command(const std::vector<std::string>& args) {
     options.add_options()
         ("study", po::value<std::string>()->required(), "study file (TOML), e.g. studies/paper.toml")
         ("out", po::value<std::string>()->required(), "results file to write (HDF5)")
-        ("model", po::value<std::string>(), "model file, replacing the study's 'model'")
-        ("plant", po::value<std::string>(),
-         "simbody, task_space or plate, replacing the study's 'plant.type'")
         ("trials", po::value<std::int64_t>(), "number of trials, replacing the study's")
         ("seed", po::value<std::int64_t>(), "study seed, replacing the study's")
         ("timeseries", po::value<std::int64_t>(),
          "keep the signals of the first K trials (-1: all), replacing the study's")
-        ("set", po::value<std::vector<std::string>>()->composing(),
-         "KEY=VALUE: replace one study key (dotted, e.g. plant.friction=500 or "
-         "'run.start_pose=[0,0,2,0,0,0]'; VALUE in TOML syntax); repeatable")
         ("controllers", po::value<std::string>(),
          "a,b: run only these controllers of the study, in this order")
         ("only-trial", po::value<std::int64_t>(),
@@ -47,6 +42,7 @@ int study_command(const std::vector<std::string>& args) {
         ("log-trials", "instead of the progress bar or lines: one line per trial as it is "
          "written, \"[done/total] trial ID: NAME STATUS ...\"");
     // clang-format on
+    add_study_override_options(options);
     add_law_library_options(options);
     po::positional_options_description positional;
     positional.add("study", 1);
@@ -81,15 +77,11 @@ int study_command(const std::vector<std::string>& args) {
     }
     StudyOverrides overrides;
     read_law_library_options(vm, overrides);
-    if (vm.count("set")) overrides.settings = vm["set"].as<std::vector<std::string>>();
+    read_study_override_options(vm, overrides);
     if (vm.count("controllers")) {
       overrides.controllers = controller_list(vm["controllers"].as<std::string>());
     }
     if (vm.count("only-trial")) overrides.timeseries = -1;  // the replay keeps every signal
-    if (vm.count("model")) overrides.model = non_empty_option(vm, "model", "a model file");
-    if (vm.count("plant")) {
-      overrides.plant = non_empty_option(vm, "plant", "simbody, task_space or plate");
-    }
     if (vm.count("trials")) overrides.trials = vm["trials"].as<std::int64_t>();
     if (vm.count("seed")) overrides.seed = vm["seed"].as<std::int64_t>();
     if (vm.count("timeseries")) {

@@ -141,6 +141,27 @@ class RequirementsTest(TempDirTest):
                   encoding="utf-8") as stream:
             self.assertIn(block, stream.read())
 
+    def test_the_resolved_study_loads_again_with_the_same_margins(self):
+        # The report's replay study is the file's resolved configuration, where a settled_by
+        # bound left at its default is recorded as one value per axis.
+        from worst_cases import write_replay_study
+        r = sr.open(self.path("with.h5"))
+        self.assertEqual(r.config["study"]["requirements"]["settled"]["below"], [1e-3] * 3)
+        study = write_replay_study(r, self.tmp.name)
+        done = run("study", study, "--out", self.path("again.h5"), "--quiet")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        # By name: the resolved configuration lists the requirements in TOML's key order.
+        with h5py.File(self.path("with.h5"), "r") as a, h5py.File(self.path("again.h5")) as b:
+            for c in a.attrs["controllers"]:
+                margins = []
+                for f in (a, b):
+                    d = f[f"runs/{c}/requirement_margin"]
+                    names = [str(n) for n in d.attrs["columns"]]
+                    margins.append({n: d[:, k] for k, n in enumerate(names)})
+                self.assertEqual(sorted(margins[0]), sorted(margins[1]))
+                for name, values in margins[0].items():
+                    np.testing.assert_array_equal(values, margins[1][name], err_msg=name)
+
     def test_a_study_without_requirements_has_no_requirement_datasets(self):
         with h5py.File(self.path("plain.h5"), "r") as f:
             self.assertNotIn("requirement_margin", f["runs/tsmc_prototype"])

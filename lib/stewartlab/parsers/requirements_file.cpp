@@ -89,14 +89,16 @@ RequirementSpec read_requirement(TomlReader r, const std::string& name, const Ru
     r.fail("settled_by", "is for signal \"e\" (its band is run.settling_band, per axis)");
   }
 
-  // The bound: `below`, or for settled_by the run's settling band of each axis by default.
-  if (form == "settled_by" && !r.has("below")) {
+  // The bound: `below`, or for settled_by the run's settling band of each axis by default,
+  // recorded as one value per axis (which a resolved configuration read again gives back).
+  if (form == "settled_by" && (!r.has("below") || r.is_array("below"))) {
     std::vector<double> band;
-    for (int axis : spec.channels) {
-      spec.bound[axis] = run.metrics.settling_band[axis];
-      band.push_back(spec.bound[axis]);
+    for (int axis : spec.channels) band.push_back(run.metrics.settling_band[axis]);
+    band = r.numbers_or_scalar("below", band.size(), band);
+    for (std::size_t k = 0; k < band.size(); ++k) {
+      if (!(band[k] > 0.0)) r.fail("below", "must hold numbers > 0, got " + text(band[k]));
+      spec.bound[spec.channels[k]] = band[k];
     }
-    r.numbers_or_scalar("below", band.size(), band);  // records the default
   } else {
     spec.bound.setConstant(r.positive("below"));
   }
