@@ -73,8 +73,9 @@ stewartlab_layer(study ON sim SOURCES controller_names.cpp crosscheck.cpp distri
   uncertainty_spec.cpp visited_inertia.cpp)
 stewartlab_layer(parsers ON study SOURCES model_file.cpp requirements_file.cpp study_file.cpp
   study_law_libraries.cpp study_sweep.cpp)
-stewartlab_layer(results ON study SOURCES attribute_checksum.cpp hdf5_support.cpp output_path.cpp
-  results_file.cpp file_kind.cpp results_merge.cpp results_reader.cpp trial_journal.cpp writer_lock.cpp)
+stewartlab_layer(results ON study SOURCES attribute_checksum.cpp gathered_write.cpp hdf5_support.cpp
+  output_path.cpp results_file.cpp file_kind.cpp results_merge.cpp results_reader.cpp
+  trial_journal.cpp writer_lock.cpp)
 stewartlab_layer(runner ON parsers results SOURCES run_scheduler.cpp shard.cpp study_context.cpp
   study_runner.cpp thread_start.cpp trial_runs.cpp)
 
@@ -172,7 +173,8 @@ install(TARGETS stewartlab stewartlab_law_plugin EXPORT stewartlabTargets
 # executor, whose library is not installed.
 set(internal_headers config/config_diff.hpp config/key_override.hpp config/value_bounds.hpp
   laws/builtin_laws.hpp laws/shared_law_tables.hpp parsers/study_sweep.hpp plant/closed_chain.hpp
-  results/attribute_checksum.hpp results/file_kind.hpp results/hdf5_support.hpp
+  results/attribute_checksum.hpp results/file_kind.hpp results/gathered_write.hpp
+  results/hdf5_support.hpp
   results/output_path.hpp results/results_reader.hpp
   results/trial_journal.hpp results/writer_lock.hpp runner/run_scheduler.hpp
   runner/thread_start.hpp)

@@ -376,41 +376,8 @@ class WritersAndReadersTest(unittest.TestCase):
             proc.err_file.close()
 
 
-class JournalWriteFailureTest(unittest.TestCase):
-    """The journal failing where the file did not (its records hold the signals uncompressed,
-    so under a file size limit it reaches the limit first): the message names the journal by
-    its name and says that the trial is in the file, which stays whole."""
-
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory()
-
-    def tearDown(self):
-        self.tmp.cleanup()
-
-    def test_a_failed_journal_record_names_the_journal_and_keeps_the_trial(self):
-        out = os.path.join(self.tmp.name, "limited.h5")
-
-        def limit_file_size():
-            import resource
-            signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # a write past it fails (EFBIG)
-            resource.setrlimit(resource.RLIMIT_FSIZE, (1 << 20, 1 << 20))
-
-        done = subprocess.run([CLI, "study", PLATE_STUDY, "--out", out, "--trials", "200",
-                               "--timeseries", "-1"], capture_output=True, text=True,
-                              timeout=120, preexec_fn=limit_file_size)
-        self.assertEqual(done.returncode, 1, done.stderr)
-        self.assertIn("the trial is in the file, but its journal record is not", done.stderr)
-        self.assertIn(out + ".journal:", done.stderr)
-        self.assertNotIn(".journal.tmp", done.stderr)
-        failed = int(done.stderr.split("writing trial ")[1].split()[0])
-        with open_results(out) as f:
-            self.assertEqual(f["trials/id"].shape[0], failed + 1)
-        self.assertEqual(run("info", out).returncode, 0)
-
-
-class FullDiskTest(unittest.TestCase):
-    """A study on a tmpfs too small for it: a message naming the file and the system's reason,
-    exit 1, and the trials before it readable (and resumable elsewhere)."""
+class SmallTmpfsTest(unittest.TestCase):
+    """A test on a tmpfs of a chosen size (mounting one needs root)."""
 
     def setUp(self):
         self.tmp = tempfile.TemporaryDirectory()
@@ -418,7 +385,6 @@ class FullDiskTest(unittest.TestCase):
         os.mkdir(self.mount)
         if os.geteuid() != 0:
             self.skipTest("mounting a small tmpfs needs root (this test runs as a user)")
-        self.mount_tmpfs("600k")
 
     def mount_tmpfs(self, size):
         subprocess.run(["umount", self.mount], capture_output=True)
@@ -430,6 +396,45 @@ class FullDiskTest(unittest.TestCase):
     def tearDown(self):
         subprocess.run(["umount", self.mount], capture_output=True)
         self.tmp.cleanup()
+
+
+class JournalWriteFailureTest(SmallTmpfsTest):
+    """The journal failing where the file did not: the message names the journal by its name
+    and says that the trial is in the file, which stays whole. A trial's rows go into the file
+    (and are flushed) before its journal record is written, so a disk that fills up between the
+    two fails the journal alone: a tmpfs whose size leaves room for a trial's rows and not for
+    its record (each about 85 kB with every signal kept), found by trying sizes a fifth of a
+    record apart."""
+
+    def test_a_failed_journal_record_names_the_journal_and_keeps_the_trial(self):
+        out = os.path.join(self.mount, "limited.h5")
+        outcomes = []
+        for size_kb in range(400, 1400, 16):
+            self.mount_tmpfs(f"{size_kb}k")
+            done = run("study", PLATE_STUDY, "--out", out, "--trials", "200", "--timeseries",
+                       "-1", timeout=120)
+            if "journal record is not" in done.stderr:
+                break
+            outcomes.append((size_kb, done.returncode, done.stderr.strip()[-200:]))
+        else:
+            self.fail(f"no tmpfs size failed the journal alone: {outcomes}")
+        self.assertEqual(done.returncode, 1, done.stderr)
+        self.assertIn("the trial is in the file, but its journal record is not", done.stderr)
+        self.assertIn(out + ".journal:", done.stderr)
+        self.assertNotIn(".journal.tmp", done.stderr)
+        failed = int(done.stderr.split("writing trial ")[1].split()[0])
+        with open_results(out) as f:
+            self.assertEqual(f["trials/id"].shape[0], failed + 1)
+        self.assertEqual(run("info", out).returncode, 0)
+
+
+class FullDiskTest(SmallTmpfsTest):
+    """A study on a tmpfs too small for it: a message naming the file and the system's reason,
+    exit 1, and the trials before it readable (and resumable elsewhere)."""
+
+    def setUp(self):
+        super().setUp()
+        self.mount_tmpfs("600k")
 
     def test_disk_full_before_the_first_trial_is_an_error_not_a_crash(self):
         # 120 kB: the layout fits and the first trial does not; 60 kB: not even the layout.

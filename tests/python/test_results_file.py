@@ -128,13 +128,31 @@ class ResultsFileTest(unittest.TestCase):
                 self.assertEqual(g[name].shape, (2, n, 6), name)
                 self.assertEqual(len(g[name].attrs["units"]), 6, name)
                 self.assertEqual(len(g[name].attrs["columns"]), 6, name)
-                self.assertEqual(g[name].compression, "gzip", name)
+                self.assertIsNone(g[name].compression, name)
                 self.assertTrue(g[name].fletcher32, name)
             np.testing.assert_allclose(g["e"][1], g["q"][1] - ts["q_des"][1], atol=1e-12)
             self.assertLess(np.max(g["constraint_error"][1]), 1e-6)
             # A law without a sliding surface logs NaN for s, one with it numbers.
             self.assertTrue(np.all(np.isnan(ts["computed_torque"]["s"][0])))
             self.assertTrue(np.all(np.isfinite(g["s"][0])))
+
+    def test_a_long_signal_row_is_split_into_equal_chunks(self):
+        # 5001 samples (5 s at 1 kHz), chunks of at most 4096 samples: two of 2501, so that the
+        # writer does not fill and checksum a second chunk of 4096 for 905 samples.
+        out = os.path.join(self.tmp.name, "long.h5")
+        done = subprocess.run([CLI, "study", os.path.join(SOURCE, "tests", "data",
+                                                          "plate-study.toml"),
+                               "--out", out, "--trials", "1", "--set", "run.duration=5.0",
+                               "--set", "run.log_rate=1000.0"],
+                              capture_output=True, text=True, timeout=600)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        with h5py.File(out, "r") as f:
+            g = f["timeseries/tsmc_prototype"]
+            self.assertEqual(g["q"].shape, (1, 5001, 6))
+            self.assertEqual(g["q"].chunks, (1, 2501, 6))
+            self.assertEqual(f["timeseries/q_des"].chunks, (1, 2501, 6))
+            self.assertEqual(g["energy"].chunks, (1, 5001))
+            self.assertTrue(np.all(np.isfinite(g["q"][0])))
 
     def test_same_numbers_whatever_the_thread_count(self):
         one = os.path.join(self.tmp.name, "one.h5")

@@ -52,21 +52,30 @@ void describe(hid_t obj, Columns columns, const char* linear, const char* angula
   hdf5::set_strings(obj, "units", units);
 }
 
-// Whether a dataset's chunks are shuffled and deflated. Rows written one trial at a time are
-// not: under SWMR every trial's flush writes the chunk it fills anew, and a compressed chunk,
-// whose size changes, goes to a new place in the file (HDF5 does not reuse the space it
-// leaves), while an uncompressed one is rewritten in place. Measured on 1000 trials x 3 laws of
-// 10 ms (`stewartlab study studies/robustness.toml --plant task_space --trials 1000 --controllers
+// No dataset is compressed. Rows written one trial at a time cannot be: under SWMR every
+// trial's flush writes the chunk it fills anew, and a compressed chunk, whose size changes, goes
+// to a new place in the file (HDF5 does not reuse the space it leaves), while an uncompressed one
+// is rewritten in place. Measured on 1000 trials x 3 laws of 10 ms (`stewartlab study
+// studies/robustness.toml --plant task_space --trials 1000 --controllers
 // tsmc_prototype,robust_nonlinear,ctsmc --set run.duration=0.01 --threads 1`): compressed, the
 // file took 161 MB for 1.3 MB of rows and the writing 7.5 s of CPU; uncompressed, 3.7 MB and
-// 1.4 s (32-row chunks). The signals, a whole run per chunk written once, stay compressed.
-enum class Compression { deflate, none };
+// 1.4 s (32-row chunks). The signals are not either: shuffle and deflate (level 1 to 6 alike)
+// shrank a kept 5 s run's 2.5 MB only 1.9 times (noisy doubles) for about 50 ms of CPU, twice
+// the run itself on the task-space plant (docs/validation/kept-signals.md).
+
+// Samples per chunk of a signal row: the row split into equal chunks of at most
+// kMaxChunkSamples, so that the last chunk is not mostly fill (a 5001-sample run in chunks of
+// 4096 wrote and checksummed 8192 samples per signal).
+constexpr hsize_t kMaxChunkSamples = 4096;
+hsize_t chunk_samples(hsize_t samples) {
+  const hsize_t chunks = (samples + kMaxChunkSamples - 1) / kMaxChunkSamples;
+  return (samples + chunks - 1) / chunks;
+}
 
 // A chunked, checksummed dataset of rows: dims (rows, row...), first dimension extendible
 // (initially `initial_rows`).
 Handle create_dataset(hid_t group, const char* name, hid_t type, const std::vector<hsize_t>& row,
-                      hsize_t chunk_rows, hsize_t initial_rows = 0, bool extendible = true,
-                      Compression compression = Compression::deflate) {
+                      hsize_t chunk_rows, hsize_t initial_rows = 0, bool extendible = true) {
   std::vector<hsize_t> dims{initial_rows}, maxdims{extendible ? H5S_UNLIMITED : initial_rows},
       chunk{chunk_rows};
   for (hsize_t d : row) {
@@ -74,17 +83,13 @@ Handle create_dataset(hid_t group, const char* name, hid_t type, const std::vect
     maxdims.push_back(d);
     chunk.push_back(d);
   }
-  if (row.size() == 2) chunk[1] = std::min<hsize_t>(row[0], 4096);  // signals: long rows
+  if (row.size() == 2) chunk[1] = chunk_samples(row[0]);  // signals of 6 columns: long rows
   const int rank = static_cast<int>(dims.size());
   const Handle space(H5Screate_simple(rank, dims.data(), maxdims.data()), H5Sclose,
                      std::string("space of ") + name);
   const Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset properties");
   check(H5Pset_chunk(dcpl.get(), rank, chunk.data()), std::string("chunking ") + name);
   check(H5Pset_fletcher32(dcpl.get()), std::string("checksum of ") + name);
-  if (compression == Compression::deflate) {
-    check(H5Pset_shuffle(dcpl.get()), std::string("shuffle of ") + name);
-    check(H5Pset_deflate(dcpl.get(), 4), std::string("compression of ") + name);
-  }
   if (H5Tget_class(type) == H5T_FLOAT) {
     const double nan = std::numeric_limits<double>::quiet_NaN();  // runs that end early
     check(H5Pset_fill_value(dcpl.get(), H5T_NATIVE_DOUBLE, &nan), "fill value");
@@ -96,7 +101,7 @@ Handle create_dataset(hid_t group, const char* name, hid_t type, const std::vect
 // A dataset with a row per trial (of `row`'s shape), appended trial by trial.
 Handle create_trial_rows(hid_t group, const char* name, hid_t type,
                          const std::vector<hsize_t>& row = {}) {
-  return create_dataset(group, name, type, row, 32, 0, true, Compression::none);
+  return create_dataset(group, name, type, row, 32);
 }
 
 // Writes `count` leading elements along the second dimension (all of it when 0) of row `row`,

@@ -9,10 +9,12 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <ostream>
 #include <nlohmann/json.hpp>
 
 #include "stewartlab/error.hpp"
 #include "stewartlab/results/file_kind.hpp"
+#include "stewartlab/results/gathered_write.hpp"
 
 namespace stewartlab {
 namespace {
@@ -37,13 +39,18 @@ std::uint32_t get_u32(const unsigned char* at) {
   return v;
 }
 
-// The CBOR payload of `j` after kFrameBytes left for the frame, in a buffer sized for it
-// (`payload_bytes` or more: growing it would copy the signals again).
-std::vector<std::uint8_t> framed_cbor(const json& j, std::size_t payload_bytes) {
-  std::vector<std::uint8_t> record(kFrameBytes);
-  record.reserve(kFrameBytes + payload_bytes);
-  json::to_cbor(j, record);
-  return record;
+// The record of `j`: kFrameBytes left for the frame, then its CBOR, whose binary values (a
+// trial's rows) are written from where `j` holds them, not copied (`j` must outlive the record).
+void encode_record(const json& j, GatheredWrite& record) {
+  const auto keep_binaries = [&](const json& value, const auto& self) -> void {
+    if (value.is_binary()) record.keep_in_place(value.get_binary().data(), value.get_binary().size());
+    if (value.is_structured()) {
+      for (const json& item : value) self(item, self);
+    }
+  };
+  keep_binaries(j, keep_binaries);
+  std::ostream stream(&record);
+  json::to_cbor(j, stream);
 }
 
 }  // namespace
@@ -80,9 +87,7 @@ JournalWriter JournalWriter::create(const std::string& path, const JournalHeader
     head["shard_index"] = header.shard_index;
     head["shard_count"] = header.shard_count;
   }
-  std::vector<std::uint8_t> record =
-      framed_cbor(head, header.config.size() + header.study.size() + 256);
-  writer.write_record(record);
+  writer.write_record(head);
   return writer;
 }
 
@@ -107,35 +112,25 @@ JournalWriter::~JournalWriter() {
 
 void JournalWriter::append(JournalTrial trial) {
   json rows = json::array();
-  std::size_t payload_bytes = 64;
   for (RowWrite& r : trial.rows) {
-    // Each row's CBOR: its bytes plus a few for the array, the name and the numbers.
-    payload_bytes += r.bytes.size() + r.dataset.size() + 32;
     rows.push_back(json::array({std::move(r.dataset), static_cast<int>(r.type), r.count,
                                 json::binary(std::move(r.bytes))}));
   }
-  std::vector<std::uint8_t> record = framed_cbor(
-      json{{"trial", trial.id}, {"keep_timeseries", trial.keep_timeseries}, {"rows", std::move(rows)}},
-      payload_bytes);
-  write_record(record);
+  write_record(json{{"trial", trial.id},
+                    {"keep_timeseries", trial.keep_timeseries},
+                    {"rows", std::move(rows)}});
 }
 
-// One write(2) of frame and payload, so that a kill leaves the record whole or a torn tail
-// (which the reader detects by its length or CRC). No fsync: a killed process loses nothing the
-// kernel already has, and the results file is not synced either (a power loss is out of scope).
-void JournalWriter::write_record(std::vector<std::uint8_t>& record) {
-  const std::size_t payload = record.size() - kFrameBytes;
-  put_u32(record.data(), static_cast<std::uint32_t>(payload));
-  put_u32(record.data() + 4, crc32_of(record.data() + kFrameBytes, payload));
-  for (std::size_t done = 0; done < record.size();) {
-    const ssize_t n = ::write(fd_, record.data() + done, record.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      throw std::runtime_error(path_ + ": writing the journal failed: " +
-                               std::strerror(n < 0 ? errno : EIO));
-    }
-    done += static_cast<std::size_t>(n);
-  }
+// One writev(2) of frame and payload (more only past IOV_MAX pieces or after a short write), so
+// that a kill leaves the record whole or a torn tail (which the reader detects by its length or
+// CRC). No fsync: a killed process loses nothing the kernel already has, and the results file is
+// not synced either (a power loss is out of scope).
+void JournalWriter::write_record(const json& payload) {
+  GatheredWrite record(kFrameBytes);
+  encode_record(payload, record);
+  put_u32(record.head(), static_cast<std::uint32_t>(record.size() - kFrameBytes));
+  put_u32(record.head() + 4, record.crc32_after(kFrameBytes));
+  record.write_to(fd_, path_);
 }
 
 // --- reading ---------------------------------------------------------------------------------

@@ -10,6 +10,7 @@
 // journalled without a list of fields here.
 #include <cstdint>
 #include <cstdio>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -73,8 +74,8 @@ class JournalWriter {
 
  private:
   JournalWriter(int fd, std::string path) : fd_(fd), path_(std::move(path)) {}
-  // `record`: kFrameBytes left for the frame, then the payload.
-  void write_record(std::vector<std::uint8_t>& record);
+  // Frames and writes the record of `payload`.
+  void write_record(const nlohmann::json& payload);
   int fd_ = -1;
   std::string path_;
 };
