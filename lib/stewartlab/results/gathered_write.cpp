@@ -71,7 +71,7 @@ std::uint32_t GatheredWrite::crc32_after(std::size_t skip) const {
   return static_cast<std::uint32_t>(crc);
 }
 
-void GatheredWrite::write_to(int fd, const std::string& path) const {
+void GatheredWrite::write_to(int fd, const std::string& what) const {
   std::vector<iovec> iov;
   each_piece([&](const unsigned char* data, std::size_t size) {
     if (size > 0) iov.push_back({const_cast<unsigned char*>(data), size});
@@ -81,8 +81,7 @@ void GatheredWrite::write_to(int fd, const std::string& path) const {
     ssize_t n = ::writev(fd, iov.data() + first, count);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
-      throw std::runtime_error(path + ": writing the journal failed: " +
-                               std::strerror(n < 0 ? errno : EIO));
+      throw std::runtime_error(what + ": " + std::strerror(n < 0 ? errno : EIO));
     }
     // Past the pieces written whole, then into a piece written in part.
     for (auto left = static_cast<std::size_t>(n); left > 0;) {

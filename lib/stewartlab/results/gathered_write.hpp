@@ -27,9 +27,9 @@ class GatheredWrite : public std::streambuf {
   unsigned char* head() { return copied_.data(); }
   // The CRC-32 (zlib's) of the bytes after the first `skip` (within `head`).
   std::uint32_t crc32_after(std::size_t skip) const;
-  // Writes everything to `fd` (writev, as many calls as IOV_MAX and short writes need); throws
-  // std::runtime_error naming `path` and the system's reason.
-  void write_to(int fd, const std::string& path) const;
+  // Writes everything to `fd` (writev, as many calls as IOV_MAX and short writes need); a
+  // failure throws std::runtime_error with `what` and the system's reason.
+  void write_to(int fd, const std::string& what) const;
 
  protected:
   int_type overflow(int_type c) override;

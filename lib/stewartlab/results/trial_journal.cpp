@@ -9,8 +9,8 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <ostream>
 #include <nlohmann/json.hpp>
+#include <ostream>
 
 #include "stewartlab/error.hpp"
 #include "stewartlab/results/file_kind.hpp"
@@ -43,7 +43,9 @@ std::uint32_t get_u32(const unsigned char* at) {
 // trial's rows) are written from where `j` holds them, not copied (`j` must outlive the record).
 void encode_record(const json& j, GatheredWrite& record) {
   const auto keep_binaries = [&](const json& value, const auto& self) -> void {
-    if (value.is_binary()) record.keep_in_place(value.get_binary().data(), value.get_binary().size());
+    if (value.is_binary()) {
+      record.keep_in_place(value.get_binary().data(), value.get_binary().size());
+    }
     if (value.is_structured()) {
       for (const json& item : value) self(item, self);
     }
@@ -116,9 +118,8 @@ void JournalWriter::append(JournalTrial trial) {
     rows.push_back(json::array({std::move(r.dataset), static_cast<int>(r.type), r.count,
                                 json::binary(std::move(r.bytes))}));
   }
-  write_record(json{{"trial", trial.id},
-                    {"keep_timeseries", trial.keep_timeseries},
-                    {"rows", std::move(rows)}});
+  write_record(json{
+      {"trial", trial.id}, {"keep_timeseries", trial.keep_timeseries}, {"rows", std::move(rows)}});
 }
 
 // One writev(2) of frame and payload (more only past IOV_MAX pieces or after a short write), so
@@ -130,7 +131,7 @@ void JournalWriter::write_record(const json& payload) {
   encode_record(payload, record);
   put_u32(record.head(), static_cast<std::uint32_t>(record.size() - kFrameBytes));
   put_u32(record.head() + 4, record.crc32_after(kFrameBytes));
-  record.write_to(fd_, path_);
+  record.write_to(fd_, path_ + ": writing the journal failed");
 }
 
 // --- reading ---------------------------------------------------------------------------------
