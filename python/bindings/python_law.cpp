@@ -16,6 +16,33 @@ namespace py = pybind11;
 
 namespace stewartlab::python {
 
+namespace {
+
+// Keeps this thread's Python thread state from its first call into a law until the thread ends.
+// On a thread Python did not start (a study's worker), each gil_scoped_acquire would otherwise
+// make and delete a thread state, and Python 3.11 maps and unmaps a frame stack for each: an
+// mmap, a munmap and their page faults at every control step, about a quarter of a Python law's
+// run spent in the kernel.
+class KeptThreadState {
+ public:
+  KeptThreadState() {
+    py::gil_scoped_acquire gil;
+    gil.inc_ref();  // one count beyond this scope: the state outlives it
+  }
+  ~KeptThreadState() {
+    // At the thread's end; after the interpreter's end there is nothing left to delete.
+    if (!Py_IsInitialized() || _Py_IsFinalizing()) return;
+    py::gil_scoped_acquire gil;
+    gil.dec_ref();  // the scope's own count then goes, and the state with it
+  }
+  KeptThreadState(const KeptThreadState&) = delete;
+  KeptThreadState& operator=(const KeptThreadState&) = delete;
+};
+
+void keep_thread_state() { thread_local KeptThreadState kept; }
+
+}  // namespace
+
 PythonController::PythonController(py::object law, std::string name)
     : law_(std::move(law)), name_(std::move(name)) {
   if (!py::hasattr(law_, "compute")) {
@@ -35,6 +62,7 @@ PythonController::~PythonController() {
 }
 
 void PythonController::reset(double t0) {
+  keep_thread_state();
   py::gil_scoped_acquire gil;
   try {
     if (reset_) reset_(t0);
@@ -45,6 +73,7 @@ void PythonController::reset(double t0) {
 }
 
 ControlOutput PythonController::compute(const Measurement& m, const Reference& ref, double dt) {
+  keep_thread_state();
   py::gil_scoped_acquire gil;
   try {
     const py::object result = compute_(m, ref, dt);
