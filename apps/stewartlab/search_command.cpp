@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "stewartlab/error.hpp"
 #include "stewartlab/mpi/mpi_study.hpp"
+#include "stewartlab/study/plant_kind_name.hpp"
 #include "study_output.hpp"
 #include "study_override_options.hpp"
 #include "study_summary.hpp"
@@ -26,15 +27,6 @@ SearchMethod parse_method(const std::string& name) {
   if (name == "sobol") return SearchMethod::sobol;
   if (name == "optimizer") return SearchMethod::optimizer;
   throw InputError("--method '" + name + "': unknown (allowed: corners, sobol, optimizer)");
-}
-
-const char* plant_name(PlantKind kind) {
-  switch (kind) {
-    case PlantKind::task_space: return "task_space";
-    case PlantKind::plate: return "plate";
-    case PlantKind::simbody: break;
-  }
-  return "simbody";
 }
 
 // A shell word: quoted when it holds anything but safe characters.
@@ -102,12 +94,12 @@ void print_reruns(std::ostream& out, const SearchOutcome& o, const SearchOptions
     if (values.empty()) {
       out << "every run cut short\n";
     } else {
-      std::sort(values.begin(), values.end());
-      const std::size_t n = values.size();
-      const double median = n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-      out << "min " << values.front() << ", median " << median << ", max " << values.back()
-          << " " << objective.units;
-      if (n < o.noise_reruns.size()) out << " (" << o.noise_reruns.size() - n << " cut short)";
+      const auto [low, high] = std::minmax_element(values.begin(), values.end());
+      out << "min " << *low << ", median " << median(values) << ", max " << *high << " "
+          << objective.units;
+      if (values.size() < o.noise_reruns.size()) {
+        out << " (" << o.noise_reruns.size() - values.size() << " cut short)";
+      }
       out << "\n";
     }
   }
@@ -230,7 +222,7 @@ int search_command(const std::vector<std::string>& args) {
                             STEWARTLAB_PAPER_TABLE);
     }
     print_outcome(std::cout, outcome, search, study, replay);
-    print_reruns(std::cout, outcome, search, plant_name(study.spec.plant));
+    print_reruns(std::cout, outcome, search, plant_kind_name(study.spec.plant));
     const bool stopped = search.stop->load();
     std::cerr << (stopped ? "stopped: " : "wrote ") << search.out << " ("
               << outcome.evaluations.size() << " evaluations)\n";

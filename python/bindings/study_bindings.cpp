@@ -14,6 +14,7 @@
 #include "stewartlab/parsers/study_file.hpp"
 #include "stewartlab/results/results_merge.hpp"
 #include "stewartlab/runner/study_runner.hpp"
+#include "stewartlab/study/plant_kind_name.hpp"
 #include "stewartlab/study/trial_sampler.hpp"
 
 namespace py = pybind11;
@@ -21,15 +22,6 @@ namespace py = pybind11;
 namespace stewartlab::python {
 
 namespace {
-
-const char* plant_name(PlantKind kind) {
-  switch (kind) {
-    case PlantKind::simbody: return "simbody";
-    case PlantKind::task_space: return "task_space";
-    case PlantKind::plate: return "plate";
-  }
-  return "?";
-}
 
 // A copy of the study's trajectory: the study's own is shared by its runs and immutable.
 std::shared_ptr<Trajectory> trajectory_copy(const Trajectory& t) {
@@ -49,27 +41,34 @@ void bind_loaded_study(py::module_& m) {
                           "A loaded study file: its model and what it resolved (from "
                           "load_study()).")
       .def_readonly("model", &LoadedStudy::model, "its PlatformModel")
-      .def_property_readonly("name", [](const LoadedStudy& s) { return s.spec.name; }, "its name")
-      .def_property_readonly("description", [](const LoadedStudy& s) { return s.spec.description; },
-                             "one line")
-      .def_property_readonly("source", [](const LoadedStudy& s) { return s.spec.source; },
-                             "the study file")
-      .def_property_readonly("seed", [](const LoadedStudy& s) { return s.spec.seed; }, "study seed")
-      .def_property_readonly("trials", [](const LoadedStudy& s) { return s.spec.trials; },
-                             "trials planned")
-      .def_property_readonly("plant", [](const LoadedStudy& s) { return plant_name(s.spec.plant); },
-                             "simbody, task_space or plate")
-      .def_property_readonly("integrator", [](const LoadedStudy& s) { return s.spec.integrator; },
-                             "the Simbody plant's IntegratorSpec")
-      .def_property_readonly("conditions", [](const LoadedStudy& s) { return s.spec.conditions; },
-                             "the nominal PlantConditions (trials draw theirs: "
-                             "trial_conditions())")
-      .def_property_readonly("noise", [](const LoadedStudy& s) { return s.spec.noise; },
-                             "the nominal VelocityNoiseSpec")
-      .def_property_readonly("run", [](const LoadedStudy& s) { return s.spec.run; },
-                             "its runs' RunSpec (a trial's start pose: trial_start_pose())")
-      .def_property_readonly("log_rate", [](const LoadedStudy& s) { return s.spec.log_rate; },
-                             "Hz")
+      .def_property_readonly(
+          "name", [](const LoadedStudy& s) { return s.spec.name; }, "its name")
+      .def_property_readonly(
+          "description", [](const LoadedStudy& s) { return s.spec.description; }, "one line")
+      .def_property_readonly(
+          "source", [](const LoadedStudy& s) { return s.spec.source; }, "the study file")
+      .def_property_readonly(
+          "seed", [](const LoadedStudy& s) { return s.spec.seed; }, "study seed")
+      .def_property_readonly(
+          "trials", [](const LoadedStudy& s) { return s.spec.trials; }, "trials planned")
+      .def_property_readonly(
+          "plant", [](const LoadedStudy& s) { return plant_kind_name(s.spec.plant); },
+          "simbody, task_space or plate")
+      .def_property_readonly(
+          "integrator", [](const LoadedStudy& s) { return s.spec.integrator; },
+          "the Simbody plant's IntegratorSpec")
+      .def_property_readonly(
+          "conditions", [](const LoadedStudy& s) { return s.spec.conditions; },
+          "the nominal PlantConditions (trials draw theirs: "
+          "trial_conditions())")
+      .def_property_readonly(
+          "noise", [](const LoadedStudy& s) { return s.spec.noise; },
+          "the nominal VelocityNoiseSpec")
+      .def_property_readonly(
+          "run", [](const LoadedStudy& s) { return s.spec.run; },
+          "its runs' RunSpec (a trial's start pose: trial_start_pose())")
+      .def_property_readonly(
+          "log_rate", [](const LoadedStudy& s) { return s.spec.log_rate; }, "Hz")
       .def_property_readonly(
           "trajectory", [](const LoadedStudy& s) { return trajectory_copy(*s.spec.trajectory); },
           "a copy of its reference Trajectory")
@@ -84,15 +83,15 @@ void bind_loaded_study(py::module_& m) {
             return out;
           },
           "its controllers in order: dicts of name, law and setup (a Law)")
-      .def_property_readonly("resolved_config",
-                             [](const LoadedStudy& s) { return s.spec.resolved_config; },
-                             "the study and model with every default, as TOML text")
-      .def_property_readonly("warnings", [](const LoadedStudy& s) { return s.spec.warnings; },
-                             "what its control period cannot deliver")
+      .def_property_readonly(
+          "resolved_config", [](const LoadedStudy& s) { return s.spec.resolved_config; },
+          "the study and model with every default, as TOML text")
+      .def_property_readonly(
+          "warnings", [](const LoadedStudy& s) { return s.spec.warnings; },
+          "what its control period cannot deliver")
       .def(
-          "trial_seed", [](const LoadedStudy& s, std::int64_t id) {
-            return trial_seed(s.spec.seed, id);
-          },
+          "trial_seed",
+          [](const LoadedStudy& s, std::int64_t id) { return trial_seed(s.spec.seed, id); },
           py::arg("id"), "The seed of trial `id`'s noise (its Sensor's).")
       .def(
           "trial_conditions",
