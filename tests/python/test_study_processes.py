@@ -1,6 +1,7 @@
 """run_study(..., processes=N): a study with Python laws (one registered by an imported module,
 one named in the study's python_laws) and a [sweep] on two processes gives the file one process
-gives (scripts/compare-results.py); a law registered in __main__ is refused naming it; bad
+gives (scripts/compare-results.py), and so do laws of a package's module and of a module loaded
+from a file on no import path; a law registered in __main__ is refused naming it; bad
 values of processes are InputErrors; SIGINT to the Python process raises KeyboardInterrupt and
 leaves shard files that resume=True completes into that same file. Each study with a Python law
 runs in a child interpreter (its registry stays its own). Run by ctest as python.study_processes
@@ -184,4 +185,51 @@ def test_ctrl_c_raises_keyboard_interrupt_and_resume_completes_the_file(tmp_path
         sl.run_study(sl.load_study({str(study)!r}), "one.h5")
         """, tmp_path)
     assert one.returncode == 0, one.stderr
+    same_file(tmp_path / "one.h5", tmp_path / "two.h5")
+
+
+def test_a_law_in_a_package_and_one_loaded_from_its_file_are_imported_again(tmp_path):
+    # The package's module imports its sibling relatively, which works only when the children
+    # import it by its name; the loose module is on no path, so they can only load its file.
+    package = tmp_path / "lab_laws"
+    package.mkdir()
+    (package / "__init__.py").write_text("")
+    (package / "gains.py").write_text("KP = 4e6\n")
+    (package / "pkg_pid.py").write_text(textwrap.dedent("""\
+        import leg_pid
+        import stewartlab as sl
+
+        from . import gains
+
+        sl.register_law("pkg_pid", leg_pid.LegPid,
+                        params={"kp": gains.KP, "ki": 1e6, "kd": 1e4,
+                                "preload": leg_pid.demo_preload})
+        """))
+    loose = tmp_path / "elsewhere"
+    loose.mkdir()
+    (loose / "loose_pid.py").write_text(textwrap.dedent("""\
+        import leg_pid
+        import stewartlab as sl
+
+        sl.register_law("loose_pid", leg_pid.LegPid,
+                        params={"kp": 3e6, "ki": 1e6, "kd": 1e4,
+                                "preload": leg_pid.demo_preload})
+        """))
+    study = law_study(tmp_path, 3, textwrap.dedent("""\
+        [controllers.packaged]
+        law = "pkg_pid"
+        [controllers.loose]
+        law = "loose_pid"
+        """))
+    done = python(f"""
+        import importlib.util
+        import lab_laws.pkg_pid
+        import stewartlab as sl
+        spec = importlib.util.spec_from_file_location("loose_pid", {str(loose / "loose_pid.py")!r})
+        spec.loader.exec_module(importlib.util.module_from_spec(spec))
+        study = sl.load_study({str(study)!r})
+        sl.run_study(study, "one.h5")
+        sl.run_study(study, "two.h5", processes=2, threads=1)
+        """, tmp_path)
+    assert done.returncode == 0, done.stderr
     same_file(tmp_path / "one.h5", tmp_path / "two.h5")
