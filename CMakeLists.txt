@@ -25,8 +25,16 @@ option(STEWARTLAB_SIMBODY_NDEBUG
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Optimized CACHE STRING "Build type (Optimized, Debug)" FORCE)
 endif()
-set(CMAKE_CXX_FLAGS_OPTIMIZED "-O2 -DEIGEN_NO_DEBUG" CACHE STRING "" FORCE)
-set(CMAKE_C_FLAGS_OPTIMIZED "-O2" CACHE STRING "" FORCE)
+# Under the sanitizers -O1, as AddressSanitizer's documentation advises: at -O2 the instrumented
+# Eigen code of the plants takes about twice as long to compile and runs slower, not faster
+# (a 5 s task-space run: 3.7 s of CPU at -O2, 2.6 s at -O1).
+if(STEWARTLAB_SANITIZE)
+  set(optimization -O1)
+else()
+  set(optimization -O2)
+endif()
+set(CMAKE_CXX_FLAGS_OPTIMIZED "${optimization} -DEIGEN_NO_DEBUG" CACHE STRING "" FORCE)
+set(CMAKE_C_FLAGS_OPTIMIZED "${optimization}" CACHE STRING "" FORCE)
 find_package(Simbody REQUIRED CONFIG)
 # Code must agree with the Simbody library on NDEBUG. A Release Simbody built from source
 # (about 2x faster: the Debian build keeps its internal checks) needs NDEBUG defined here.

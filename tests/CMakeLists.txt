@@ -188,12 +188,21 @@ endif()
 
 # The longest registered tests first (seconds measured on 2 cores), so that a parallel ctest on a
 # fresh clone, which has no timings of its own yet, does not end waiting for one of them alone
-# (the GoogleTest cases are discovered at test time and not listed).
-foreach(entry IN ITEMS python.report:150 python.damaged_files:110 python.crash_safety:90
-    python.mpi:90 python.output_paths:60 python.slurm:60
-    install.custom_law:90 python.bindings:35 python.study_processes:55 python.study_sweeps:30
-    python.sweep_ratios:25 python.viewer:40 python.summary:60 python.figures:30
-    python.search_report:50)
+# (the GoogleTest cases are discovered at test time and not listed). Under the sanitizers the
+# order differs: the tests that run many simulations there cost ten times as much.
+if(STEWARTLAB_SANITIZE)
+  set(test_costs python.crash_safety:220 python.mpi:140 python.damaged_files:120
+      python.search:110 python.results_file:80 python.output_paths:80 python.shards:75
+      python.study_sweeps:65 python.uncertainty_designs:40 python.summary:40
+      python.requirements:25 python.law_plugins:25)
+else()
+  set(test_costs python.report:150 python.damaged_files:110 python.crash_safety:90
+      python.mpi:90 python.output_paths:60 python.slurm:60
+      install.custom_law:90 python.bindings:35 python.study_processes:55 python.study_sweeps:30
+      python.sweep_ratios:25 python.viewer:40 python.summary:60 python.figures:30
+      python.search_report:50 python.search:20)
+endif()
+foreach(entry IN LISTS test_costs)
   string(REPLACE ":" ";" entry "${entry}")
   list(GET entry 0 name)
   list(GET entry 1 seconds)

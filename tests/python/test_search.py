@@ -14,9 +14,14 @@ import shlex
 import h5py
 import numpy as np
 
-from results_support import CLI, SOURCE, TempDirTest, run
+import unittest
+
+from results_support import CLI, SANITIZED, SOURCE, TempDirTest, run
 
 ROBUSTNESS = os.path.join(SOURCE, "studies", "robustness.toml")
+# Under the sanitizers, where a run costs ten times as much, the class's search runs 1.5 s runs:
+# what it checks there is the file and the commands, which the run's length does not change.
+SHORT_RUNS = ["--set", "run.duration=1.5"] if SANITIZED else []
 
 
 def final_error(path, controller="tsmc_prototype"):
@@ -50,9 +55,12 @@ class SearchTest(TempDirTest):
         super().setUpClass()
         cls.out = cls.path("search.h5")
         cls.done = run("search", ROBUSTNESS, "--law", "tsmc_prototype", "--objective",
-                       "final_error", "--budget", "40", "--plant", "task_space", "--out", cls.out)
+                       "final_error", "--budget", "40", "--plant", "task_space", *SHORT_RUNS,
+                       "--out", cls.out)
         assert cls.done.returncode == 0, cls.done.stderr
 
+    @unittest.skipIf(SANITIZED, "a statistical claim about 5 s runs; its code paths are the "
+                     "other tests' (a study, a search), so it runs in the optimised suite alone")
     def test_the_search_beats_five_times_as_many_random_trials(self):
         random = self.path("random.h5")
         done = run("study", ROBUSTNESS, "--plant", "task_space", "--controllers",
@@ -143,7 +151,7 @@ class SearchTest(TempDirTest):
         study = os.path.join(SOURCE, "studies", "robustness-requirements.toml")
         done = run("search", study, "--law", "tsmc_prototype", "--objective", "requirement",
                    "force", "--budget", "6", "--method", "sobol", "--plant", "task_space",
-                   "--out", out, "--quiet")
+                   "--noise-seeds", "0", "--out", out, "--quiet")
         self.assertEqual(done.returncode, 0, done.stderr)
         with h5py.File(out, "r") as f:
             names = [str(n) for n in f["runs/tsmc_prototype/requirement_margin"].attrs["columns"]]
