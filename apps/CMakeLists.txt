@@ -15,7 +15,6 @@ add_executable(stewartlab-cli
   stewartlab/study_output.cpp
   stewartlab/study_override_options.cpp
   stewartlab/study_summary.cpp
-  stewartlab/worst_case_search.cpp
 )
 # Python laws (--python-law): python/bindings/CMakeLists.txt adds the embedded interpreter when
 # the bindings are built.
@@ -41,7 +40,7 @@ set_target_properties(stewartlab-cli PROPERTIES ENABLE_EXPORTS ON
   # without NDEBUG) would be found instead and crash it.
   INSTALL_RPATH_USE_LINK_PATH ON)
 target_link_libraries(stewartlab-cli PRIVATE stewartlab::stewartlab stewartlab::mpi
-  Boost::program_options nlohmann_json::nlohmann_json Pagmo::pagmo)
+  Boost::program_options nlohmann_json::nlohmann_json)
 # The whole archive ahead of the objects (stewartlab::mpi links the library too, without the
 # feature, which CMake's WHOLE_ARCHIVE feature would refuse); its later mention adds nothing.
 target_link_options(stewartlab-cli PRIVATE

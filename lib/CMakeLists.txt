@@ -78,6 +78,8 @@ stewartlab_layer(results ON study SOURCES attribute_checksum.cpp gathered_write.
   trial_journal.cpp writer_lock.cpp)
 stewartlab_layer(runner ON parsers results SOURCES run_scheduler.cpp shard.cpp study_context.cpp
   study_runner.cpp thread_start.cpp trial_runs.cpp)
+stewartlab_layer(search ON runner SOURCES search_options.cpp search_replay.cpp
+  worst_case_search.cpp)
 
 # Boost.Random and Boost.Math are header-only, used inside these layers alone.
 target_link_libraries(stewartlab_plant PRIVATE Boost::headers)
@@ -88,6 +90,8 @@ target_link_libraries(stewartlab_laws PRIVATE OpenSSL::Crypto ${CMAKE_DL_LIBS})
 # The results store alone sees HDF5; its journal of finished trials takes CRC-32 from zlib and
 # writes its records in CBOR by nlohmann/json.
 target_link_libraries(stewartlab_results PRIVATE hdf5::hdf5 ZLIB::ZLIB nlohmann_json::nlohmann_json)
+# The worst-case search's optimiser (pagmo2's particle swarm) is seen by the search alone.
+target_link_libraries(stewartlab_search PRIVATE Pagmo::pagmo)
 # -O3 on the task-space plant's hot files (its right-hand side, the leg kinematics, its stepper)
 # gives the same numbers (no fast-math, so no reassociation) a little sooner: on the stepper's
 # file alone, the bench loop (bench/plant_bench.cpp) went from 19.1 to 18.5 ms per 5 s.
@@ -130,6 +134,9 @@ target_link_libraries(stewartlab
   PRIVATE $<BUILD_INTERFACE:ZLIB::ZLIB> "$<INSTALL_INTERFACE:${ZLIB_LIBRARIES}>"
   # Law libraries' content hashes (SHA-256).
   PRIVATE $<BUILD_INTERFACE:OpenSSL::Crypto> "$<INSTALL_INTERFACE:${OPENSSL_CRYPTO_LIBRARY}>"
+  # The search's optimiser: a shared library with dependencies of its own, found again by the
+  # package (cmake/stewartlabConfig.cmake.in).
+  PRIVATE Pagmo::pagmo
   ${CMAKE_DL_LIBS}
 )
 # The MPI executor (`mpirun -n K stewartlab study ...`, stewartlab/mpi/mpi_study.hpp), for the

@@ -1,5 +1,5 @@
 // `stewartlab search STUDY --law L --objective OBJ --budget N`: the worst realization of a
-// study's uncertainty box for one controller (worst_case_search.hpp).
+// study's uncertainty box for one controller (stewartlab/search/worst_case_search.hpp).
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -11,23 +11,17 @@
 #include "commands.hpp"
 #include "stewartlab/error.hpp"
 #include "stewartlab/mpi/mpi_study.hpp"
+#include "stewartlab/search/search_replay.hpp"
+#include "stewartlab/search/worst_case_search.hpp"
 #include "stewartlab/study/plant_kind_name.hpp"
 #include "study_output.hpp"
 #include "study_override_options.hpp"
 #include "study_summary.hpp"
-#include "worst_case_search.hpp"
 
 namespace po = boost::program_options;
 
 namespace stewartlab::cli {
 namespace {
-
-SearchMethod parse_method(const std::string& name) {
-  if (name == "corners") return SearchMethod::corners;
-  if (name == "sobol") return SearchMethod::sobol;
-  if (name == "optimizer") return SearchMethod::optimizer;
-  throw InputError("--method '" + name + "': unknown (allowed: corners, sobol, optimizer)");
-}
 
 // A shell word: quoted when it holds anything but safe characters.
 std::string shell_word(const std::string& word) {
@@ -167,25 +161,14 @@ int search_command(const std::vector<std::string>& args) {
     if (threads < 0) throw InputError("--threads must be >= 0");
     const std::string study_path = vm["study"].as<std::string>();
     const LoadedStudy study = load_study(study_path, overrides);
-    if (study.spec.controllers.size() != 1) {
-      throw InputError("--law " + vm["law"].as<std::string>() +
-                       ": names a controller with a [sweep]; search one variant at a time "
-                       "(its name, e.g. tsmc_prototype[k1=1000])");
-    }
+    check_one_controller(study, vm["law"].as<std::string>());
     SearchOptions search;
     search.noise_seeds = vm["noise-seeds"].as<std::int64_t>();
-    if (search.noise_seeds < 0) {
-      throw InputError("--noise-seeds " + std::to_string(search.noise_seeds) +
-                       ": must be >= 0 (0: no re-runs of the worst point)");
-    }
+    check_noise_seeds(search.noise_seeds);
     std::optional<LoadedStudy> verify;
     if (vm.count("verify")) {
       search.verify_name = vm["verify"].as<std::string>();
-      if (search.verify_name != "simbody" && search.verify_name != "task_space" &&
-          search.verify_name != "plate") {
-        throw InputError("--verify '" + search.verify_name +
-                         "': unknown plant (allowed: simbody, task_space, plate)");
-      }
+      check_verify_plant(search.verify_name);
       StudyOverrides verify_overrides = overrides;
       verify_overrides.plant = search.verify_name;
       verify = load_study(study_path, verify_overrides);
@@ -193,7 +176,7 @@ int search_command(const std::vector<std::string>& args) {
     }
     search.objective = parse_search_objective(vm["objective"].as<std::vector<std::string>>(),
                                               study.spec.run.requirements);
-    search.method = parse_method(vm["method"].as<std::string>());
+    search.method = parse_search_method(vm["method"].as<std::string>());
     search.budget = vm["budget"].as<std::int64_t>();
     if (mpi->is_worker()) return mpi->serve(study, threads);
     search.executor = mpi->attach(study, threads);
@@ -206,17 +189,13 @@ int search_command(const std::vector<std::string>& args) {
     search.stop = &install_stop_signals();
     const SearchOutcome outcome = run_search(study, search);
 
-    std::string replay = "stewartlab simulate --study " + shell_word(study_path) +
-                         " --controller " + shell_word(study.spec.controllers.front().name);
-    if (vm.count("model")) replay += " --model " + shell_word(vm["model"].as<std::string>());
-    if (vm.count("plant")) replay += " --plant " + shell_word(vm["plant"].as<std::string>());
-    if (vm.count("set")) {
-      for (const auto& s : vm["set"].as<std::vector<std::string>>()) {
-        replay += " --set " + shell_word(s);
-      }
+    const SearchStudySource source{study_path, overrides.model, overrides.plant,
+                                   overrides.settings};
+    std::string replay;
+    for (const std::string& word :
+         replay_command(source, study.spec.controllers.front().name, outcome.fixing_options)) {
+      replay += (replay.empty() ? "" : " ") + shell_word(word);
     }
-    for (const std::string& s : outcome.fixing_options) replay += " --set " + shell_word(s);
-    replay += " --out worst.h5";
     if (!vm.count("quiet")) {
       print_results_summary(std::cout, search.out, read_results_summary(search.out, false),
                             STEWARTLAB_PAPER_TABLE);

@@ -1,5 +1,5 @@
 #pragma once
-// The uncertainty box a worst-case search explores (apps/stewartlab/worst_case_search.hpp): the
+// The uncertainty box a worst-case search explores (search/worst_case_search.hpp): the
 // unit cube of the study's sampling design, one dimension per drawn quantity, each mapped to its
 // values through the quantity's quantile, so that a point of the search is a trial's draws.
 #include <string>

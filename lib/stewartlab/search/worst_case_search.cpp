@@ -19,7 +19,7 @@
 #include "stewartlab/study/sampling_design.hpp"
 #include "stewartlab/study/trial_sampler.hpp"
 
-namespace stewartlab::cli {
+namespace stewartlab {
 namespace {
 
 // Runs each trial's one controller through `executor`, a slot per thread (at most one per trial).
@@ -225,9 +225,8 @@ void optimise(Evaluator& evaluator, const std::vector<std::vector<double>>& star
 // chosen, and makes `study --resume` (which would add trials of the study's own design) refuse
 // the file as another configuration.
 std::string search_record(const SearchOptions& options) {
-  static const char* const kMethods[] = {"corners", "sobol", "optimizer"};
   toml::table search{{"objective", options.objective.name},
-                     {"method", kMethods[static_cast<int>(options.method)]},
+                     {"method", search_method_name(options.method)},
                      {"budget", options.budget},
                      {"noise_seeds", options.noise_seeds}};
   if (options.verify) search.insert("verify", options.verify_name);
@@ -305,4 +304,4 @@ SearchOutcome run_search(const LoadedStudy& study, const SearchOptions& options)
   return outcome;
 }
 
-}  // namespace stewartlab::cli
+}  // namespace stewartlab

@@ -11,41 +11,15 @@
 // After the search, the worst point is run again, never into the file: on K noise seeds (trials
 // 0..K-1's seeds of the study, trial 0's being the search's own, so the range holds the value the
 // search found) and, with a verifying study, on that study's plant (the Simbody closed chain).
-#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "stewartlab/parsers/study_file.hpp"
-#include "stewartlab/runner/trial_runs.hpp"
+#include "stewartlab/search/search_options.hpp"
 #include "stewartlab/study/search_box.hpp"
-#include "stewartlab/study/search_objective.hpp"
 
-namespace stewartlab::cli {
-
-enum class SearchMethod {
-  corners,    // the box's 2^d corners (at most the budget)
-  sobol,      // the study's Sobol design, budget points
-  optimizer,  // corners (or a Sobol start when they are more than half the budget), then
-              // pagmo2's generational particle swarm, a generation per batch
-};
-
-struct SearchOptions {
-  std::string out;
-  bool overwrite = false;
-  int threads = 0;  // 0: one per core
-  SearchObjective objective;
-  SearchMethod method = SearchMethod::optimizer;
-  std::int64_t budget = 0;                  // evaluations at most
-  std::int64_t noise_seeds = 0;             // the worst point's re-runs on noise seeds (0: none)
-  // The study whose plant re-runs the worst point (the study with plant.type = simbody), with
-  // its name for the record; null: no verification.
-  const LoadedStudy* verify = nullptr;
-  std::string verify_name;
-  std::optional<RunExecutor> executor;      // unset: run_controller on `threads` threads
-  const std::atomic<bool>* stop = nullptr;  // set: no new batch starts
-};
+namespace stewartlab {
 
 // One run of the worst point outside the search: its objective's value and requirement margins.
 struct SearchRerun {
@@ -76,4 +50,4 @@ struct SearchOutcome {
 // Throws InputError for a box that cannot be searched, a budget below 1 or an output refused.
 SearchOutcome run_search(const LoadedStudy& study, const SearchOptions& options);
 
-}  // namespace stewartlab::cli
+}  // namespace stewartlab

@@ -1,0 +1,50 @@
+#pragma once
+// What a worst-case search is asked (worst_case_search.hpp), and the checks of its words that
+// the command line and the Python module share (their messages name the command's options).
+#include <atomic>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "stewartlab/parsers/study_file.hpp"
+#include "stewartlab/runner/trial_runs.hpp"
+#include "stewartlab/study/search_objective.hpp"
+
+namespace stewartlab {
+
+enum class SearchMethod {
+  corners,    // the box's 2^d corners (at most the budget)
+  sobol,      // the study's Sobol design, budget points
+  optimizer,  // corners (or a Sobol start when they are more than half the budget), then
+              // pagmo2's generational particle swarm, a generation per batch
+};
+
+struct SearchOptions {
+  std::string out;
+  bool overwrite = false;
+  int threads = 0;  // 0: one per core
+  SearchObjective objective;
+  SearchMethod method = SearchMethod::optimizer;
+  std::int64_t budget = 0;       // evaluations at most
+  std::int64_t noise_seeds = 0;  // the worst point's re-runs on noise seeds (0: none)
+  // The study whose plant re-runs the worst point (the study with plant.type = simbody), with
+  // its name for the record; null: no verification.
+  const LoadedStudy* verify = nullptr;
+  std::string verify_name;
+  std::optional<RunExecutor> executor;      // unset: run_controller on `threads` threads
+  const std::atomic<bool>* stop = nullptr;  // set: no new batch starts
+};
+
+// "corners", "sobol" or "optimizer"; throws InputError naming --method and what is allowed.
+SearchMethod parse_search_method(const std::string& name);
+const char* search_method_name(SearchMethod method);
+
+// Throws InputError for noise seeds below 0 (--noise-seeds).
+void check_noise_seeds(std::int64_t noise_seeds);
+// Throws InputError unless `plant` is a plant to verify on (--verify): simbody, task_space, plate.
+void check_verify_plant(const std::string& plant);
+// Throws InputError unless the study, loaded for the controller `law`, has that one controller
+// (a law with a [sweep] has several: --law names one variant).
+void check_one_controller(const LoadedStudy& study, const std::string& law);
+
+}  // namespace stewartlab
