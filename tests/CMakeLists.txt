@@ -128,6 +128,7 @@ if(TARGET stewartlab_python)
   stewartlab_pytest(python.bindings python
     "test_bindings.py;test_register_law.py;test_python_law_studies.py")
   stewartlab_pytest(python.study_processes python test_study_processes.py)
+  stewartlab_pytest(python.search_api python test_search_api.py)
   stewartlab_pytest(python.doc_examples docs test_doc_examples.py)
   set_tests_properties(python.doc_examples PROPERTIES COST 40)  # seconds, as the list below
 endif()

@@ -14,7 +14,9 @@ add_library(stewartlab_bindings STATIC
   law_file_import.cpp
   python_law.cpp
   closed_loop_bindings.cpp
+  interruptible_job.cpp
   interruptible_study.cpp
+  search_bindings.cpp
   study_bindings.cpp)
 target_include_directories(stewartlab_bindings PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stewartlab_bindings PUBLIC pybind11::pybind11 stewartlab::law_plugin)

@@ -17,5 +17,6 @@ void bind_laws(pybind11::module_& m);        // law_bindings.cpp: controllers an
 // closed_loop_bindings.cpp: trajectories and one closed-loop run (run_closed_loop)
 void bind_closed_loop(pybind11::module_& m);
 void bind_studies(pybind11::module_& m);     // study_bindings.cpp: study files and the runner
+void bind_search(pybind11::module_& m);      // search_bindings.cpp: the worst-case search
 
 }  // namespace stewartlab::python

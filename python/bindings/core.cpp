@@ -20,6 +20,7 @@ void bind_core(py::module_& m) {
   bind_laws(m);
   bind_closed_loop(m);
   bind_studies(m);
+  bind_search(m);
 }
 
 }  // namespace stewartlab::python

@@ -1,14 +1,7 @@
 #pragma once
-// run_study from Python: the study runs on a thread of its own while the caller's thread, without
-// the GIL but for a moment every 100 ms, asks Python whether a signal came (PyErr_CheckSignals
-// runs the handlers, hence KeyboardInterrupt). The command line's rules: the first signal stops
-// (no new trial; the running ones get at most stop_wait seconds), a second one abandons the
-// running trials at once; the finished trials stay in the file.
-//
-// A running trial that never reaches its next control step (a Python law that sleeps or spins,
-// a plant that never reaches the control instant) cannot be abandoned: once the wait is over the
-// exception is raised all the same and the study's thread is left behind, owning what it uses,
-// with the file as a killed study leaves it (resume completes it).
+// run_study from Python, interruptible as the command line is (interruptible_job.hpp): the
+// first signal stops (no new trial; the running ones get at most stop_wait seconds), a second
+// one abandons the running trials at once; the finished trials stay in the file.
 #include <pybind11/pybind11.h>
 
 #include "stewartlab/runner/study_runner.hpp"

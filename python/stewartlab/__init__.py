@@ -17,7 +17,8 @@
 # The compiled bindings (stewartlab._core, built by CMake into <build>/python/stewartlab/, which
 # scripts/setup.sh's .pth or PYTHONPATH puts on the path beside this directory): re-exported here
 # when built, so that `stewartlab.run_closed_loop` etc. work; the analysis modules need none of it.
-# Its run_study is study_processes': the bindings' one, on one process or on several.
+# Its run_study is study_processes': the bindings' one, on one process or on several; its
+# run_search is worst_case_search's (the `search` command's search, from Python).
 import pkgutil as _pkgutil
 
 __path__ = _pkgutil.extend_path(__path__, __name__)
@@ -25,6 +26,7 @@ try:
     from ._core import *  # noqa: F401,F403 (the bindings' names, each with its docstring)
     HAVE_BINDINGS = True
     from .study_processes import run_study  # noqa: F401
+    from .worst_case_search import run_search  # noqa: F401
 except ModuleNotFoundError as _missing:
     if _missing.name != __name__ + "._core":
         raise  # the module is there but needs something missing: say so

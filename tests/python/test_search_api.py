@@ -1,0 +1,112 @@
+"""stewartlab.run_search: the search from Python writes the file `stewartlab search` writes with
+the same arguments (every dataset and attribute but the creation time and the checksums), and
+returns the worst the file holds, the command's replay words and its noise-seed range; a loaded
+Study searches as its file does; Ctrl-C stops it between batches with the finished evaluations
+in the file; bad input raises InputError in the command's words.
+
+Run by ctest (python.search_api) with the build's module on the path and STEWARTLAB_CLI set."""
+import os
+import re
+import shlex
+import signal
+import threading
+
+import numpy as np
+import pytest
+
+import stewartlab as sl
+import stewartlab.results as sr
+import stewartlab.search as ss
+from results_support import SOURCE, TempDirTest, differences, run
+
+ROBUSTNESS = os.path.join(SOURCE, "studies", "robustness.toml")
+REQUIREMENTS = os.path.join(SOURCE, "studies", "robustness-requirements.toml")
+SHORT = ["run.duration=0.3", "run.final_window=0.1"]  # short runs: the test is of the search
+
+
+def sets(settings):
+    return [w for s in settings for w in ("--set", s)]
+
+
+def printed(stdout, prefix):
+    return next(line for line in stdout.splitlines() if line.startswith(prefix))[len(prefix):]
+
+
+class RunSearchTest(TempDirTest):
+    def test_the_python_search_writes_the_commands_file_and_returns_its_worst(self):
+        by_cli, by_python = self.path("cli.h5"), self.path("python.h5")
+        done = run("search", ROBUSTNESS, "--law", "tsmc_prototype", "--objective", "final_error",
+                   "--budget", "20", "--plant", "task_space", *sets(SHORT), "--noise-seeds", "3",
+                   "--threads", "2", "--out", by_cli, "--quiet")
+        assert done.returncode == 0, done.stderr
+        found = sl.run_search(ROBUSTNESS, law="tsmc_prototype", objective="final_error",
+                              budget=20, plant="task_space", settings=SHORT, noise_seeds=3,
+                              threads=2, out=by_python)
+        assert differences(by_cli, by_python) == []
+        # What it returns is the file's worst (stewartlab.search, from h5py's numbers).
+        s = ss.read(sr.open(by_python))
+        k = s.worst
+        assert found.evaluations == s.trial_ids.size == 20
+        assert found.trial == s.trial_ids[k]
+        assert found.value == s.values[k]
+        assert found.status == "ok" and found.objective == "final_error"
+        assert found.objective_units == s.units == "m"
+        assert found.point == {d.key: v for d, v in zip(s.box, s.points[k])}
+        assert found.units == {d.key: d.units for d in s.box}
+        # The command's printed replay and noise range (6 digits).
+        printed_replay = shlex.split(printed(done.stdout, "replay: "))
+        assert found.replay == printed_replay
+        low, mid, high = (float(v) for v in re.search(
+            r"min (\S+), median (\S+), max (\S+) ", printed(done.stdout, "noise seeds: ")).groups())
+        assert len(found.noise_values) == 3
+        assert np.allclose(found.noise_range, (low, mid, high), rtol=1e-5)
+        assert found.value in found.noise_values  # seed 0's is the search's own
+
+    def test_a_loaded_study_and_a_requirement_objective(self):
+        by_cli, by_python = self.path("req-cli.h5"), self.path("req-python.h5")
+        done = run("search", REQUIREMENTS, "--law", "tsmc_prototype", "--objective",
+                   "requirement", "force", "--budget", "3", "--method", "sobol", "--plant",
+                   "task_space", "--noise-seeds", "0", "--out", by_cli, "--quiet")
+        assert done.returncode == 0, done.stderr
+        # (Its requirements' intervals need the whole run.)
+        study = sl.load_study(REQUIREMENTS, plant="task_space")
+        found = sl.run_search(study, law="tsmc_prototype", objective=["requirement", "force"],
+                              budget=3, method="sobol", noise_seeds=0, out=by_python)
+        assert differences(by_cli, by_python) == []
+        s = ss.read(sr.open(by_python))
+        assert found.objective == "force" and s.requirement
+        assert found.value == found.margins["force"] == s.values.min()
+        assert found.noise_values == [] and found.noise_range is None
+
+    def test_ctrl_c_stops_between_batches(self):
+        out = self.path("stopped.h5")
+        # The 16 corners, then the swarm's generations of 8: a SIGINT during the search stops
+        # it after the running batch.
+        timer = threading.Timer(1.0, os.kill, (os.getpid(), signal.SIGINT))
+        timer.start()
+        with pytest.raises(KeyboardInterrupt) as stopped:
+            sl.run_search(ROBUSTNESS, law="tsmc_prototype", objective="itse", budget=10000,
+                          plant="task_space", settings=["run.duration=0.3"], noise_seeds=0,
+                          out=out)
+        timer.join()
+        count = int(re.search(r"(\d+) evaluations are in", str(stopped.value)).group(1))
+        assert 16 <= count < 10000 and (count - 16) % 8 == 0
+        assert sr.open(out).trial_ids.size == count
+
+    def test_bad_input_raises_input_error(self):
+        common = dict(law="tsmc_prototype", budget=2, plant="task_space",
+                      out=self.path("bad.h5"))
+        cases = [
+            (dict(objective="itse", method="grid"), "--method 'grid'"),
+            (dict(objective="overshoot"), "unknown objective"),
+            (dict(objective="itse", noise_seeds=-1), "--noise-seeds -1"),
+            (dict(objective="itse", verify="rigid"), "--verify 'rigid'"),
+            (dict(objective="itse", budget=0), "--budget"),
+        ]
+        for extra, words in cases:
+            with pytest.raises(sl.InputError, match=re.escape(words)):
+                sl.run_search(ROBUSTNESS, **{**common, **extra})
+        assert not os.path.exists(common["out"])
+        short = sl.load_study(ROBUSTNESS, duration=0.3)
+        with pytest.raises(sl.InputError, match="duration=0.3"):
+            sl.run_search(short, law="tsmc_prototype", objective="itse", budget=2)
