@@ -107,11 +107,6 @@ def search_section(results, search, study_path, out_dir, html_table, label, form
              + "The evaluations are chosen by the search, not drawn at random: the rates, "
                "medians and intervals elsewhere on this page are of these evaluations, not "
                "estimates over the box.</p>"]
-    if search.ambiguous:
-        parts.append(f"<p class='warn'>The study has a requirement named "
-                     f"{html.escape(search.objective)}, like the metric objective; the file's "
-                     "[search] table does not say which the search used: read as the "
-                     "metric.</p>")
     parts.append(f"<p><b>Worst: {html.escape(outcome_text(search, worst, status))}, trial "
                  f"{worst_trial}.</b> Replayed (signals kept) from {REPLAY_STUDY} beside this "
                  "page by <code>"

@@ -8,15 +8,20 @@ the box it searched.
     s.values, s.worst, s.running_worst(), s.box, s.unit_point(row)
 
 A search file is an ordinary results file of one controller whose resolved configuration holds
-a top-level [search] table (objective, method, budget); each evaluation is a trial, in the
-order the search ran them. The file does not store the objective's values: they are computed
-here from the run's metrics as the search defines them (lib/stewartlab/study/search_objective.cpp):
-final_error the largest max |e| over the final window on X, Y, Z, itse the sum over X, Y, Z,
-peak_force and saturation_time the largest over the legs, a requirement's objective its margin.
+a top-level [search] table (objective, objective_kind, method, budget, batches); each evaluation
+is a trial, in the order the search ran them. The file does not store the objective's values:
+they are computed here from the run's metrics as the search defines them
+(lib/stewartlab/study/search_objective.cpp): final_error the largest max |e| over the final
+window on X, Y, Z, itse the sum over X, Y, Z, peak_force and saturation_time the largest over
+the legs, a requirement's objective its margin. A search file from before the table recorded
+objective_kind and batches is refused (its objective is ambiguous when a requirement is named
+like a metric).
 """
 from dataclasses import dataclass
 
 import numpy as np
+
+from .results import InputError
 
 # objective -> (the run's metric, how its columns make the objective's value; its units are
 # the metric's first column's).
@@ -51,7 +56,8 @@ class Search:
     ok: np.ndarray           # per evaluation: the run ended ok
     box: tuple               # of Dimension, in the file's /trials/params order
     points: np.ndarray       # (evaluations, dimensions): each evaluation's values
-    ambiguous: bool          # the objective names both a metric and a requirement
+    batches: tuple           # the sizes of the batches the search runs, in order (a stopped
+                             # search's file holds the first of them)
 
     @property
     def worst(self):
@@ -68,6 +74,11 @@ class Search:
             signed = -signed
         running = np.fmax.accumulate(signed)
         return -running if self.requirement else running
+
+    def batch_starts(self):
+        """The rows at which the batches in the file start (the first is 0)."""
+        starts = np.cumsum((0,) + self.batches[:-1])
+        return starts[starts < self.trial_ids.size]
 
     def unit_point(self, row):
         """An evaluation's point in the unit cube of the box (0: a range's low, 1: its high)."""
@@ -92,25 +103,27 @@ def read(results):
     record = results.config.get("search")
     if record is None:
         return None
+    missing = [key for key in ("objective_kind", "batches") if key not in record]
+    if missing:
+        raise InputError(f"{results.path}: its [search] table lacks {' and '.join(missing)}: a "
+                         "search file from before they were recorded, whose objective is "
+                         "ambiguous when a requirement is named like a metric; run the search "
+                         "again")
     controller = results.controllers[0]
-    name = str(record["objective"])
-    requirement = name in results.requirements
-    ambiguous = requirement and name in METRIC_OBJECTIVES
-    if name in METRIC_OBJECTIVES:
-        # The [search] table names the objective alone: a requirement named like a metric
-        # reads as the metric (`ambiguous` says so).
-        requirement = False
+    name, kind = str(record["objective"]), str(record["objective_kind"])
+    if kind == "metric" and name in METRIC_OBJECTIVES:
         metric, combine = METRIC_OBJECTIVES[name]
         values = combine(np.asarray(results.metric(controller, metric), dtype=float))
         units = results.metric_units(controller, metric)
         units = units[0] if isinstance(units, list) else units
-    elif requirement:
+    elif kind == "requirement" and name in results.requirements:
         k = list(results.requirements).index(name)
         values = np.asarray(results.metric(controller, "requirement_margin"), dtype=float)[:, k]
         units = results.requirements[name]
     else:
-        raise ValueError(f"[search] objective '{name}' is neither a metric "
-                         f"({', '.join(METRIC_OBJECTIVES)}) nor a requirement of the study")
+        raise InputError(f"{results.path}: [search] objective '{name}' (objective_kind "
+                         f"'{kind}') is neither a metric ({', '.join(METRIC_OBJECTIVES)}) nor "
+                         "a requirement of the study")
     ok = np.asarray(results.status(controller) == "ok")
     values = np.where(ok, values, np.nan)
     uncertainty = results.config["study"].get("uncertainty", {})
@@ -119,7 +132,7 @@ def read(results):
     box = tuple(Dimension(key, *_bounds(uncertainty.get(key), points[:, j]),
                           str(results.trial_units.get(key, "")))
                 for j, key in enumerate(keys))
-    return Search(controller=controller, objective=name, requirement=requirement, units=units,
-                  method=str(record.get("method", "")), budget=int(record.get("budget", 0)),
+    return Search(controller=controller, objective=name, requirement=kind == "requirement",
+                  units=units, method=str(record["method"]), budget=int(record["budget"]),
                   trial_ids=np.asarray(results.trial_ids), values=values, ok=ok, box=box,
-                  points=points, ambiguous=ambiguous)
+                  points=points, batches=tuple(int(b) for b in record["batches"]))

@@ -11,7 +11,7 @@ import zlib
 import h5py
 import numpy as np
 
-from results_support import PLATE_STUDY, SOURCE, run
+from results_support import PLATE_STUDY, SOURCE, config_of, run
 
 DOC = os.path.join(SOURCE, "docs", "reference", "results-format.md")
 
@@ -133,6 +133,25 @@ class FormatDocTest(unittest.TestCase):
                 written_attributes |= shard_attributes
             self.assertEqual(written_attributes - attributes, set(), "root attributes not documented")
             self.assertEqual(attributes - written_attributes, set(), "documented, not written")
+
+    def test_doc_lists_the_search_table(self):
+        with open(DOC, encoding="utf-8") as stream:
+            text = stream.read()
+        sentence = text[text.index("a table `[search]`:"):text.index("so that `study --resume`")]
+        documented = set(re.findall(r"`([a-z_]+)`", sentence))
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "search.h5")
+            done = run("search", os.path.join(SOURCE, "studies", "robustness.toml"), "--law",
+                       "tsmc_prototype", "--objective", "itse", "--budget", "3", "--plant",
+                       "task_space", "--set", "run.duration=0.05", "--noise-seeds", "0",
+                       "--verify", "task_space", "--out", out, "--quiet")
+            self.assertEqual(done.returncode, 0, done.stderr)
+            record = config_of(out)["search"]
+            with h5py.File(out, "r") as f:
+                trials = f["trials/id"].shape[0]
+        self.assertEqual(set(record), documented)
+        self.assertEqual(record["objective_kind"], "metric")
+        self.assertEqual(sum(record["batches"]), trials)
 
 
 if __name__ == "__main__":

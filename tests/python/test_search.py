@@ -3,18 +3,25 @@ error found with 40 evaluations is at least as bad as the worst of 200 random tr
 file is an ordinary results file (every draw recorded, trial 0's seed for every evaluation) that
 `info` reads; the printed command replays the worst run to the same number; the file does not
 depend on the thread count; the worst point's re-runs on K noise seeds are a study's trials
-0..K-1 at that point, and `--verify simbody` is the replay on the closed chain; bad input is
-exit 2.
+0..K-1 at that point, and `--verify simbody` is the replay on the closed chain; the file records
+the objective's kind (a requirement named like a metric is read as the one searched) and the
+batches, and stewartlab.search refuses a file without them; bad input is exit 2.
 
 Run by ctest with STEWARTLAB_CLI and STEWARTLAB_SOURCE_DIR set."""
 import os
 import re
 import shlex
+import shutil
+import sys
 
 import h5py
 import numpy as np
 
-from results_support import CLI, SOURCE, TempDirTest, run
+from results_support import CLI, SOURCE, TempDirTest, reseal, run
+
+sys.path.insert(0, os.path.join(SOURCE, "python"))
+import stewartlab.results as sr  # noqa: E402
+import stewartlab.search as ss  # noqa: E402
 
 ROBUSTNESS = os.path.join(SOURCE, "studies", "robustness.toml")
 
@@ -94,8 +101,10 @@ class SearchTest(TempDirTest):
     def test_the_file_records_the_search_and_study_resume_refuses_it(self):
         with h5py.File(self.out, "r") as f:
             config = f.attrs["config"]
-        self.assertIn("[search]\nbudget = 40\nmethod = 'optimizer'\nnoise_seeds = 10\n"
-                      "objective = 'final_error'", config)
+        # The 16 corners, then generations of 8 (the swarm's size for 4 dimensions).
+        self.assertIn("[search]\nbatches = [ 16, 8, 8, 8 ]\nbudget = 40\nmethod = 'optimizer'\n"
+                      "noise_seeds = 10\nobjective = 'final_error'\nobjective_kind = 'metric'\n",
+                      config)
         self.assertNotIn("verify", config)
         done = run("study", ROBUSTNESS, "--plant", "task_space", "--controllers",
                    "tsmc_prototype", "--resume", "--out", self.out)
@@ -214,6 +223,42 @@ class SearchTest(TempDirTest):
         self.assertNotEqual(final_error(words[-1])[0], final_error(out).max())
         with h5py.File(out, "r") as f:
             self.assertIn("verify = 'simbody'", f.attrs["config"])
+
+    def test_a_requirement_named_like_a_metric_is_read_as_the_file_records(self):
+        # robustness-requirements.toml has a requirement named final_error, like the metric.
+        study = os.path.join(SOURCE, "studies", "robustness-requirements.toml")
+        read = {}
+        for words in (["final_error"], ["requirement", "final_error"]):
+            out = self.path("-".join(words) + ".h5")
+            done = run("search", study, "--law", "tsmc_prototype", "--objective", *words,
+                       "--budget", "1", "--method", "sobol", "--plant", "task_space",
+                       "--noise-seeds", "0", "--out", out, "--quiet")
+            self.assertEqual(done.returncode, 0, done.stderr)
+            read[words[0]] = ss.read(sr.open(out))
+        metric, margin = read["final_error"], read["requirement"]
+        self.assertFalse(metric.requirement)
+        self.assertTrue(margin.requirement)
+        self.assertEqual((metric.units, margin.units), ("m", "m"))
+        self.assertTrue(np.array_equal(metric.values, final_error(self.path("final_error.h5"))))
+        with h5py.File(self.path("requirement-final_error.h5"), "r") as f:
+            g = f["runs/tsmc_prototype/requirement_margin"]
+            column = [str(n) for n in g.attrs["columns"]].index("final_error")
+            self.assertTrue(np.array_equal(margin.values, g[:, column]))
+        self.assertEqual(metric.batches, (1,))
+
+    def test_the_reader_gives_each_batchs_start_and_refuses_a_file_without_the_record(self):
+        s = ss.read(sr.open(self.out))
+        self.assertEqual(s.batches, (16, 8, 8, 8))
+        self.assertEqual(list(s.batch_starts()), [0, 16, 24, 32])
+        # A file as the search wrote it before objective_kind and batches: refused, saying so.
+        old = self.path("old.h5")
+        shutil.copy(self.out, old)
+        with h5py.File(old, "r+") as f:
+            config = f.attrs["config"]
+            f.attrs["config"] = re.sub(r"(batches|objective_kind) = [^\n]*\n", "", config)
+            reseal(f)
+        with self.assertRaisesRegex(sr.InputError, "lacks objective_kind and batches"):
+            ss.read(sr.open(old))
 
     def test_bad_input_is_exit_2(self):
         def child(name, uncertainty):

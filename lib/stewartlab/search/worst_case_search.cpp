@@ -4,12 +4,14 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <numeric>
 #include <pagmo/algorithms/pso_gen.hpp>
 #include <pagmo/batch_evaluators/member_bfe.hpp>
 #include <pagmo/bfe.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 #include <toml++/toml.h>
 
@@ -93,6 +95,7 @@ class Evaluator {
         seed_(trial_seed(study.spec.seed, 0)) {}
 
   std::int64_t spent() const { return static_cast<std::int64_t>(evaluations_.size()); }
+  const std::vector<std::int64_t>& batches() const { return batches_; }
   std::int64_t left() const { return options_.budget - spent(); }
   const std::vector<SearchEvaluation>& evaluations() const { return evaluations_; }
 
@@ -106,6 +109,7 @@ class Evaluator {
           search_trial(spec, box_, spent() + static_cast<std::int64_t>(k), seed_, points[k]));
     }
     run_batch(trials, executor_);
+    batches_.push_back(static_cast<std::int64_t>(trials.size()));
 
     std::vector<double> badness;
     for (std::size_t k = 0; k < trials.size(); ++k) {
@@ -152,6 +156,7 @@ class Evaluator {
   const RunExecutor executor_;
   const std::uint64_t seed_;
   std::vector<SearchEvaluation> evaluations_;
+  std::vector<std::int64_t> batches_;  // the size of each evaluate(), in order
 };
 
 // pagmo's view of the box: the unit cube, fitness = -badness (pagmo minimises), evaluated a
@@ -222,12 +227,19 @@ void optimise(Evaluator& evaluator, const std::vector<std::vector<double>>& star
 }
 
 // The search's table appended to the resolved configuration: it says how the trials were
-// chosen, and makes `study --resume` (which would add trials of the study's own design) refuse
-// the file as another configuration.
-std::string search_record(const SearchOptions& options) {
+// chosen (the objective, whether it is a metric or a requirement's margin, so that a requirement
+// named like a metric is not ambiguous, and the sizes of the batches, in the order they run),
+// and makes `study --resume` (which would add trials of the study's own design) refuse the file
+// as another configuration.
+std::string search_record(const SearchOptions& options, const std::vector<std::int64_t>& batches) {
+  const bool requirement = options.objective.kind == SearchObjective::Kind::requirement;
+  toml::array sizes;
+  for (std::int64_t size : batches) sizes.push_back(size);
   toml::table search{{"objective", options.objective.name},
+                     {"objective_kind", requirement ? "requirement" : "metric"},
                      {"method", search_method_name(options.method)},
                      {"budget", options.budget},
+                     {"batches", std::move(sizes)},
                      {"noise_seeds", options.noise_seeds}};
   if (options.verify) search.insert("verify", options.verify_name);
   std::ostringstream text;
@@ -268,17 +280,27 @@ SearchOutcome run_search(const LoadedStudy& study, const SearchOptions& options)
                     static_cast<std::int64_t>(size);
     }
   }
-  const std::int64_t planned =
-      static_cast<std::int64_t>(start.size()) + generations * static_cast<std::int64_t>(size);
+  // The batches: the start points, then a generation of the swarm each.
+  std::vector<std::int64_t> batches{static_cast<std::int64_t>(start.size())};
+  batches.insert(batches.end(), static_cast<std::size_t>(generations),
+                 static_cast<std::int64_t>(size));
+  const std::int64_t planned = std::accumulate(batches.begin(), batches.end(), std::int64_t{0});
 
   ResultsHeader header = results_header(study, planned, std::nullopt);
-  header.config += search_record(options);
+  header.config += search_record(options, batches);
   header.timeseries_trials =
       spec.timeseries < 0 ? planned : std::min<std::int64_t>(spec.timeseries, planned);
   ResultsFile file = ResultsFile::create(options.out, header, options.overwrite, false);
   Evaluator evaluator(study, options, outcome.box, file);
   const std::vector<double> badness = evaluator.evaluate(start);
   optimise(evaluator, start, badness, dims, size, generations, spec.seed, options.stop);
+  // The file records the planned batches: the search ran them, or (stopped) the first of them.
+  const auto& ran = evaluator.batches();
+  const bool stopped = options.stop && options.stop->load();
+  if (ran.size() > batches.size() || !std::equal(ran.begin(), ran.end(), batches.begin()) ||
+      (!stopped && ran.size() != batches.size())) {
+    throw std::logic_error("run_search: the swarm evaluated other batches than the file records");
+  }
   file.close();
 
   outcome.evaluations = evaluator.evaluations();
