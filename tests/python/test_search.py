@@ -13,11 +13,10 @@ import re
 import shlex
 import shutil
 import sys
+import unittest
 
 import h5py
 import numpy as np
-
-import unittest
 
 from results_support import CLI, SANITIZED, SOURCE, TempDirTest, reseal, run
 
