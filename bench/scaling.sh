@@ -18,8 +18,6 @@ cli=$build/apps/stewartlab
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-controllers=$(/usr/bin/python3 -c "import tomllib,sys; print(len(tomllib.load(open(sys.argv[1],'rb'))['controllers']))" "$study")
-runs=$((trials * controllers))
 
 calc() { /usr/bin/python3 -c "print($1)"; }
 
@@ -36,9 +34,13 @@ measure() {
   printf '%s\n' "${rows[@]}" | sort -g | sed -n "$(((repeats + 1) / 2))p"
 }
 
-echo "study $study, $trials trials x $controllers controllers = $runs runs; median of $repeats"
 echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 one=$(measure "$cli" study "$study" --trials "$trials" --threads 1)
+# The controllers, as the study resolved them (an `extends` chain included): the file's.
+controllers=$(/usr/bin/python3 -c "import h5py,sys; print(len(h5py.File(sys.argv[1])['runs']))" \
+  "$tmp/r.h5")
+runs=$((trials * controllers))
+echo "study $study, $trials trials x $controllers controllers = $runs runs; median of $repeats"
 threads=$(measure "$cli" study "$study" --trials "$trials" --threads 2)
 ranks=$(measure mpirun -n 2 --oversubscribe "$cli" study "$study" --trials "$trials" --threads 1)
 echo "load average after:  $(cut -d' ' -f1-3 /proc/loadavg)"
