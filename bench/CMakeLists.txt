@@ -15,3 +15,4 @@ target_compile_definitions(control_rate_table PRIVATE STEWARTLAB_SOURCE_DIR="${P
 target_link_libraries(control_rate_table PRIVATE stewartlab::stewartlab)
 stewartlab_benchmark(results_writing_bench results_writing_bench.cpp)
 stewartlab_benchmark(simbody_accuracy_bench simbody_accuracy_bench.cpp)
+stewartlab_benchmark(switching_law_cost_bench switching_law_cost_bench.cpp)
