@@ -112,6 +112,11 @@ void TaskSpacePlant::integrate(double t_end) {
   double dt = step_ > 0.0 ? step_ : t_end - t_;
   const double interval = t_end - t_;
   const long limit = plant_step_limit(interval);  // attempts, rejected ones included
+  // The derivative at x_, kept for every attempt from there: a rejected step's retry then costs
+  // the three evaluations of its later stages only (the evaluation cache holds one state, the
+  // last stage's, which a rejection leaves behind).
+  OdeState dxdt;
+  bool dxdt_at_x = false;
   for (long attempt = 0; t_ < t_end; ++attempt) {
     if (attempt == limit) {
       update_state(t_);
@@ -123,7 +128,10 @@ void TaskSpacePlant::integrate(double t_end) {
     }
     const bool last = dt >= t_end - t_;
     double step = last ? t_end - t_ : dt;
-    if (stepper.try_step(rhs, x_, t_, step) == odeint::success) {
+    if (!dxdt_at_x) rhs(x_, dxdt, t_);
+    dxdt_at_x = true;
+    if (stepper.try_step(rhs, x_, dxdt, t_, step) == odeint::success) {
+      dxdt_at_x = false;
       // A step cut short to land on t_end does not shrink the steps to come.
       dt = last ? std::max(dt, step) : step;
       if (last) t_ = t_end;  // exactly, not t_ + (t_end - t_)
