@@ -1,6 +1,6 @@
 #include "stewartlab/plant/task_space_plant.hpp"
 
-#include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <algorithm>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
@@ -21,7 +21,24 @@ TaskSpacePlant::TaskSpacePlant(const PlatformModel& model, const PlantConditions
       conditions_(conditions),
       options_(options),
       universal_axes_(universal_first_axes(model)) {
-  if (!(conditions.leg_mass_scale.minCoeff() >= 0.0)) throw InputError("leg_mass_scale must be >= 0");
+  if (!(conditions.leg_mass_scale.minCoeff() >= 0.0))
+    throw InputError("leg_mass_scale must be >= 0");
+}
+
+void TaskSpacePlant::InertiaInverse::compute(const Mat6& M) {
+  A_inv = M.topLeftCorner<3, 3>().inverse();
+  A_inv_B.noalias() = A_inv * M.topRightCorner<3, 3>();
+  Mat3 S = M.bottomRightCorner<3, 3>();
+  S.noalias() -= M.bottomLeftCorner<3, 3>() * A_inv_B;
+  S_inv = S.inverse();
+}
+
+Vec6 TaskSpacePlant::InertiaInverse::solve(const Vec6& b) const {
+  // [A, B; B^T, D] [x1; x2] = [b1; b2]: S x2 = b2 - B^T A^-1 b1, x1 = A^-1 b1 - A^-1 B x2.
+  Vec6 x;
+  x.tail<3>().noalias() = S_inv * (b.tail<3>() - A_inv_B.transpose() * b.head<3>());
+  x.head<3>().noalias() = A_inv * b.head<3>() - A_inv_B * x.tail<3>();
+  return x;
 }
 
 const TaskSpacePlant::Evaluation& TaskSpacePlant::evaluation_at(const OdeState& x) {
@@ -31,14 +48,14 @@ const TaskSpacePlant::Evaluation& TaskSpacePlant::evaluation_at(const OdeState& 
   const Vec6 q_dot = Eigen::Map<const Vec6>(x.data() + 6);
   full_dynamics(model_, conditions_, universal_axes_, q, q_dot, last_.terms, last_.kin);
   const FullDynamics& t = last_.terms;
-  last_.M_factor.compute(t.M);
+  last_.M_inverse.compute(t.M);
   last_.passive = t.J.transpose() * conditions_.friction.force(t.J * q_dot) - t.C_q_dot - t.G;
   last_.valid = true;
   return last_;
 }
 
 Vec6 TaskSpacePlant::acceleration_under(const Evaluation& e, const Vec6& disturbance) const {
-  return e.M_factor.solve(e.passive + e.terms.J.transpose() * (force_ + disturbance));
+  return e.M_inverse.solve(e.passive + e.terms.J.transpose() * (force_ + disturbance));
 }
 
 void TaskSpacePlant::reset(const Vec6& q, const Vec6& q_dot) {
@@ -76,7 +93,8 @@ namespace odeint = boost::numeric::odeint;
 // four stages, the fourth at the step's end. That stage's state is the solution itself (its row
 // of a equals b), so the next step's first stage is the cached evaluation there
 // (evaluation_at): three new evaluations per step, against Dormand-Prince's six. At the 1 kHz
-// control period the third order is far inside the plant's accuracy target (docs/validation/performance.md).
+// control period the third order is far inside the plant's accuracy target
+// (docs/validation/performance.md).
 using BogackiShampineBase = odeint::explicit_error_generic_rk<4, 3, 3, 2, std::array<double, 12>>;
 
 struct BogackiShampine32 : BogackiShampineBase {

@@ -6,7 +6,6 @@
 // method on Boost.Odeint (task_space_plant.cpp): a violent transient shortens the steps, a
 // quiet one takes the control period whole. Steps end on control instants and on the pulse's edges,
 // so that every step sees smooth forces.
-#include <Eigen/Cholesky>
 #include <array>
 
 #include "stewartlab/model/platform_model.hpp"
@@ -19,10 +18,11 @@ namespace stewartlab {
 struct TaskSpacePlantOptions {
   // Per-step error tolerances (m, rad, m/s, rad/s). The defaults keep a 5 s closed-loop run
   // within 1e-8 m and 3e-8 rad of a tight Simbody reference, one step per 1 ms control period
-  // when quiet (bench/plant_bench.cpp; figures in docs/validation/performance.md). No relative part by default: it
-  // scales the allowed error with |x| (a 2 m height, metres per second in the demo PID's 770 kN
-  // start), which let that start drift 2e-7 m from the reference at any setting cheap enough to
-  // matter; an absolute tolerance bounds every step's error in m, rad, m/s and rad/s alike.
+  // when quiet (bench/plant_bench.cpp; figures in docs/validation/performance.md). No relative part
+  // by default: it scales the allowed error with |x| (a 2 m height, metres per second in the demo
+  // PID's 770 kN start), which let that start drift 2e-7 m from the reference at any setting cheap
+  // enough to matter; an absolute tolerance bounds every step's error in m, rad, m/s and rad/s
+  // alike.
   double absolute_tolerance = 3e-7;
   double relative_tolerance = 0.0;
 };
@@ -40,6 +40,17 @@ class TaskSpacePlant final : public Plant {
  private:
   using OdeState = std::array<double, 12>;  // [q, q_dot]
 
+  // M^-1 b by M's 3 x 3 blocks [A, B; B^T, D] (translation, coupling, rotation): A and the
+  // Schur complement S = D - B^T A^-1 B of the symmetric positive definite M are symmetric
+  // positive definite too, and Eigen inverts a fixed 3 x 3 matrix in closed form, at about a
+  // third of the instructions of a 6 x 6 Cholesky factor and solve (whose loops are sized at run
+  // time).
+  struct InertiaInverse {
+    Mat3 A_inv, A_inv_B, S_inv;
+    void compute(const Mat6& M);
+    Vec6 solve(const Vec6& b) const;
+  };
+
   // One evaluation of the dynamics at state x, kept for the next use at the same state: a
   // step's last stage is at its end, where the next period starts under a new force and the
   // readings are taken, so two of every period's evaluations come from here.
@@ -48,7 +59,7 @@ class TaskSpacePlant final : public Plant {
     bool valid = false;
     FullDynamics terms;
     LegKinematics kin;
-    Eigen::LLT<Mat6> M_factor;
+    InertiaInverse M_inverse;
     Vec6 passive;  // J^T f_friction - C q_dot - G: all but the held force and f_d
   };
   const Evaluation& evaluation_at(const OdeState& x);
