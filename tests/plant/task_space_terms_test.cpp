@@ -178,7 +178,7 @@ TEST(FullDynamics, IsFullTermsWithTheVelocityForceAsAVector) {
       EXPECT_LT((d.C_q_dot - Cq_dot).norm(), 1e-12 * Cq_dot.norm());
       EXPECT_EQ(d.M, t.M);
       EXPECT_EQ(d.G, t.G);
-      EXPECT_EQ(d.energy, t.energy);
+      EXPECT_EQ(platform_energy(default_model(), c, kin, q, q_dot, d.M), t.energy);
     }
   }
 }

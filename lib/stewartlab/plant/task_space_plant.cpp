@@ -172,7 +172,7 @@ void TaskSpacePlant::update_state(double t) {
   state_.friction_force = conditions_.friction.force(state_.leg_rate);
   state_.disturbance_force = conditions_.disturbance.force(t);
   state_.constraint_error = 0.0;
-  state_.energy = terms.energy;
+  state_.energy = platform_energy(model_, conditions_, kin, state_.q, state_.q_dot, terms.M);
 }
 
 }  // namespace stewartlab

@@ -110,7 +110,6 @@ struct TwistSums {
   Mat3 tt = Mat3::Zero(), tr = Mat3::Zero(), rr = Mat3::Zero();
   Vec3 velocity_force = Vec3::Zero(), velocity_torque = Vec3::Zero();  // C q_dot's
   Vec3 weight = Vec3::Zero(), weight_torque = Vec3::Zero();            // -G's
-  double potential = 0.0;                                              // J
   // C_V's blocks (full_terms only) less K's isotropic part (velocity_coupling_block and
   // evaluate's spun_inertia add it), and the rigid bodies' rotational inertia, whose C_V part
   // skew(w) Iw is applied at the end (as nominal_terms does, so that the plate alone is C0).
@@ -187,9 +186,8 @@ struct PlateMotion {
 // r = R c from the plate centre, its inertia (plate axes, about its mass centre) turned to world
 // axes Iw, adding Q^T Iw Q to M and Q^T (Iw Q_dot + skew(w) Iw Q) to C (nominal_terms.cpp).
 // Its K = mass I is isotropic: its C_V part is TwistSums' isotropic sums alone.
-void add_rigid_body(double mass, const Vec3& com, const Mat3& inertia, const Vec3& g, const Vec6& q,
-                    const Mat3& R, const PlateMotion& motion, const VelocityForceSink& sink,
-                    TwistSums& sums) {
+void add_rigid_body(double mass, const Vec3& com, const Mat3& inertia, const Vec3& g, const Mat3& R,
+                    const PlateMotion& motion, const VelocityForceSink& sink, TwistSums& sums) {
   const Vec3 r = R * com;
   sums.add_isotropic_inertia_at(mass, r);
   const Mat3 Iw = R * inertia * R.transpose();
@@ -201,7 +199,6 @@ void add_rigid_body(double mass, const Vec3& com, const Mat3& inertia, const Vec
     sums.velocity_torque += Iw * motion.Q_dot_theta_dot + motion.w.cross(Iw * motion.w);
   }
   sums.add_weight_at(mass * g, r);
-  sums.potential -= mass * g.dot(q.head<3>() + r);
 }
 
 // Leg i's two parts (the derivation above), its masses scaled by `scale`, e its universal
@@ -259,13 +256,15 @@ void add_leg(const PlatformModel& model, int i, double scale, const Vec3& e,
 
   const double g_n = n.dot(g);
   sums.add_weight_at((m_l * a_l + m_u * a_u) * (g - g_n * n) + (m_u * g_n) * n, r);
-  const Vec3& b = model.base_points[i];
-  sums.potential -= g.dot(m_l * (b + c_l * n) + m_u * (b + (l - c_u) * n));
+}
+
+bool has_payload(const Payload& payload) {
+  return payload.mass != 0.0 || !payload.inertia.isZero();
 }
 
 void evaluate(const PlatformModel& model, const PlantConditions& conditions, const LegPoints& axes,
               const Vec6& q, const Vec6& q_dot, LegKinematics& kin, Mat6& M,
-              const VelocityForceSink& sink, Vec6& G, Mat6& J, double& energy) {
+              const VelocityForceSink& sink, Vec6& G, Mat6& J) {
   leg_kinematics(model, q, kin);
   J = kin.J;
   PlateMotion motion;
@@ -280,12 +279,10 @@ void evaluate(const PlatformModel& model, const PlantConditions& conditions, con
   const Vec3& g = model.gravity;
   TwistSums sums;
 
-  add_rigid_body(model.plate.mass, Vec3::Zero(), model.plate.inertia, g, q, kin.R, motion, sink,
-                 sums);
+  add_rigid_body(model.plate.mass, Vec3::Zero(), model.plate.inertia, g, kin.R, motion, sink, sums);
   const Payload& payload = conditions.payload;
-  if (payload.mass != 0.0 || !payload.inertia.isZero()) {
-    add_rigid_body(payload.mass, payload.com_offset, payload.inertia, g, q, kin.R, motion, sink,
-                   sums);
+  if (has_payload(payload)) {
+    add_rigid_body(payload.mass, payload.com_offset, payload.inertia, g, kin.R, motion, sink, sums);
   }
 
   for (int i = 0; i < kLegCount; ++i) {
@@ -314,17 +311,40 @@ void evaluate(const PlatformModel& model, const PlantConditions& conditions, con
   }
   G.head<3>() = Vec3::Zero() - sums.weight;  // (0 - x: no "-0" in outputs)
   G.tail<3>().noalias() = Q.transpose() * (Vec3::Zero() - sums.weight_torque);
-  energy = 0.5 * q_dot.dot(M * q_dot) + sums.potential;
 }
 
 }  // namespace
+
+double platform_energy(const PlatformModel& model, const PlantConditions& conditions,
+                       const LegKinematics& kin, const Vec6& q, const Vec6& q_dot, const Mat6& M) {
+  // The potential -m g . x of each mass centre x: the plate's and payload's at p + R c, a leg's
+  // lower and upper parts' at b + c_l n and b + (l - c_u) n.
+  const Vec3& g = model.gravity;
+  double potential = 0.0;
+  potential -= model.plate.mass * g.dot(q.head<3>());
+  const Payload& payload = conditions.payload;
+  if (has_payload(payload))
+    potential -= payload.mass * g.dot(q.head<3>() + kin.R * payload.com_offset);
+  for (int i = 0; i < kLegCount; ++i) {
+    const double scale = conditions.leg_mass_scale[i];
+    const double m_l = scale * model.lower_leg.mass;
+    const double m_u = scale * model.upper_leg.mass;
+    const Vec3& n = kin.axis[i];
+    const Vec3& b = model.base_points[i];
+    const double l = kin.length[i];
+    potential -= g.dot(m_l * (b + model.lower_leg.com_from_joint * n) +
+                       m_u * (b + (l - model.upper_leg.com_from_joint) * n));
+  }
+  return 0.5 * q_dot.dot(M * q_dot) + potential;
+}
 
 void full_terms(const PlatformModel& model, const PlantConditions& conditions,
                 const LegPoints& axes, const Vec6& q, const Vec6& q_dot, FullTerms& out,
                 LegKinematics& kin) {
   VelocityForceSink sink;
   sink.C = &out.C;
-  evaluate(model, conditions, axes, q, q_dot, kin, out.M, sink, out.G, out.J, out.energy);
+  evaluate(model, conditions, axes, q, q_dot, kin, out.M, sink, out.G, out.J);
+  out.energy = platform_energy(model, conditions, kin, q, q_dot, out.M);
 }
 
 void full_dynamics(const PlatformModel& model, const PlantConditions& conditions,
@@ -332,7 +352,7 @@ void full_dynamics(const PlatformModel& model, const PlantConditions& conditions
                    LegKinematics& kin) {
   VelocityForceSink sink;
   sink.C_q_dot = &out.C_q_dot;
-  evaluate(model, conditions, axes, q, q_dot, kin, out.M, sink, out.G, out.J, out.energy);
+  evaluate(model, conditions, axes, q, q_dot, kin, out.M, sink, out.G, out.J);
 }
 
 void full_terms(const PlatformModel& model, const PlantConditions& conditions, const Vec6& q,

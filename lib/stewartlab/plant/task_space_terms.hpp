@@ -33,17 +33,22 @@ void full_terms(const PlatformModel& model, const PlantConditions& conditions,
                 LegKinematics& kin);
 
 // The same model with the velocity force as the vector C q_dot: all a plant's right-hand side
-// needs, at about three quarters of full_terms' cost (bench/nominal_bench).
+// needs, at about three quarters of full_terms' cost (bench/nominal_bench). No energy: a plant
+// reads it once per control period, not at every stage (platform_energy).
 struct FullDynamics {
   Mat6 M;
   Vec6 C_q_dot;  // N and N m
   Vec6 G;
   Mat6 J;
-  double energy;
 };
 
 void full_dynamics(const PlatformModel& model, const PlantConditions& conditions,
                    const LegPoints& universal_axes, const Vec6& q, const Vec6& q_dot,
                    FullDynamics& out, LegKinematics& kin);
+
+// FullTerms::energy (J) from the leg kinematics `kin` at q and the inertia M at q of
+// full_dynamics (or full_terms).
+double platform_energy(const PlatformModel& model, const PlantConditions& conditions,
+                       const LegKinematics& kin, const Vec6& q, const Vec6& q_dot, const Mat6& M);
 
 }  // namespace stewartlab
