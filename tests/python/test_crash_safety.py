@@ -76,10 +76,17 @@ class KillTest(unittest.TestCase):
         instants = [rng.uniform(0.0, self.wall) for _ in range(KILLS)]
 
         def kill_then_resume(k):
-            """Kill k: what it found (the failures as messages, for the test's thread)."""
+            """Kill k: what it found (the failures as messages, for the test's thread). Every
+            other kill's instant counts from the first trial reported, so that some kills land
+            after a finished trial however slow the start-up is beside the other tests."""
             out = os.path.join(self.tmp.name, f"killed{k}.h5")
             proc = start(out)
-            time.sleep(instants[k])
+            if k % 2:
+                while reported_trials(out) == 0 and proc.poll() is None:
+                    time.sleep(0.002)
+                time.sleep(instants[k] / 2)
+            else:
+                time.sleep(instants[k])
             proc.send_signal(signal.SIGKILL)
             proc.wait()
             proc.err_file.close()
