@@ -9,7 +9,6 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "stewartlab/error.hpp"
 #include "stewartlab/mpi/mpi_study.hpp"
 #include "stewartlab/search/search_replay.hpp"
 #include "stewartlab/search/worst_case_search.hpp"
@@ -158,7 +157,7 @@ int search_command(const std::vector<std::string>& args) {
     overrides.controllers = {vm["law"].as<std::string>()};
     read_study_override_options(vm, overrides);
     const int threads = vm["threads"].as<int>();
-    if (threads < 0) throw InputError("--threads must be >= 0");
+    check_threads(threads);
     const std::string study_path = vm["study"].as<std::string>();
     const LoadedStudy study = load_study(study_path, overrides);
     check_one_controller(study, vm["law"].as<std::string>());

@@ -13,7 +13,6 @@
 
 #include "bindings.hpp"
 #include "interruptible_job.hpp"
-#include "stewartlab/error.hpp"
 #include "stewartlab/search/search_replay.hpp"
 #include "stewartlab/search/worst_case_search.hpp"
 
@@ -91,7 +90,7 @@ void bind_search(py::module_& m) {
          std::int64_t noise_seeds, const LoadedStudy* verify, const std::string& verify_name,
          double stop_wait) {
         // The command line's checks (search_command.cpp), in its words.
-        if (threads < 0) throw InputError("--threads must be >= 0");
+        check_threads(threads);
         check_one_controller(study, study.spec.controllers.front().name);
         check_noise_seeds(noise_seeds);
         auto run = std::make_shared<SearchRun>(study, verify);

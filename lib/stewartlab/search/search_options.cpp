@@ -16,6 +16,10 @@ const char* search_method_name(SearchMethod method) {
   return kNames[static_cast<int>(method)];
 }
 
+void check_threads(int threads) {
+  if (threads < 0) throw InputError("--threads must be >= 0");
+}
+
 void check_noise_seeds(std::int64_t noise_seeds) {
   if (noise_seeds < 0) {
     throw InputError("--noise-seeds " + std::to_string(noise_seeds) +

@@ -39,6 +39,8 @@ struct SearchOptions {
 SearchMethod parse_search_method(const std::string& name);
 const char* search_method_name(SearchMethod method);
 
+// Throws InputError for threads below 0 (--threads; 0 is one per core).
+void check_threads(int threads);
 // Throws InputError for noise seeds below 0 (--noise-seeds).
 void check_noise_seeds(std::int64_t noise_seeds);
 // Throws InputError unless `plant` is a plant to verify on (--verify): simbody, task_space, plate.
