@@ -77,7 +77,7 @@ stewartlab_layer(results ON study SOURCES attribute_checksum.cpp gathered_write.
   output_path.cpp results_file.cpp file_kind.cpp results_merge.cpp results_reader.cpp
   trial_journal.cpp writer_lock.cpp)
 stewartlab_layer(runner ON parsers results SOURCES run_scheduler.cpp shard.cpp study_context.cpp
-  study_runner.cpp thread_start.cpp trial_runs.cpp)
+  study_runner.cpp thread_start.cpp trial_runs.cpp worker_threads.cpp)
 stewartlab_layer(search ON runner SOURCES search_options.cpp search_replay.cpp
   worst_case_search.cpp)
 
@@ -184,7 +184,7 @@ set(internal_headers config/config_diff.hpp config/key_override.hpp config/value
   results/hdf5_support.hpp
   results/output_path.hpp results/results_reader.hpp
   results/trial_journal.hpp results/writer_lock.hpp runner/run_scheduler.hpp
-  runner/thread_start.hpp)
+  runner/thread_start.hpp runner/worker_threads.hpp)
 set(excluded PATTERN mpi EXCLUDE)
 foreach(header IN LISTS internal_headers)
   string(REPLACE "." "\\." header "${header}")

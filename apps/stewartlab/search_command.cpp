@@ -133,7 +133,9 @@ int search_command(const std::vector<std::string>& args) {
          "PLANT: re-run the worst point on this plant (simbody: the closed chain; task_space or "
          "plate) and print its value beside the search plant's")
         ("out", po::value<std::string>(), "results file to write (default: search.h5)")
-        ("threads", po::value<int>()->default_value(0), "worker threads (0: one per core)")
+        ("threads", po::value<int>()->default_value(0),
+         "worker threads (0: one per core; one for a study with a Python law, whose calls take "
+         "turns)")
         ("overwrite", "replace an existing results file")
         ("quiet", "print only the outcome, not the file's summary");
     // clang-format on

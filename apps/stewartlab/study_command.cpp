@@ -30,7 +30,9 @@ int study_command(const std::vector<std::string>& args) {
          "a,b: run only these controllers of the study, in this order")
         ("only-trial", po::value<std::int64_t>(),
          "replay this trial of the study alone, every signal kept (its numbers as in the study)")
-        ("threads", po::value<int>()->default_value(0), "worker threads (0: one per core)")
+        ("threads", po::value<int>()->default_value(0),
+         "worker threads (0: one per core; one for a study with a Python law, whose calls take "
+         "turns)")
         ("stop-wait", po::value<double>()->default_value(30.0),
          "after Ctrl-C or SIGTERM, wait at most this long (s) for the running trials")
         ("shard", po::value<std::string>(),

@@ -8,11 +8,13 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <thread>
 
 #include "cli_support.hpp"
 #include "crosscheck_output.hpp"
 #include "progress_display.hpp"
 #include "stewartlab/error.hpp"
+#include "stewartlab/runner/worker_threads.hpp"
 #include "study_summary.hpp"
 
 namespace stewartlab::cli {
@@ -142,6 +144,13 @@ StudyReport run_study_with_progress(const LoadedStudy& study, StudyOptions optio
                                     ProgressStyle style) {
   for (const std::string& warning : study.spec.warnings)
     std::cerr << "warning: " << warning << "\n";
+  const std::string serial = one_call_at_a_time_controller(study.spec);
+  if (options.threads == 0 && !options.executor && !serial.empty() &&
+      std::thread::hardware_concurrency() > 1) {
+    std::cerr << "note: one worker thread: controller '" << serial
+              << "' has a Python law, whose calls take turns in a process (the GIL); "
+                 "mpirun -n N or --shard I/N runs it on more cores (--threads N to choose)\n";
+  }
   ProgressReporter reporter(study, style, options.stop_wait);
   options.observer = &reporter;
   try {

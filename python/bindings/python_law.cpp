@@ -114,6 +114,8 @@ class PythonLawSetup final : public LawSetup {
     py::dict released_params = std::move(params_);
   }
 
+  bool one_call_at_a_time() const override { return true; }  // each call holds the GIL
+
   std::unique_ptr<Controller> make(const PlatformModel& model) const override {
     py::gil_scoped_acquire gil;
     try {

@@ -14,6 +14,7 @@
 #include "stewartlab/parsers/study_file.hpp"
 #include "stewartlab/results/results_merge.hpp"
 #include "stewartlab/runner/study_runner.hpp"
+#include "stewartlab/runner/worker_threads.hpp"
 #include "stewartlab/study/plant_kind_name.hpp"
 #include "stewartlab/study/trial_sampler.hpp"
 
@@ -200,7 +201,8 @@ void bind_runner(py::module_& m) {
       py::arg("shard") = py::none(), py::arg("stop_wait") = 30.0,
       py::arg("progress") = py::none(),
       "Runs a Study into the results file `out` (docs/reference/results-format.md), as `stewartlab "
-      "study` does, in this process: threads (0: one per core), resume, overwrite, trial (run "
+      "study` does, in this process: threads (0: one per core, or one for a study with a Python "
+      "law), resume, overwrite, trial (run "
       "that trial alone), shard (\"I/N\": the trials whose id % N == I - 1, as --shard; "
       "merge_results joins the N files). Python laws are called from the worker threads, one at "
       "a time under the GIL (stewartlab.run_study's processes runs a study on several "
@@ -219,6 +221,15 @@ void bind_runner(py::module_& m) {
       py::arg("study"), py::arg("out"),
       "Raises InputError unless `out` can take the study's results (run_study's check of its "
       "path, before anything is written); for run_study's processes.");
+  m.def(
+      "_worker_threads",
+      [](const LoadedStudy& study, int requested, int cores) {
+        return worker_threads(study.spec, requested, cores);
+      },
+      py::arg("study"), py::arg("requested"), py::arg("cores"),
+        "The worker threads of one process (runner/worker_threads.hpp): `requested` if above 0, "
+        "else one per core of `cores`, or one when a controller's law takes its calls one at a "
+        "time (a Python law); for run_study's processes.");
   m.def(
       "merge_results",
       [](const std::string& out, const std::vector<std::string>& shards, bool overwrite) {

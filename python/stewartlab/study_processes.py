@@ -35,7 +35,8 @@ def run_study(study, out, *, processes=1, threads=0, resume=False, overwrite=Fal
 
     processes: 1 (default) runs it in this process (stewartlab._core.run_study, below); N > 1
     runs its trials on N child processes (at most one per trial), each with `threads` worker
-    threads (0: this process's cores shared among them), and merges their files into `out`: the
+    threads (0: this process's cores shared among them; one for a study with a Python law,
+    whose calls take turns within a process), and merges their files into `out`: the
     same file as one process.
     The children import again every module whose import registered a Python law the study uses
     (register_law), and load the study again from its file with the same arguments (a study file
@@ -69,8 +70,9 @@ def run_study(study, out, *, processes=1, threads=0, resume=False, overwrite=Fal
                                    f"with {name}={value!r}")
     _core._check_study_output(study, out)
     count = min(processes, study.trials)
-    if threads == 0:  # the cores this process may use, shared out (the file is the same)
-        threads = max(1, len(os.sched_getaffinity(0)) // count)
+    if threads == 0:  # the cores this process may use, shared out (the file is the same); one
+        # per process for a Python law, whose calls take turns within a process
+        threads = _core._worker_threads(study, 0, len(os.sched_getaffinity(0)) // count)
     job = shard_job(study, threads, stop_wait)
     parts = os.path.abspath(out) + ".parts"
     shard_files = [os.path.join(parts, f"shard-{i}-of-{count}.h5") for i in range(1, count + 1)]

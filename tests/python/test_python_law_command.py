@@ -95,6 +95,50 @@ class PythonLawCommandTest(TempDirTest):
         self.assertEqual(result.returncode, 0, result.stderr)
         self.assertEqual(config_of(out)["study"]["python_laws"], [LAW_FILE])
 
+    def test_a_python_law_runs_on_one_thread_by_default_and_says_so(self):
+        """Two threads of one process only take turns at a Python law (the GIL), slower than one:
+        without --threads such a study runs one worker thread and says why; --threads 2 still
+        runs two."""
+        idents = self.path("idents.txt")
+        law = self.write("thread_law.py", f"""import sys, threading
+sys.path.insert(0, {os.path.dirname(LAW_FILE)!r})
+import leg_pid
+import stewartlab as sl
+
+seen = set()
+
+class Recorded(leg_pid.LegPid):
+    def compute(self, measurement, reference, dt):
+        if threading.get_ident() not in seen:  # each calling thread once, in the file
+            seen.add(threading.get_ident())
+            with open({idents!r}, "a") as f:
+                f.write(f"{{threading.get_ident()}}\\n")
+        return super().compute(measurement, reference, dt)
+
+sl.register_law("thread_pid", Recorded, params={{"kp": (4e6, "N/m", "gain"),
+    "ki": (1e6, "N/(m s)", "gain"), "kd": (1e4, "N s/m", "gain"),
+    "preload": (leg_pid.demo_preload, "N", "preload")}})
+""")
+        study = self.write("thread_study.toml", f'''extends = "{PLATE_STUDY}"
+trials = 4
+python_laws = ["{law}"]
+[run]
+duration = 0.05
+[controllers.thread_pid]
+''')
+        for extra, threads in (([], 1), (["--threads", "2"], 2)):
+            if os.path.exists(idents):
+                os.remove(idents)
+            result = run("study", study, *extra, "--out", self.path("t.h5"), "--overwrite")
+            self.assertEqual(result.returncode, 0, result.stderr)
+            with open(idents) as f:
+                self.assertEqual(len(f.read().split()), threads, extra)
+            said = "note: one worker thread: controller 'thread_pid' has a Python law"
+            if not extra and os.cpu_count() > 1:
+                self.assertIn(said, result.stderr)
+            else:
+                self.assertNotIn(said, result.stderr)
+
     def test_a_file_that_raises_or_registers_nothing_is_exit_2_naming_it(self):
         for name, text, needle in (("raises.py", "raise RuntimeError('no law here')\n",
                                     "no law here"),

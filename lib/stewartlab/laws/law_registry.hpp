@@ -57,6 +57,10 @@ class LawSetup {
   }
   // The law's robust term v (robust_term.hpp), for the sampled-loop check; null without one.
   virtual const RobustTermParams* robust_term() const { return nullptr; }
+  // Whether its controllers' calls run one at a time in a process whatever the threads (a
+  // Python law: the interpreter's lock); a study of such a law runs one thread per process by
+  // default (runner/worker_threads.hpp).
+  virtual bool one_call_at_a_time() const { return false; }
 };
 
 // A LawSetup holding a law's parameter struct, reachable by type (dynamic_cast) for tests and

@@ -17,6 +17,7 @@
 
 #include "stewartlab/error.hpp"
 #include "stewartlab/mpi/run_message.hpp"
+#include "stewartlab/runner/worker_threads.hpp"
 
 namespace stewartlab {
 namespace {
@@ -69,12 +70,11 @@ double rank_timeout() {
   return t;
 }
 
-// 0: this node's cores shared by the ranks on it.
-int threads_per_rank(int threads) {
-  if (threads > 0) return threads;
+// 0: this node's cores shared by the ranks on it (worker_threads' choice for that share).
+int threads_per_rank(const StudySpec& spec, int threads) {
   const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
   const int ranks = local ? std::max(1, std::atoi(local)) : 1;
-  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / ranks);
+  return worker_threads(spec, threads, static_cast<int>(std::thread::hardware_concurrency()) / ranks);
 }
 
 void send(const void* data, int bytes, int to, int tag) {
@@ -178,7 +178,7 @@ std::optional<RunExecutor> MpiStudy::attach(const LoadedStudy& study, int thread
   if (!m.started || m.size < 2) return std::nullopt;
   m.study = &study;
   m.context = study_context(study);
-  m.slot_rank.assign(static_cast<std::size_t>(threads_per_rank(threads)), 0);
+  m.slot_rank.assign(static_cast<std::size_t>(threads_per_rank(study.spec, threads)), 0);
   m.last_heard.assign(static_cast<std::size_t>(m.size), Clock::now());
   for (int r = 1; r < m.size; ++r) {
     std::int64_t worker_threads = 0;  // 0: the worker could not load the study
@@ -351,7 +351,7 @@ void MpiStudy::Impl::end_worker() {
 
 int MpiStudy::serve(const LoadedStudy& study, int threads) {
   Impl& m = *impl_;
-  const std::int64_t count = threads_per_rank(threads);
+  const std::int64_t count = threads_per_rank(study.spec, threads);
   const StudyContext context = study_context(study);
   send(&count, sizeof count, 0, kHello);
   m.served = true;

@@ -10,6 +10,7 @@
 #include "stewartlab/results/output_path.hpp"
 #include "stewartlab/results/results_file.hpp"
 #include "stewartlab/runner/run_scheduler.hpp"
+#include "stewartlab/runner/worker_threads.hpp"
 #include "stewartlab/study/trial_sampler.hpp"
 
 namespace stewartlab {
@@ -112,8 +113,8 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
   // trial order.
   const auto controllers = static_cast<std::int64_t>(spec.controllers.size());
   const std::int64_t runs_to_do = (header.trials - report.trials_in_file) * controllers;
-  const std::int64_t wanted =
-      options.threads > 0 ? options.threads : std::thread::hardware_concurrency();
+  const std::int64_t wanted = worker_threads(
+      spec, options.threads, static_cast<int>(std::thread::hardware_concurrency()));
   RunExecutor executor = options.executor.value_or(RunExecutor{
       0, [&](int, const TrialOutcome& trial, std::size_t c, const std::atomic<bool>* abandon) {
         return run_controller(study, context, trial, c, abandon);

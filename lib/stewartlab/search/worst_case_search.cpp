@@ -18,6 +18,7 @@
 #include "stewartlab/error.hpp"
 #include "stewartlab/results/results_file.hpp"
 #include "stewartlab/runner/study_runner.hpp"
+#include "stewartlab/runner/worker_threads.hpp"
 #include "stewartlab/study/sampling_design.hpp"
 #include "stewartlab/study/trial_sampler.hpp"
 
@@ -47,11 +48,11 @@ void run_batch(std::vector<TrialOutcome>& trials, const RunExecutor& executor) {
   if (failure) std::rethrow_exception(failure);
 }
 
-// run_controller on this process's threads (0: one per core).
+// run_controller on this process's threads (0: worker_threads' choice).
 RunExecutor local_executor(const LoadedStudy& study, const StudyContext& context, int threads) {
   const int wanted =
-      threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
-  return RunExecutor{std::max(wanted, 1),
+      worker_threads(study.spec, threads, static_cast<int>(std::thread::hardware_concurrency()));
+  return RunExecutor{wanted,
                      [&study, &context](int, const TrialOutcome& trial, std::size_t c,
                                         const std::atomic<bool>* abandon) {
                        return run_controller(study, context, trial, c, abandon);

@@ -1,0 +1,20 @@
+#include "worker_threads.hpp"
+
+#include <algorithm>
+
+namespace stewartlab {
+
+std::string one_call_at_a_time_controller(const StudySpec& spec) {
+  for (const ControllerSpec& controller : spec.controllers) {
+    if (controller.setup && controller.setup->one_call_at_a_time()) return controller.name;
+  }
+  return "";
+}
+
+int worker_threads(const StudySpec& spec, int requested, int cores) {
+  if (requested > 0) return requested;
+  if (!one_call_at_a_time_controller(spec).empty()) return 1;
+  return std::max(cores, 1);
+}
+
+}  // namespace stewartlab
