@@ -17,7 +17,9 @@ import numpy as np
 
 from results_support import CLI, PLATE_STUDY, SANITIZED, differences, open_results, run
 
-KILLS = 8 if SANITIZED else 30
+# Under the sanitizers each kill costs several times as much; four still put two kills after a
+# finished trial (the odd ones count from it).
+KILLS = 4 if SANITIZED else 30
 
 
 def start(out, *extra):
@@ -124,7 +126,9 @@ class KillTest(unittest.TestCase):
 class JournalTest(unittest.TestCase):
     """A results file damaged after its study stopped (a torn superblock, a truncation, a
     deletion) is rebuilt from its journal by --resume, equal to an uninterrupted run."""
-    TRIALS = "40"  # enough that a study is still running when its third trial is reported
+    # Enough that a study is still running when its third trial is reported (a sanitized trial
+    # takes several times as long).
+    TRIALS = "12" if SANITIZED else "40"
 
     @classmethod
     def setUpClass(cls):
@@ -255,8 +259,9 @@ class JournalTest(unittest.TestCase):
 class ControllerCountTest(unittest.TestCase):
     """A study of many controllers (a sweep of one key) writes, reads and resumes: the writer
     used to abort with heap corruption past about 100 (HDF5's metadata cache evicting a chunk
-    index under SWMR)."""
-    CONTROLLERS = 300
+    index under SWMR): 300, or under the sanitizers (each controller's start-up instrumented)
+    110, still past it."""
+    CONTROLLERS = 110 if SANITIZED else 300
 
     def test_a_sweep_of_many_controllers_is_written_whole(self):
         values = ",".join(str(k) for k in range(1, self.CONTROLLERS + 1))

@@ -191,6 +191,8 @@ class DamagedAttributeTest(GoodFileTest):
             self.assertEqual(opened.returncode, info.returncode, f"{what}: {opened.stderr}")
             self.assertNotIn("Traceback", opened.stderr, what)
 
+    @unittest.skipIf(SANITIZED, "stewartlab.results.open is Python and h5py, which the "
+                     "sanitizers do not instrument")
     def test_the_columns_of_a_signal_flipped_in_the_heap_are_refused_by_open(self):
         # The case: a byte of /timeseries/<c>/friction's `columns` ("leg1" ...), which
         # made stewartlab.results.open crash with a segmentation fault.

@@ -19,9 +19,9 @@ from results_support import (CLI, PLATE_STUDY, SANITIZED, SOURCE, TempDirTest, d
                              trials_in)
 
 MPIEXEC = os.environ["STEWARTLAB_MPIEXEC"]
-# Long enough to interrupt: about 10 s on one core, and under the sanitizers, whose build runs
-# a trial several times slower, with a third of the trials.
-LONG_TRIALS = 100 if SANITIZED else 300
+# Long enough to interrupt after its 5th trial: about 10 s on one core, and under the
+# sanitizers, whose build runs a trial several times slower, with 40 trials.
+LONG_TRIALS = 40 if SANITIZED else 300
 LONG = ("--trials", str(LONG_TRIALS))
 
 
