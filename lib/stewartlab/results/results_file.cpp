@@ -626,6 +626,62 @@ JournalTrial file_trial(hid_t from, const std::vector<std::string>& names, hsize
   return t;
 }
 
+// The trial of a file's rows (file_trial), decoded into what its TrialRecord was made from: the
+// writer's tables (kRunDatasets) read backwards, each value written where the writer took it.
+RecordedTrial recorded_trial(const JournalTrial& rows, const ResultsHeader& header) {
+  RecordedTrial trial;
+  trial.id = rows.id;
+  trial.params.assign(header.params.size(), std::numeric_limits<double>::quiet_NaN());
+  trial.runs.resize(header.controllers.size());
+  std::vector<RunRecord> records;
+  for (RecordedRun& run : trial.runs) records.push_back({&run.result, {}, {}});
+  auto doubles = [](const RowWrite& r, double* to, std::size_t n) {
+    if (r.bytes.size() != n * sizeof(double)) {
+      throw std::logic_error("/" + r.dataset + ": a row of " + std::to_string(r.bytes.size()) +
+                             " bytes, not " + std::to_string(n) + " values");
+    }
+    std::memcpy(to, r.bytes.data(), r.bytes.size());
+  };
+  const std::string params = "trials/params/";
+  for (const RowWrite& r : rows.rows) {
+    if (r.dataset == "trials/seed") {
+      std::memcpy(&trial.seed, r.bytes.data(), sizeof trial.seed);
+    } else if (r.dataset.rfind(params, 0) == 0) {
+      for (std::size_t k = 0; k < header.params.size(); ++k) {
+        if (header.params[k].name == r.dataset.substr(params.size())) {
+          doubles(r, &trial.params[k], 1);
+        }
+      }
+    }
+    for (std::size_t c = 0; c < header.controllers.size(); ++c) {
+      const std::string group = "runs/" + header.controllers[c] + "/";
+      if (r.dataset.rfind(group, 0) != 0) continue;
+      const std::string name = r.dataset.substr(group.size());
+      RunResult& result = trial.runs[c].result;
+      if (name == "status") {
+        result.status = static_cast<RunStatus>(static_cast<std::int8_t>(r.bytes.at(0)));
+      } else if (name == "message") {
+        const auto* text = reinterpret_cast<const char*>(r.bytes.data());
+        result.message.assign(text, strnlen(text, r.bytes.size()));
+      } else if (name == "requirement_margin") {
+        result.requirement_margins.resize(r.bytes.size() / sizeof(double));
+        doubles(r, result.requirement_margins.data(), result.requirement_margins.size());
+      }
+      for (const auto& d : kRunDatasets) {
+        // The value's address in records[c], which points into `trial`: not const there.
+        if (name == d.name) {
+          doubles(r, const_cast<double*>(d.value(records[c])), d.columns == Columns::none ? 1 : 6);
+        }
+      }
+    }
+  }
+  for (std::size_t c = 0; c < records.size(); ++c) {
+    trial.runs[c].bounds = records[c].bounds;
+    trial.runs[c].crosscheck = records[c].crosscheck;
+  }
+  return trial;
+}
+
 }  // namespace
 
 struct ResultsFile::Impl {
@@ -952,6 +1008,17 @@ std::vector<std::int64_t> ResultsFile::trial_ids() const {
 }
 
 const std::string& ResultsFile::repair() const { return impl_->repair; }
+
+std::vector<RecordedTrial> ResultsFile::recorded_trials() const {
+  Impl& impl = *impl_;
+  const auto names = row_datasets(impl.file.get());
+  std::vector<RecordedTrial> trials;
+  for (hsize_t row = 0; row < impl.trials; ++row) {
+    trials.push_back(
+        recorded_trial(file_trial(impl.file.get(), names, row, -1, impl.types), impl.header));
+  }
+  return trials;
+}
 
 void ResultsFile::append(const TrialRecord& record) {
   Impl& impl = *impl_;

@@ -79,6 +79,22 @@ struct TrialRecord {
   bool keep_timeseries = false;
 };
 
+// A run of a trial the file holds, read back into what its RunRecord was made from.
+struct RecordedRun {
+  RunResult result;  // status, message, metrics, requirement margins and wall time; no signals
+  TheoryBounds bounds;
+  CrosscheckError crosscheck;
+};
+
+// A trial the file holds, read back (its signals aside): what a search's resume takes instead
+// of running the trial again (search/worst_case_search.cpp).
+struct RecordedTrial {
+  std::int64_t id = 0;
+  std::uint64_t seed = 0;
+  std::vector<double> params;     // one per ResultsHeader::params column (TrialParams::recorded)
+  std::vector<RecordedRun> runs;  // one per controller, in the header's order
+};
+
 // What a results file holds, read back (for the summary of `stewartlab info` and `study`),
 // after verifying every dataset's checksum. Per-trial vectors have one entry per whole trial,
 // in the file's row order (row k is trial trial_ids[k]).
@@ -161,6 +177,8 @@ class ResultsFile {
   std::vector<std::int64_t> trial_ids() const;
   // After resume(): how a damaged file was rebuilt from its journal (empty when it was not).
   const std::string& repair() const;
+  // The trials in the file (after resume(): those it kept), in row order, read back.
+  std::vector<RecordedTrial> recorded_trials() const;
 
   // Appends a trial (ids in order). A failure (full disk) throws naming the file and the
   // system's reason; the trials before it stay readable.
