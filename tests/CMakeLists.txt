@@ -82,7 +82,7 @@ set(python_only_modules report stats results_reader sweep_ratios viewer figures 
 foreach(module IN ITEMS results_file report stats uncertainty_designs results_format_doc
     crash_safety damaged_files output_paths results_reader study_sweeps shards mpi
     actuators control_model sweep_ratios viewer figures slurm summary layering law_plugins
-    python_law_command requirements search search_report)
+    python_law_command requirements search search_resume search_report)
   if(module STREQUAL "mpi" AND NOT (STEWARTLAB_MPI AND MPI_C_FOUND))
     continue()  # a build without MPI (configure said so)
   endif()

@@ -135,6 +135,9 @@ int search_command(const std::vector<std::string>& args) {
         ("out", po::value<std::string>(), "results file to write (default: search.h5)")
         ("threads", po::value<int>()->default_value(0), "worker threads (0: one per core)")
         ("overwrite", "replace an existing results file")
+        ("resume", "continue a search stopped or killed part way: the same command again, the "
+         "trials in --out taken as recorded and only the missing ones run (the file's search and "
+         "study must be this command's)")
         ("quiet", "print only the outcome, not the file's summary");
     // clang-format on
     add_study_override_options(options);
@@ -149,7 +152,8 @@ int search_command(const std::vector<std::string>& args) {
                       "margins there, and the `stewartlab simulate` command that replays it.\n"
                       "Under `mpirun -n K` each batch (the corners, the Sobol points, a swarm's "
                       "generation) is shared by\nthe ranks' threads; rank 0 writes the same file "
-                      "as one process.",
+                      "as one process. Ctrl-C stops after the running batch; --resume\n"
+                      "continues the file, which ends equal to an uninterrupted search's.",
                       options, args, vm, &positional)) {
       return kExitOk;
     }
@@ -157,25 +161,27 @@ int search_command(const std::vector<std::string>& args) {
     overrides.controllers = {vm["law"].as<std::string>()};
     read_study_override_options(vm, overrides);
     const int threads = vm["threads"].as<int>();
-    check_threads(threads);
+    check_threads(threads, OptionSpelling::command_line);
     const std::string study_path = vm["study"].as<std::string>();
     const LoadedStudy study = load_study(study_path, overrides);
-    check_one_controller(study, vm["law"].as<std::string>());
+    check_one_controller(study, vm["law"].as<std::string>(), OptionSpelling::command_line);
     SearchOptions search;
     search.noise_seeds = vm["noise-seeds"].as<std::int64_t>();
-    check_noise_seeds(search.noise_seeds);
+    check_noise_seeds(search.noise_seeds, OptionSpelling::command_line);
     std::optional<LoadedStudy> verify;
     if (vm.count("verify")) {
       search.verify_name = vm["verify"].as<std::string>();
-      check_verify_plant(search.verify_name);
+      check_verify_plant(search.verify_name, OptionSpelling::command_line);
       StudyOverrides verify_overrides = overrides;
       verify_overrides.plant = search.verify_name;
       verify = load_study(study_path, verify_overrides);
       search.verify = &*verify;
     }
-    search.objective = parse_search_objective(vm["objective"].as<std::vector<std::string>>(),
-                                              study.spec.run.requirements);
-    search.method = parse_search_method(vm["method"].as<std::string>());
+    search.objective =
+        parse_objective_option(vm["objective"].as<std::vector<std::string>>(),
+                               study.spec.run.requirements, OptionSpelling::command_line);
+    search.method =
+        parse_search_method(vm["method"].as<std::string>(), OptionSpelling::command_line);
     search.budget = vm["budget"].as<std::int64_t>();
     if (mpi->is_worker()) return mpi->serve(study, threads);
     search.executor = mpi->attach(study, threads);
@@ -184,9 +190,11 @@ int search_command(const std::vector<std::string>& args) {
     }
     search.out = vm.count("out") ? vm["out"].as<std::string>() : "search.h5";
     search.overwrite = vm.count("overwrite") > 0;
+    search.resume = vm.count("resume") > 0;
     search.threads = threads;
     search.stop = &install_stop_signals();
     const SearchOutcome outcome = run_search(study, search);
+    if (!outcome.repair.empty()) std::cerr << "repaired: " << outcome.repair << "\n";
 
     const SearchStudySource source{study_path, overrides.model, overrides.plant,
                                    overrides.settings};

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <thread>
 
+#include "stewartlab/error.hpp"
+
 namespace py = pybind11;
 
 namespace stewartlab::python {
@@ -17,6 +19,13 @@ constexpr auto kPollPeriod = std::chrono::milliseconds(100);
 constexpr auto kCloseGrace = std::chrono::seconds(1);
 
 }  // namespace
+
+void check_stop_wait(const std::string& function, double stop_wait) {
+  if (!(stop_wait >= 0.0 && stop_wait <= 1e6)) {
+    throw InputError(function + ": stop_wait must be a number of seconds from 0 to 1e6, got " +
+                     py::repr(py::float_(stop_wait)).cast<std::string>());
+  }
+}
 
 JobEnd run_interruptible(const std::shared_ptr<InterruptibleJob>& job, double stop_wait,
                          const std::function<void()>& poll) {

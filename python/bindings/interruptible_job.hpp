@@ -34,6 +34,10 @@ struct JobEnd {
   bool left_behind = false;                                 // the job's thread still runs, detached
 };
 
+// Throws InputError naming `function` (run_study, run_search) unless stop_wait is a number of
+// seconds from 0 to 1e6.
+void check_stop_wait(const std::string& function, double stop_wait);
+
 // Runs `job` to its end, or to a signal and the wait that follows it. Call with the GIL held.
 // `poll` (empty: none), called with the GIL at each poll until a signal comes, may raise
 // (error_already_set): that stops the job as a signal does, and is raised in the end.

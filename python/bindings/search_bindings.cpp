@@ -85,37 +85,44 @@ std::string stop_message(const SearchRun& run, double stop_wait, bool left_behin
 void bind_search(py::module_& m) {
   m.def(
       "_run_search",
-      [](const LoadedStudy& study, const std::vector<std::string>& objective, std::int64_t budget,
-         const std::string& method, const std::string& out, bool overwrite, int threads,
-         std::int64_t noise_seeds, const LoadedStudy* verify, const std::string& verify_name,
-         double stop_wait) {
-        // The command line's checks (search_command.cpp), in its words.
-        check_threads(threads);
-        check_one_controller(study, study.spec.controllers.front().name);
-        check_noise_seeds(noise_seeds);
+      [](const LoadedStudy& study, const std::string& law,
+         const std::vector<std::string>& objective, std::int64_t budget, const std::string& method,
+         const std::string& out, bool overwrite, bool resume, int threads, std::int64_t noise_seeds,
+         const LoadedStudy* verify, const std::string& verify_name, double stop_wait) {
+        // The command line's checks (search_command.cpp), naming run_search's keywords.
+        constexpr OptionSpelling python = OptionSpelling::python;
+        check_threads(threads, python);
+        check_one_controller(study, law, python);
+        check_noise_seeds(noise_seeds, python);
+        check_stop_wait("run_search", stop_wait);
         auto run = std::make_shared<SearchRun>(study, verify);
         SearchOptions& options = run->options;
-        options.objective = parse_search_objective(objective, study.spec.run.requirements);
-        options.method = parse_search_method(method);
+        options.objective = parse_objective_option(objective, study.spec.run.requirements, python);
+        options.method = parse_search_method(method, python);
         options.budget = budget;
         options.noise_seeds = noise_seeds;
         options.verify = run->verify ? &*run->verify : nullptr;
         options.verify_name = verify_name;
         options.out = out;
         options.overwrite = overwrite;
+        options.resume = resume;
         options.threads = threads;
         options.stop = &run->stop;
+        options.spelling = python;
         JobEnd end = run_interruptible(run, stop_wait, {});
         raise_job_end(end, *run, [&] { return stop_message(*run, stop_wait, end.left_behind); });
         return outcome_dict(*run);
       },
-      py::arg("study"), py::arg("objective"), py::arg("budget"), py::arg("method"), py::arg("out"),
-      py::arg("overwrite"), py::arg("threads"), py::arg("noise_seeds"), py::arg("verify"),
-      py::arg("verify_name"), py::arg("stop_wait"),
+      py::arg("study"), py::arg("law"), py::arg("objective"), py::arg("budget"), py::arg("method"),
+      py::arg("out"), py::arg("overwrite"), py::arg("resume"), py::arg("threads"),
+      py::arg("noise_seeds"), py::arg("verify"), py::arg("verify_name"), py::arg("stop_wait"),
       "The search of a Study loaded for one controller, into the file `out` (as `stewartlab "
       "search`); for stewartlab.run_search, which documents the arguments.");
-  m.def("_check_verify_plant", &check_verify_plant, py::arg("plant"),
-        "Raises InputError unless `plant` is one to verify a search's worst point on.");
+  m.def(
+      "_check_verify_plant",
+      [](const std::string& plant) { check_verify_plant(plant, OptionSpelling::python); },
+      py::arg("plant"),
+      "Raises InputError unless `plant` is one to verify a search's worst point on.");
   m.def(
       "_search_replay_command",
       [](const std::string& study_path, const std::string& model, const std::string& plant,

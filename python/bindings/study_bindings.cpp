@@ -9,6 +9,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
+#include "interruptible_job.hpp"
 #include "interruptible_study.hpp"
 #include "stewartlab/error.hpp"
 #include "stewartlab/parsers/study_file.hpp"
@@ -169,10 +170,7 @@ void bind_runner(py::module_& m) {
           throw InputError("run_study: threads must be 0 (one per core) or more, got " +
                            std::to_string(threads));
         }
-        if (!(stop_wait >= 0.0 && stop_wait <= 1e6)) {
-          throw InputError("run_study: stop_wait must be a number of seconds from 0 to 1e6, got " +
-                           py::repr(py::float_(stop_wait)).cast<std::string>());
-        }
+        check_stop_wait("run_study", stop_wait);
         if (resume && overwrite) {
           throw InputError("run_study: resume and overwrite exclude each other (resume adds the "
                            "missing trials to the file, overwrite replaces it)");

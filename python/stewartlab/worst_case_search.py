@@ -71,8 +71,8 @@ def _load(path, model, plant, law, settings, directory):
 
 
 def run_search(study, *, law, objective, budget, out="search.h5", method="optimizer",
-               noise_seeds=10, verify=None, threads=0, overwrite=False, model="", plant="",
-               settings=(), stop_wait=30.0):
+               noise_seeds=10, verify=None, threads=0, overwrite=False, resume=False, model="",
+               plant="", settings=(), stop_wait=30.0):
     """Searches the study's [uncertainty] box for the realization that makes the controller
     `law` worst, as `stewartlab search STUDY --law LAW --objective OBJ --budget N` does, and
     writes the same file (`out`, default search.h5).
@@ -82,12 +82,15 @@ def run_search(study, *, law, objective, budget, out="search.h5", method="optimi
     command has no option for are refused). objective: "final_error", "itse", "peak_force",
     "saturation_time" or "requirement NAME" (a string or its words). method: "corners",
     "sobol" or "optimizer". noise_seeds: K re-runs of the worst point (0: none). verify: None or
-    a plant ("simbody") to re-run the worst point on. threads: 0 for one per core.
+    a plant ("simbody") to re-run the worst point on. threads: 0 for one per core. resume:
+    continue the search a stopped or killed run of the same call left in `out` (as --resume:
+    the trials there are taken as recorded, the others run; the file's search must be this one).
 
     Runs without the GIL. Ctrl-C stops it as on the command line: no new batch starts (the
-    running one gets at most stop_wait seconds), the evaluations so far stay in the file, and
-    KeyboardInterrupt is raised saying so. Bad input raises InputError (a ValueError) in the
-    command's words. Returns a SearchResult.
+    running one gets at most stop_wait seconds, 0 to 1e6), the evaluations so far stay in the
+    file (resume=True continues it), and KeyboardInterrupt is raised saying so. Bad input
+    raises InputError (a ValueError) naming the keyword ("budget=0: must be at least 1
+    evaluation"). Returns a SearchResult.
     """
     path, model, plant, settings, directory = _source(study, model, plant, settings)
     words = objective.split() if isinstance(objective, str) else list(objective)
@@ -96,8 +99,8 @@ def run_search(study, *, law, objective, budget, out="search.h5", method="optimi
     if verify is not None:
         _core._check_verify_plant(verify)
         verifying = _load(path, model, verify, law, settings, directory)
-    found = _core._run_search(loaded, words, budget, method, out, overwrite, threads, noise_seeds,
-                              verifying, verify or "", stop_wait)
+    found = _core._run_search(loaded, law, words, budget, method, out, overwrite, resume, threads,
+                              noise_seeds, verifying, verify or "", stop_wait)
     controller = loaded.controllers[0]["name"]
     replay = _core._search_replay_command(path, model, plant, settings, controller,
                                           found.pop("fixing_options"))

@@ -2,7 +2,9 @@
 the same arguments (every dataset and attribute but the creation time and the checksums), and
 returns the worst the file holds, the command's replay words and its noise-seed range; a loaded
 Study searches as its file does; Ctrl-C stops it between batches with the finished evaluations
-in the file; bad input raises InputError in the command's words.
+in the file, and resume=True completes that file into the command's; bad input raises
+InputError naming the keyword (budget=0; a [sweep] law's the law given; stop_wait out of 0 ..
+1e6).
 
 Run by ctest (python.search_api) with the build's module on the path and STEWARTLAB_CLI set."""
 import os
@@ -10,6 +12,7 @@ import re
 import shlex
 import signal
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -21,6 +24,7 @@ from results_support import SOURCE, TempDirTest, differences, run
 
 ROBUSTNESS = os.path.join(SOURCE, "studies", "robustness.toml")
 REQUIREMENTS = os.path.join(SOURCE, "studies", "robustness-requirements.toml")
+PAPER_RN_GAINS = os.path.join(SOURCE, "studies", "paper-rn-gains.toml")  # a [sweep] law
 SHORT = ["run.duration=0.3", "run.final_window=0.1"]  # short runs: the test is of the search
 
 
@@ -93,15 +97,69 @@ class RunSearchTest(TempDirTest):
         assert 16 <= count < 10000 and (count - 16) % 8 == 0
         assert sr.open(out).trial_ids.size == count
 
+    def test_a_stopped_search_resumed_is_the_commands_file(self):
+        out, whole = self.path("resumed.h5"), self.path("resumed-cli.h5")
+        # 16 corners, then 4 generations of 8: a SIGINT once the corners are in stops the
+        # search after the running generation.
+        # Runs of 3 s on one thread: a generation lasts long enough for the signal to land in it.
+        settings = ["run.duration=3", "run.final_window=0.1"]
+        search = dict(law="tsmc_prototype", objective="itse", budget=48, plant="task_space",
+                      settings=settings, noise_seeds=0, threads=1)
+        ended = threading.Event()
+
+        def trials_now():
+            # As another process reads it (HDF5 here is the writer's: one open file per path).
+            found = re.search(r"trials: (\d+) of", run("info", out).stdout)
+            return int(found.group(1)) if found else 0
+
+        def stop_after_the_corners():
+            while trials_now() < 16 and not ended.is_set():
+                time.sleep(0.01)
+            if not ended.is_set():
+                os.kill(os.getpid(), signal.SIGINT)
+        stopper = threading.Thread(target=stop_after_the_corners)
+        stopper.start()
+        try:
+            with pytest.raises(KeyboardInterrupt):
+                sl.run_search(ROBUSTNESS, **search, out=out)
+        finally:
+            ended.set()
+            stopper.join()
+        assert 16 <= sr.open(out).trial_ids.size < 48
+        found = sl.run_search(ROBUSTNESS, **{**search, "threads": 2}, out=out, resume=True)
+        done = run("search", ROBUSTNESS, "--law", "tsmc_prototype", "--objective", "itse",
+                   "--budget", "48", "--plant", "task_space", *sets(settings), "--noise-seeds", "0",
+                   "--out", whole, "--quiet")
+        assert done.returncode == 0, done.stderr
+        assert differences(out, whole) == []
+        assert found.evaluations == 48
+        assert f"trial {found.trial} of" in printed(done.stdout, "worst: ")
+        with pytest.raises(sl.InputError, match="search.budget"):
+            sl.run_search(ROBUSTNESS, **{**search, "budget": 40}, out=out, resume=True)
+
+    def test_a_sweeps_law_and_stop_wait_are_named(self):
+        with pytest.raises(sl.InputError, match=re.escape("law=robust_nonlinear: names")):
+            sl.run_search(PAPER_RN_GAINS, law="robust_nonlinear", objective="itse", budget=2,
+                          out=self.path("sweep.h5"))
+        for wait in (-1.0, 2e6, float("nan")):
+            with pytest.raises(sl.InputError, match="stop_wait"):
+                sl.run_search(ROBUSTNESS, law="tsmc_prototype", objective="itse", budget=2,
+                              plant="task_space", stop_wait=wait, out=self.path("wait.h5"))
+        assert not os.path.exists(self.path("sweep.h5"))
+        assert not os.path.exists(self.path("wait.h5"))
+
     def test_bad_input_raises_input_error(self):
         common = dict(law="tsmc_prototype", budget=2, plant="task_space",
                       out=self.path("bad.h5"))
         cases = [
-            (dict(objective="itse", method="grid"), "--method 'grid'"),
-            (dict(objective="overshoot"), "unknown objective"),
-            (dict(objective="itse", noise_seeds=-1), "--noise-seeds -1"),
-            (dict(objective="itse", verify="rigid"), "--verify 'rigid'"),
-            (dict(objective="itse", budget=0), "--budget"),
+            (dict(objective="itse", method="grid"), "method='grid': unknown"),
+            (dict(objective="overshoot"), "objective='overshoot': unknown objective"),
+            (dict(objective="itse", noise_seeds=-1), "noise_seeds=-1: must be"),
+            (dict(objective="itse", verify="rigid"), "verify='rigid': unknown"),
+            (dict(objective="itse", budget=0), "budget=0: must be"),
+            (dict(objective="itse", threads=-1), "threads=-1: must be"),
+            (dict(objective="itse", resume=True, overwrite=True),
+             "resume and overwrite exclude each other"),
         ]
         for extra, words in cases:
             with pytest.raises(sl.InputError, match=re.escape(words)):

@@ -1,16 +1,27 @@
 #pragma once
 // What a worst-case search is asked (worst_case_search.hpp), and the checks of its words that
-// the command line and the Python module share (their messages name the command's options).
+// the command line and the Python module share (their messages name the option as the caller
+// spells it: OptionSpelling).
 #include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "stewartlab/parsers/study_file.hpp"
 #include "stewartlab/runner/trial_runs.hpp"
 #include "stewartlab/study/search_objective.hpp"
 
 namespace stewartlab {
+
+// How a message names an option: as the command line ("--noise-seeds -1") or as
+// stewartlab.run_search's keyword ("noise_seeds=-1").
+enum class OptionSpelling { command_line, python };
+
+// The option whose keyword is `keyword` (run_search's: "noise_seeds"), with its value's text
+// when one is given: "--noise-seeds -1" or "noise_seeds=-1"; "--resume" or "resume".
+std::string option_text(OptionSpelling spelling, const std::string& keyword,
+                        const std::string& value = "");
 
 enum class SearchMethod {
   corners,    // the box's 2^d corners (at most the budget)
@@ -22,6 +33,9 @@ enum class SearchMethod {
 struct SearchOptions {
   std::string out;
   bool overwrite = false;
+  // Continue the search whose (killed or stopped) file `out` is: the same search again, each
+  // trial the file holds taken as recorded instead of run (worst_case_search.hpp).
+  bool resume = false;
   int threads = 0;  // 0: one per core
   SearchObjective objective;
   SearchMethod method = SearchMethod::optimizer;
@@ -33,20 +47,27 @@ struct SearchOptions {
   std::string verify_name;
   std::optional<RunExecutor> executor;      // unset: run_controller on `threads` threads
   const std::atomic<bool>* stop = nullptr;  // set: no new batch starts
+  OptionSpelling spelling = OptionSpelling::command_line;  // of run_search's messages
 };
 
-// "corners", "sobol" or "optimizer"; throws InputError naming --method and what is allowed.
-SearchMethod parse_search_method(const std::string& name);
+// "corners", "sobol" or "optimizer"; throws InputError naming the method option and what is
+// allowed.
+SearchMethod parse_search_method(const std::string& name, OptionSpelling spelling);
 const char* search_method_name(SearchMethod method);
+// parse_search_objective (study/search_objective.hpp), its errors naming the objective option.
+SearchObjective parse_objective_option(const std::vector<std::string>& words,
+                                       const std::vector<RequirementSpec>& requirements,
+                                       OptionSpelling spelling);
 
-// Throws InputError for threads below 0 (--threads; 0 is one per core).
-void check_threads(int threads);
-// Throws InputError for noise seeds below 0 (--noise-seeds).
-void check_noise_seeds(std::int64_t noise_seeds);
-// Throws InputError unless `plant` is a plant to verify on (--verify): simbody, task_space, plate.
-void check_verify_plant(const std::string& plant);
+// Throws InputError for threads below 0 (0 is one per core).
+void check_threads(int threads, OptionSpelling spelling);
+// Throws InputError for noise seeds below 0.
+void check_noise_seeds(std::int64_t noise_seeds, OptionSpelling spelling);
+// Throws InputError unless `plant` is a plant to verify on: simbody, task_space, plate.
+void check_verify_plant(const std::string& plant, OptionSpelling spelling);
 // Throws InputError unless the study, loaded for the controller `law`, has that one controller
-// (a law with a [sweep] has several: --law names one variant).
-void check_one_controller(const LoadedStudy& study, const std::string& law);
+// (a law with a [sweep] has several: the law option names one variant).
+void check_one_controller(const LoadedStudy& study, const std::string& law,
+                          OptionSpelling spelling);
 
 }  // namespace stewartlab

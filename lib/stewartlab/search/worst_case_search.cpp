@@ -1,6 +1,8 @@
 #include "worst_case_search.hpp"
 
 #include <algorithm>
+#include <iomanip>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -20,6 +22,7 @@
 #include "stewartlab/runner/study_runner.hpp"
 #include "stewartlab/study/sampling_design.hpp"
 #include "stewartlab/study/trial_sampler.hpp"
+#include "stewartlab/study/uncertainty_spec.hpp"
 
 namespace stewartlab {
 namespace {
@@ -80,7 +83,8 @@ SearchRerun rerun_record(const SearchObjective& objective, const RunResult& run)
   return {value_or_nan(objective, run), run.status, run.requirement_margins};
 }
 
-// Runs candidates as the file's next trials and keeps what they gave.
+// Runs candidates as the file's next trials and keeps what they gave; those the file already
+// holds (a resume's) are taken as recorded.
 class Evaluator {
  public:
   Evaluator(const LoadedStudy& study, const SearchOptions& options, const SearchBox& box,
@@ -92,7 +96,8 @@ class Evaluator {
         context_(study_context(study)),
         executor_(options.executor ? *options.executor
                                    : local_executor(study, context_, options.threads)),
-        seed_(trial_seed(study.spec.seed, 0)) {}
+        seed_(trial_seed(study.spec.seed, 0)),
+        recorded_(file.recorded_trials()) {}
 
   std::int64_t spent() const { return static_cast<std::int64_t>(evaluations_.size()); }
   const std::vector<std::int64_t>& batches() const { return batches_; }
@@ -108,13 +113,21 @@ class Evaluator {
       trials.push_back(
           search_trial(spec, box_, spent() + static_cast<std::int64_t>(k), seed_, points[k]));
     }
-    run_batch(trials, executor_);
+    // The file's trials are ids 0, 1, ...: those of this batch it holds come first.
+    const auto first = static_cast<std::size_t>(spent());
+    const std::size_t held =
+        std::min(trials.size(), recorded_.size() > first ? recorded_.size() - first : 0);
+    for (std::size_t k = 0; k < held; ++k) trials[k].runs[0] = recorded_run(trials[k]);
+    std::vector<TrialOutcome> fresh(std::make_move_iterator(trials.begin() + held),
+                                    std::make_move_iterator(trials.end()));
+    run_batch(fresh, executor_);
+    std::move(fresh.begin(), fresh.end(), trials.begin() + held);
     batches_.push_back(static_cast<std::int64_t>(trials.size()));
 
     std::vector<double> badness;
     for (std::size_t k = 0; k < trials.size(); ++k) {
       const TrialOutcome& t = trials[k];
-      file_.append(trial_record(spec, t));
+      if (k >= held) file_.append(trial_record(spec, t));
       const RunResult& run = t.runs[0].result;
       SearchEvaluation e;
       e.trial = t.id;
@@ -148,6 +161,27 @@ class Evaluator {
   }
 
  private:
+  // The file's run of trial t, once its draws are t's: else the file is another search's (the
+  // same configuration, other candidates: an edited file, or another version's swarm).
+  ControllerRun recorded_run(const TrialOutcome& t) const {
+    const RecordedTrial& r = recorded_.at(static_cast<std::size_t>(t.id));
+    if (r.params != t.params.recorded) {
+      std::size_t k = 0;
+      while (k + 1 < r.params.size() && r.params[k] == t.params.recorded[k]) ++k;
+      std::ostringstream msg;
+      msg << std::setprecision(17) << options_.out << ": trial " << t.id << " holds "
+          << recorded_parameters(study_.spec.uncertainty).at(k).name << " = " << r.params[k]
+          << " where this search's trial " << t.id << " draws " << t.params.recorded[k]
+          << ": the file was written by another search; "
+          << option_text(options_.spelling, "resume")
+          << " continues only the search that wrote it (write this one to another "
+          << option_text(options_.spelling, "out") << ")";
+      throw InputError(msg.str());
+    }
+    const RecordedRun& run = r.runs.front();
+    return {run.result, run.bounds, run.crosscheck};
+  }
+
   const LoadedStudy& study_;
   const SearchOptions& options_;
   const SearchBox& box_;
@@ -156,7 +190,8 @@ class Evaluator {
   const RunExecutor executor_;
   const std::uint64_t seed_;
   std::vector<SearchEvaluation> evaluations_;
-  std::vector<std::int64_t> batches_;  // the size of each evaluate(), in order
+  std::vector<std::int64_t> batches_;          // the size of each evaluate(), in order
+  const std::vector<RecordedTrial> recorded_;  // the file's trials when evaluation began
 };
 
 // pagmo's view of the box: the unit cube, fitness = -badness (pagmo minimises), evaluated a
@@ -230,7 +265,7 @@ void optimise(Evaluator& evaluator, const std::vector<std::vector<double>>& star
 // chosen (the objective, whether it is a metric or a requirement's margin, so that a requirement
 // named like a metric is not ambiguous, and the sizes of the batches, in the order they run),
 // and makes `study --resume` (which would add trials of the study's own design) refuse the file
-// as another configuration.
+// as another configuration, and a search's --resume the file of another search's options.
 std::string search_record(const SearchOptions& options, const std::vector<std::int64_t>& batches) {
   const bool requirement = options.objective.kind == SearchObjective::Kind::requirement;
   toml::array sizes;
@@ -251,7 +286,11 @@ std::string search_record(const SearchOptions& options, const std::vector<std::i
 
 SearchOutcome run_search(const LoadedStudy& study, const SearchOptions& options) {
   const StudySpec& spec = study.spec;
-  if (options.budget < 1) throw InputError("--budget must be at least 1 evaluation");
+  const OptionSpelling spelling = options.spelling;
+  if (options.budget < 1) {
+    throw InputError(option_text(spelling, "budget", std::to_string(options.budget)) +
+                     ": must be at least 1 evaluation");
+  }
   SearchOutcome outcome;
   outcome.box = search_box(spec.uncertainty, spec.source);
   const auto dims = outcome.box.dimensions.size();
@@ -290,7 +329,14 @@ SearchOutcome run_search(const LoadedStudy& study, const SearchOptions& options)
   header.config += search_record(options, batches);
   header.timeseries_trials =
       spec.timeseries < 0 ? planned : std::min<std::int64_t>(spec.timeseries, planned);
-  ResultsFile file = ResultsFile::create(options.out, header, options.overwrite, false);
+  if (options.resume && options.overwrite) {
+    throw InputError(option_text(spelling, "resume") + " and " +
+                     option_text(spelling, "overwrite") +
+                     " exclude each other (resume continues the file, overwrite replaces it)");
+  }
+  ResultsFile file = options.resume ? ResultsFile::resume(options.out, header)
+                                    : ResultsFile::create(options.out, header, options.overwrite);
+  outcome.repair = file.repair();
   Evaluator evaluator(study, options, outcome.box, file);
   const std::vector<double> badness = evaluator.evaluate(start);
   optimise(evaluator, start, badness, dims, size, generations, spec.seed, options.stop);

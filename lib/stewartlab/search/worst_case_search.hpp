@@ -8,6 +8,12 @@
 // rank's: SearchOptions::executor) and appended in order, so the file is the same whatever the
 // thread and rank counts.
 //
+// A resume (SearchOptions::resume) runs the same search again: the search is deterministic (the
+// study's seed and the recorded options give the same candidates, pagmo's swarm is seeded and
+// sees each candidate's badness, which comes from its run alone), so each trial the file holds
+// is taken as recorded, its draws checked to be the candidate's, and only the others are run and
+// appended. The file's configuration, its [search] record with it, must be the search's.
+//
 // After the search, the worst point is run again, never into the file: on K noise seeds (trials
 // 0..K-1's seeds of the study, trial 0's being the search's own, so the range holds the value the
 // search found) and, with a verifying study, on that study's plant (the Simbody closed chain).
@@ -45,9 +51,11 @@ struct SearchOutcome {
   std::vector<std::string> fixing_options;    // --set options that replay the worst
   std::vector<SearchRerun> noise_reruns;      // on seeds 0..K-1 (none when stopped)
   std::optional<SearchRerun> verified;        // on the verifying study's plant
+  std::string repair;  // how a resume rebuilt a damaged file from its journal (empty: it did not)
 };
 
-// Throws InputError for a box that cannot be searched, a budget below 1 or an output refused.
+// Throws InputError for a box that cannot be searched, a budget below 1 or an output refused,
+// and for a resume of a file another search (or study) wrote.
 SearchOutcome run_search(const LoadedStudy& study, const SearchOptions& options);
 
 }  // namespace stewartlab

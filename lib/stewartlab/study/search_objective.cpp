@@ -25,7 +25,8 @@ const char* const kAllowed =
 }  // namespace
 
 SearchObjective parse_search_objective(const std::vector<std::string>& words,
-                                       const std::vector<RequirementSpec>& requirements) {
+                                       const std::vector<RequirementSpec>& requirements,
+                                       const std::string& option) {
   SearchObjective o;
   if (words.size() == 2 && words[0] == "requirement") {
     std::string names;
@@ -39,9 +40,7 @@ SearchObjective parse_search_objective(const std::vector<std::string>& words,
       }
       names += (k ? ", " : "") + requirements[k].name;
     }
-    throw InputError("--objective requirement " + words[1] +
-                     ": the study has no such "
-                     "requirement (its [requirements]: " +
+    throw InputError(option + ": the study has no such requirement (its [requirements]: " +
                      (names.empty() ? "none" : names) + ")");
   }
   if (words.size() == 1) {
@@ -54,9 +53,7 @@ SearchObjective parse_search_objective(const std::vector<std::string>& words,
       }
     }
   }
-  std::string given;
-  for (const std::string& w : words) given += (given.empty() ? "" : " ") + w;
-  throw InputError("--objective '" + given + "': unknown objective (" + kAllowed + ")");
+  throw InputError(option + ": unknown objective (" + kAllowed + ")");
 }
 
 double objective_value(const SearchObjective& o, const RunResult& run) {

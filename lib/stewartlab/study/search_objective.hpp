@@ -17,9 +17,11 @@ struct SearchObjective {
 };
 
 // The objective named by `words` (["final_error"], ["requirement", "NAME"], ...) for a study
-// whose runs check `requirements`. Throws InputError saying what is allowed.
+// whose runs check `requirements`. Throws InputError saying what is allowed, its message
+// starting with `option`, the words as the caller took them ("--objective 'itse'").
 SearchObjective parse_search_objective(const std::vector<std::string>& words,
-                                       const std::vector<RequirementSpec>& requirements);
+                                       const std::vector<RequirementSpec>& requirements,
+                                       const std::string& option);
 
 // The objective's value of a run, in its units: the requirement's margin (worse: lower), or the
 // metric (worse: higher) - final_error the largest max |e| over the final window on X, Y, Z, itse
