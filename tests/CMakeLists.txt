@@ -22,7 +22,7 @@ stewartlab_test(nominal_test
 stewartlab_test(config_test config/config_diff_test.cpp)
 stewartlab_test(fuzz_test config/toml_fuzz_test.cpp)
 stewartlab_test(parsers_test parsers/model_file_test.cpp parsers/study_file_test.cpp)
-stewartlab_test(results_test results/trial_journal_test.cpp)
+stewartlab_test(results_test results/trial_journal_test.cpp results/recorded_trials_test.cpp)
 stewartlab_test(cli_test cli/model_command_test.cpp cli/laws_command_test.cpp cli/study_command_test.cpp)
 add_dependencies(cli_test stewartlab-cli)
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)

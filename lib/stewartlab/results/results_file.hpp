@@ -82,7 +82,7 @@ struct TrialRecord {
 // A run of a trial the file holds, read back into what its RunRecord was made from.
 struct RecordedRun {
   RunResult result;  // status, message, metrics, requirement margins and wall time; no signals
-  TheoryBounds bounds;
+  TheoryBounds bounds;  // the stored values (`available`, which the file does not keep: false)
   CrosscheckError crosscheck;
 };
 
