@@ -22,7 +22,7 @@ stewartlab_test(nominal_test
 stewartlab_test(config_test config/config_diff_test.cpp)
 stewartlab_test(fuzz_test config/toml_fuzz_test.cpp)
 stewartlab_test(parsers_test parsers/model_file_test.cpp parsers/study_file_test.cpp)
-stewartlab_test(results_test results/trial_journal_test.cpp)
+stewartlab_test(results_test results/trial_journal_test.cpp results/recorded_trials_test.cpp)
 stewartlab_test(cli_test cli/model_command_test.cpp cli/laws_command_test.cpp cli/study_command_test.cpp)
 add_dependencies(cli_test stewartlab-cli)
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
@@ -82,7 +82,7 @@ set(python_only_modules report stats results_reader sweep_ratios viewer figures 
 foreach(module IN ITEMS results_file report stats uncertainty_designs results_format_doc
     crash_safety damaged_files output_paths results_reader study_sweeps shards mpi
     actuators control_model sweep_ratios viewer figures slurm summary layering law_plugins
-    python_law_command requirements search search_report)
+    python_law_command requirements search search_resume search_report)
   if(module STREQUAL "mpi" AND NOT (STEWARTLAB_MPI AND MPI_C_FOUND))
     continue()  # a build without MPI (configure said so)
   endif()
