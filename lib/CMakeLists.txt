@@ -55,6 +55,19 @@ function(stewartlab_layer name)
   endif()
 endfunction()
 
+# Under the sanitizers, the numeric layers are built without AddressSanitizer's use-after-scope
+# check: poisoning and unpoisoning their many small fixed-size Eigen temporaries at every scope
+# made them about six times slower (200,000 calls of leg_kinematics: 0.62 s with it, 0.11 s
+# without, 0.03 s unsanitized), which set the length of CI's sanitizer pass. Every other check
+# stays: heap and stack buffer overflows, use after free, leaks, and UndefinedBehaviorSanitizer.
+function(stewartlab_fast_sanitized_layers)
+  if(STEWARTLAB_SANITIZE)
+    foreach(layer IN LISTS ARGV)
+      target_compile_options(stewartlab_${layer} PRIVATE -fno-sanitize-address-use-after-scope)
+    endforeach()
+  endif()
+endfunction()
+
 stewartlab_layer(config ON base SOURCES config_diff.cpp key_override.cpp toml_reader.cpp)
 stewartlab_layer(model ON config)
 stewartlab_layer(geometry ON model SOURCES forward_kinematics.cpp leg_kinematics.cpp workspace.cpp)
@@ -68,6 +81,7 @@ stewartlab_layer(laws ON control SOURCES computed_torque_law.cpp ctsmc_law.cpp l
   shared_law_tables.cpp tsmc_prototype_law.cpp)
 stewartlab_layer(sim ON laws SOURCES metrics.cpp requirement_monitor.cpp run_status.cpp
   signal_log.cpp trajectory.cpp closed_loop.cpp)
+stewartlab_fast_sanitized_layers(geometry nominal plant control sim)
 stewartlab_layer(study ON sim SOURCES controller_names.cpp crosscheck.cpp distribution.cpp
   sampled_loop.cpp sampling_design.cpp search_box.cpp search_objective.cpp trial_sampler.cpp
   uncertainty_spec.cpp visited_inertia.cpp)
