@@ -93,6 +93,16 @@ struct LegVelocityMatrix {
   }
 };
 
+// S += x y^T on and above the diagonal alone: for the sums that are symmetric (x = c y), whose
+// lower triangle is their upper one's mirror (TwistSums::mirrored).
+template <int N>
+void add_to_upper_triangle(Eigen::Matrix<double, N, N>& S, const Eigen::Matrix<double, N, 1>& x,
+                           const Eigen::Matrix<double, N, 1>& y) {
+  for (int j = 0; j < N; ++j) {
+    for (int i = 0; i <= j; ++i) S(i, j) += x[i] * y[j];
+  }
+}
+
 // The sums over the bodies, in the world twist V = [p_dot; w] = T q_dot with T = diag(I, Q):
 // a point t = p + r moves with v_t = p_dot + w x r = B V, B = [I, -skew(r)], so
 // M = T^T M_V T with M_V = [tt, tr; tr^T, rr], and the forces on q are [f; Q^T tau] for a force
@@ -103,47 +113,53 @@ struct TwistSums {
   // M_V's parts. An isotropic K = alpha I at r adds alpha B^T B = alpha [I, -skew(r); skew(r),
   // |r|^2 I - r r^T] (skew(r)^T skew(r) = |r|^2 I - r r^T): summed as alpha, alpha r and
   // alpha r r^T, formed in the end. A rank-one c v v^T adds c [v; r x v] [v; r x v]^T
-  // (B^T v = [v; r x v]) to tt, tr, rr, as a rigid body's rotational inertia adds to rr.
+  // (B^T v = [v; r x v]) to [tt, tr; tr^T, rr] (rank_one), and a rigid body's rotational inertia
+  // Iw adds to rr (rigid_inertia, kept whole: with massless legs rr is then the plate's Iw
+  // exactly, as in M0). alpha_rr and rank_one hold their upper triangles alone.
   double alpha = 0.0;
   Vec3 alpha_r = Vec3::Zero();
   Mat3 alpha_rr = Mat3::Zero();
-  Mat3 tt = Mat3::Zero(), tr = Mat3::Zero(), rr = Mat3::Zero();
+  Mat6 rank_one = Mat6::Zero();
+  Mat3 rigid_inertia = Mat3::Zero();
   Vec3 velocity_force = Vec3::Zero(), velocity_torque = Vec3::Zero();  // C q_dot's
   Vec3 weight = Vec3::Zero(), weight_torque = Vec3::Zero();            // -G's
   // C_V's blocks (full_terms only) less K's isotropic part (velocity_coupling_block and
-  // evaluate's spun_inertia add it), and the rigid bodies' rotational inertia, whose C_V part
-  // skew(w) Iw is applied at the end (as nominal_terms does, so that the plate alone is C0).
+  // evaluate's spun_inertia add it); the rigid bodies' C_V part skew(w) Iw is applied at the end
+  // (as nominal_terms does, so that the plate alone is C0).
   Mat3 c_tt = Mat3::Zero(), c_tr = Mat3::Zero(), c_rt = Mat3::Zero(), c_rr = Mat3::Zero();
-  Mat3 rigid_inertia = Mat3::Zero();
 
   void add_isotropic_inertia_at(double a, const Vec3& r) {
     alpha += a;
     const Vec3 a_r = a * r;
     alpha_r += a_r;
-    alpha_rr.noalias() += a_r * r.transpose();
+    add_to_upper_triangle(alpha_rr, a_r, r);
   }
   void add_rank_one_inertia_at(double c, const Vec3& v, const Vec3& r) {
-    const Vec3 c_v = c * v, r_x_v = r.cross(v);
-    tt.noalias() += c_v * v.transpose();
-    tr.noalias() += c_v * r_x_v.transpose();
-    rr.noalias() += (c * r_x_v) * r_x_v.transpose();
+    Vec6 twist_v;
+    twist_v << v, r.cross(v);
+    add_to_upper_triangle(rank_one, Vec6(c * twist_v), twist_v);
   }
   void add_leg_inertia_at(const LegInertia& K, const Vec3& r) {
     add_isotropic_inertia_at(K.alpha, r);
     add_rank_one_inertia_at(K.gamma, K.n, r);
     add_rank_one_inertia_at(K.beta, K.u, r);
   }
-  Mat3 translation_block() const {
-    Mat3 out = tt;
-    out.diagonal().array() += alpha;
-    return out;
+  // M_V = [translation_block, coupling_block; ., rotation_block], from the sums' upper triangles.
+  struct Blocks {
+    Mat3 translation, coupling, rotation;
+  };
+  Blocks inertia_blocks() const {
+    const Mat6 rank_one_whole = rank_one.selfadjointView<Eigen::Upper>();
+    Blocks b;
+    b.translation = rank_one_whole.topLeftCorner<3, 3>();
+    b.translation.diagonal().array() += alpha;
+    b.coupling = rank_one_whole.topRightCorner<3, 3>() - skew(alpha_r);
+    b.rotation = rank_one_whole.bottomRightCorner<3, 3>() - alpha_rr_whole() + rigid_inertia;
+    b.rotation.diagonal().array() += alpha_rr.trace();
+    return b;
   }
-  Mat3 coupling_block() const { return tr - skew(alpha_r); }
-  Mat3 rotation_block() const {
-    Mat3 out = rr - alpha_rr;
-    out.diagonal().array() += alpha_rr.trace();
-    return out;
-  }
+  // alpha r r^T whole (spun_inertia in evaluate).
+  Mat3 alpha_rr_whole() const { return alpha_rr.selfadjointView<Eigen::Upper>(); }
 
   // C_V += B^T (D B + K B_dot) with B_dot = [0, -skew(w x r)]: D B + K B_dot = [D, X] with
   // X = -D skew(r) - K skew(w x r), and B^T [D, X] = [D, X; skew(r) D, skew(r) X].
@@ -191,10 +207,8 @@ void add_rigid_body(double mass, const Vec3& com, const Mat3& inertia, const Vec
   const Vec3 r = R * com;
   sums.add_isotropic_inertia_at(mass, r);
   const Mat3 Iw = R * inertia * R.transpose();
-  sums.rr += Iw;
-  if (sink.C) {
-    sums.rigid_inertia += Iw;
-  } else {
+  sums.rigid_inertia += Iw;
+  if (!sink.C) {
     sums.add_velocity_force_at(mass * motion.point_rate_term(r), r);
     sums.velocity_torque += Iw * motion.Q_dot_theta_dot + motion.w.cross(Iw * motion.w);
   }
@@ -289,16 +303,18 @@ void evaluate(const PlatformModel& model, const PlantConditions& conditions, con
     add_leg(model, i, conditions.leg_mass_scale[i], axes[i], kin, motion, sink, sums);
   }
 
-  const Mat3 tr = sums.coupling_block(), rr = sums.rotation_block();
+  const TwistSums::Blocks blocks = sums.inertia_blocks();
+  const Mat3& tr = blocks.coupling;
+  const Mat3& rr = blocks.rotation;
   const Mat3 trQ = tr * Q;
-  M.topLeftCorner<3, 3>() = sums.translation_block();
+  M.topLeftCorner<3, 3>() = blocks.translation;
   M.topRightCorner<3, 3>() = trQ;
   M.bottomLeftCorner<3, 3>() = trQ.transpose();
   M.bottomRightCorner<3, 3>().noalias() = Q.transpose() * (rr * Q);
   if (sink.C) {
     Mat6& C = *sink.C;
     const Mat3& Q_dot = motion.Q_dot;
-    const Mat3 spun_inertia = sums.rigid_inertia - sums.alpha_rr;  // see velocity_coupling_block
+    const Mat3 spun_inertia = sums.rigid_inertia - sums.alpha_rr_whole();  // see velocity_coupling_block
     C.topLeftCorner<3, 3>() = sums.c_tt;
     C.topRightCorner<3, 3>().noalias() = sums.velocity_coupling_block(w) * Q + tr * Q_dot;
     C.bottomLeftCorner<3, 3>().noalias() = Q.transpose() * sums.c_rt;
