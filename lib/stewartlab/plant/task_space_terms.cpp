@@ -73,7 +73,8 @@ struct LegInertia {
 };
 
 // A leg's D = isotropic I + along_n n^T + along_n_dot n_dot^T + along_z z^T + spin skew(n)
-// (the derivation above): the matrix for full_terms, D v_t alone for full_dynamics.
+// (the derivation above), as the matrix full_terms needs (full_dynamics needs D v_t alone, which
+// add_leg writes out).
 struct LegVelocityMatrix {
   double isotropic, spin;
   Vec3 along_n, along_n_dot, along_z;
@@ -87,14 +88,10 @@ struct LegVelocityMatrix {
     D.diagonal().array() += isotropic;
     return D;
   }
-  Vec3 times(const Vec3& v) const {
-    return isotropic * v + n.dot(v) * along_n + n_dot.dot(v) * along_n_dot + z.dot(v) * along_z +
-           spin * n.cross(v);
-  }
 };
 
 // S += x y^T on and above the diagonal alone: for the sums that are symmetric (x = c y), whose
-// lower triangle is their upper one's mirror (TwistSums::mirrored).
+// lower triangle is their upper one's mirror (TwistSums::inertia_blocks).
 template <int N>
 void add_to_upper_triangle(Eigen::Matrix<double, N, N>& S, const Eigen::Matrix<double, N, 1>& x,
                            const Eigen::Matrix<double, N, 1>& y) {
@@ -191,10 +188,10 @@ struct PlateMotion {
   Mat3 Q, Q_dot;
   Vec3 p_dot, theta_dot, w, Q_dot_theta_dot;
 
-  // P_dot theta_dot for the point at r: d/dt (w x r) less w_dot x r's Q theta_ddot part,
-  // w x (w x r) - r x (Q_dot theta_dot).
-  Vec3 point_rate_term(const Vec3& r) const {
-    return w.cross(w.cross(r)) - r.cross(Q_dot_theta_dot);
+  // P_dot theta_dot for the point at r, given w x r: d/dt (w x r) less w_dot x r's
+  // Q theta_ddot part, w x (w x r) - r x (Q_dot theta_dot).
+  Vec3 point_rate_term(const Vec3& r, const Vec3& w_x_r) const {
+    return w.cross(w_x_r) - r.cross(Q_dot_theta_dot);
   }
 };
 
@@ -209,7 +206,7 @@ void add_rigid_body(double mass, const Vec3& com, const Mat3& inertia, const Vec
   const Mat3 Iw = R * inertia * R.transpose();
   sums.rigid_inertia += Iw;
   if (!sink.C) {
-    sums.add_velocity_force_at(mass * motion.point_rate_term(r), r);
+    sums.add_velocity_force_at(mass * motion.point_rate_term(r, motion.w.cross(r)), r);
     sums.velocity_torque += Iw * motion.Q_dot_theta_dot + motion.w.cross(Iw * motion.w);
   }
   sums.add_weight_at(mass * g, r);
@@ -232,17 +229,21 @@ void add_leg(const PlatformModel& model, int i, double scale, const Vec3& e,
   const Vec3& n = kin.axis[i];
   const Vec3& r = kin.top_world[i];
   const double l = kin.length[i];
-  const Vec3 v = motion.p_dot + w.cross(r);  // v_t = p_dot + P theta_dot
+  const Vec3 w_x_r = w.cross(r);
+  const Vec3 v = motion.p_dot + w_x_r;  // v_t = p_dot + P theta_dot
   const double l_dot = n.dot(v);
-  const double rate = l_dot / l;
-  const Vec3 n_dot = (v - l_dot * n) / l;
-  const double a_l = c_l / l, a_u = 1.0 - c_u / l;
-  const Vec3 u = e.cross(n), u_dot = e.cross(n_dot);
+  const double inverse_l = 1.0 / l;  // the two divisions (1 / l, 1 / (1 - s^2)) of a leg
+  const double rate = l_dot * inverse_l;
+  const Vec3 n_dot = (v - l_dot * n) * inverse_l;
+  const double a_l = c_l * inverse_l, a_u = 1.0 - c_u * inverse_l;
+  const Vec3 u = e.cross(n);
   const double s = e.dot(n), s_dot = e.dot(n_dot);
-  const double k = s / (1.0 - s * s);
-  const double k_dot = s_dot * (1.0 + s * s) / ((1.0 - s * s) * (1.0 - s * s));
-  const double transverse = I_t / (l * l);
-  const double kappa = k * I_a / (l * l);
+  const double inverse_across = 1.0 / (1.0 - s * s);
+  const double k = s * inverse_across;
+  const double k_dot = s_dot * (1.0 + s * s) * (inverse_across * inverse_across);
+  const double inverse_l_squared = inverse_l * inverse_l;
+  const double transverse = I_t * inverse_l_squared;
+  const double kappa = k * I_a * inverse_l_squared;
 
   LegInertia K;
   K.alpha = m_l * a_l * a_l + m_u * a_u * a_u + transverse;
@@ -253,19 +254,27 @@ void add_leg(const PlatformModel& model, int i, double scale, const Vec3& e,
   sums.add_leg_inertia_at(K, r);
 
   const double delta = m_u * (1.0 - a_u) * a_u - m_l * a_l * a_l - transverse;
-  LegVelocityMatrix D;
-  D.isotropic = delta * rate;
-  D.spin = -kappa * u.dot(n_dot);
-  D.along_n = delta * (n_dot - rate * n);
-  D.along_n_dot = (m_u * (1.0 - a_u)) * n;
-  D.along_z = kappa * u;
-  D.n = n;
-  D.n_dot = n_dot;
-  D.z = (k_dot - rate * k) * u + k * u_dot;
+  const double d_up = m_u * (1.0 - a_u);
+  const double nu = u.dot(n_dot);
   if (sink.C) {
-    sums.add_velocity_matrix_at(D.matrix(), K.rank_one_part_times_minus_skew(w.cross(r)), r);
+    LegVelocityMatrix D;
+    D.isotropic = delta * rate;
+    D.spin = -kappa * nu;
+    D.along_n = delta * (n_dot - rate * n);
+    D.along_n_dot = d_up * n;
+    D.along_z = kappa * u;
+    D.n = n;
+    D.n_dot = n_dot;
+    D.z = (k_dot - rate * k) * u + k * e.cross(n_dot);
+    sums.add_velocity_matrix_at(D.matrix(), K.rank_one_part_times_minus_skew(w_x_r), r);
   } else {
-    sums.add_velocity_force_at(D.times(v) + K.times(motion.point_rate_term(r)), r);
+    // D v_t with v_t = l_dot n + l n_dot, n . n_dot = 0, u . n = 0 and (e x n_dot) . n = -nu:
+    // D's isotropic and along_n terms give 2 delta l_dot n_dot, n_dot . v_t = l |n_dot|^2,
+    // z . v_t = nu (l k_dot - 2 l_dot k) and n x v_t = l (n x n_dot).
+    const double spin = kappa * nu * l;
+    const Vec3 Dv = (2.0 * delta * l_dot) * n_dot + (d_up * l * n_dot.squaredNorm()) * n +
+                    (spin * (k_dot - 2.0 * rate * k)) * u - spin * n.cross(n_dot);
+    sums.add_velocity_force_at(Dv + K.times(motion.point_rate_term(r, w_x_r)), r);
   }
 
   const double g_n = n.dot(g);
