@@ -57,14 +57,65 @@ Mat3 cross_columns(const Vec3& r, const Mat3& A) {
   return out;
 }
 
-// A leg's K = alpha I + gamma n n^T + beta u u^T (the derivation above).
+// The six legs side by side: a value per leg, so that each step of a leg's arithmetic is one
+// operation over the legs (in Eigen's packets of two) instead of six scalar ones. Element by
+// element it is each leg's own arithmetic; only the sums over the legs (sum()) combine them.
+using PerLeg = Eigen::Array<double, kLegCount, 1>;
+
+// A 3-vector per leg, by component.
+struct LegVectors {
+  PerLeg x, y, z;
+
+  Vec3 leg(int i) const { return Vec3(x[i], y[i], z[i]); }
+  Vec3 sum() const { return Vec3(x.sum(), y.sum(), z.sum()); }
+  PerLeg dot(const LegVectors& b) const { return x * b.x + y * b.y + z * b.z; }
+  PerLeg dot(const Vec3& b) const { return x * b.x() + y * b.y() + z * b.z(); }
+  PerLeg squared_norm() const { return x * x + y * y + z * z; }
+  const PerLeg& component(int k) const { return k == 0 ? x : k == 1 ? y : z; }
+};
+
+LegVectors legs_side_by_side(const LegPoints& points) {
+  LegVectors out;
+  for (int i = 0; i < kLegCount; ++i) {
+    out.x[i] = points[i].x();
+    out.y[i] = points[i].y();
+    out.z[i] = points[i].z();
+  }
+  return out;
+}
+// The operations below are marked inline: GCC does not inline these functions returning 18
+// doubles by itself, and each is only a few packet operations.
+inline LegVectors operator+(const LegVectors& a, const LegVectors& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+inline LegVectors operator-(const LegVectors& a, const LegVectors& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+inline LegVectors operator*(const PerLeg& c, const LegVectors& a) {
+  return {c * a.x, c * a.y, c * a.z};
+}
+inline LegVectors operator+(const Vec3& a, const LegVectors& b) {
+  return {a.x() + b.x, a.y() + b.y, a.z() + b.z};
+}
+inline LegVectors operator-(const Vec3& a, const LegVectors& b) {
+  return {a.x() - b.x, a.y() - b.y, a.z() - b.z};
+}
+// As Eigen's cross product, component by component.
+inline LegVectors cross(const LegVectors& a, const LegVectors& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+inline LegVectors cross(const Vec3& a, const LegVectors& b) {
+  return {a.y() * b.z - a.z() * b.y, a.z() * b.x - a.x() * b.z, a.x() * b.y - a.y() * b.x};
+}
+inline LegVectors cross(const LegVectors& a, const Vec3& b) {
+  return {a.y * b.z() - a.z * b.y(), a.z * b.x() - a.x * b.z(), a.x * b.y() - a.y * b.x()};
+}
+
+// A leg's K = alpha I + gamma n n^T + beta u u^T (the derivation above): its rank-one part.
 struct LegInertia {
-  double alpha, gamma, beta;
+  double gamma, beta;
   Vec3 n, u;
 
-  Vec3 times(const Vec3& y) const {
-    return alpha * y + (gamma * n.dot(y)) * n + (beta * u.dot(y)) * u;
-  }
   // -(K - alpha I) skew(rho) = gamma n (rho x n)^T + beta u (rho x u)^T, as
   // v^T skew(rho) = -(rho x v)^T.
   Mat3 rank_one_part_times_minus_skew(const Vec3& rho) const {
@@ -74,7 +125,7 @@ struct LegInertia {
 
 // A leg's D = isotropic I + along_n n^T + along_n_dot n_dot^T + along_z z^T + spin skew(n)
 // (the derivation above), as the matrix full_terms needs (full_dynamics needs D v_t alone, which
-// add_leg writes out).
+// add_legs_velocity_force writes out).
 struct LegVelocityMatrix {
   double isotropic, spin;
   Vec3 along_n, along_n_dot, along_z;
@@ -131,17 +182,7 @@ struct TwistSums {
     alpha_r += a_r;
     add_to_upper_triangle(alpha_rr, a_r, r);
   }
-  void add_rank_one_inertia_at(double c, const Vec3& v, const Vec3& r) {
-    Vec6 twist_v;
-    twist_v << v, r.cross(v);
-    add_to_upper_triangle(rank_one, Vec6(c * twist_v), twist_v);
-  }
-  void add_leg_inertia_at(const LegInertia& K, const Vec3& r) {
-    add_isotropic_inertia_at(K.alpha, r);
-    add_rank_one_inertia_at(K.gamma, K.n, r);
-    add_rank_one_inertia_at(K.beta, K.u, r);
-  }
-  // M_V = [translation_block, coupling_block; ., rotation_block], from the sums' upper triangles.
+  // M_V = [translation, coupling; coupling^T, rotation], from the sums' upper triangles.
   struct Blocks {
     Mat3 translation, coupling, rotation;
   };
@@ -188,10 +229,10 @@ struct PlateMotion {
   Mat3 Q, Q_dot;
   Vec3 p_dot, theta_dot, w, Q_dot_theta_dot;
 
-  // P_dot theta_dot for the point at r, given w x r: d/dt (w x r) less w_dot x r's
-  // Q theta_ddot part, w x (w x r) - r x (Q_dot theta_dot).
-  Vec3 point_rate_term(const Vec3& r, const Vec3& w_x_r) const {
-    return w.cross(w_x_r) - r.cross(Q_dot_theta_dot);
+  // P_dot theta_dot for the point at r: d/dt (w x r) less w_dot x r's Q theta_ddot part,
+  // w x (w x r) - r x (Q_dot theta_dot).
+  Vec3 point_rate_term(const Vec3& r) const {
+    return w.cross(w.cross(r)) - r.cross(Q_dot_theta_dot);
   }
 };
 
@@ -206,79 +247,130 @@ void add_rigid_body(double mass, const Vec3& com, const Mat3& inertia, const Vec
   const Mat3 Iw = R * inertia * R.transpose();
   sums.rigid_inertia += Iw;
   if (!sink.C) {
-    sums.add_velocity_force_at(mass * motion.point_rate_term(r, motion.w.cross(r)), r);
+    sums.add_velocity_force_at(mass * motion.point_rate_term(r), r);
     sums.velocity_torque += Iw * motion.Q_dot_theta_dot + motion.w.cross(Iw * motion.w);
   }
   sums.add_weight_at(mass * g, r);
 }
 
-// Leg i's two parts (the derivation above), its masses scaled by `scale`, e its universal
-// joint's first axis.
-void add_leg(const PlatformModel& model, int i, double scale, const Vec3& e,
-             const LegKinematics& kin, const PlateMotion& motion, const VelocityForceSink& sink,
-             TwistSums& sums) {
+// The legs' quantities at (q, q_dot) that their terms are written in (the derivation above),
+// their masses scaled by conditions.leg_mass_scale.
+struct LegTerms {
+  LegVectors n, r, w_x_r, n_dot, u;  // r = R a_i, from the plate centre
+  PerLeg l, l_dot, rate, k, k_dot, kappa, nu, a_l, a_u, m_l, m_u;
+  PerLeg alpha, gamma, beta, delta, d_up;  // K's and D's coefficients
+};
+
+LegTerms leg_terms(const PlatformModel& model, const PlantConditions& conditions,
+                   const LegVectors& e, const LegKinematics& kin, const PlateMotion& motion) {
   const double c_l = model.lower_leg.com_from_joint;
   const double c_u = model.upper_leg.com_from_joint;
-  const Vec3& w = motion.w;
-  const Vec3& g = model.gravity;
-  const double m_l = scale * model.lower_leg.mass;
-  const double m_u = scale * model.upper_leg.mass;
-  const double I_t =
+  const PerLeg scale = conditions.leg_mass_scale.array();
+  const PerLeg I_t =
       scale * (model.lower_leg.inertia_transverse + model.upper_leg.inertia_transverse);
-  const double I_a = scale * (model.lower_leg.inertia_axial + model.upper_leg.inertia_axial);
-  const Vec3& n = kin.axis[i];
-  const Vec3& r = kin.top_world[i];
-  const double l = kin.length[i];
-  const Vec3 w_x_r = w.cross(r);
-  const Vec3 v = motion.p_dot + w_x_r;  // v_t = p_dot + P theta_dot
-  const double l_dot = n.dot(v);
-  const double inverse_l = 1.0 / l;  // the two divisions (1 / l, 1 / (1 - s^2)) of a leg
-  const double rate = l_dot * inverse_l;
-  const Vec3 n_dot = (v - l_dot * n) * inverse_l;
-  const double a_l = c_l * inverse_l, a_u = 1.0 - c_u * inverse_l;
-  const Vec3 u = e.cross(n);
-  const double s = e.dot(n), s_dot = e.dot(n_dot);
-  const double inverse_across = 1.0 / (1.0 - s * s);
-  const double k = s * inverse_across;
-  const double k_dot = s_dot * (1.0 + s * s) * (inverse_across * inverse_across);
-  const double inverse_l_squared = inverse_l * inverse_l;
-  const double transverse = I_t * inverse_l_squared;
-  const double kappa = k * I_a * inverse_l_squared;
+  const PerLeg I_a = scale * (model.lower_leg.inertia_axial + model.upper_leg.inertia_axial);
+  LegTerms t;
+  t.m_l = scale * model.lower_leg.mass;
+  t.m_u = scale * model.upper_leg.mass;
+  t.n = legs_side_by_side(kin.axis);
+  t.r = legs_side_by_side(kin.top_world);
+  t.l = kin.length.array();
+  t.w_x_r = cross(motion.w, t.r);
+  const LegVectors v = motion.p_dot + t.w_x_r;  // v_t = p_dot + P theta_dot
+  t.l_dot = t.n.dot(v);
+  const PerLeg inverse_l = t.l.inverse();  // the two divisions (1 / l, 1 / (1 - s^2)) of a leg
+  t.rate = t.l_dot * inverse_l;
+  t.n_dot = inverse_l * (v - t.l_dot * t.n);
+  t.a_l = c_l * inverse_l;
+  t.a_u = 1.0 - c_u * inverse_l;
+  t.u = cross(e, t.n);
+  const PerLeg s = t.n.dot(e), s_dot = t.n_dot.dot(e);
+  const PerLeg inverse_across = (1.0 - s * s).inverse();
+  t.k = s * inverse_across;
+  t.k_dot = s_dot * (1.0 + s * s) * (inverse_across * inverse_across);
+  const PerLeg inverse_l_squared = inverse_l * inverse_l;
+  const PerLeg transverse = I_t * inverse_l_squared;
+  t.kappa = t.k * I_a * inverse_l_squared;
+  t.alpha = t.m_l * t.a_l * t.a_l + t.m_u * t.a_u * t.a_u + transverse;
+  t.gamma = t.m_u - t.alpha;
+  t.beta = t.k * t.kappa;
+  t.delta = t.m_u * (1.0 - t.a_u) * t.a_u - t.m_l * t.a_l * t.a_l - transverse;
+  t.d_up = t.m_u * (1.0 - t.a_u);
+  t.nu = t.u.dot(t.n_dot);
+  return t;
+}
 
-  LegInertia K;
-  K.alpha = m_l * a_l * a_l + m_u * a_u * a_u + transverse;
-  K.gamma = m_u - K.alpha;
-  K.beta = k * kappa;
-  K.n = n;
-  K.u = u;
-  sums.add_leg_inertia_at(K, r);
+// The legs' K at their top joints into M_V (TwistSums): the isotropic sums, and the rank-one
+// parts' [B^T n, B^T u] diag(gamma, beta) [B^T n, B^T u]^T, B^T v = [v; r x v], summed over the
+// legs entry by entry on and above the diagonal.
+void add_legs_inertia(const LegTerms& t, TwistSums& sums) {
+  sums.alpha += t.alpha.sum();
+  const LegVectors alpha_r = t.alpha * t.r;
+  sums.alpha_r += alpha_r.sum();
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i <= j; ++i) {
+      sums.alpha_rr(i, j) += (alpha_r.component(i) * t.r.component(j)).sum();
+    }
+  }
+  // The rank-one parts' twists B^T v, a row per part: [n; r x n]^T of each leg, then
+  // [u; r x u]^T.
+  const LegVectors r_x_n = cross(t.r, t.n), r_x_u = cross(t.r, t.u);
+  Eigen::Matrix<double, 2 * kLegCount, 6> twists;
+  for (int k = 0; k < 3; ++k) {
+    twists.col(k) << t.n.component(k).matrix(), t.u.component(k).matrix();
+    twists.col(k + 3) << r_x_n.component(k).matrix(), r_x_u.component(k).matrix();
+  }
+  Eigen::Matrix<double, 2 * kLegCount, 1> weights;
+  weights << t.gamma.matrix(), t.beta.matrix();
+  const Eigen::Matrix<double, 2 * kLegCount, 6> weighted = weights.asDiagonal() * twists;
+  for (int j = 0; j < 6; ++j) {
+    for (int i = 0; i <= j; ++i) sums.rank_one(i, j) += weighted.col(i).dot(twists.col(j));
+  }
+}
 
-  const double delta = m_u * (1.0 - a_u) * a_u - m_l * a_l * a_l - transverse;
-  const double d_up = m_u * (1.0 - a_u);
-  const double nu = u.dot(n_dot);
-  if (sink.C) {
+// The legs' velocity force D v_t + K (P_dot theta_dot) at their top joints (full_dynamics).
+// D v_t with v_t = l_dot n + l n_dot, n . n_dot = 0, u . n = 0 and (e x n_dot) . n = -nu: D's
+// isotropic and along_n terms give 2 delta l_dot n_dot, n_dot . v_t = l |n_dot|^2,
+// z . v_t = nu (l k_dot - 2 l_dot k) and n x v_t = l (n x n_dot).
+void add_legs_velocity_force(const LegTerms& t, const PlateMotion& motion, TwistSums& sums) {
+  const PerLeg spin = t.kappa * t.nu * t.l;
+  const LegVectors Dv = (2.0 * t.delta * t.l_dot) * t.n_dot +
+                        (t.d_up * t.l * t.n_dot.squared_norm()) * t.n +
+                        (spin * (t.k_dot - 2.0 * t.rate * t.k)) * t.u - spin * cross(t.n, t.n_dot);
+  // PlateMotion::point_rate_term at each leg's top joint
+  const LegVectors point_rate = cross(motion.w, t.w_x_r) - cross(t.r, motion.Q_dot_theta_dot);
+  const LegVectors K_point_rate = t.alpha * point_rate + (t.gamma * t.n.dot(point_rate)) * t.n +
+                                  (t.beta * t.u.dot(point_rate)) * t.u;
+  const LegVectors f = Dv + K_point_rate;
+  sums.velocity_force += f.sum();
+  sums.velocity_torque += cross(t.r, f).sum();
+}
+
+// The legs' C_V terms (full_terms), leg by leg: D as a matrix.
+void add_legs_velocity_matrices(const LegTerms& t, const LegPoints& axes, TwistSums& sums) {
+  for (int i = 0; i < kLegCount; ++i) {
+    const Vec3 n = t.n.leg(i), n_dot = t.n_dot.leg(i), u = t.u.leg(i);
     LegVelocityMatrix D;
-    D.isotropic = delta * rate;
-    D.spin = -kappa * nu;
-    D.along_n = delta * (n_dot - rate * n);
-    D.along_n_dot = d_up * n;
-    D.along_z = kappa * u;
+    D.isotropic = t.delta[i] * t.rate[i];
+    D.spin = -t.kappa[i] * t.nu[i];
+    D.along_n = t.delta[i] * (n_dot - t.rate[i] * n);
+    D.along_n_dot = t.d_up[i] * n;
+    D.along_z = t.kappa[i] * u;
     D.n = n;
     D.n_dot = n_dot;
-    D.z = (k_dot - rate * k) * u + k * e.cross(n_dot);
-    sums.add_velocity_matrix_at(D.matrix(), K.rank_one_part_times_minus_skew(w_x_r), r);
-  } else {
-    // D v_t with v_t = l_dot n + l n_dot, n . n_dot = 0, u . n = 0 and (e x n_dot) . n = -nu:
-    // D's isotropic and along_n terms give 2 delta l_dot n_dot, n_dot . v_t = l |n_dot|^2,
-    // z . v_t = nu (l k_dot - 2 l_dot k) and n x v_t = l (n x n_dot).
-    const double spin = kappa * nu * l;
-    const Vec3 Dv = (2.0 * delta * l_dot) * n_dot + (d_up * l * n_dot.squaredNorm()) * n +
-                    (spin * (k_dot - 2.0 * rate * k)) * u - spin * n.cross(n_dot);
-    sums.add_velocity_force_at(Dv + K.times(motion.point_rate_term(r, w_x_r)), r);
+    D.z = (t.k_dot[i] - t.rate[i] * t.k[i]) * u + t.k[i] * axes[i].cross(n_dot);
+    const LegInertia K{t.gamma[i], t.beta[i], n, u};
+    sums.add_velocity_matrix_at(D.matrix(), K.rank_one_part_times_minus_skew(t.w_x_r.leg(i)),
+                                t.r.leg(i));
   }
+}
 
-  const double g_n = n.dot(g);
-  sums.add_weight_at((m_l * a_l + m_u * a_u) * (g - g_n * n) + (m_u * g_n) * n, r);
+// The legs' weight (m_l A_l + m_u A_u) g at their top joints.
+void add_legs_weight(const LegTerms& t, const Vec3& g, TwistSums& sums) {
+  const PerLeg g_n = t.n.dot(g);
+  const LegVectors f = (t.m_l * t.a_l + t.m_u * t.a_u) * (g - g_n * t.n) + (t.m_u * g_n) * t.n;
+  sums.weight += f.sum();
+  sums.weight_torque += cross(t.r, f).sum();
 }
 
 bool has_payload(const Payload& payload) {
@@ -308,9 +400,14 @@ void evaluate(const PlatformModel& model, const PlantConditions& conditions, con
     add_rigid_body(payload.mass, payload.com_offset, payload.inertia, g, kin.R, motion, sink, sums);
   }
 
-  for (int i = 0; i < kLegCount; ++i) {
-    add_leg(model, i, conditions.leg_mass_scale[i], axes[i], kin, motion, sink, sums);
+  const LegTerms legs = leg_terms(model, conditions, legs_side_by_side(axes), kin, motion);
+  add_legs_inertia(legs, sums);
+  if (sink.C) {
+    add_legs_velocity_matrices(legs, axes, sums);
+  } else {
+    add_legs_velocity_force(legs, motion, sums);
   }
+  add_legs_weight(legs, g, sums);
 
   const TwistSums::Blocks blocks = sums.inertia_blocks();
   const Mat3& tr = blocks.coupling;
@@ -323,7 +420,8 @@ void evaluate(const PlatformModel& model, const PlantConditions& conditions, con
   if (sink.C) {
     Mat6& C = *sink.C;
     const Mat3& Q_dot = motion.Q_dot;
-    const Mat3 spun_inertia = sums.rigid_inertia - sums.alpha_rr_whole();  // see velocity_coupling_block
+    const Mat3 spun_inertia =
+        sums.rigid_inertia - sums.alpha_rr_whole();  // see velocity_coupling_block
     C.topLeftCorner<3, 3>() = sums.c_tt;
     C.topRightCorner<3, 3>().noalias() = sums.velocity_coupling_block(w) * Q + tr * Q_dot;
     C.bottomLeftCorner<3, 3>().noalias() = Q.transpose() * sums.c_rt;
