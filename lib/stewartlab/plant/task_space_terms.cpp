@@ -83,31 +83,31 @@ LegVectors legs_side_by_side(const LegPoints& points) {
   }
   return out;
 }
-// The operations below are marked inline: GCC does not inline these functions returning 18
+// The operations below are always inlined: GCC does not inline these functions returning 18
 // doubles by itself, and each is only a few packet operations.
-inline LegVectors operator+(const LegVectors& a, const LegVectors& b) {
+EIGEN_ALWAYS_INLINE LegVectors operator+(const LegVectors& a, const LegVectors& b) {
   return {a.x + b.x, a.y + b.y, a.z + b.z};
 }
-inline LegVectors operator-(const LegVectors& a, const LegVectors& b) {
+EIGEN_ALWAYS_INLINE LegVectors operator-(const LegVectors& a, const LegVectors& b) {
   return {a.x - b.x, a.y - b.y, a.z - b.z};
 }
-inline LegVectors operator*(const PerLeg& c, const LegVectors& a) {
+EIGEN_ALWAYS_INLINE LegVectors operator*(const PerLeg& c, const LegVectors& a) {
   return {c * a.x, c * a.y, c * a.z};
 }
-inline LegVectors operator+(const Vec3& a, const LegVectors& b) {
+EIGEN_ALWAYS_INLINE LegVectors operator+(const Vec3& a, const LegVectors& b) {
   return {a.x() + b.x, a.y() + b.y, a.z() + b.z};
 }
-inline LegVectors operator-(const Vec3& a, const LegVectors& b) {
+EIGEN_ALWAYS_INLINE LegVectors operator-(const Vec3& a, const LegVectors& b) {
   return {a.x() - b.x, a.y() - b.y, a.z() - b.z};
 }
 // As Eigen's cross product, component by component.
-inline LegVectors cross(const LegVectors& a, const LegVectors& b) {
+EIGEN_ALWAYS_INLINE LegVectors cross(const LegVectors& a, const LegVectors& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-inline LegVectors cross(const Vec3& a, const LegVectors& b) {
+EIGEN_ALWAYS_INLINE LegVectors cross(const Vec3& a, const LegVectors& b) {
   return {a.y() * b.z - a.z() * b.y, a.z() * b.x - a.x() * b.z, a.x() * b.y - a.y() * b.x};
 }
-inline LegVectors cross(const LegVectors& a, const Vec3& b) {
+EIGEN_ALWAYS_INLINE LegVectors cross(const LegVectors& a, const Vec3& b) {
   return {a.y * b.z() - a.z * b.y(), a.z * b.x() - a.x * b.z(), a.x * b.y() - a.y * b.x()};
 }
 
