@@ -57,14 +57,65 @@ Mat3 cross_columns(const Vec3& r, const Mat3& A) {
   return out;
 }
 
-// A leg's K = alpha I + gamma n n^T + beta u u^T (the derivation above).
+// The six legs side by side: a value per leg, so that each step of a leg's arithmetic is one
+// operation over the legs (in Eigen's packets of two) instead of six scalar ones. Element by
+// element it is each leg's own arithmetic; only the sums over the legs (sum()) combine them.
+using PerLeg = Eigen::Array<double, kLegCount, 1>;
+
+// A 3-vector per leg, by component.
+struct LegVectors {
+  PerLeg x, y, z;
+
+  Vec3 leg(int i) const { return Vec3(x[i], y[i], z[i]); }
+  Vec3 sum() const { return Vec3(x.sum(), y.sum(), z.sum()); }
+  PerLeg dot(const LegVectors& b) const { return x * b.x + y * b.y + z * b.z; }
+  PerLeg dot(const Vec3& b) const { return x * b.x() + y * b.y() + z * b.z(); }
+  PerLeg squared_norm() const { return x * x + y * y + z * z; }
+  const PerLeg& component(int k) const { return k == 0 ? x : k == 1 ? y : z; }
+};
+
+LegVectors legs_side_by_side(const LegPoints& points) {
+  LegVectors out;
+  for (int i = 0; i < kLegCount; ++i) {
+    out.x[i] = points[i].x();
+    out.y[i] = points[i].y();
+    out.z[i] = points[i].z();
+  }
+  return out;
+}
+// The operations below are always inlined: GCC does not inline these functions returning 18
+// doubles by itself, and each is only a few packet operations.
+EIGEN_ALWAYS_INLINE LegVectors operator+(const LegVectors& a, const LegVectors& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+EIGEN_ALWAYS_INLINE LegVectors operator-(const LegVectors& a, const LegVectors& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+EIGEN_ALWAYS_INLINE LegVectors operator*(const PerLeg& c, const LegVectors& a) {
+  return {c * a.x, c * a.y, c * a.z};
+}
+EIGEN_ALWAYS_INLINE LegVectors operator+(const Vec3& a, const LegVectors& b) {
+  return {a.x() + b.x, a.y() + b.y, a.z() + b.z};
+}
+EIGEN_ALWAYS_INLINE LegVectors operator-(const Vec3& a, const LegVectors& b) {
+  return {a.x() - b.x, a.y() - b.y, a.z() - b.z};
+}
+// As Eigen's cross product, component by component.
+EIGEN_ALWAYS_INLINE LegVectors cross(const LegVectors& a, const LegVectors& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+EIGEN_ALWAYS_INLINE LegVectors cross(const Vec3& a, const LegVectors& b) {
+  return {a.y() * b.z - a.z() * b.y, a.z() * b.x - a.x() * b.z, a.x() * b.y - a.y() * b.x};
+}
+EIGEN_ALWAYS_INLINE LegVectors cross(const LegVectors& a, const Vec3& b) {
+  return {a.y * b.z() - a.z * b.y(), a.z * b.x() - a.x * b.z(), a.x * b.y() - a.y * b.x()};
+}
+
+// A leg's K = alpha I + gamma n n^T + beta u u^T (the derivation above): its rank-one part.
 struct LegInertia {
-  double alpha, gamma, beta;
+  double gamma, beta;
   Vec3 n, u;
 
-  Vec3 times(const Vec3& y) const {
-    return alpha * y + (gamma * n.dot(y)) * n + (beta * u.dot(y)) * u;
-  }
   // -(K - alpha I) skew(rho) = gamma n (rho x n)^T + beta u (rho x u)^T, as
   // v^T skew(rho) = -(rho x v)^T.
   Mat3 rank_one_part_times_minus_skew(const Vec3& rho) const {
@@ -73,7 +124,8 @@ struct LegInertia {
 };
 
 // A leg's D = isotropic I + along_n n^T + along_n_dot n_dot^T + along_z z^T + spin skew(n)
-// (the derivation above): the matrix for full_terms, D v_t alone for full_dynamics.
+// (the derivation above), as the matrix full_terms needs (full_dynamics needs D v_t alone, which
+// add_legs_velocity_force writes out).
 struct LegVelocityMatrix {
   double isotropic, spin;
   Vec3 along_n, along_n_dot, along_z;
@@ -87,11 +139,17 @@ struct LegVelocityMatrix {
     D.diagonal().array() += isotropic;
     return D;
   }
-  Vec3 times(const Vec3& v) const {
-    return isotropic * v + n.dot(v) * along_n + n_dot.dot(v) * along_n_dot + z.dot(v) * along_z +
-           spin * n.cross(v);
-  }
 };
+
+// S += x y^T on and above the diagonal alone: for the sums that are symmetric (x = c y), whose
+// lower triangle is their upper one's mirror (TwistSums::inertia_blocks).
+template <int N>
+void add_to_upper_triangle(Eigen::Matrix<double, N, N>& S, const Eigen::Matrix<double, N, 1>& x,
+                           const Eigen::Matrix<double, N, 1>& y) {
+  for (int j = 0; j < N; ++j) {
+    for (int i = 0; i <= j; ++i) S(i, j) += x[i] * y[j];
+  }
+}
 
 // The sums over the bodies, in the world twist V = [p_dot; w] = T q_dot with T = diag(I, Q):
 // a point t = p + r moves with v_t = p_dot + w x r = B V, B = [I, -skew(r)], so
@@ -103,47 +161,43 @@ struct TwistSums {
   // M_V's parts. An isotropic K = alpha I at r adds alpha B^T B = alpha [I, -skew(r); skew(r),
   // |r|^2 I - r r^T] (skew(r)^T skew(r) = |r|^2 I - r r^T): summed as alpha, alpha r and
   // alpha r r^T, formed in the end. A rank-one c v v^T adds c [v; r x v] [v; r x v]^T
-  // (B^T v = [v; r x v]) to tt, tr, rr, as a rigid body's rotational inertia adds to rr.
+  // (B^T v = [v; r x v]) to [tt, tr; tr^T, rr] (rank_one), and a rigid body's rotational inertia
+  // Iw adds to rr (rigid_inertia, kept whole: with massless legs rr is then the plate's Iw
+  // exactly, as in M0). alpha_rr and rank_one hold their upper triangles alone.
   double alpha = 0.0;
   Vec3 alpha_r = Vec3::Zero();
   Mat3 alpha_rr = Mat3::Zero();
-  Mat3 tt = Mat3::Zero(), tr = Mat3::Zero(), rr = Mat3::Zero();
+  Mat6 rank_one = Mat6::Zero();
+  Mat3 rigid_inertia = Mat3::Zero();
   Vec3 velocity_force = Vec3::Zero(), velocity_torque = Vec3::Zero();  // C q_dot's
   Vec3 weight = Vec3::Zero(), weight_torque = Vec3::Zero();            // -G's
   // C_V's blocks (full_terms only) less K's isotropic part (velocity_coupling_block and
-  // evaluate's spun_inertia add it), and the rigid bodies' rotational inertia, whose C_V part
-  // skew(w) Iw is applied at the end (as nominal_terms does, so that the plate alone is C0).
+  // evaluate's spun_inertia add it); the rigid bodies' C_V part skew(w) Iw is applied at the end
+  // (as nominal_terms does, so that the plate alone is C0).
   Mat3 c_tt = Mat3::Zero(), c_tr = Mat3::Zero(), c_rt = Mat3::Zero(), c_rr = Mat3::Zero();
-  Mat3 rigid_inertia = Mat3::Zero();
 
   void add_isotropic_inertia_at(double a, const Vec3& r) {
     alpha += a;
     const Vec3 a_r = a * r;
     alpha_r += a_r;
-    alpha_rr.noalias() += a_r * r.transpose();
+    add_to_upper_triangle(alpha_rr, a_r, r);
   }
-  void add_rank_one_inertia_at(double c, const Vec3& v, const Vec3& r) {
-    const Vec3 c_v = c * v, r_x_v = r.cross(v);
-    tt.noalias() += c_v * v.transpose();
-    tr.noalias() += c_v * r_x_v.transpose();
-    rr.noalias() += (c * r_x_v) * r_x_v.transpose();
+  // M_V = [translation, coupling; coupling^T, rotation], from the sums' upper triangles.
+  struct Blocks {
+    Mat3 translation, coupling, rotation;
+  };
+  Blocks inertia_blocks() const {
+    const Mat6 rank_one_whole = rank_one.selfadjointView<Eigen::Upper>();
+    Blocks b;
+    b.translation = rank_one_whole.topLeftCorner<3, 3>();
+    b.translation.diagonal().array() += alpha;
+    b.coupling = rank_one_whole.topRightCorner<3, 3>() - skew(alpha_r);
+    b.rotation = rank_one_whole.bottomRightCorner<3, 3>() - alpha_rr_whole() + rigid_inertia;
+    b.rotation.diagonal().array() += alpha_rr.trace();
+    return b;
   }
-  void add_leg_inertia_at(const LegInertia& K, const Vec3& r) {
-    add_isotropic_inertia_at(K.alpha, r);
-    add_rank_one_inertia_at(K.gamma, K.n, r);
-    add_rank_one_inertia_at(K.beta, K.u, r);
-  }
-  Mat3 translation_block() const {
-    Mat3 out = tt;
-    out.diagonal().array() += alpha;
-    return out;
-  }
-  Mat3 coupling_block() const { return tr - skew(alpha_r); }
-  Mat3 rotation_block() const {
-    Mat3 out = rr - alpha_rr;
-    out.diagonal().array() += alpha_rr.trace();
-    return out;
-  }
+  // alpha r r^T whole (spun_inertia in evaluate).
+  Mat3 alpha_rr_whole() const { return alpha_rr.selfadjointView<Eigen::Upper>(); }
 
   // C_V += B^T (D B + K B_dot) with B_dot = [0, -skew(w x r)]: D B + K B_dot = [D, X] with
   // X = -D skew(r) - K skew(w x r), and B^T [D, X] = [D, X; skew(r) D, skew(r) X].
@@ -191,71 +245,132 @@ void add_rigid_body(double mass, const Vec3& com, const Mat3& inertia, const Vec
   const Vec3 r = R * com;
   sums.add_isotropic_inertia_at(mass, r);
   const Mat3 Iw = R * inertia * R.transpose();
-  sums.rr += Iw;
-  if (sink.C) {
-    sums.rigid_inertia += Iw;
-  } else {
+  sums.rigid_inertia += Iw;
+  if (!sink.C) {
     sums.add_velocity_force_at(mass * motion.point_rate_term(r), r);
     sums.velocity_torque += Iw * motion.Q_dot_theta_dot + motion.w.cross(Iw * motion.w);
   }
   sums.add_weight_at(mass * g, r);
 }
 
-// Leg i's two parts (the derivation above), its masses scaled by `scale`, e its universal
-// joint's first axis.
-void add_leg(const PlatformModel& model, int i, double scale, const Vec3& e,
-             const LegKinematics& kin, const PlateMotion& motion, const VelocityForceSink& sink,
-             TwistSums& sums) {
+// The legs' quantities at (q, q_dot) that their terms are written in (the derivation above),
+// their masses scaled by conditions.leg_mass_scale.
+struct LegTerms {
+  LegVectors n, r, w_x_r, n_dot, u;  // r = R a_i, from the plate centre
+  PerLeg l, l_dot, rate, k, k_dot, kappa, nu, a_l, a_u, m_l, m_u;
+  PerLeg alpha, gamma, beta, delta, d_up;  // K's and D's coefficients
+};
+
+LegTerms leg_terms(const PlatformModel& model, const PlantConditions& conditions,
+                   const LegVectors& e, const LegKinematics& kin, const PlateMotion& motion) {
   const double c_l = model.lower_leg.com_from_joint;
   const double c_u = model.upper_leg.com_from_joint;
-  const Vec3& w = motion.w;
-  const Vec3& g = model.gravity;
-  const double m_l = scale * model.lower_leg.mass;
-  const double m_u = scale * model.upper_leg.mass;
-  const double I_t =
+  const PerLeg scale = conditions.leg_mass_scale.array();
+  const PerLeg I_t =
       scale * (model.lower_leg.inertia_transverse + model.upper_leg.inertia_transverse);
-  const double I_a = scale * (model.lower_leg.inertia_axial + model.upper_leg.inertia_axial);
-  const Vec3& n = kin.axis[i];
-  const Vec3& r = kin.top_world[i];
-  const double l = kin.length[i];
-  const Vec3 v = motion.p_dot + w.cross(r);  // v_t = p_dot + P theta_dot
-  const double l_dot = n.dot(v);
-  const double rate = l_dot / l;
-  const Vec3 n_dot = (v - l_dot * n) / l;
-  const double a_l = c_l / l, a_u = 1.0 - c_u / l;
-  const Vec3 u = e.cross(n), u_dot = e.cross(n_dot);
-  const double s = e.dot(n), s_dot = e.dot(n_dot);
-  const double k = s / (1.0 - s * s);
-  const double k_dot = s_dot * (1.0 + s * s) / ((1.0 - s * s) * (1.0 - s * s));
-  const double transverse = I_t / (l * l);
-  const double kappa = k * I_a / (l * l);
+  const PerLeg I_a = scale * (model.lower_leg.inertia_axial + model.upper_leg.inertia_axial);
+  LegTerms t;
+  t.m_l = scale * model.lower_leg.mass;
+  t.m_u = scale * model.upper_leg.mass;
+  t.n = legs_side_by_side(kin.axis);
+  t.r = legs_side_by_side(kin.top_world);
+  t.l = kin.length.array();
+  t.w_x_r = cross(motion.w, t.r);
+  const LegVectors v = motion.p_dot + t.w_x_r;  // v_t = p_dot + P theta_dot
+  t.l_dot = t.n.dot(v);
+  const PerLeg inverse_l = t.l.inverse();  // the two divisions (1 / l, 1 / (1 - s^2)) of a leg
+  t.rate = t.l_dot * inverse_l;
+  t.n_dot = inverse_l * (v - t.l_dot * t.n);
+  t.a_l = c_l * inverse_l;
+  t.a_u = 1.0 - c_u * inverse_l;
+  t.u = cross(e, t.n);
+  const PerLeg s = t.n.dot(e), s_dot = t.n_dot.dot(e);
+  const PerLeg inverse_across = (1.0 - s * s).inverse();
+  t.k = s * inverse_across;
+  t.k_dot = s_dot * (1.0 + s * s) * (inverse_across * inverse_across);
+  const PerLeg inverse_l_squared = inverse_l * inverse_l;
+  const PerLeg transverse = I_t * inverse_l_squared;
+  t.kappa = t.k * I_a * inverse_l_squared;
+  t.alpha = t.m_l * t.a_l * t.a_l + t.m_u * t.a_u * t.a_u + transverse;
+  t.gamma = t.m_u - t.alpha;
+  t.beta = t.k * t.kappa;
+  t.delta = t.m_u * (1.0 - t.a_u) * t.a_u - t.m_l * t.a_l * t.a_l - transverse;
+  t.d_up = t.m_u * (1.0 - t.a_u);
+  t.nu = t.u.dot(t.n_dot);
+  return t;
+}
 
-  LegInertia K;
-  K.alpha = m_l * a_l * a_l + m_u * a_u * a_u + transverse;
-  K.gamma = m_u - K.alpha;
-  K.beta = k * kappa;
-  K.n = n;
-  K.u = u;
-  sums.add_leg_inertia_at(K, r);
-
-  const double delta = m_u * (1.0 - a_u) * a_u - m_l * a_l * a_l - transverse;
-  LegVelocityMatrix D;
-  D.isotropic = delta * rate;
-  D.spin = -kappa * u.dot(n_dot);
-  D.along_n = delta * (n_dot - rate * n);
-  D.along_n_dot = (m_u * (1.0 - a_u)) * n;
-  D.along_z = kappa * u;
-  D.n = n;
-  D.n_dot = n_dot;
-  D.z = (k_dot - rate * k) * u + k * u_dot;
-  if (sink.C) {
-    sums.add_velocity_matrix_at(D.matrix(), K.rank_one_part_times_minus_skew(w.cross(r)), r);
-  } else {
-    sums.add_velocity_force_at(D.times(v) + K.times(motion.point_rate_term(r)), r);
+// The legs' K at their top joints into M_V (TwistSums): the isotropic sums, and the rank-one
+// parts' [B^T n, B^T u] diag(gamma, beta) [B^T n, B^T u]^T, B^T v = [v; r x v], summed over the
+// legs entry by entry on and above the diagonal.
+void add_legs_inertia(const LegTerms& t, TwistSums& sums) {
+  sums.alpha += t.alpha.sum();
+  const LegVectors alpha_r = t.alpha * t.r;
+  sums.alpha_r += alpha_r.sum();
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i <= j; ++i) {
+      sums.alpha_rr(i, j) += (alpha_r.component(i) * t.r.component(j)).sum();
+    }
   }
+  // The rank-one parts' twists B^T v, a row per part: [n; r x n]^T of each leg, then
+  // [u; r x u]^T.
+  const LegVectors r_x_n = cross(t.r, t.n), r_x_u = cross(t.r, t.u);
+  Eigen::Matrix<double, 2 * kLegCount, 6> twists;
+  for (int k = 0; k < 3; ++k) {
+    twists.col(k) << t.n.component(k).matrix(), t.u.component(k).matrix();
+    twists.col(k + 3) << r_x_n.component(k).matrix(), r_x_u.component(k).matrix();
+  }
+  Eigen::Matrix<double, 2 * kLegCount, 1> weights;
+  weights << t.gamma.matrix(), t.beta.matrix();
+  const Eigen::Matrix<double, 2 * kLegCount, 6> weighted = weights.asDiagonal() * twists;
+  for (int j = 0; j < 6; ++j) {
+    for (int i = 0; i <= j; ++i) sums.rank_one(i, j) += weighted.col(i).dot(twists.col(j));
+  }
+}
 
-  const double g_n = n.dot(g);
-  sums.add_weight_at((m_l * a_l + m_u * a_u) * (g - g_n * n) + (m_u * g_n) * n, r);
+// The legs' velocity force D v_t + K (P_dot theta_dot) at their top joints (full_dynamics).
+// D v_t with v_t = l_dot n + l n_dot, n . n_dot = 0, u . n = 0 and (e x n_dot) . n = -nu: D's
+// isotropic and along_n terms give 2 delta l_dot n_dot, n_dot . v_t = l |n_dot|^2,
+// z . v_t = nu (l k_dot - 2 l_dot k) and n x v_t = l (n x n_dot).
+void add_legs_velocity_force(const LegTerms& t, const PlateMotion& motion, TwistSums& sums) {
+  const PerLeg spin = t.kappa * t.nu * t.l;
+  const LegVectors Dv = (2.0 * t.delta * t.l_dot) * t.n_dot +
+                        (t.d_up * t.l * t.n_dot.squared_norm()) * t.n +
+                        (spin * (t.k_dot - 2.0 * t.rate * t.k)) * t.u - spin * cross(t.n, t.n_dot);
+  // PlateMotion::point_rate_term at each leg's top joint
+  const LegVectors point_rate = cross(motion.w, t.w_x_r) - cross(t.r, motion.Q_dot_theta_dot);
+  const LegVectors K_point_rate = t.alpha * point_rate + (t.gamma * t.n.dot(point_rate)) * t.n +
+                                  (t.beta * t.u.dot(point_rate)) * t.u;
+  const LegVectors f = Dv + K_point_rate;
+  sums.velocity_force += f.sum();
+  sums.velocity_torque += cross(t.r, f).sum();
+}
+
+// The legs' C_V terms (full_terms), leg by leg: D as a matrix.
+void add_legs_velocity_matrices(const LegTerms& t, const LegPoints& axes, TwistSums& sums) {
+  for (int i = 0; i < kLegCount; ++i) {
+    const Vec3 n = t.n.leg(i), n_dot = t.n_dot.leg(i), u = t.u.leg(i);
+    LegVelocityMatrix D;
+    D.isotropic = t.delta[i] * t.rate[i];
+    D.spin = -t.kappa[i] * t.nu[i];
+    D.along_n = t.delta[i] * (n_dot - t.rate[i] * n);
+    D.along_n_dot = t.d_up[i] * n;
+    D.along_z = t.kappa[i] * u;
+    D.n = n;
+    D.n_dot = n_dot;
+    D.z = (t.k_dot[i] - t.rate[i] * t.k[i]) * u + t.k[i] * axes[i].cross(n_dot);
+    const LegInertia K{t.gamma[i], t.beta[i], n, u};
+    sums.add_velocity_matrix_at(D.matrix(), K.rank_one_part_times_minus_skew(t.w_x_r.leg(i)),
+                                t.r.leg(i));
+  }
+}
+
+// The legs' weight (m_l A_l + m_u A_u) g at their top joints.
+void add_legs_weight(const LegTerms& t, const Vec3& g, TwistSums& sums) {
+  const PerLeg g_n = t.n.dot(g);
+  const LegVectors f = (t.m_l * t.a_l + t.m_u * t.a_u) * (g - g_n * t.n) + (t.m_u * g_n) * t.n;
+  sums.weight += f.sum();
+  sums.weight_torque += cross(t.r, f).sum();
 }
 
 bool has_payload(const Payload& payload) {
@@ -285,20 +400,28 @@ void evaluate(const PlatformModel& model, const PlantConditions& conditions, con
     add_rigid_body(payload.mass, payload.com_offset, payload.inertia, g, kin.R, motion, sink, sums);
   }
 
-  for (int i = 0; i < kLegCount; ++i) {
-    add_leg(model, i, conditions.leg_mass_scale[i], axes[i], kin, motion, sink, sums);
+  const LegTerms legs = leg_terms(model, conditions, legs_side_by_side(axes), kin, motion);
+  add_legs_inertia(legs, sums);
+  if (sink.C) {
+    add_legs_velocity_matrices(legs, axes, sums);
+  } else {
+    add_legs_velocity_force(legs, motion, sums);
   }
+  add_legs_weight(legs, g, sums);
 
-  const Mat3 tr = sums.coupling_block(), rr = sums.rotation_block();
+  const TwistSums::Blocks blocks = sums.inertia_blocks();
+  const Mat3& tr = blocks.coupling;
+  const Mat3& rr = blocks.rotation;
   const Mat3 trQ = tr * Q;
-  M.topLeftCorner<3, 3>() = sums.translation_block();
+  M.topLeftCorner<3, 3>() = blocks.translation;
   M.topRightCorner<3, 3>() = trQ;
   M.bottomLeftCorner<3, 3>() = trQ.transpose();
   M.bottomRightCorner<3, 3>().noalias() = Q.transpose() * (rr * Q);
   if (sink.C) {
     Mat6& C = *sink.C;
     const Mat3& Q_dot = motion.Q_dot;
-    const Mat3 spun_inertia = sums.rigid_inertia - sums.alpha_rr;  // see velocity_coupling_block
+    const Mat3 spun_inertia =
+        sums.rigid_inertia - sums.alpha_rr_whole();  // see velocity_coupling_block
     C.topLeftCorner<3, 3>() = sums.c_tt;
     C.topRightCorner<3, 3>().noalias() = sums.velocity_coupling_block(w) * Q + tr * Q_dot;
     C.bottomLeftCorner<3, 3>().noalias() = Q.transpose() * sums.c_rt;
