@@ -20,8 +20,11 @@ if [[ ${STEWARTLAB_SANITIZERS:-0} == 1 ]]; then
   # slows no test; it has all of it once the suite is done.
   mkdir -p "$sanitize_dir"
   sanitize_log=$sanitize_dir/build.log
-  # Its own process group (setsid), so that a failing suite ends the whole build with it.
-  BUILD_DIR=$sanitize_dir STEWARTLAB_SANITIZE=1 setsid nice -n 19 scripts/setup.sh \
+  # Its own process group (setsid), so that a failing suite ends the whole build with it. A new
+  # session is also a new scheduling group where Linux groups sessions (autogroup), which would
+  # share the CPU equally with the suite whatever its nice value: the group gets nice 19 too.
+  BUILD_DIR=$sanitize_dir STEWARTLAB_SANITIZE=1 setsid bash -c \
+    'echo 19 2>/dev/null >/proc/self/autogroup; exec nice -n 19 scripts/setup.sh' \
     >"$sanitize_log" 2>&1 &
   sanitize_build=$!
   trap 'kill -- -"$sanitize_build" 2>/dev/null || true' EXIT
