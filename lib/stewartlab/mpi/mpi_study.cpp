@@ -74,7 +74,8 @@ double rank_timeout() {
 int threads_per_rank(const StudySpec& spec, int threads) {
   const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
   const int ranks = local ? std::max(1, std::atoi(local)) : 1;
-  return worker_threads(spec, threads, static_cast<int>(std::thread::hardware_concurrency()) / ranks);
+  const int cores = static_cast<int>(std::thread::hardware_concurrency());
+  return worker_threads(spec, threads, cores / ranks);
 }
 
 void send(const void* data, int bytes, int to, int tag) {
