@@ -20,7 +20,7 @@ namespace stewartlab {
 
 struct StudyOptions {
   std::string out;
-  int threads = 0;  // 0: one per core
+  int threads = 0;  // 0: worker_threads.hpp (one per core; one for a Python law)
   bool resume = false;
   bool overwrite = false;
   std::optional<std::int64_t> trial;        // run this trial alone (its draws and noise), not all

@@ -36,7 +36,7 @@ struct SearchOptions {
   // Continue the search whose (killed or stopped) file `out` is: the same search again, each
   // trial the file holds taken as recorded instead of run (worst_case_search.hpp).
   bool resume = false;
-  int threads = 0;  // 0: one per core
+  int threads = 0;  // 0: worker_threads.hpp (one per core; one for a Python law)
   SearchObjective objective;
   SearchMethod method = SearchMethod::optimizer;
   std::int64_t budget = 0;       // evaluations at most
