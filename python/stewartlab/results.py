@@ -12,41 +12,32 @@
 The file is opened as a single-writer/multiple-reader reader, so a running study's file and one
 whose writer was killed read too; only whole trials are read (the first len(/trials/id) rows).
 `open` first verifies the whole file (every dataset's and attribute's checksum) in a child
-process, so that damage raises InputError and never crashes the caller.
+process (file_check.py), so that damage raises InputError and never crashes the caller.
 Everything but the time series is read at open and the file closed again; `timeseries` opens it
 for the one trial asked for. The report (apps/report) and `stewartlab export` read through this
 module and nothing else.
 """
-import builtins
-import ctypes
 import os
 import subprocess
 import sys
 import tomllib
-import zlib
 from dataclasses import dataclass
 
 import h5py
 import numpy as np
 import pandas as pd
 
-FORMAT = "stewartlab-results"
-FORMAT_VERSION = 2
+from . import file_check
+# The file's kind, version and checksums (file_check.py); the errors and the checksum are this
+# module's too (sr.InputError, sr.attribute_checksum).
+from .file_check import (ATTRIBUTE_CHECKSUM, DamagedError, InputError,  # noqa: F401
+                         as_text, attribute_checksum, open_file)
+
 # Per-run datasets that are not metrics: the row's trial, how the run ended, and why.
 RUN_BOOKKEEPING = ("trial_id", "status", "message")
 SWEEP_ATTRIBUTES = ("base_controller", "sweep_keys", "sweep_values")
 # Signals stored once per trial, beside each controller's.
 SHARED_SIGNALS = ("t", "q_des", "disturbance")
-# Every object's CRC-32 of its other attributes (see attribute_checksum).
-ATTRIBUTE_CHECKSUM = "attributes_crc32"
-
-
-class InputError(Exception):
-    """Not a readable stewartlab results file of this format version, or a bad request."""
-
-
-class DamagedError(Exception):
-    """A results file whose layout is inconsistent (missing groups, rows out of step)."""
 
 
 @dataclass(frozen=True)
@@ -69,10 +60,6 @@ class Model:
     stroke: np.ndarray
 
 
-def _text(value):
-    return value.decode() if isinstance(value, bytes) else str(value)
-
-
 def _attribute(value):
     """An HDF5 attribute as a plain Python value (texts as str, arrays as lists)."""
     if isinstance(value, np.ndarray):
@@ -84,68 +71,6 @@ def _attribute(value):
     return value
 
 
-def _hdf5_library():
-    """The HDF5 C library h5py uses (already loaded in this process)."""
-    with builtins.open("/proc/self/maps") as maps:
-        for line in maps:
-            path = line.split()[-1]
-            name = os.path.basename(path)
-            if name.startswith("libhdf5") and "_hl" not in name and ".so" in name:
-                return ctypes.CDLL(path)
-    return None
-
-
-def _open_swmr(path):
-    """Opens as an SWMR reader with few metadata read attempts: HDF5's default (100, each
-    waiting twice as long) never ends on a damaged file."""
-    fapl = h5py.h5p.create(h5py.h5p.FILE_ACCESS)
-    library = _hdf5_library()
-    if library is not None:
-        library.H5Pset_metadata_read_attempts(ctypes.c_int64(fapl.id), ctypes.c_uint(24))
-    fid = h5py.h5f.open(os.fsencode(path), h5py.h5f.ACC_RDONLY | h5py.h5f.ACC_SWMR_READ, fapl)
-    return h5py.File(fid)
-
-
-def open_file(path):
-    """The h5py file of a results file of this format version, checked; InputError otherwise."""
-    path = os.fspath(path)
-    if not os.path.exists(path):
-        raise InputError(f"{path}: no such file")
-    if os.path.isdir(path):
-        raise InputError(f"{path}: is a directory, not a results file")
-    if not os.path.isfile(path):  # opening a FIFO would wait for a writer forever
-        raise InputError(f"{path}: is not a regular file (a FIFO, a device or a socket), not a "
-                         f"results file")
-    try:
-        f = h5py.File(path, "r")
-    except OSError as err:
-        try:  # a running study's file, or one whose writer was killed
-            f = _open_swmr(path)
-        except OSError:
-            if h5py.is_hdf5(path):  # HDF5's signature: a damaged file, not one of another kind
-                raise InputError(f"{path}: a damaged HDF5 file: it cannot be opened "
-                                 f"({err})") from err
-            raise InputError(f"{path}: not a readable HDF5 file ({err})") from err
-    try:
-        if "format" not in f.attrs:
-            raise InputError(f"{path}: not a stewartlab results file (an HDF5 file with no "
-                             f"format attribute '{FORMAT}')")
-        if _text(f.attrs["format"]) != FORMAT:
-            raise InputError(f"{path}: its format attribute is '{_text(f.attrs['format'])}', "
-                             f"not '{FORMAT}': another program's HDF5 file, or a stewartlab "
-                             f"results file whose root attributes are damaged")
-        version = int(f.attrs.get("format_version", 0))
-        if version != FORMAT_VERSION:
-            # Version 1 had no trial ids, per-column units or model geometry: there is nothing
-            # to align its rows by, so it is refused rather than guessed at.
-            raise InputError(f"{path}: results format version {version}; this reader reads "
-                             f"version {FORMAT_VERSION} (run the study again to write one)")
-    except BaseException:
-        f.close()
-        raise
-    return f
-
-
 def _units(dataset):
     """A dataset's units: one string, or one per column."""
     units = _attribute(dataset.attrs.get("units", ""))
@@ -153,7 +78,7 @@ def _units(dataset):
 
 
 def _columns(dataset):
-    return [_text(c) for c in dataset.attrs["columns"]] if "columns" in dataset.attrs else None
+    return [as_text(c) for c in dataset.attrs["columns"]] if "columns" in dataset.attrs else None
 
 
 class Results:
@@ -227,7 +152,7 @@ class Results:
             codes = g["status"][:n]
             self._status[c] = np.array([self.status_names[c].get(int(s), str(s)) for s in codes],
                                        dtype=object)
-            self._messages[c] = np.array([_text(m) for m in g["message"][:n]], dtype=object)
+            self._messages[c] = np.array([as_text(m) for m in g["message"][:n]], dtype=object)
             metrics, units, columns = {}, {}, {}
             for name, dataset in g.items():
                 if name in RUN_BOOKKEEPING:
@@ -245,7 +170,7 @@ class Results:
 
     def _read_model(self, f):
         m = f["model"]
-        self.model = Model(name=_text(m.attrs.get("name", "")),
+        self.model = Model(name=as_text(m.attrs.get("name", "")),
                            base_points=m["base_points"][()], top_points=m["top_points"][()],
                            stroke=m["stroke"][()])
 
@@ -398,58 +323,12 @@ def open(path):  # noqa: A001 - the package's entry point reads as stewartlab.re
     return Results(path)
 
 
-def attribute_checksum(obj):
-    """The CRC-32 of an object's attributes but ATTRIBUTE_CHECKSUM, in the canonical form of
-    docs/reference/results-format.md ("Attribute checksums"; lib/stewartlab/results/attribute_checksum.hpp)."""
-    canonical = bytearray()
-    names = sorted((n for n in obj.attrs if n != ATTRIBUTE_CHECKSUM), key=str.encode)
-    for name in names:
-        value = np.asarray(obj.attrs[name])
-        items = value.reshape(-1).tolist()
-        if value.dtype.kind in "OSU":
-            kind, elements = b"s", [_text(v).encode() for v in items]
-        elif value.dtype.kind in "iu" and value.dtype.itemsize == 8:
-            kind, elements = value.dtype.kind.encode(), [str(int(v)).encode() for v in items]
-        elif value.dtype.kind == "f" and value.dtype.itemsize == 8:
-            kind = b"f"
-            elements = [f"{v:016x}".encode() for v in value.reshape(-1).view(np.uint64).tolist()]
-        else:
-            raise DamagedError(f"attribute {name} is of a type not in the format")
-        canonical += name.encode() + b"\0" + kind + b"\0" + str(len(elements)).encode() + b"\0"
-        for element in elements:
-            canonical += element + b"\0"
-    return zlib.crc32(bytes(canonical))
-
-
-def verify(path):
-    """Reads every dataset and attribute of the file, verifying the datasets' and the
-    attributes' checksums (a file written before attribute checksums has none to verify);
-    raises on damage."""
-    with open_file(path) as f:
-        checksummed = ATTRIBUTE_CHECKSUM in f.attrs
-
-        def read(name, obj):
-            for key in obj.attrs:
-                obj.attrs[key]
-            if isinstance(obj, h5py.Dataset):
-                obj[()]
-            if checksummed:
-                stored = obj.attrs.get(ATTRIBUTE_CHECKSUM)
-                if stored is None or int(stored) != attribute_checksum(obj):
-                    raise DamagedError(f"{path}: the attributes of /{name} are damaged: they do "
-                                       f"not match their checksum ({ATTRIBUTE_CHECKSUM})")
-        read("", f)
-        f.visititems(read)
-
-
 def verify_in_child(path):
     """Damage that HDF5 does not catch can crash the process reading it: verify in a child
-    first, so that a crash is reported as damage (InputError), not as the caller's crash."""
-    package_parent = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join(
-        [package_parent] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]))
-    done = subprocess.run([sys.executable, "-m", "stewartlab.results", "--verify", path],
-                          capture_output=True, text=True, env=env)
+    first (file_check.py, run as a script: it needs neither this package nor pandas), so that
+    a crash is reported as damage (InputError), not as the caller's crash."""
+    done = subprocess.run([sys.executable, "-P", file_check.__file__, "--verify", path],
+                          capture_output=True, text=True)
     if done.returncode < 0:
         raise InputError(f"{path}: damaged: reading it crashed the HDF5 library "
                          f"(signal {-done.returncode})")
@@ -477,22 +356,3 @@ def run_on_file(program, path, action, damaged=()):
         return 1
     return 0
 
-
-def _main(argv):
-    if len(argv) != 2 or argv[0] != "--verify":
-        print("usage: python3 -m stewartlab.results --verify F.h5   (reads every dataset; exit "
-              "0 whole, 2 damaged or not a results file)", file=sys.stderr)
-        return 2
-    try:
-        verify(argv[1])
-    except InputError as err:
-        print(f"error: {err}", file=sys.stderr)
-        return 2
-    except Exception as err:  # noqa: BLE001 - whatever h5py raises, the file is damaged
-        print(f"error: {argv[1]}: damaged ({err})", file=sys.stderr)
-        return 2
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(_main(sys.argv[1:]))
