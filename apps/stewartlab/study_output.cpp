@@ -144,9 +144,9 @@ StudyReport run_study_with_progress(const LoadedStudy& study, StudyOptions optio
                                     ProgressStyle style) {
   for (const std::string& warning : study.spec.warnings)
     std::cerr << "warning: " << warning << "\n";
-  const std::string serial = one_call_at_a_time_controller(study.spec);
-  if (options.threads == 0 && !options.executor && !serial.empty() &&
-      std::thread::hardware_concurrency() > 1) {
+  const std::string serial = controller_holding_one_thread(
+      study.spec, options.threads, static_cast<int>(std::thread::hardware_concurrency()));
+  if (!options.executor && !serial.empty()) {
     std::cerr << "note: one worker thread: controller '" << serial
               << "' has a Python law, whose calls take turns in a process (the GIL); "
                  "mpirun -n N or --shard I/N runs it on more cores (--threads N to choose)\n";

@@ -4,7 +4,8 @@
 
 namespace stewartlab {
 
-std::string one_call_at_a_time_controller(const StudySpec& spec) {
+std::string controller_holding_one_thread(const StudySpec& spec, int requested, int cores) {
+  if (requested > 0 || cores <= 1) return "";
   for (const ControllerSpec& controller : spec.controllers) {
     if (controller.setup && controller.setup->one_call_at_a_time()) return controller.name;
   }
@@ -13,7 +14,7 @@ std::string one_call_at_a_time_controller(const StudySpec& spec) {
 
 int worker_threads(const StudySpec& spec, int requested, int cores) {
   if (requested > 0) return requested;
-  if (!one_call_at_a_time_controller(spec).empty()) return 1;
+  if (!controller_holding_one_thread(spec, requested, cores).empty()) return 1;
   return std::max(cores, 1);
 }
 

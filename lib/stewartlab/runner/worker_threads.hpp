@@ -12,7 +12,9 @@ namespace stewartlab {
 // and slows both: one. Such a study gains cores from more processes (ranks, shards).
 int worker_threads(const StudySpec& spec, int requested, int cores);
 
-// The first controller of `spec` whose law takes one call at a time; "" if none.
-std::string one_call_at_a_time_controller(const StudySpec& spec);
+// The controller for whose law worker_threads gives one thread where it would give more (the
+// first such controller of `spec`); "" when it does not (threads requested, one core, no such
+// law). For the note that says why a study runs on one thread.
+std::string controller_holding_one_thread(const StudySpec& spec, int requested, int cores);
 
 }  // namespace stewartlab
