@@ -6,14 +6,19 @@ is a flipped byte in an attribute (its checksum), and `stewartlab.results.open` 
 import concurrent.futures
 import os
 import random
+import signal
 import subprocess
 import sys
 import tempfile
+import traceback
 import unittest
 
 import h5py
 
 from results_support import PLATE_STUDY, REPORT, SANITIZED, SOURCE, run
+
+sys.path.insert(0, os.path.join(SOURCE, "python"))
+import stewartlab.results as sr  # noqa: E402
 
 MUTATIONS = 24
 
@@ -121,13 +126,31 @@ class DamagedFileTest(GoodFileTest):
 
 
 def open_in_python(path):
-    """stewartlab.results.open(path) in a Python of its own: its exit (a signal is a crash)."""
-    code = ("import sys\nsys.path.insert(0, sys.argv[2])\nimport stewartlab.results as sr\n"
-            "try:\n    sr.open(sys.argv[1])\n"
-            "except sr.InputError as err:\n    print(err, file=sys.stderr); sys.exit(2)\n")
-    return subprocess.run([sys.executable, "-c", code, path, os.path.join(SOURCE, "python")],
-                          capture_output=True, text=True,
-                          timeout=120)
+    """stewartlab.results.open(path) in a child forked from this process, which imported the
+    package once (a Python started per file would spend a second importing pandas and h5py):
+    its exit (a signal is a crash, and so is an alarm after 120 s) and its stderr."""
+    read_end, write_end = os.pipe()
+    pid = os.fork()
+    if pid == 0:
+        os.close(read_end)
+        os.dup2(write_end, 2)
+        signal.alarm(120)
+        code = 0
+        try:
+            sr.open(path)
+        except sr.InputError as err:
+            print(err, file=sys.stderr)
+            code = 2
+        except BaseException:  # anything else is a crash of the reader
+            traceback.print_exc()
+            code = 1
+        sys.stderr.flush()
+        os._exit(code)
+    os.close(write_end)
+    with os.fdopen(read_end, errors="replace") as stream:
+        stderr = stream.read()
+    _, status = os.waitpid(pid, 0)
+    return subprocess.CompletedProcess(path, os.waitstatus_to_exitcode(status), "", stderr)
 
 
 def heap_offsets(data):

@@ -39,9 +39,11 @@ def page(out):
 
 
 class StudyCase(unittest.TestCase):
-    """Runs STUDY once into a temporary folder (cls.results); `report` runs the report."""
+    """Runs STUDY once into a temporary folder (cls.results); `report` runs the report, and
+    `default_report` the report without options, once for all the class's tests."""
     STUDY = STUDY
     NAME = "short.h5"
+    _default_report = None
 
     @classmethod
     def setUpClass(cls):
@@ -58,13 +60,23 @@ class StudyCase(unittest.TestCase):
     def report(self, *args):
         return subprocess.run([REPORT, *args], capture_output=True, text=True, timeout=600)
 
+    def default_report(self):
+        """The folder of `stewartlab-report cls.results` (made by the first test that asks)."""
+        cls = type(self)
+        if cls._default_report is None:
+            out = os.path.join(cls.tmp.name, "default-report")
+            done = subprocess.run([REPORT, cls.results, "--out", out], capture_output=True,
+                                  text=True, timeout=600)
+            cls._default_report = (done, out)
+        done, out = cls._default_report
+        self.assertEqual(done.returncode, 0, done.stderr)
+        return out
+
 
 class ReportTest(StudyCase):
 
     def test_page_and_figures(self):
-        out = os.path.join(self.tmp.name, "report")
-        done = self.report(self.results, "--out", out)
-        self.assertEqual(done.returncode, 0, done.stderr)
+        out = self.default_report()
         for name in ("errors.png", "forces.png", "itse.png", "robustness.png"):
             path = os.path.join(out, name)
             self.assertGreater(os.path.getsize(path), 10000, name)
@@ -81,8 +93,7 @@ class ReportTest(StudyCase):
         self.assertFalse(os.path.exists(os.path.join(out, "search-convergence.png")))
 
     def test_paper_laws_and_baselines_have_figures_of_their_own(self):
-        out = os.path.join(self.tmp.name, "split")
-        self.assertEqual(self.report(self.results, "--out", out).returncode, 0)
+        out = self.default_report()
         for name in ("errors.png", "forces.png", "errors-baselines.png", "forces-baselines.png"):
             assert_not_blank(self, os.path.join(out, name), colours=50)
         only = os.path.join(self.tmp.name, "only")
@@ -134,9 +145,7 @@ class ManyTrialsReportTest(StudyCase):
         return super().report(self.results, *args)
 
     def test_statistics_tables_and_figures(self):
-        out = os.path.join(self.tmp.name, "report")
-        done = self.report("--out", out)
-        self.assertEqual(done.returncode, 0, done.stderr)
+        out = self.default_report()
         for name in ("sensitivity.png", "itse-ecdf.png"):
             assert_not_blank(self, os.path.join(out, name))
         with open(os.path.join(out, "index.html"), encoding="utf-8") as stream:
@@ -167,8 +176,7 @@ class ManyTrialsReportTest(StudyCase):
 
 
     def test_worst_cases_replay_exactly(self):
-        out = os.path.join(self.tmp.name, "worst")
-        self.assertEqual(self.report("--out", out).returncode, 0)
+        out = self.default_report()
         text = page(out)
         self.assertIn("Worst trials per controller (at most 5)", text)
         commands = re.findall(r"stewartlab simulate --study \S+ --controller computed_torque "
