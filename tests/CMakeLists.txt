@@ -8,6 +8,9 @@ function(stewartlab_test name)
   target_compile_definitions(${name} PRIVATE
     STEWARTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     STEWARTLAB_CLI="$<TARGET_FILE:stewartlab-cli>")
+  if(STEWARTLAB_SANITIZE)  # the comparisons of numbers skip (support/sanitized.hpp)
+    target_compile_definitions(${name} PRIVATE STEWARTLAB_SANITIZED)
+  endif()
   target_link_libraries(${name} PRIVATE stewartlab::stewartlab GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()

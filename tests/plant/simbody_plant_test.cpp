@@ -11,6 +11,7 @@
 
 #include "stewartlab/plant/plate_plant.hpp"
 #include "support/paper_run.hpp"
+#include "support/sanitized.hpp"
 #include "support/test_model.hpp"
 
 namespace stewartlab {
@@ -122,6 +123,7 @@ TEST(SimbodyPlant, DemoPidStartWithLightLegsStaysClosedOnTheDefaultSetting) {
 // RK2 at accuracy 1e-3, is run too: its deviation shows that the window sees the error this
 // default removes.
 TEST(SimbodyPlant, TheDefaultStaysWithin1e6OfATightRunOnEveryPaperLaw) {
+  STEWARTLAB_SKIP_NUMBERS_UNDER_SANITIZERS();
   constexpr double kWindow = 1.0;  // s
   IntegratorSpec before;
   before.accuracy = 1e-3;

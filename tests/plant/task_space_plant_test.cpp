@@ -16,6 +16,7 @@
 #include "stewartlab/plant/simbody_plant.hpp"
 #include "stewartlab/sim/closed_loop.hpp"
 #include "support/paper_run.hpp"
+#include "support/sanitized.hpp"
 #include "support/test_model.hpp"
 
 namespace stewartlab {
@@ -77,6 +78,7 @@ TEST(TaskSpacePlant, OpenLoopFallMatchesSimbody) {
 }
 
 TEST(TaskSpacePlant, HeldStaticForcesWithAPerturbationMatchSimbody) {
+  STEWARTLAB_SKIP_NUMBERS_UNDER_SANITIZERS();
   // The forces that hold the full plant (payload included) at home, and a small start rate:
   // constant leg forces have no stiffness, so the platform drifts off and tumbles, inside the
   // stroke for over 2 s. The tumble is unstable and grows any step error with the motion (2.2
@@ -96,6 +98,7 @@ TEST(TaskSpacePlant, HeldStaticForcesWithAPerturbationMatchSimbody) {
 }
 
 TEST(TaskSpacePlant, LegSpacePdLoopMatchesSimbody) {
+  STEWARTLAB_SKIP_NUMBERS_UNDER_SANITIZERS();
   // Each leg driven to a length that moves sinusoidally about home, with friction in the plant.
   PlantConditions c;
   c.friction.coulomb = Vec6::Constant(1000.0);
@@ -134,18 +137,21 @@ testing::PoseDeviation paper_run(const std::string& controller_name, double leg_
 }
 
 TEST(TaskSpacePlant, TsmcPrototypeWithLightLegsMatchesSimbody) {
+  STEWARTLAB_SKIP_NUMBERS_UNDER_SANITIZERS();
   const testing::PoseDeviation d = paper_run("tsmc_prototype", 0.7, 5.0);
   EXPECT_LT(d.position, 1e-7);
   EXPECT_LT(d.angle, 1e-7);
 }
 
 TEST(TaskSpacePlant, TsmcPrototypeWithHeavyLegsMatchesSimbody) {
+  STEWARTLAB_SKIP_NUMBERS_UNDER_SANITIZERS();
   const testing::PoseDeviation d = paper_run("tsmc_prototype", 1.3, 5.0);
   EXPECT_LT(d.position, 1e-7);
   EXPECT_LT(d.angle, 1e-7);
 }
 
 TEST(TaskSpacePlant, DemoPidStartMatchesSimbody) {
+  STEWARTLAB_SKIP_NUMBERS_UNDER_SANITIZERS();
   // The demo PID's start against the 0.25 m initial error: forces up to 770 kN, the violent
   // transient that opened RK2's loops; its first 0.3 s hold the transient.
   const testing::PoseDeviation d = paper_run("leg_pid", 1.0, 0.3);

@@ -8,11 +8,13 @@
 
 #include "stewartlab/runner/study_runner.hpp"
 #include "stewartlab/study/sampled_loop.hpp"
+#include "support/sanitized.hpp"
 
 namespace stewartlab {
 namespace {
 
 TEST(ControlRate, MeasuredSFallsWithThePeriodTowardsDelta) {
+  STEWARTLAB_SKIP_NUMBERS_UNDER_SANITIZERS();
   const std::string path = STEWARTLAB_SOURCE_DIR "/tests/data/control-rate-plate.toml";
   StudyOverrides o;
   const std::vector<double> rates = {1000.0, 4000.0, 16000.0};

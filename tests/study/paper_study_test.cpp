@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include "stewartlab/runner/study_runner.hpp"
+#include "support/sanitized.hpp"
 
 namespace stewartlab {
 namespace {
 
 TEST(PaperStudy, TsmcPrototypeBeatsRobustNonlinearOnEveryAxis) {
+  STEWARTLAB_SKIP_NUMBERS_UNDER_SANITIZERS();
   StudyOverrides o;
   o.controllers = {"tsmc_prototype", "robust_nonlinear"};
   const LoadedStudy study = load_study(STEWARTLAB_SOURCE_DIR "/studies/paper.toml", o);
