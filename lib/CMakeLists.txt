@@ -106,6 +106,23 @@ target_link_libraries(stewartlab_laws PRIVATE OpenSSL::Crypto ${CMAKE_DL_LIBS})
 target_link_libraries(stewartlab_results PRIVATE hdf5::hdf5 ZLIB::ZLIB nlohmann_json::nlohmann_json)
 # The worst-case search's optimiser (pagmo2's particle swarm) is seen by the search alone.
 target_link_libraries(stewartlab_search PRIVATE Pagmo::pagmo)
+# pagmo's shared library builds the data of the benchmark problems it ships (CEC 2013 and 2014)
+# when it is loaded: about 70 ms of CPU at every start of every program that links it, `stewartlab
+# info` included. Programs link Debian's archive of it instead, which brings only the objects the
+# search calls (with the libraries those call); shared objects, such as the Python module, keep
+# the shared library, since the archive is not position-independent.
+find_library(STEWARTLAB_PAGMO_ARCHIVE NAMES libpagmo.a)
+set(program "$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>")
+set(STEWARTLAB_PAGMO_USES_ARCHIVE FALSE)  # for cmake/stewartlabConfig.cmake.in
+if(STEWARTLAB_PAGMO_ARCHIVE)
+  set(STEWARTLAB_PAGMO_USES_ARCHIVE TRUE)
+  find_package(TBB REQUIRED CONFIG)
+  set(STEWARTLAB_PAGMO "$<${program}:${STEWARTLAB_PAGMO_ARCHIVE}>" "$<${program}:TBB::tbb>"
+    "$<${program}:Boost::serialization>" "$<$<NOT:${program}>:Pagmo::pagmo>")
+else()
+  message(STATUS "pagmo: no libpagmo.a; programs link the shared library (slower to start)")
+  set(STEWARTLAB_PAGMO Pagmo::pagmo)
+endif()
 # -O3 on the task-space plant's hot files (its right-hand side, the leg kinematics, its stepper)
 # gives the same numbers (no fast-math, so no reassociation) a little sooner: on the stepper's
 # file alone, the bench loop (bench/plant_bench.cpp) went from 19.1 to 18.5 ms per 5 s.
@@ -148,9 +165,9 @@ target_link_libraries(stewartlab
   PRIVATE $<BUILD_INTERFACE:ZLIB::ZLIB> "$<INSTALL_INTERFACE:${ZLIB_LIBRARIES}>"
   # Law libraries' content hashes (SHA-256).
   PRIVATE $<BUILD_INTERFACE:OpenSSL::Crypto> "$<INSTALL_INTERFACE:${OPENSSL_CRYPTO_LIBRARY}>"
-  # The search's optimiser: a shared library with dependencies of its own, found again by the
-  # package (cmake/stewartlabConfig.cmake.in).
-  PRIVATE Pagmo::pagmo
+  # The search's optimiser (found again by the package, cmake/stewartlabConfig.cmake.in), linked
+  # as an archive into programs and as a shared library into shared objects: see above.
+  PRIVATE ${STEWARTLAB_PAGMO}
   ${CMAKE_DL_LIBS}
 )
 # The MPI executor (`mpirun -n K stewartlab study ...`, stewartlab/mpi/mpi_study.hpp), for the
