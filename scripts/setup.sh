@@ -17,7 +17,7 @@ packages=(
   libsimbody-dev libeigen3-dev libboost-program-options-dev libhdf5-dev
   libgtest-dev libgmock-dev libbenchmark-dev libtomlplusplus-dev nlohmann-json3-dev
   zlib1g-dev libssl-dev libopenmpi-dev openmpi-bin
-  libpagmo-dev  # the worst-case search's optimiser (stewartlab search)
+  libpagmo-dev libtbb-dev  # the search's optimiser (stewartlab search), and TBB, which it calls
   python3-h5py python3-numpy python3-matplotlib python3-scipy python3-pandas python3-pil
   python3-tomli-w ffmpeg
   pybind11-dev python3-dev python3-pytest
