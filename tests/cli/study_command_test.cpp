@@ -140,6 +140,10 @@ struct Stopped {
   double seconds;
 };
 
+// Far below the runs' 1e4 s that a study which did not stop would take; above the 10 to 12 s the
+// stop takes in CI under the sanitizers (start-up, 2 s, the wait), which a loaded machine triples.
+constexpr double kStoppedWithin = 60.0;  // s
+
 // Starts the endless study and sends SIGTERM 2 s after its file appears, when its first trials
 // run (and again `second_after` s later, if >= 0).
 Stopped stop_study(const std::string& out, double stop_wait, double second_after) {
@@ -160,7 +164,7 @@ TEST(StudyCommand, ASignalWaitsAtMostStopWaitThenAbandonsTheRunningTrials) {
   EXPECT_EQ(s.result.exit_code, 130) << s.result.err;
   EXPECT_NE(s.result.err.find("waiting at most 1 s for 1 running trial(s) (0)"), std::string::npos)
       << s.result.err;
-  EXPECT_LT(s.seconds, 20.0);
+  EXPECT_LT(s.seconds, kStoppedWithin);
   const Result info = run_cli("info " + out);
   std::filesystem::remove(out);
   EXPECT_EQ(info.exit_code, 0) << info.err;
@@ -171,7 +175,7 @@ TEST(StudyCommand, ASecondSignalAbandonsTheRunningTrialsAtOnce) {
   const std::string out = temp_path("aborted.h5");
   const Stopped s = stop_study(out, 1e5, 0.5);
   EXPECT_EQ(s.result.exit_code, 130) << s.result.err;
-  EXPECT_LT(s.seconds, 20.0);
+  EXPECT_LT(s.seconds, kStoppedWithin);
   const Result info = run_cli("info " + out);
   std::filesystem::remove(out);
   EXPECT_EQ(info.exit_code, 0) << info.err;
