@@ -33,10 +33,6 @@ std::string temp_results(const char* name) {
       .string();
 }
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 TEST(StudyRunner, AStopWaitsForRunningTrialsAtMostStopWait) {
   const LoadedStudy study = endless_study();
   std::atomic<bool> stop{false};
@@ -85,20 +81,26 @@ TEST(StudyRunner, AnAbortGivesUpRunningTrialsAtOnce) {
   options.stop = &stop;
   options.abort = &abort;
   options.stop_wait = 1e6;
+  std::chrono::steady_clock::time_point aborted;
   std::thread signal([&] {
+    // As above: a second after the file appears, the first trials run.
+    while (!std::filesystem::exists(options.out)) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
     std::this_thread::sleep_for(std::chrono::seconds(1));
     stop = true;
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    aborted = std::chrono::steady_clock::now();
     abort = true;
   });
-  const auto start = std::chrono::steady_clock::now();
   const StudyReport report = run_study(study, options);
-  const double elapsed = seconds_since(start);
+  const auto ended = std::chrono::steady_clock::now();
   signal.join();
   std::filesystem::remove(options.out);
   EXPECT_TRUE(report.interrupted);
   EXPECT_EQ(report.trials_in_file, 0);
-  EXPECT_LT(elapsed, 10.0);
+  // One control step per thread to give up (stop_wait would have waited 1e6 s).
+  EXPECT_LT(std::chrono::duration<double>(ended - aborted).count(), 10.0);
 }
 
 TEST(StudyRunner, MoreRunsThanSixtyFourBitsCountAreRefusedNamingTrialsBeforeAnyFile) {
