@@ -2,9 +2,9 @@
 the same arguments (every dataset and attribute but the creation time and the checksums), and
 returns the worst the file holds, the command's replay words and its noise-seed range; a loaded
 Study searches as its file does; Ctrl-C stops it between batches with the finished evaluations
-in the file, and resume=True completes that file into the command's; bad input raises
-InputError naming the keyword (budget=0; a [sweep] law's the law given; stop_wait out of 0 ..
-1e6).
+in the file, and resume=True completes that file into the command's (and refuses another
+search's file, leaving it as it was); bad input raises InputError naming the keyword (budget=0;
+a [sweep] law's the law given; stop_wait out of 0 .. 1e6).
 
 Run by ctest (python.search_api) with the build's module on the path and STEWARTLAB_CLI set."""
 import os
@@ -14,6 +14,7 @@ import signal
 import threading
 import time
 
+import h5py
 import numpy as np
 import pytest
 
@@ -30,6 +31,11 @@ SHORT = ["run.duration=0.3", "run.final_window=0.1"]  # short runs: the test is 
 
 def sets(settings):
     return [w for s in settings for w in ("--set", s)]
+
+
+def contents(path):
+    with open(path, "rb") as f:
+        return f.read()
 
 
 def printed(stdout, prefix):
@@ -134,8 +140,17 @@ class RunSearchTest(TempDirTest):
         assert differences(out, whole) == []
         assert found.evaluations == 48
         assert f"trial {found.trial} of" in printed(done.stdout, "worst: ")
+        # Refused, as another search's (its budget; its draws edited from trial 5 on), the
+        # file stays as it was, with nothing beside it.
         with pytest.raises(sl.InputError, match="search.budget"):
             sl.run_search(ROBUSTNESS, **{**search, "budget": 40}, out=out, resume=True)
+        with h5py.File(out, "r+") as f:
+            f["trials/params/payload_mass"][5] += 1.0
+        edited = contents(out)
+        with pytest.raises(sl.InputError, match="trial 5 holds payload_mass"):
+            sl.run_search(ROBUSTNESS, **search, out=out, resume=True)
+        assert contents(out) == edited
+        assert [p for p in os.listdir(self.tmp.name) if p.startswith("resumed.h5.")] == []
 
     def test_a_sweeps_law_and_stop_wait_are_named(self):
         with pytest.raises(sl.InputError, match=re.escape("law=robust_nonlinear: names")):

@@ -2,7 +2,8 @@
 swarm's, then resumed, leaves the file an uninterrupted search writes (every dataset and
 attribute but the wall times and the creation time) and prints the same worst; a complete file
 resumed runs nothing and prints it again; a resume with another --budget or --objective, or of
-a file whose draws are not the search's, is exit 2 naming what differs.
+a file whose draws are not the search's, is exit 2 naming what differs and leaves the file's
+bytes as they were, with no journal or temporary file beside it.
 
 Run by ctest with STEWARTLAB_CLI and STEWARTLAB_SOURCE_DIR set."""
 import os
@@ -27,6 +28,11 @@ def outcome(done, out):
     """What the search printed (with --quiet: the worst, its point, the replay, the noise
     seeds' range), its file's name taken out."""
     return done.stdout.replace(out, "OUT")
+
+
+def contents(path):
+    with open(path, "rb") as f:
+        return f.read()
 
 
 def killed_search(out, trials):
@@ -79,6 +85,7 @@ class SearchResumeTest(TempDirTest):
     def test_another_search_is_refused_naming_what_differs(self):
         out = self.path("other.h5")
         shutil.copy(self.whole, out)
+        copied = contents(out)
         for option, value, key in (("--budget", "40", "search.budget"),
                                    ("--objective", "itse", "search.objective")):
             words = list(SEARCH)
@@ -86,14 +93,23 @@ class SearchResumeTest(TempDirTest):
             done = run(*words, "--resume", "--out", out, "--quiet")
             self.assertEqual(done.returncode, 2, done.stderr)
             self.assertIn(key, done.stderr)
-        self.assertEqual(differences(out, self.whole), [])
-        # The same configuration, other draws from trial 5 on: another search's file.
+            self.assert_left_as_it_was(out, copied)
+        # The same configuration, other draws from trial 5 on: another search's file, which the
+        # refusal leaves as it was, with nothing beside it.
         with h5py.File(out, "r+") as f:
             f["trials/params/payload_mass"][5] += 1.0
+        edited = contents(out)
         done = run(*SEARCH, "--resume", "--out", out, "--quiet")
         self.assertEqual(done.returncode, 2, done.stderr)
         self.assertIn("trial 5 holds payload_mass", done.stderr)
         self.assertIn("another search", done.stderr)
+        self.assert_left_as_it_was(out, edited)
+
+    def assert_left_as_it_was(self, out, before):
+        """A refused resume leaves the file's bytes, and nothing beside it."""
+        self.assertTrue(contents(out) == before, f"{out} was rewritten")
+        for beside in (".journal", ".tmp", ".journal.tmp", ".lock"):
+            self.assertFalse(os.path.exists(out + beside), out + beside)
 
     def test_resume_and_overwrite_exclude_each_other(self):
         done = run(*SEARCH, "--resume", "--overwrite", "--out", self.path("both.h5"))

@@ -1,11 +1,15 @@
 // ResultsFile::recorded_trials: a trial appended to a results file reads back as the record it
 // was written from (draws, seed, and per controller the status, message, every metric, the
 // theory bounds, the cross-check and the requirement margins), from the writer that wrote it and
-// from a resume of its file.
+// from a resume of its file; a resume dropped before a trial of its own (a search's refusal of
+// the draws it read back) leaves the file and its journal as they were.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "stewartlab/results/results_file.hpp"
 
@@ -61,7 +65,7 @@ class RecordedTrialsTest : public ::testing::Test {
     header.params = {{"payload_mass", "kg", "the payload", "uniform"},
                      {"friction_coeff", "N s/m", "friction", "uniform"}};
     header.requirements = {{"r1", "m"}, {"r2", "N"}};
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < 6; ++k) {
       results.push_back(run_result(100.0 * k, k == 3 ? RunStatus::diverged : RunStatus::ok));
     }
     bounds.delta = 0.5;
@@ -72,8 +76,9 @@ class RecordedTrialsTest : public ::testing::Test {
     crosscheck.force << 13, 14, 15, 16, 17, 18;
   }
   void TearDown() override {
-    std::filesystem::remove(path);
-    std::filesystem::remove(path + ".journal");
+    for (const char* beside : {"", ".journal", ".tmp", ".journal.tmp"}) {
+      std::filesystem::remove(path + beside);
+    }
   }
 
   TrialRecord record(std::int64_t id) const {
@@ -142,6 +147,56 @@ TEST_F(RecordedTrialsTest, ReadsBackWhatWasAppendedAndWhatAResumeKept) {
   ResultsFile resumed = ResultsFile::resume(path, header);
   expect_recorded(resumed.recorded_trials());
   resumed.close();
+}
+
+std::string contents(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The file's inode: a file put on the path by a rename is another one.
+ino_t inode(const std::string& file) {
+  struct stat s {};
+  return ::stat(file.c_str(), &s) == 0 ? s.st_ino : 0;
+}
+
+TEST_F(RecordedTrialsTest, AResumeDroppedBeforeATrialOfItsOwnLeavesTheFileAsItWas) {
+  header.trials = 3;  // incomplete with two: the journal stays beside the file
+  {
+    ResultsFile file = ResultsFile::create(path, header, false);
+    file.append(record(0));
+    file.append(record(1));
+    file.close();
+  }
+  const std::string file_bytes = contents(path), journal_bytes = contents(path + ".journal");
+  const ino_t written = inode(path);
+  ASSERT_FALSE(journal_bytes.empty());
+  {
+    ResultsFile resumed = ResultsFile::resume(path, header);
+    expect_recorded(resumed.recorded_trials());
+  }  // dropped, as a refusal's exception drops it
+  EXPECT_EQ(inode(path), written);
+  EXPECT_TRUE(contents(path) == file_bytes);
+  EXPECT_TRUE(contents(path + ".journal") == journal_bytes);
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+  EXPECT_FALSE(std::filesystem::exists(path + ".journal.tmp"));
+  const ino_t kept = inode(path);
+  {
+    // Closed, it is the file's continuation: on the path, though no trial came.
+    ResultsFile resumed = ResultsFile::resume(path, header);
+    resumed.close();
+  }
+  EXPECT_NE(inode(path), kept);
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+  {
+    ResultsFile resumed = ResultsFile::resume(path, header);
+    resumed.append(record(2));
+    resumed.close();
+  }
+  EXPECT_FALSE(std::filesystem::exists(path + ".journal"));  // complete: no journal
+  ResultsFile complete = ResultsFile::resume(path, header);
+  EXPECT_EQ(complete.trial_ids(), (std::vector<std::int64_t>{0, 1, 2}));
+  complete.close();
 }
 
 }  // namespace

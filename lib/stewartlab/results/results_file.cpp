@@ -693,6 +693,10 @@ struct ResultsFile::Impl {
   JournalWriter journal;
   std::string journal_path, journal_temp;
   bool on_path = false;  // temp_path renamed onto path (and journal_temp onto journal_path)
+  // A resume's file: close() puts it on the path though no trial of its own came, as the
+  // continuation of the old file (a repaired one, one whose journal a complete file no longer
+  // needs). Dropped unclosed (a refusal's exception), it leaves the old file as it was.
+  bool resumed = false;
   ResultsHeader header;
   hsize_t trials = 0, timeseries = 0;  // rows written
   std::int64_t last_id = -1;           // the last trial's id
@@ -993,7 +997,7 @@ ResultsFile ResultsFile::resume(const std::string& given_path, const ResultsHead
     rebuild_from_journal(*impl, damage);
   }
   start_appending(*impl);
-  impl->move_onto_path();
+  impl->resumed = true;  // on the path with its first trial (append) or when closed
   return ResultsFile(std::move(impl));
 }
 
@@ -1053,6 +1057,7 @@ void ResultsFile::close() {
   if (!impl.file.close()) {
     throw std::runtime_error(impl.path + ": closing failed: " + hdf5::error_detail());
   }
+  if (impl.resumed && !impl.on_path) impl.move_onto_path();
   // A complete file closed cleanly needs no journal (and a plain HDF5 open reads it).
   if (impl.on_path && static_cast<std::int64_t>(impl.trials) == impl.header.trials) {
     impl.journal = JournalWriter();

@@ -9,7 +9,9 @@
 // checksum. One writer per file (writer_lock.hpp). A new file, a replaced one (--overwrite) and
 // a resumed one are written as "F.h5.tmp" and renamed onto F.h5: a new one when its header is
 // in, a replaced one when its first trial is in (the old file stays whole until then), a
-// resumed one when the old file's whole trials are copied into it.
+// resumed one (the old file's whole trials copied into it) when its first trial of its own is in
+// or it is closed: a resume refused after it began (a search's, whose recorded draws are not its
+// own) leaves the old file and its journal byte for byte as they were.
 //
 // Beside the file, a journal of its finished trials (trial_journal.hpp, "F.h5.journal") gets
 // each trial once it is flushed: a kill inside one of HDF5's metadata flushes can tear the file,
@@ -164,14 +166,17 @@ class ResultsFile {
   static ResultsFile create(const std::string& path, const ResultsHeader& header, bool overwrite,
                             bool resumable = true);
   // Continues a file (also one left by a kill): its config must equal `header`'s. Its whole
-  // trials are copied into a fresh file that replaces it; a trial cut short runs again. A file
+  // trials are copied into a fresh file that replaces it at the first append() or at close()
+  // (dropped before either, it replaces nothing); a trial cut short runs again. A file
   // that is damaged (or missing) is rebuilt from its journal, whose config must equal too (its
   // records repaired as usable_journal_trials says: never a file with a gap in its ids).
   static ResultsFile resume(const std::string& path, const ResultsHeader& header);
 
   ResultsFile(ResultsFile&&) noexcept;
   ResultsFile& operator=(ResultsFile&&) noexcept;
-  ~ResultsFile();  // closes; an --overwrite whose first trial never came leaves the old file
+  // Closes; an --overwrite or a resume whose first trial never came leaves the old file (a
+  // resume: unless close() was called).
+  ~ResultsFile();
 
   // Ids of the trials in the file.
   std::vector<std::int64_t> trial_ids() const;
