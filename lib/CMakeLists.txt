@@ -68,7 +68,8 @@ function(stewartlab_fast_sanitized_layers)
   endif()
 endfunction()
 
-stewartlab_layer(config ON base SOURCES config_diff.cpp key_override.cpp toml_reader.cpp)
+stewartlab_layer(config ON base SOURCES config_diff.cpp key_override.cpp option_spelling.cpp
+  toml_reader.cpp)
 stewartlab_layer(model ON config)
 stewartlab_layer(geometry ON model SOURCES forward_kinematics.cpp leg_kinematics.cpp workspace.cpp)
 stewartlab_layer(nominal ON geometry SOURCES inertia_bounds.cpp nominal_terms.cpp)

@@ -37,8 +37,9 @@ int merge_command(const std::vector<std::string>& args) {
       return kExitOk;
     }
     const std::string out = vm["out"].as<std::string>();
-    const MergeReport report = merge_results(out, vm["shards"].as<std::vector<std::string>>(),
-                                             vm.count("overwrite") > 0, &install_stop_signals());
+    const MergeReport report =
+        merge_results(out, vm["shards"].as<std::vector<std::string>>(), vm.count("overwrite") > 0,
+                      OptionSpelling::command_line, &install_stop_signals());
     if (report.stopped) {
       std::cerr << (report.removed ? "stopped: removed the partial " + out + " (" +
                                          std::to_string(report.trials) +

@@ -189,6 +189,7 @@ void bind_runner(py::module_& m) {
         options.threads = threads;
         options.resume = resume;
         options.overwrite = overwrite;
+        options.spelling = OptionSpelling::python;
         options.trial = trial;
         if (shard) options.shard = parse_shard(*shard, "run_study: shard");
         options.stop_wait = stop_wait;
@@ -232,7 +233,7 @@ void bind_runner(py::module_& m) {
       "merge_results",
       [](const std::string& out, const std::vector<std::string>& shards, bool overwrite) {
         py::gil_scoped_release release;
-        return merge_results(out, shards, overwrite).trials;
+        return merge_results(out, shards, overwrite, OptionSpelling::python).trials;
       },
       py::arg("out"), py::arg("shards"), py::kw_only(), py::arg("overwrite") = false,
       "Joins the results files of a study's shards (run_study(..., shard=\"I/N\") or "

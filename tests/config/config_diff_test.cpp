@@ -39,12 +39,18 @@ TEST(ConfigDiff, EqualConfigurationsHaveNoDifferences) {
 
 TEST(ConfigDiff, RefusalSuggestsOverwriteOnlyWhenNoTrialIsLost) {
   const char* wanted = "[study]\nname = \"paper\"\ntrials = 5\n";
-  const std::string empty = resume_refusal("r.h5", kStored, wanted, 0);
+  const std::string empty =
+      resume_refusal("r.h5", kStored, wanted, 0, OptionSpelling::command_line);
   EXPECT_NE(empty.find("study.trials"), std::string::npos) << empty;
   EXPECT_NE(empty.find("--overwrite to start again"), std::string::npos) << empty;
-  const std::string held = resume_refusal("r.h5", kStored, wanted, 3);
+  const std::string held = resume_refusal("r.h5", kStored, wanted, 3, OptionSpelling::command_line);
   EXPECT_EQ(held.find("use --overwrite"), std::string::npos) << held;
   EXPECT_NE(held.find("delete the 3 trial(s)"), std::string::npos) << held;
+  // From Python, run_study's keywords.
+  const std::string python = resume_refusal("r.h5", kStored, wanted, 3, OptionSpelling::python);
+  EXPECT_NE(python.find("resume=True needs the same study"), std::string::npos) << python;
+  EXPECT_NE(python.find("another out (overwrite=True would delete"), std::string::npos) << python;
+  EXPECT_EQ(python.find("--"), std::string::npos) << python;
 }
 
 }  // namespace

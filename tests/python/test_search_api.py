@@ -147,10 +147,28 @@ class RunSearchTest(TempDirTest):
         with h5py.File(out, "r+") as f:
             f["trials/params/payload_mass"][5] += 1.0
         edited = contents(out)
-        with pytest.raises(sl.InputError, match="trial 5 holds payload_mass"):
+        with pytest.raises(sl.InputError, match="trial 5 holds payload_mass") as refused:
             sl.run_search(ROBUSTNESS, **search, out=out, resume=True)
+        assert "resume=True continues only the search that wrote it" in str(refused.value)
         assert contents(out) == edited
         assert [p for p in os.listdir(self.tmp.name) if p.startswith("resumed.h5.")] == []
+
+    def test_the_files_refusals_name_the_keywords_the_command_its_options(self):
+        existing = self.write("existing.h5", "mine")
+        search = dict(law="tsmc_prototype", objective="itse", budget=2, plant="task_space")
+        with pytest.raises(sl.InputError) as refused:
+            sl.run_search(ROBUSTNESS, **search, out=existing)
+        assert "exists: pass overwrite=True to replace it or resume=True to add" in str(
+            refused.value)
+        assert "--" not in str(refused.value)
+        done = run("search", ROBUSTNESS, "--law", "tsmc_prototype", "--objective", "itse",
+                   "--budget", "2", "--plant", "task_space", "--out", existing)
+        assert done.returncode == 2, done.stderr
+        assert "exists: pass --overwrite to replace it or --resume to add" in done.stderr
+        with open(existing) as f:
+            assert f.read() == "mine"
+        with pytest.raises(sl.InputError, match=re.escape("(drop resume=True to start it)")):
+            sl.run_search(ROBUSTNESS, **search, out=self.path("missing.h5"), resume=True)
 
     def test_a_sweeps_law_and_stop_wait_are_named(self):
         with pytest.raises(sl.InputError, match=re.escape("law=robust_nonlinear: names")):

@@ -2,11 +2,13 @@
 one named in the study's python_laws) and a [sweep] on two processes gives the file one process
 gives (scripts/compare-results.py), and so do laws of a package's module and of a module loaded
 from a file on no import path; a law registered in __main__ is refused naming it; bad
-values of processes are InputErrors; SIGINT to the Python process raises KeyboardInterrupt and
-leaves shard files that resume=True completes into that same file. Each study with a Python law
+values of processes are InputErrors, and an existing file is refused naming overwrite=True (on
+one process, on two, and by merge_results); SIGINT to the Python process raises
+KeyboardInterrupt and leaves shard files that resume=True completes into that same file. Each study with a Python law
 runs in a child interpreter (its registry stays its own). Run by ctest as python.study_processes
 (python3 -m pytest)."""
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -133,15 +135,30 @@ def test_bad_values_are_input_errors(tmp_path, arguments, needle):
     assert not out.exists() and not (tmp_path / "never.h5.parts").exists()
 
 
-def test_an_existing_file_is_kept_without_overwrite(tmp_path):
+@pytest.mark.parametrize("processes", [1, 2])
+def test_an_existing_file_is_kept_without_overwrite(tmp_path, processes):
     study = sl.load_study(PLATE_STUDY, trials=2, controllers=["computed_torque"])
     out = tmp_path / "kept.h5"
     out.write_bytes(b"mine")
-    with pytest.raises(sl.InputError, match="exists: pass overwrite=True"):
-        sl.run_study(study, str(out), processes=2)
+    # Named as run_study's keywords, on one process (the results file's refusal) as on two.
+    with pytest.raises(sl.InputError, match=re.escape(
+            "exists: pass overwrite=True to replace it or resume=True to add")):
+        sl.run_study(study, str(out), processes=processes)
     assert out.read_bytes() == b"mine"
-    sl.run_study(study, str(out), processes=2, overwrite=True)
+    sl.run_study(study, str(out), processes=processes, overwrite=True)
     assert trials_in(out) == 2
+
+
+def test_merge_results_names_its_keyword(tmp_path):
+    study = sl.load_study(PLATE_STUDY, trials=2, controllers=["computed_torque"])
+    shards = [str(tmp_path / f"shard-{i}.h5") for i in (1, 2)]
+    for i, path in enumerate(shards, start=1):
+        sl.run_study(study, path, shard=f"{i}/2")
+    out = tmp_path / "merged.h5"
+    out.write_bytes(b"mine")
+    with pytest.raises(sl.InputError, match=re.escape("exists: pass overwrite=True to replace")):
+        sl.merge_results(str(out), shards)
+    assert out.read_bytes() == b"mine"
 
 
 def test_ctrl_c_raises_keyboard_interrupt_and_resume_completes_the_file(tmp_path):

@@ -137,14 +137,14 @@ class RecordedTrialsTest : public ::testing::Test {
 
 TEST_F(RecordedTrialsTest, ReadsBackWhatWasAppendedAndWhatAResumeKept) {
   {
-    ResultsFile file = ResultsFile::create(path, header, false);
+    ResultsFile file = ResultsFile::create(path, header, false, OptionSpelling::command_line);
     EXPECT_TRUE(file.recorded_trials().empty());
     file.append(record(0));
     file.append(record(1));
     expect_recorded(file.recorded_trials());
     file.close();
   }
-  ResultsFile resumed = ResultsFile::resume(path, header);
+  ResultsFile resumed = ResultsFile::resume(path, header, OptionSpelling::command_line);
   expect_recorded(resumed.recorded_trials());
   resumed.close();
 }
@@ -163,7 +163,7 @@ ino_t inode(const std::string& file) {
 TEST_F(RecordedTrialsTest, AResumeDroppedBeforeATrialOfItsOwnLeavesTheFileAsItWas) {
   header.trials = 3;  // incomplete with two: the journal stays beside the file
   {
-    ResultsFile file = ResultsFile::create(path, header, false);
+    ResultsFile file = ResultsFile::create(path, header, false, OptionSpelling::command_line);
     file.append(record(0));
     file.append(record(1));
     file.close();
@@ -172,7 +172,7 @@ TEST_F(RecordedTrialsTest, AResumeDroppedBeforeATrialOfItsOwnLeavesTheFileAsItWa
   const ino_t written = inode(path);
   ASSERT_FALSE(journal_bytes.empty());
   {
-    ResultsFile resumed = ResultsFile::resume(path, header);
+    ResultsFile resumed = ResultsFile::resume(path, header, OptionSpelling::command_line);
     expect_recorded(resumed.recorded_trials());
   }  // dropped, as a refusal's exception drops it
   EXPECT_EQ(inode(path), written);
@@ -183,18 +183,18 @@ TEST_F(RecordedTrialsTest, AResumeDroppedBeforeATrialOfItsOwnLeavesTheFileAsItWa
   const ino_t kept = inode(path);
   {
     // Closed, it is the file's continuation: on the path, though no trial came.
-    ResultsFile resumed = ResultsFile::resume(path, header);
+    ResultsFile resumed = ResultsFile::resume(path, header, OptionSpelling::command_line);
     resumed.close();
   }
   EXPECT_NE(inode(path), kept);
   EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
   {
-    ResultsFile resumed = ResultsFile::resume(path, header);
+    ResultsFile resumed = ResultsFile::resume(path, header, OptionSpelling::command_line);
     resumed.append(record(2));
     resumed.close();
   }
   EXPECT_FALSE(std::filesystem::exists(path + ".journal"));  // complete: no journal
-  ResultsFile complete = ResultsFile::resume(path, header);
+  ResultsFile complete = ResultsFile::resume(path, header, OptionSpelling::command_line);
   EXPECT_EQ(complete.trial_ids(), (std::vector<std::int64_t>{0, 1, 2}));
   complete.close();
 }

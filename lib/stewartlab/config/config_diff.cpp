@@ -73,7 +73,10 @@ bool grows_study(const std::string& stored, const std::string& wanted) {
 }
 
 std::string resume_refusal(const std::string& path, const std::string& stored,
-                           const std::string& wanted, std::int64_t trials_in_file) {
+                           const std::string& wanted, std::int64_t trials_in_file,
+                           OptionSpelling spelling) {
+  const std::string resume = flag_text(spelling, "resume"), out = option_text(spelling, "out"),
+                    overwrite = flag_text(spelling, "overwrite");
   std::string keys;
   for (const std::string& key : config_differences(stored, wanted)) {
     keys += (keys.empty() ? "" : ", ") + key;
@@ -81,20 +84,21 @@ std::string resume_refusal(const std::string& path, const std::string& stored,
   if (const auto counts = only_trials_differ(stored, wanted)) {
     const std::string from = std::to_string(counts->stored), to = std::to_string(counts->wanted);
     if (counts->wanted < counts->stored) {
-      return path + " plans " + from + " trials: --resume adds trials (--trials " + to +
-             " would drop some); write the smaller study to another --out";
+      return path + " plans " + from + " trials: " + resume + " adds trials (" +
+             option_text(spelling, "trials", to) +
+             " would drop some); write the smaller study to another " + out;
     }
     return path + " plans " + from +
            " trials of a Latin hypercube (uncertainty.sampling), whose strata depend on the "
            "planned count: its trials would move, so it cannot grow to " +
-           to + "; run the " + to + " trials into another --out (\"random\" and \"sobol\" "
-           "studies grow)";
+           to + "; run the " + to + " trials into another " + out +
+           " (\"random\" and \"sobol\" studies grow)";
   }
   std::string msg = path +
                     " was written by a different study configuration (differing keys: " + keys +
-                    "): --resume needs the same study, model and options; ";
-  if (trials_in_file == 0) return msg + "use --overwrite to start again";
-  return msg + "write to another --out (--overwrite would delete the " +
+                    "): " + resume + " needs the same study, model and options; ";
+  if (trials_in_file == 0) return msg + "use " + overwrite + " to start again";
+  return msg + "write to another " + out + " (" + overwrite + " would delete the " +
          std::to_string(trials_in_file) + " trial(s) it holds)";
 }
 

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "stewartlab/config/option_spelling.hpp"
+
 namespace stewartlab {
 
 // The dotted keys ("study.run.duration") at which the two TOML documents differ: a key present
@@ -20,9 +22,10 @@ bool grows_study(const std::string& stored, const std::string& wanted);
 
 // Why a results file at `path` holding `trials_in_file` trials, written with configuration
 // `stored`, cannot be resumed with `wanted`: the differing keys, and what to do instead
-// (--overwrite only when no trial would be lost). When only the trial count differs, why it
-// cannot grow (a Latin hypercube, or fewer trials).
+// (--overwrite only when no trial would be lost), the options named as `spelling` spells them.
+// When only the trial count differs, why it cannot grow (a Latin hypercube, or fewer trials).
 std::string resume_refusal(const std::string& path, const std::string& stored,
-                           const std::string& wanted, std::int64_t trials_in_file);
+                           const std::string& wanted, std::int64_t trials_in_file,
+                           OptionSpelling spelling);
 
 }  // namespace stewartlab

@@ -697,6 +697,7 @@ struct ResultsFile::Impl {
   // continuation of the old file (a repaired one, one whose journal a complete file no longer
   // needs). Dropped unclosed (a refusal's exception), it leaves the old file as it was.
   bool resumed = false;
+  OptionSpelling spelling = OptionSpelling::command_line;  // of the caller's options, in messages
   ResultsHeader header;
   hsize_t trials = 0, timeseries = 0;  // rows written
   std::int64_t last_id = -1;           // the last trial's id
@@ -777,8 +778,8 @@ struct ResultsFile::Impl {
     } catch (const std::exception& err) {
       if (!on_path) throw;  // the temporary file goes with the failure (the old one stays)
       throw std::runtime_error("the trial is in the file, but its journal record is not (" +
-                               std::string(err.what()) +
-                               "): the file holds it whole, a --resume continues from there");
+                               std::string(err.what()) + "): the file holds it whole, " +
+                               flag_text(spelling, "resume") + " continues from there");
     }
   }
 
@@ -812,7 +813,8 @@ void keep_metadata_in_cache(hid_t fapl) {
 
 // Validates the output, takes the writer's lock and creates the temporary file with the whole
 // layout, ready to append (SWMR), and its journal.
-std::unique_ptr<ResultsFile::Impl> start(const std::string& path, const ResultsHeader& header) {
+std::unique_ptr<ResultsFile::Impl> start(const std::string& path, const ResultsHeader& header,
+                                         OptionSpelling spelling) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported as exceptions
   validate_output_path(path);
   validate_controller_names(header.controllers);
@@ -822,6 +824,7 @@ std::unique_ptr<ResultsFile::Impl> start(const std::string& path, const ResultsH
   impl->journal_path = journal_path_for(path);
   impl->journal_temp = impl->journal_path + ".tmp";
   impl->header = header;
+  impl->spelling = spelling;
   // Left by a writer that was killed (we hold the lock).
   std::remove(impl->temp_path.c_str());
   std::remove(impl->journal_temp.c_str());
@@ -877,14 +880,14 @@ void rebuild_from_journal(ResultsFile::Impl& impl, const std::string& damage) {
       stored.seed != impl.header.seed) {
     throw InputError(damage + "; its journal cannot rebuild it: " +
                      resume_refusal(impl.journal_path, stored.config, impl.header.config,
-                                    journal_trial_count(impl.journal_path)));
+                                    journal_trial_count(impl.journal_path), impl.spelling));
   }
   // A journal from before shards were recorded in it (count 0) is taken as the study's own.
   if (stored.shard_count > 0 && (stored.shard_index != impl.header.shard.index ||
                                  stored.shard_count != impl.header.shard.count)) {
     throw InputError(damage + "; its journal " + impl.journal_path + " is of shard " +
-                     std::to_string(stored.shard_index) + "/" +
-                     std::to_string(stored.shard_count) + ": resume it with that --shard");
+                     std::to_string(stored.shard_index) + "/" + std::to_string(stored.shard_count) +
+                     ": resume it with that " + option_text(impl.spelling, "shard"));
   }
   UsableJournal usable =
       usable_journal_trials(reader, impl.header.shard.index, impl.header.shard.count);
@@ -911,14 +914,15 @@ ResultsFile& ResultsFile::operator=(ResultsFile&&) noexcept = default;
 ResultsFile::~ResultsFile() = default;
 
 ResultsFile ResultsFile::create(const std::string& given_path, const ResultsHeader& header,
-                                bool overwrite, bool resumable) {
+                                bool overwrite, OptionSpelling spelling, bool resumable) {
   const std::string path = resolve_output_path(given_path);
+  const std::string overwrite_flag = flag_text(spelling, "overwrite"),
+                    resume_flag = flag_text(spelling, "resume");
   if (!overwrite && std::filesystem::exists(path)) {
     validate_output_path(path);
     WriterLock::acquire(path);  // a running study's lock is the better reason to name
-    throw InputError(path + (resumable ? " exists: pass --overwrite to replace it or --resume to "
-                                         "add the missing trials"
-                                       : " exists: pass --overwrite to replace it"));
+    throw InputError(path + " exists: pass " + overwrite_flag + " to replace it" +
+                     (resumable ? " or " + resume_flag + " to add the missing trials" : ""));
   }
   const std::string journal = journal_path_for(path);
   if (!overwrite && std::filesystem::exists(journal)) {
@@ -926,11 +930,11 @@ ResultsFile ResultsFile::create(const std::string& given_path, const ResultsHead
     WriterLock::acquire(path);
     throw InputError(journal + " holds " + std::to_string(journal_trial_count(journal)) +
                      " finished trial(s) of a study whose file " + path +
-                     (resumable ? " is missing: --resume rebuilds the file from them, "
-                                  "--overwrite discards them"
-                                : " is missing: pass --overwrite to discard them"));
+                     (resumable ? " is missing: " + resume_flag + " rebuilds the file from them, " +
+                                      overwrite_flag + " discards them"
+                                : " is missing: pass " + overwrite_flag + " to discard them"));
   }
-  auto impl = start(path, header);
+  auto impl = start(path, header, spelling);
   if (!overwrite && std::filesystem::exists(path)) {
     throw InputError(path + " appeared while this study started; it was not replaced");
   }
@@ -941,16 +945,20 @@ ResultsFile ResultsFile::create(const std::string& given_path, const ResultsHead
   return ResultsFile(std::move(impl));
 }
 
-ResultsFile ResultsFile::resume(const std::string& given_path, const ResultsHeader& header) {
+ResultsFile ResultsFile::resume(const std::string& given_path, const ResultsHeader& header,
+                                OptionSpelling spelling) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const std::string path = resolve_output_path(given_path);
   const std::string journal = journal_path_for(path);
+  const std::string overwrite_flag = flag_text(spelling, "overwrite"),
+                    resume_flag = flag_text(spelling, "resume");
   const bool exists = std::filesystem::exists(path);
   if (!exists && !std::filesystem::exists(journal)) {
     validate_output_path(path);
-    throw InputError(path + " does not exist: nothing to resume (drop --resume to start it)");
+    throw InputError(path + " does not exist: nothing to resume (drop " + resume_flag +
+                     " to start it)");
   }
-  auto impl = start(path, header);
+  auto impl = start(path, header, spelling);
   // Why the old file cannot be copied (empty: it can); then the journal rebuilds it.
   std::string damage = exists ? "" : path + " does not exist";
   if (exists) {
@@ -964,9 +972,9 @@ ResultsFile ResultsFile::resume(const std::string& given_path, const ResultsHead
     // The old file, as a reader sees it (also one whose writer was killed).
     const OpenedResults old = open_results_for_reading(path);
     if (old.format_version != kResultsFormatVersion) {
-      throw InputError(path + ": format version " + std::to_string(old.format_version) +
-                       ", --resume continues version " + std::to_string(kResultsFormatVersion) +
-                       " files only; use --overwrite to start again");
+      throw InputError(path + ": format version " + std::to_string(old.format_version) + ", " +
+                       resume_flag + " continues version " + std::to_string(kResultsFormatVersion) +
+                       " files only; use " + overwrite_flag + " to start again");
     }
     std::string config;
     try {
@@ -978,7 +986,7 @@ ResultsFile ResultsFile::resume(const std::string& given_path, const ResultsHead
       // Every dataset was read above (verify_results_file): the trial count is there to take.
       const auto held = static_cast<std::int64_t>(
           hdf5::rows(hdf5::open_dataset(old.file.get(), "trials/id").get()));
-      throw InputError(resume_refusal(path, config, header.config, held));
+      throw InputError(resume_refusal(path, config, header.config, held, spelling));
     }
     try {
       if (damage.empty()) copy_trials(*impl, old.file.get());
@@ -988,11 +996,12 @@ ResultsFile ResultsFile::resume(const std::string& given_path, const ResultsHead
   }
   if (!damage.empty()) {
     if (!std::filesystem::exists(journal)) {
-      throw InputError(damage + "; it cannot be resumed (use --overwrite to start again)");
+      throw InputError(damage + "; it cannot be resumed (use " + overwrite_flag +
+                       " to start again)");
     }
     if (impl->trials > 0) {  // a copy that failed part way: start the new file again
       impl.reset();
-      impl = start(path, header);
+      impl = start(path, header, spelling);
     }
     rebuild_from_journal(*impl, damage);
   }

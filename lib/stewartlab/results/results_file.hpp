@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "stewartlab/config/option_spelling.hpp"
 #include "stewartlab/laws/theory_bounds.hpp"
 #include "stewartlab/plant/plant_conditions.hpp"
 #include "stewartlab/sim/closed_loop.hpp"
@@ -162,15 +163,18 @@ class ResultsFile {
   // Starts a new file; refuses to replace an existing one unless `overwrite` (`resumable`: the
   // refusal may point at --resume, which a merge does not have). Refuses (InputError) a path
   // that is not a regular file or has other names (output_path.hpp); a symbolic link is
-  // followed: the file is written at its target. Every name below is the followed one.
+  // followed: the file is written at its target. Every name below is the followed one. The
+  // messages, these and resume()'s, name the caller's options as `spelling` spells them
+  // ("--overwrite" or "overwrite=True").
   static ResultsFile create(const std::string& path, const ResultsHeader& header, bool overwrite,
-                            bool resumable = true);
+                            OptionSpelling spelling, bool resumable = true);
   // Continues a file (also one left by a kill): its config must equal `header`'s. Its whole
   // trials are copied into a fresh file that replaces it at the first append() or at close()
   // (dropped before either, it replaces nothing); a trial cut short runs again. A file
   // that is damaged (or missing) is rebuilt from its journal, whose config must equal too (its
   // records repaired as usable_journal_trials says: never a file with a gap in its ids).
-  static ResultsFile resume(const std::string& path, const ResultsHeader& header);
+  static ResultsFile resume(const std::string& path, const ResultsHeader& header,
+                            OptionSpelling spelling);
 
   ResultsFile(ResultsFile&&) noexcept;
   ResultsFile& operator=(ResultsFile&&) noexcept;

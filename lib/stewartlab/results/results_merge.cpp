@@ -102,7 +102,7 @@ bool same_file(const std::string& a, const std::string& b) {
 }  // namespace
 
 MergeReport merge_results(const std::string& out, const std::vector<std::string>& shards,
-                          bool overwrite, const std::atomic<bool>* stop) {
+                          bool overwrite, OptionSpelling spelling, const std::atomic<bool>* stop) {
   if (shards.empty()) throw InputError("no shard files to merge");
   std::vector<ShardFile> files;
   for (const std::string& path : shards) {
@@ -126,7 +126,7 @@ MergeReport merge_results(const std::string& out, const std::vector<std::string>
     header.timeseries_trials += h.timeseries_trials;
   }
   header.shard = {};
-  ResultsFile merged = ResultsFile::create(out, header, overwrite, /*resumable=*/false);
+  ResultsFile merged = ResultsFile::create(out, header, overwrite, spelling, /*resumable=*/false);
   // Trial id goes to shard id % N, where it is the (id / N)-th row; the first rows keep signals.
   for (std::int64_t id = 0; id < header.trials; ++id) {
     if (stop && stop->load()) {

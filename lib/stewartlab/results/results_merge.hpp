@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "stewartlab/config/option_spelling.hpp"
+
 namespace stewartlab {
 
 struct MergeReport {
@@ -18,10 +20,11 @@ struct MergeReport {
 
 // Writes `out` from the files `shards` (any order). Throws InputError, naming the file, unless
 // they are every shard 1/N .. N/N of one study, each exactly once and complete, with the same
-// configuration (the differing keys are named). Refuses to replace `out` unless `overwrite`.
-// When `stop` is set (a signal), stops between trials and removes the partial file: a merge has
-// no --resume, and merging again is quick.
+// configuration (the differing keys are named). Refuses to replace `out` unless `overwrite`
+// (naming it as `spelling` spells it). When `stop` is set (a signal), stops between trials and
+// removes the partial file: a merge has no --resume, and merging again is quick.
 MergeReport merge_results(const std::string& out, const std::vector<std::string>& shards,
-                          bool overwrite, const std::atomic<bool>* stop = nullptr);
+                          bool overwrite, OptionSpelling spelling,
+                          const std::atomic<bool>* stop = nullptr);
 
 }  // namespace stewartlab

@@ -25,7 +25,8 @@ Shard parse_shard(const std::string& text, const std::string& option) {
   return s;
 }
 
-void check_resume_shard(const std::string& path, const std::optional<Shard>& shard) {
+void check_resume_shard(const std::string& path, const std::optional<Shard>& shard,
+                        OptionSpelling spelling) {
   ShardRecord stored;
   try {
     stored = read_shard_record(path);
@@ -34,12 +35,13 @@ void check_resume_shard(const std::string& path, const std::optional<Shard>& sha
   }
   const ShardRecord wanted = shard ? ShardRecord{shard->index, shard->count} : ShardRecord{};
   if (stored.index == wanted.index && stored.count == wanted.count) return;
-  auto name = [](const ShardRecord& r) {
+  auto name = [spelling](const ShardRecord& r) {
     return r.count == 0 ? std::string("no shard (the whole study)")
-                        : "--shard " + std::to_string(r.index) + "/" + std::to_string(r.count);
+                        : option_text(spelling, "shard",
+                                      std::to_string(r.index) + "/" + std::to_string(r.count));
   };
   throw InputError(path + " was written with " + name(stored) + ", this run asks for " +
-                   name(wanted) + ": resume it with the same --shard");
+                   name(wanted) + ": resume it with the same " + option_text(spelling, "shard"));
 }
 
 }  // namespace stewartlab

@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include "stewartlab/config/option_spelling.hpp"
+
 namespace stewartlab {
 
 struct Shard {
@@ -26,7 +28,8 @@ Shard parse_shard(const std::string& text, const std::string& option = "--shard"
 
 // Throws InputError unless the results file at `path` (which exists) was written as `shard`
 // (none: the whole study): --resume of a shard's file needs the same --shard. A file that cannot
-// be read is left to --resume to report.
-void check_resume_shard(const std::string& path, const std::optional<Shard>& shard);
+// be read is left to --resume to report. The message names the shard option as `spelling` does.
+void check_resume_shard(const std::string& path, const std::optional<Shard>& shard,
+                        OptionSpelling spelling);
 
 }  // namespace stewartlab

@@ -97,10 +97,11 @@ StudyReport run_study(const LoadedStudy& study, const StudyOptions& options) {
   check_study_output(spec, options.out);
   const StudyContext context = study_context(study);
   if (options.resume && std::filesystem::exists(options.out)) {
-    check_resume_shard(options.out, options.shard);
+    check_resume_shard(options.out, options.shard, options.spelling);
   }
-  ResultsFile file = options.resume ? ResultsFile::resume(options.out, header)
-                                    : ResultsFile::create(options.out, header, options.overwrite);
+  ResultsFile file = options.resume ? ResultsFile::resume(options.out, header, options.spelling)
+                                    : ResultsFile::create(options.out, header, options.overwrite,
+                                                          options.spelling);
   if (!file.repair().empty()) observer.repaired(file.repair());
 
   const auto present = file.trial_ids();

@@ -34,6 +34,8 @@ struct StudyOptions {
   const std::atomic<bool>* abort = nullptr;
   // Told of progress, a stop, a thread shortage, a repair (none: nobody is told).
   StudyObserver* observer = nullptr;
+  // How the messages about the file name the options (out, resume, overwrite, shard).
+  OptionSpelling spelling = OptionSpelling::command_line;
 };
 
 // What run_study did; the results themselves are in the file (read_results_summary), so that

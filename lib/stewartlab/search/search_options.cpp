@@ -1,18 +1,8 @@
 #include "search_options.hpp"
 
-#include <algorithm>
-
 #include "stewartlab/error.hpp"
 
 namespace stewartlab {
-
-std::string option_text(OptionSpelling spelling, const std::string& keyword,
-                        const std::string& value) {
-  if (spelling == OptionSpelling::python) return value.empty() ? keyword : keyword + "=" + value;
-  std::string name = "--" + keyword;
-  std::replace(name.begin(), name.end(), '_', '-');
-  return value.empty() ? name : name + " " + value;
-}
 
 SearchMethod parse_search_method(const std::string& name, OptionSpelling spelling) {
   if (name == "corners") return SearchMethod::corners;

@@ -1,27 +1,19 @@
 #pragma once
 // What a worst-case search is asked (worst_case_search.hpp), and the checks of its words that
 // the command line and the Python module share (their messages name the option as the caller
-// spells it: OptionSpelling).
+// spells it: OptionSpelling, config/option_spelling.hpp).
 #include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "stewartlab/config/option_spelling.hpp"
 #include "stewartlab/parsers/study_file.hpp"
 #include "stewartlab/runner/trial_runs.hpp"
 #include "stewartlab/study/search_objective.hpp"
 
 namespace stewartlab {
-
-// How a message names an option: as the command line ("--noise-seeds -1") or as
-// stewartlab.run_search's keyword ("noise_seeds=-1").
-enum class OptionSpelling { command_line, python };
-
-// The option whose keyword is `keyword` (run_search's: "noise_seeds"), with its value's text
-// when one is given: "--noise-seeds -1" or "noise_seeds=-1"; "--resume" or "resume".
-std::string option_text(OptionSpelling spelling, const std::string& keyword,
-                        const std::string& value = "");
 
 enum class SearchMethod {
   corners,    // the box's 2^d corners (at most the budget)

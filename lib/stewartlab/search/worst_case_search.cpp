@@ -173,8 +173,7 @@ class Evaluator {
       msg << std::setprecision(17) << options_.out << ": trial " << t.id << " holds "
           << recorded_parameters(study_.spec.uncertainty).at(k).name << " = " << r.params[k]
           << " where this search's trial " << t.id << " draws " << t.params.recorded[k]
-          << ": the file was written by another search; "
-          << option_text(options_.spelling, "resume")
+          << ": the file was written by another search; " << flag_text(options_.spelling, "resume")
           << " continues only the search that wrote it (write this one to another "
           << option_text(options_.spelling, "out") << ")";
       throw InputError(msg.str());
@@ -335,8 +334,9 @@ SearchOutcome run_search(const LoadedStudy& study, const SearchOptions& options)
                      option_text(spelling, "overwrite") +
                      " exclude each other (resume continues the file, overwrite replaces it)");
   }
-  ResultsFile file = options.resume ? ResultsFile::resume(options.out, header)
-                                    : ResultsFile::create(options.out, header, options.overwrite);
+  ResultsFile file = options.resume
+                         ? ResultsFile::resume(options.out, header, spelling)
+                         : ResultsFile::create(options.out, header, options.overwrite, spelling);
   outcome.repair = file.repair();
   Evaluator evaluator(study, options, outcome.box, file);
   const std::vector<double> badness = evaluator.evaluate(start);
