@@ -1,10 +1,11 @@
 # The installed package, as a project outside the tree uses it: installs the build into a fresh
-# prefix, builds examples/custom_law (a law plugin) against it with find_package(stewartlab) and
-# stewartlab_add_law_plugin() alone, and runs the *installed* command with it: `laws --plugin`
-# lists its parameters; its study on one thread, on two, under `mpirun -n 2` and as shards 1/2
-# + 2/2 merged gives the same file each time (scripts/compare-results.py); `info` and the
-# report read it. Run by ctest: cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DCXX=...
-# -DPYTHON=... [-DMPIEXEC=mpirun] [-DLAUNCHER=ccache] -P custom_law_test.cmake
+# prefix, checks that the internals are not installed and compiles every installed header alone
+# against it, builds examples/custom_law (a law plugin) against it with find_package(stewartlab)
+# and stewartlab_add_law_plugin() alone, and runs the *installed* command with it: `laws
+# --plugin` lists its parameters; its study on one thread, on two, under `mpirun -n 2` and as
+# shards 1/2 + 2/2 merged gives the same file each time (scripts/compare-results.py); `info` and
+# the report read it. Run by ctest: cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=...
+# -DCXX=... -DPYTHON=... [-DMPIEXEC=mpirun] [-DLAUNCHER=ccache] -P custom_law_test.cmake
 foreach(var IN ITEMS BUILD_DIR SOURCE_DIR WORK_DIR CXX PYTHON)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "custom_law_test.cmake needs -D${var}=...")
@@ -41,6 +42,36 @@ foreach(installed IN ITEMS lib/cmake/stewartlab/stewartlabConfig.cmake
   endif()
 endforeach()
 set(cli "${prefix}/bin/stewartlab")
+
+# The internals stay out (lib/CMakeLists.txt): HDF5 is private, the closed chain is Simbody's.
+foreach(internal IN ITEMS results/hdf5_support.hpp results/results_reader.hpp
+        results/trial_journal.hpp results/writer_lock.hpp plant/closed_chain.hpp mpi/mpi_study.hpp)
+  if(EXISTS "${prefix}/include/stewartlab/${internal}")
+    message(FATAL_ERROR "an internal header is installed: ${internal}")
+  endif()
+endforeach()
+
+# Each installed header compiles alone: one translation unit per header holding its #include and
+# nothing else, against the installed package, built in parallel without optimization.
+file(GLOB_RECURSE headers RELATIVE "${prefix}/include" "${prefix}/include/stewartlab/*.hpp")
+set(alone "${WORK_DIR}/headers_alone")
+set(sources "")
+foreach(header IN LISTS headers)
+  string(MAKE_C_IDENTIFIER "${header}" name)
+  file(WRITE "${alone}/${name}.cpp" "#include <${header}>\n")
+  list(APPEND sources "${name}.cpp")
+endforeach()
+list(JOIN sources " " sources)
+file(WRITE "${alone}/CMakeLists.txt" "cmake_minimum_required(VERSION 3.20)
+project(headers_alone LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(stewartlab REQUIRED CONFIG)
+add_library(headers_alone OBJECT ${sources})
+target_link_libraries(headers_alone PRIVATE stewartlab::stewartlab)
+")
+run(${CMAKE_COMMAND} -S "${alone}" -B "${alone}/build" -DCMAKE_PREFIX_PATH=${prefix}
+  -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER})
+run(${CMAKE_COMMAND} --build "${alone}/build" --parallel 2)
 
 set(example "${WORK_DIR}/build")
 run(${CMAKE_COMMAND} -S "${SOURCE_DIR}/examples/custom_law" -B "${example}"
