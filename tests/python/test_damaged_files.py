@@ -23,10 +23,6 @@ import stewartlab.results as sr  # noqa: E402
 MUTATIONS = 24
 
 
-# The report's program itself, with this Python (which has the report's modules: ctest's
-# STEWARTLAB_PYTHON): its wrapper REPORT would first start a Python of its own only to check
-# that the modules import, a second of Matplotlib's start-up per report.
-REPORT_PROGRAM = os.path.join(os.path.dirname(REPORT), "stewartlab_report.py")
 # The damaged files are checked two at a time: each check is a few processes that mostly wait
 # on their start-up.
 WORKERS = 2
@@ -40,7 +36,7 @@ def in_parallel(check, items):
 
 
 def report(path, out):
-    return subprocess.run([sys.executable, REPORT_PROGRAM, path, "--out", out],
+    return subprocess.run([REPORT, path, "--out", out],
                           capture_output=True, text=True, timeout=600)
 
 
