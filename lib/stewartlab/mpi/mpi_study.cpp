@@ -391,6 +391,7 @@ int MpiStudy::serve(const LoadedStudy& study, int threads) {
   for (std::int64_t k = 0; k < count; ++k) pool.emplace_back(compute);
 
   std::vector<char> bytes;
+  std::deque<std::pair<MPI_Request, std::vector<char>>> sending;  // answers on their way
   auto beat = Clock::now();
   Backoff backoff;
   while (true) {
@@ -413,9 +414,20 @@ int MpiStudy::serve(const LoadedStudy& study, int threads) {
       std::lock_guard<std::mutex> lock(mutex);
       ready.swap(answers);
     }
-    for (const auto& answer : ready) {
-      send(answer.data(), static_cast<int>(answer.size()), 0, kResult);
+    // Sent without blocking: an answer holding signals is past MPI's eager limit, and a blocking
+    // send would spin here until rank 0's communication thread polls for it.
+    for (auto& answer : ready) {
+      auto& [request, message] = sending.emplace_back(MPI_REQUEST_NULL, std::move(answer));
+      if (MPI_Isend(message.data(), static_cast<int>(message.size()), MPI_BYTE, 0, kResult,
+                    MPI_COMM_WORLD, &request) != MPI_SUCCESS) {
+        throw std::runtime_error("sending to MPI rank 0 failed");
+      }
       busy = true;
+    }
+    for (auto it = sending.begin(); it != sending.end();) {
+      int done = 0;
+      MPI_Test(&it->first, &done, MPI_STATUS_IGNORE);
+      it = done ? sending.erase(it) : it + 1;
     }
     if (Clock::now() - beat >= kHeartbeat) {
       send(nullptr, 0, 0, kAlive);
@@ -434,6 +446,17 @@ int MpiStudy::serve(const LoadedStudy& study, int threads) {
   }
   wake.notify_all();
   for (auto& t : pool) t.join();
+  // Rank 0 takes (and drops) every message until this rank's kBye, so these complete; their
+  // buffers must live until then.
+  while (!sending.empty()) {
+    int done = 0;
+    MPI_Test(&sending.front().first, &done, MPI_STATUS_IGNORE);
+    if (done) {
+      sending.pop_front();
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  }
   return 0;
 }
 
