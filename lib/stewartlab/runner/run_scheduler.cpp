@@ -11,7 +11,16 @@ namespace {
 
 // Prepared trials ahead of the writer, per worker thread: enough to keep every thread busy while
 // the writer waits for a slow trial, few enough that memory does not grow with planned trials.
-constexpr std::size_t kTrialsAheadPerThread = 4;
+// The slowest are a task-space study's checked trials, whose run repeated on Simbody costs about
+// twenty other runs: with fewer trials ahead, the other threads (or MPI ranks) stall behind it.
+// A trial that keeps its signals holds megabytes where another holds kilobytes, so it counts as
+// eight.
+constexpr std::size_t kTrialsAheadPerThread = 32;
+constexpr std::size_t kWeightOfKeptSignals = 8;
+
+std::size_t window_weight(const TrialOutcome& trial) {
+  return trial.keep_timeseries ? kWeightOfKeptSignals : 1;
+}
 constexpr auto kPollPeriod = std::chrono::milliseconds(100);  // for stop and abort flags
 
 }  // namespace
@@ -68,11 +77,12 @@ void RunScheduler::work() {
       slot = &window_.back();  // a stop lets the started trials finish, so that none is lost
     } else if (stopping() || next_id_ >= spec_.trials) {
       return;
-    } else if (window_.size() >= window_limit_) {
+    } else if (window_weight_ >= window_limit_) {
       space_.wait_for(lock, kPollPeriod);
       continue;
     } else {
       slot = &window_.emplace_back(Slot{prepare_trial(spec_, next_id_)});
+      window_weight_ += window_weight(slot->outcome);
       ++next_id_;
       skip_done();
     }
@@ -126,6 +136,7 @@ std::optional<TrialOutcome> RunScheduler::next_trial() {
     return std::nullopt;
   }
   TrialOutcome outcome = std::move(window_.front().outcome);
+  window_weight_ -= window_weight(outcome);
   window_.pop_front();
   space_.notify_all();
   return outcome;

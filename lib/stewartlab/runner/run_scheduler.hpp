@@ -80,6 +80,7 @@ class RunScheduler {
   std::mutex mutex_;
   std::condition_variable finished_, space_;
   std::deque<Slot> window_;  // in id order; deque keeps references to elements valid
+  std::size_t window_weight_ = 0;  // its trials, those keeping signals weighing more
   std::int64_t next_id_ = 0;
   std::int64_t runs_done_;
   std::string failure_;
