@@ -135,6 +135,12 @@ if(TARGET stewartlab_python)
   stewartlab_pytest(python.doc_examples docs test_doc_examples.py)
   set_tests_properties(python.doc_examples PROPERTIES COST 40)  # seconds, as the list below
 endif()
+# The report re-runs a search's worst evaluation through the bindings: this build's, which the
+# test then requires (tests/python/test_search_report.py).
+if(TARGET stewartlab_python AND TEST python.search_report)
+  set_property(TEST python.search_report APPEND PROPERTY ENVIRONMENT
+    "PYTHONPATH=${PROJECT_SOURCE_DIR}/python:${PROJECT_BINARY_DIR}/python;STEWARTLAB_BUILD_DIR=${PROJECT_BINARY_DIR}")
+endif()
 
 if(TEST python.python_law_command)
   set_property(TEST python.python_law_command APPEND PROPERTY ENVIRONMENT

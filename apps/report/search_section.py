@@ -6,12 +6,17 @@ and the worst so far), and the worst evaluation's signals beside the reference's
 The reference is the evaluation at the box's centre when the file holds one with its signals,
 else the kept evaluation nearest to the centre (in the unit cube of the box), and the page says
 which. The search keeps the signals of its first `timeseries` evaluations only (the study's
-key), so the worst's are often not in the file: the page then says so and gives the replay."""
+key), so the worst's are often not in the file: the report then re-runs the worst itself
+through the compiled bindings (worst_rerun: the replay command in process, into a temporary
+file) and draws the re-run's signals, saying so, once it has checked that the re-run's
+objective value and status are the file's; without the bindings, or when the check fails, the
+page says why and gives the replay."""
 import html
 
 import numpy as np
 
 import stewartlab.figures as sf
+import worst_rerun
 from signal_figures import save
 from statistics_section import fmt
 from worst_cases import REPLAY_STUDY, replay_command, replay_options
@@ -82,6 +87,57 @@ def figure_html(name, caption):
     return f"<h3>{html.escape(caption)}</h3><img src='{name}' alt='{html.escape(caption)}'>"
 
 
+def signals_figure(results, search, out_dir, label, formats, chosen, caption, rerun=None):
+    """The worst's signals beside the reference's (chosen: reference_evaluation's), from the
+    file or from the report's re-run of the worst (worst_rerun.Rerun); returns its HTML."""
+    worst_trial = int(search.trial_ids[search.worst])
+    reference_trial = int(search.trial_ids[chosen[0]])
+    names = (f"worst: trial {worst_trial}" + (" (re-run by the report)" if rerun else ""),
+             f"reference: trial {reference_trial}")
+    fig = sf.worst_beside_reference(
+        results, search, 0 if rerun else worst_trial, reference_trial, names,
+        title=f"{label(search.controller)}: the worst evaluation beside the reference",
+        worst_results=rerun.results if rerun else None)
+    name = save(fig, out_dir, "search-signals", formats)
+    return figure_html(name, f"The worst evaluation's signals (trial {worst_trial}{caption}) "
+                             f"beside the reference's (trial {reference_trial}, {chosen[1]})")
+
+
+def signals_part(results, search, study_path, out_dir, label, formats, chosen, status):
+    """The HTML of the worst's signals beside the reference's: from the file when it kept
+    them, else from the report's re-run of the worst (worst_rerun) when the bindings are
+    there; else, or when the re-run is not the evaluation, a warning that says why."""
+    worst_trial = int(search.trial_ids[search.worst])
+    kept = results.timeseries_trials
+    if worst_trial in kept:
+        if not chosen:
+            return [f"<p class='warn'>No evaluation but the worst (trial {worst_trial}) kept "
+                    "its signals: there is none to show them beside.</p>"]
+        return [signals_figure(results, search, out_dir, label, formats, chosen, "")]
+    missing = (f"The worst evaluation's signals (trial {worst_trial}) are not in this file: the "
+               f"search kept those of its first {len(kept)} evaluation(s) (trials {kept}; the "
+               "study's <code>timeseries</code> key).")
+    if chosen and worst_rerun.available():
+        with worst_rerun.rerun_worst(study_path, search, str(status[search.worst])) as rerun:
+            if not rerun.problem:
+                return [f"<p>{missing} This report re-ran it in its own process, through the "
+                        "compiled bindings, as the replay command above does (which writes "
+                        f"them to replay-{worst_trial}.h5); the re-run is the evaluation: its "
+                        f"{html.escape(outcome_text(search, search.worst, status))} (status "
+                        f"{html.escape(rerun.status)}) is the file's.</p>",
+                        signals_figure(results, search, out_dir, label, formats, chosen,
+                                       ", re-run by the report", rerun)]
+            why = (f"This report re-ran it to show them, but {html.escape(rerun.problem)}; "
+                   "its signals are not shown.")
+    elif chosen:
+        why = ("The report re-runs it to show them when the compiled bindings "
+               "(<code>stewartlab._core</code>) are importable, and they are not.")
+    else:
+        why = "No other evaluation kept its signals either: there is none to show them beside."
+    return [f"<p class='warn'>{missing} {why} The replay command above writes them; a search "
+            "run with <code>--set timeseries=-1</code> keeps every evaluation's.</p>"]
+
+
 def search_section(results, search, study_path, out_dir, html_table, label, formats):
     """The HTML of a search file's section, its figures written into out_dir; the replay
     from study_path (worst_cases.write_replay_study's)."""
@@ -128,22 +184,6 @@ def search_section(results, search, study_path, out_dir, html_table, label, form
     parts.append(figure_html(name, f"Convergence: {search.objective} ({search.units}) of each "
                                    "evaluation in the order the search ran them, and the worst "
                                    "so far"))
-    if worst_trial not in kept:
-        parts.append(f"<p class='warn'>The worst evaluation's signals (trial {worst_trial}) are "
-                     f"not in this file: the search kept those of its first {len(kept)} "
-                     f"evaluation(s) (trials {kept}; the study's <code>timeseries</code> key). "
-                     "The replay command above writes them; a search run with "
-                     "<code>--set timeseries=-1</code> keeps every evaluation's.</p>")
-    elif not chosen:
-        parts.append(f"<p class='warn'>No evaluation but the worst (trial {worst_trial}) kept "
-                     "its signals: there is none to show them beside.</p>")
-    else:
-        names = (f"worst: trial {worst_trial}", f"reference: trial {reference_trial}")
-        fig = sf.worst_beside_reference(
-            results, search, worst_trial, reference_trial, names,
-            title=f"{label(controller)}: the worst evaluation beside the reference")
-        name = save(fig, out_dir, "search-signals", formats)
-        parts.append(figure_html(name, f"The worst evaluation's signals (trial {worst_trial}) "
-                                       f"beside the reference's (trial {reference_trial}, "
-                                       f"{chosen[1]})"))
+    parts += signals_part(results, search, study_path, out_dir, label, formats, chosen,
+                          status)
     return "".join(parts)

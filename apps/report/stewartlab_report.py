@@ -17,7 +17,8 @@ stewartlab.figures):
                   Pareto fronts of ITSE against peak force and against chattering;
   search-convergence.png, search-signals.png   for a search file (`stewartlab search`: a
                   [search] table): the objective of each evaluation with the worst so far, and
-                  the worst evaluation's signals beside a reference's (search_section.py);
+                  the worst evaluation's signals beside a reference's, re-run by the report
+                  through the bindings when the file did not keep them (search_section.py);
   study.toml      the file's resolved study, which the worst cases' replay commands run;
   animation-trial<ID>.mp4 (or .gif)   with --animate ID: the platform moving;
   viewer-trial<ID>.html   with --viewer: the platform of the signals' trial in 3-D in the

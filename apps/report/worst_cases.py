@@ -71,15 +71,21 @@ def worst_trials(run, count=WORST_COUNT):
     return order[:count]
 
 
+def point_settings(search, row):
+    """The KEY=VALUE settings that fix a search's evaluation's point: each drawn value as
+    `stewartlab search` prints it (repr: the value read back exactly)."""
+    return [f"uncertainty.{d.key}={float(value)!r}"
+            for d, value in zip(search.box, search.points[row])]
+
+
 def replay_options(search, row, trial_id=None):
     """The simulate options that pick a trial's realization: `--trial ID` of the study's
     design; for a search's evaluation (a point the search chose, not a draw of the design)
-    trial 0, whose noise every evaluation has, with each drawn value fixed by --set as
-    `stewartlab search` prints it (repr: the value read back exactly)."""
+    trial 0, whose noise every evaluation has, with its point fixed by --set
+    (point_settings)."""
     if search is None:
         return ["--trial", str(trial_id)]
-    return [word for d, value in zip(search.box, search.points[row])
-            for word in ("--set", f"uncertainty.{d.key}={float(value)!r}")]
+    return [word for setting in point_settings(search, row) for word in ("--set", setting)]
 
 
 def replay_command(study_path, controller, trial_id, options, settings=()):

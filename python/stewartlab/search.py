@@ -6,6 +6,7 @@ the box it searched.
     r = sr.open("search.h5")
     s = ss.read(r)            # None for a file that is not a search's
     s.values, s.worst, s.running_worst(), s.box, s.unit_point(row)
+    s.values_in(sr.open("replay.h5"))   # the objective in a replay of an evaluation
 
 A search file is an ordinary results file of one controller whose resolved configuration holds
 a top-level [search] table (objective, objective_kind, method, budget, batches); each evaluation
@@ -80,6 +81,12 @@ class Search:
         starts = np.cumsum((0,) + self.batches[:-1])
         return starts[starts < self.trial_ids.size]
 
+    def values_in(self, results):
+        """The objective's value per trial of another results file of the search's study and
+        controller (a replay of an evaluation: `stewartlab simulate`), as `values`."""
+        return objective_values(results, self.controller, self.objective,
+                                "requirement" if self.requirement else "metric")[0]
+
     def unit_point(self, row):
         """An evaluation's point in the unit cube of the box (0: a range's low, 1: its high)."""
         low = np.array([d.low for d in self.box])
@@ -97,20 +104,10 @@ def _bounds(entry, values):
     return float(np.min(values)), float(np.max(values))
 
 
-def read(results):
-    """The search a results file holds (stewartlab.results.Results), or None when its
-    configuration has no [search] table."""
-    record = results.config.get("search")
-    if record is None:
-        return None
-    missing = [key for key in ("objective_kind", "batches") if key not in record]
-    if missing:
-        raise InputError(f"{results.path}: its [search] table lacks {' and '.join(missing)}: a "
-                         "search file from before they were recorded, whose objective is "
-                         "ambiguous when a requirement is named like a metric; run the search "
-                         "again")
-    controller = results.controllers[0]
-    name, kind = str(record["objective"]), str(record["objective_kind"])
+def objective_values(results, controller, name, kind):
+    """(value per trial, units) of a search's objective `name` (objective_kind `kind`: metric
+    or requirement) in a results file of its study: a search's, or a replay of an evaluation
+    (`stewartlab simulate`). NaN for a run cut short."""
     if kind == "metric" and name in METRIC_OBJECTIVES:
         metric, combine = METRIC_OBJECTIVES[name]
         values = combine(np.asarray(results.metric(controller, metric), dtype=float))
@@ -125,7 +122,25 @@ def read(results):
                          f"'{kind}') is neither a metric ({', '.join(METRIC_OBJECTIVES)}) nor "
                          "a requirement of the study")
     ok = np.asarray(results.status(controller) == "ok")
-    values = np.where(ok, values, np.nan)
+    return np.where(ok, values, np.nan), units
+
+
+def read(results):
+    """The search a results file holds (stewartlab.results.Results), or None when its
+    configuration has no [search] table."""
+    record = results.config.get("search")
+    if record is None:
+        return None
+    missing = [key for key in ("objective_kind", "batches") if key not in record]
+    if missing:
+        raise InputError(f"{results.path}: its [search] table lacks {' and '.join(missing)}: a "
+                         "search file from before they were recorded, whose objective is "
+                         "ambiguous when a requirement is named like a metric; run the search "
+                         "again")
+    controller = results.controllers[0]
+    name, kind = str(record["objective"]), str(record["objective_kind"])
+    values, units = objective_values(results, controller, name, kind)
+    ok = np.asarray(results.status(controller) == "ok")
     uncertainty = results.config["study"].get("uncertainty", {})
     keys = [c for c in results.trials.columns if c not in ("trial_id", "seed")]
     points = results.trials[keys].to_numpy(dtype=float)

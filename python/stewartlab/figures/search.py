@@ -73,21 +73,24 @@ def convergence(results, search, labels=None, width=TWO_COLUMN, title=None):
 
 
 def worst_beside_reference(results, search, worst_trial, reference_trial, names,
-                           width=TWO_COLUMN, title=None):
+                           width=TWO_COLUMN, title=None, worst_results=None):
     """The worst evaluation's tracking errors per axis and largest leg force |f| over the legs
     (its moving average bold over the raw trace, as in `forces`) beside a reference
     evaluation's (both kept trials of the search's controller), the force pulse shaded (and
     named in the title, when the runs have one).
-    names: (worst's legend text, reference's). Returns the Matplotlib figure."""
+    names: (worst's legend text, reference's). worst_results: the results file that keeps the
+    worst's signals as its trial worst_trial, when not `results` (a replay of the evaluation,
+    whose one trial is 0). Returns the Matplotlib figure."""
     fig = plt.figure(figsize=(width, 0.95 * width))
     grid = fig.add_gridspec(4, 2)
     panels = [fig.add_subplot(grid[k % 3, k // 3]) for k in range(6)]
     force_ax = fig.add_subplot(grid[3, :])
     window, handles = None, []
     # The worst drawn last, over the reference; listed first in the legend.
-    for trial, name, colour, style in ((reference_trial, names[1], REFERENCE_COLOUR, "--"),
-                                       (worst_trial, names[0], WORST_COLOUR, "-")):
-        signals = results.timeseries(trial, [search.controller])
+    for source, trial, name, colour, style in (
+            (results, reference_trial, names[1], REFERENCE_COLOUR, "--"),
+            (worst_results or results, worst_trial, names[0], WORST_COLOUR, "-")):
+        signals = source.timeseries(trial, [search.controller])
         window = window or pulse_window(signals)
         t, e = signal(signals, search.controller, "e")
         for k, ax in enumerate(panels):
