@@ -13,6 +13,7 @@
 #include "interruptible_study.hpp"
 #include "stewartlab/error.hpp"
 #include "stewartlab/parsers/study_file.hpp"
+#include "stewartlab/results/results_file.hpp"
 #include "stewartlab/results/results_merge.hpp"
 #include "stewartlab/runner/study_runner.hpp"
 #include "stewartlab/runner/worker_threads.hpp"
@@ -214,12 +215,15 @@ void bind_runner(py::module_& m) {
       "Returns a StudyReport.");
   m.def(
       "_check_study_output",
-      [](const LoadedStudy& study, const std::string& out) {
+      [](const LoadedStudy& study, const std::string& out, std::optional<bool> overwrite) {
         check_study_output(study.spec, out);
+        if (overwrite) check_results_may_be_created(out, *overwrite, OptionSpelling::python);
       },
-      py::arg("study"), py::arg("out"),
+      py::arg("study"), py::arg("out"), py::arg("overwrite") = py::none(),
       "Raises InputError unless `out` can take the study's results (run_study's check of its "
-      "path, before anything is written); for run_study's processes.");
+      "path, before anything is written); with `overwrite` given, also unless a new file may "
+      "be started there (an existing file or journal needs overwrite=True). For run_study's "
+      "processes.");
   m.def(
       "_worker_threads",
       [](const LoadedStudy& study, int requested, int cores) {

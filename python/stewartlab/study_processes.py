@@ -77,10 +77,8 @@ def run_study(study, out, *, processes=1, threads=0, resume=False, overwrite=Fal
     parts = os.path.abspath(out) + ".parts"
     shard_files = [os.path.join(parts, f"shard-{i}-of-{count}.h5") for i in range(1, count + 1)]
     if resume and not os.path.isdir(parts):
-        if not os.path.exists(out):
-            raise _core.InputError(f"{out} does not exist: nothing to resume (drop resume=True "
-                                   "to start it)")
-        # A file one process wrote has one writer: it is completed here, on one process.
+        # A file one process wrote has one writer: it is completed here, on one process (which
+        # also rebuilds a file from its journal, and refuses when there is nothing to resume).
         return _core.run_study(study, out, threads=threads, resume=True, stop_wait=stop_wait,
                                progress=tell)
     if resume:
@@ -88,10 +86,8 @@ def run_study(study, out, *, processes=1, threads=0, resume=False, overwrite=Fal
     elif os.path.exists(parts) and not overwrite:
         raise _core.InputError(f"{parts} holds the shards of a stopped run of this file: pass "
                                "resume=True to complete them or overwrite=True to start again")
-    elif os.path.exists(out) and not overwrite:
-        raise _core.InputError(f"{out} exists: pass overwrite=True to replace it or "
-                               "resume=True to add the missing trials")
     else:
+        _core._check_study_output(study, out, overwrite=overwrite)  # a file or journal there
         shutil.rmtree(parts, ignore_errors=True)
     os.makedirs(parts, exist_ok=True)
     try:

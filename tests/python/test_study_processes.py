@@ -3,7 +3,8 @@ one named in the study's python_laws) and a [sweep] on two processes gives the f
 gives (scripts/compare-results.py), and so do laws of a package's module and of a module loaded
 from a file on no import path; a law registered in __main__ is refused naming it; bad
 values of processes are InputErrors, and an existing file is refused naming overwrite=True (on
-one process, on two, and by merge_results); SIGINT to the Python process raises
+one process, on two, and by merge_results), as is a journal left without its file, which
+resume=True rebuilds; SIGINT to the Python process raises
 KeyboardInterrupt and leaves shard files that resume=True completes into that same file. Each study with a Python law
 runs in a child interpreter (its registry stays its own). Run by ctest as python.study_processes
 (python3 -m pytest)."""
@@ -18,7 +19,7 @@ import time
 import pytest
 
 import stewartlab as sl
-from results_support import PLATE_STUDY, SOURCE, trials_in
+from results_support import CLI, PLATE_STUDY, SOURCE, trials_in
 
 LAW_DIR = os.path.join(SOURCE, "examples", "python_law")
 COMPARE = os.path.join(SOURCE, "scripts", "compare-results.py")
@@ -147,6 +148,31 @@ def test_an_existing_file_is_kept_without_overwrite(tmp_path, processes):
     assert out.read_bytes() == b"mine"
     sl.run_study(study, str(out), processes=processes, overwrite=True)
     assert trials_in(out) == 2
+
+
+def test_a_journal_without_its_file_is_refused_then_rebuilt_by_resume(tmp_path):
+    # A study killed with finished trials in its journal, its file then lost.
+    out = tmp_path / "lost.h5"
+    journal = tmp_path / "lost.h5.journal"
+    arguments = ["--trials", "4000", "--controllers", "computed_torque"]
+    proc = subprocess.Popen([CLI, "study", PLATE_STUDY, *arguments, "--out", str(out), "--quiet"])
+    deadline = time.monotonic() + 120
+    while not (journal.exists() and journal.stat().st_size > 4096):
+        assert proc.poll() is None and time.monotonic() < deadline, "no journal to keep"
+        time.sleep(0.01)
+    proc.kill()
+    proc.wait()
+    out.unlink()
+    study = sl.load_study(PLATE_STUDY, trials=4000, controllers=["computed_torque"])
+    # Refused before any shard runs, as on one process, naming the keywords.
+    with pytest.raises(sl.InputError, match=re.escape(
+            "is missing: resume=True rebuilds the file from them, overwrite=True discards them")):
+        sl.run_study(study, str(out), processes=2)
+    assert journal.exists() and not out.exists()
+    assert not (tmp_path / "lost.h5.parts").exists()
+    # resume=True rebuilds the file from the journal and completes it.
+    sl.run_study(study, str(out), processes=2, resume=True)
+    assert trials_in(out) == 4000
 
 
 def test_merge_results_names_its_keyword(tmp_path):

@@ -913,8 +913,8 @@ ResultsFile::ResultsFile(ResultsFile&&) noexcept = default;
 ResultsFile& ResultsFile::operator=(ResultsFile&&) noexcept = default;
 ResultsFile::~ResultsFile() = default;
 
-ResultsFile ResultsFile::create(const std::string& given_path, const ResultsHeader& header,
-                                bool overwrite, OptionSpelling spelling, bool resumable) {
+void check_results_may_be_created(const std::string& given_path, bool overwrite,
+                                  OptionSpelling spelling, bool resumable) {
   const std::string path = resolve_output_path(given_path);
   const std::string overwrite_flag = flag_text(spelling, "overwrite"),
                     resume_flag = flag_text(spelling, "resume");
@@ -934,6 +934,12 @@ ResultsFile ResultsFile::create(const std::string& given_path, const ResultsHead
                                       overwrite_flag + " discards them"
                                 : " is missing: pass " + overwrite_flag + " to discard them"));
   }
+}
+
+ResultsFile ResultsFile::create(const std::string& given_path, const ResultsHeader& header,
+                                bool overwrite, OptionSpelling spelling, bool resumable) {
+  check_results_may_be_created(given_path, overwrite, spelling, resumable);
+  const std::string path = resolve_output_path(given_path);
   auto impl = start(path, header, spelling);
   if (!overwrite && std::filesystem::exists(path)) {
     throw InputError(path + " appeared while this study started; it was not replaced");

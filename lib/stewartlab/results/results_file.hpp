@@ -158,6 +158,13 @@ ShardRecord read_shard_record(const std::string& path);
 // would then not be flushed at exit.
 void skip_hdf5_cleanup_at_exit();
 
+// ResultsFile::create's refusals, made before anything is written: InputError when `path`, or
+// its journal, exists and `overwrite` is not set (naming the writer that holds it, if one
+// does), with create's arguments. For a caller that must know before its own work starts, as
+// run_study(processes=N) before its shards run.
+void check_results_may_be_created(const std::string& path, bool overwrite,
+                                  OptionSpelling spelling, bool resumable = true);
+
 class ResultsFile {
  public:
   // Starts a new file; refuses to replace an existing one unless `overwrite` (`resumable`: the
