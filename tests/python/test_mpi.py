@@ -4,7 +4,8 @@ the rank and thread counts; Ctrl-C on mpirun, or a worker rank killed with kill 
 valid file that --resume completes to the same numbers, and that `info --require-complete`
 calls incomplete (exit 1) until then; mpirun's exit codes are those
 docs/guide/mpi-exit-codes.md documents. A search under mpirun (its batches shared by the ranks)
-writes the single-process file too.
+writes the single-process file too, and a search killed on one process and resumed on two ranks
+is the uninterrupted one.
 
 Run by ctest with STEWARTLAB_CLI, STEWARTLAB_SOURCE_DIR and STEWARTLAB_MPIEXEC (mpirun) set, and
 OMPI_ALLOW_RUN_AS_ROOT(_CONFIRM) for CI's root.
@@ -17,6 +18,7 @@ import unittest
 
 from results_support import (CLI, PLATE_STUDY, SANITIZED, SOURCE, TempDirTest, differences, run,
                              trials_in)
+from test_search_resume import SEARCH, killed_search
 
 MPIEXEC = os.environ["STEWARTLAB_MPIEXEC"]
 # Long enough to interrupt after its 5th trial: about 10 s on one core, and under the
@@ -97,6 +99,18 @@ class MpiStudyTest(TempDirTest):
                         if line.startswith(("worst: ", "noise seeds: "))]
             self.assertEqual(outcome(result.stdout, out), outcome(alone.stdout, one))
             self.assertEqual(len(outcome(result.stdout, out)), 2, result.stdout)
+
+    def test_a_killed_search_resumed_on_two_ranks_is_the_uninterrupted_one(self):
+        whole = self.path("search-whole.h5")
+        done = run(*SEARCH, "--out", whole, "--quiet")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        out = self.path("search-killed.h5")
+        held = killed_search(out, 17)  # in the swarm's first generation
+        self.assertTrue(17 <= held < 32, f"{held} evaluations when killed")
+        resumed = mpirun(2, *SEARCH, "--resume", "--threads", "1", "--out", out, "--quiet")
+        self.assertEqual(resumed.returncode, 0, resumed.stderr)
+        self.assertEqual(differences(out, whole), [])
+        self.assertIn(f"wrote {out} (32 evaluations)", resumed.stderr)
 
     def interrupted_then_resumed(self, name, interrupt, launcher=()):
         out = self.path(name)
