@@ -25,7 +25,8 @@ METHODS = {
     "corners": "the box's corners",
     "sobol": "points of the study's Sobol design",
     "optimizer": "the box's corners (or a Sobol start when they are more than half the budget), "
-                 "then pagmo2's generational particle swarm, a generation per batch; the file "
+                 "then pagmo2's generational particle swarm, a generation per batch (Sobol "
+                 "points alone when the budget is too small for one generation); the file "
                  "does not record where each generation starts",
 }
 CENTRE_TOLERANCE = 1e-9  # of the unit cube: an evaluation this close is at the centre

@@ -154,6 +154,21 @@ class SearchTest(TempDirTest):
         self.assertEqual(sorted(set(masses)), [0.0, 300.0])
         self.assertIn("16 evaluation(s) of a budget of 100", done.stdout)
 
+    def test_the_optimizer_spends_a_small_budget(self):
+        # Budgets too small for a swarm of 3 after its Sobol start (budget / 4 points) are Sobol
+        # points alone; 8 to 11 gave a start of 2 and a swarm of 2, which crashed in pagmo.
+        for budget, batches in ((1, "[ 1 ]"), (4, "[ 4 ]"), (8, "[ 8 ]"), (11, "[ 11 ]"),
+                                (12, "[ 3, 3, 3, 3 ]")):
+            out = self.path(f"small-{budget}.h5")
+            done = run("search", ROBUSTNESS, "--law", "tsmc_prototype", "--objective",
+                       "final_error", "--budget", str(budget), "--plant", "task_space",
+                       "--set", "run.duration=0.05", "--set", "run.final_window=0.01",
+                       "--noise-seeds", "1", "--out", out, "--quiet")
+            self.assertEqual(done.returncode, 0, done.stderr)
+            self.assertIn(f"{budget} evaluation(s) of a budget of {budget}", done.stdout)
+            with h5py.File(out, "r") as f:
+                self.assertIn(f"batches = {batches}", f.attrs["config"])
+
     def test_a_requirements_margin_is_minimised(self):
         out = self.path("requirement.h5")
         study = os.path.join(SOURCE, "studies", "robustness-requirements.toml")

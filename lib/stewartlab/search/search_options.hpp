@@ -19,7 +19,8 @@ enum class SearchMethod {
   corners,    // the box's 2^d corners (at most the budget)
   sobol,      // the study's Sobol design, budget points
   optimizer,  // corners (or a Sobol start when they are more than half the budget), then
-              // pagmo2's generational particle swarm, a generation per batch
+              // pagmo2's generational particle swarm, a generation per batch (a budget too
+              // small for one generation: Sobol points alone)
 };
 
 struct SearchOptions {

@@ -227,10 +227,12 @@ std::vector<std::vector<double>> sobol_points(std::uint64_t seed, std::int64_t c
   return points;
 }
 
-// The swarm's size: enough particles for the box's dimensions, at most the start points.
+// The swarm's size: enough particles for the box's dimensions, at most the start points; 0 below
+// 3, the fewest whose ring (the lbest topology, radius 1) gives each particle a neighbour
+// (pagmo's pso_gen reads past its neighbour list with none).
 std::size_t swarm_size(std::size_t start, std::size_t dims) {
   const std::size_t size = std::min(start, std::max<std::size_t>(8, dims + 4));
-  return size >= 2 ? size : 0;
+  return size >= 3 ? size : 0;
 }
 
 // `generations` of pagmo2's generational particle swarm from the best of the start points, a
@@ -317,6 +319,10 @@ SearchOutcome run_search(const LoadedStudy& study, const SearchOptions& options)
     if (size > 0) {
       generations = (options.budget - static_cast<std::int64_t>(start.size())) /
                     static_cast<std::int64_t>(size);
+    }
+    if (generations == 0) {  // a budget too small for a swarm: Sobol points spend all of it
+      start = sobol_points(spec.seed, options.budget, static_cast<int>(dims));
+      size = 0;
     }
   }
   // The batches: the start points, then a generation of the swarm each.
