@@ -21,6 +21,7 @@ constexpr std::size_t kWeightOfKeptSignals = 8;
 std::size_t window_weight(const TrialOutcome& trial) {
   return trial.keep_timeseries ? kWeightOfKeptSignals : 1;
 }
+
 constexpr auto kPollPeriod = std::chrono::milliseconds(100);  // for stop and abort flags
 
 }  // namespace
