@@ -84,6 +84,26 @@ void send(const void* data, int bytes, int to, int tag) {
   }
 }
 
+// Messages sent without blocking (a job, or an answer holding signals, may be past MPI's eager
+// limit: a blocking send would wait for the receiver), each buffer kept until its send completes.
+using Sends = std::deque<std::pair<MPI_Request, std::vector<char>>>;
+
+// Starts sending `message` to `to`, its buffer then in `sends`; false when MPI refuses.
+bool send_without_blocking(Sends& sends, std::vector<char> message, int to, int tag) {
+  auto& [request, buffer] = sends.emplace_back(MPI_REQUEST_NULL, std::move(message));
+  return MPI_Isend(buffer.data(), static_cast<int>(buffer.size()), MPI_BYTE, to, tag,
+                   MPI_COMM_WORLD, &request) == MPI_SUCCESS;
+}
+
+// Frees the buffers of the sends that have completed.
+void drop_completed(Sends& sends) {
+  for (auto it = sends.begin(); it != sends.end();) {
+    int done = 0;
+    MPI_Test(&it->first, &done, MPI_STATUS_IGNORE);
+    it = done ? sends.erase(it) : it + 1;
+  }
+}
+
 // The next message from `from` (MPI_ANY_SOURCE: anyone), if one is there.
 bool receive(int from, int& source, int& tag, std::vector<char>& bytes) {
   int flag = 0;
@@ -131,7 +151,7 @@ struct MpiStudy::Impl {
   // Jobs on their way (the communication thread's alone): sent without blocking, since a job
   // (its head and trial) may be too long for MPI to buffer, and a blocking send to a lost rank
   // would then never return. Each buffer lives until its send completes, or until the end.
-  std::deque<std::pair<MPI_Request, std::vector<char>>> sending;
+  Sends sending;
 
   ControllerRun run(int slot, const TrialOutcome& trial, std::size_t c,
                     const std::atomic<bool>* abandon);
@@ -236,20 +256,15 @@ void MpiStudy::Impl::communicate() {
         if (p.sent || lost.count(p.rank)) continue;
         p.sent = true;
         busy = true;
-        auto& [request, message] = sending.emplace_back(MPI_REQUEST_NULL, sizeof p.job);
+        std::vector<char> message(sizeof p.job);
         std::memcpy(message.data(), &p.job, sizeof p.job);
         message.insert(message.end(), p.trial.begin(), p.trial.end());
-        if (MPI_Isend(message.data(), static_cast<int>(message.size()), MPI_BYTE, p.rank, kJob,
-                      MPI_COMM_WORLD, &request) != MPI_SUCCESS) {
+        if (!send_without_blocking(sending, std::move(message), p.rank, kJob)) {
           lost.insert(p.rank);
         }
       }
     }
-    for (auto it = sending.begin(); it != sending.end();) {
-      int done = 0;
-      MPI_Test(&it->first, &done, MPI_STATUS_IGNORE);
-      it = done ? sending.erase(it) : it + 1;
-    }
+    drop_completed(sending);
     int source = 0, tag = 0;
     if (receive(MPI_ANY_SOURCE, source, tag, bytes)) {
       busy = true;
@@ -391,7 +406,7 @@ int MpiStudy::serve(const LoadedStudy& study, int threads) {
   for (std::int64_t k = 0; k < count; ++k) pool.emplace_back(compute);
 
   std::vector<char> bytes;
-  std::deque<std::pair<MPI_Request, std::vector<char>>> sending;  // answers on their way
+  Sends sending;  // answers on their way
   auto beat = Clock::now();
   Backoff backoff;
   while (true) {
@@ -414,21 +429,14 @@ int MpiStudy::serve(const LoadedStudy& study, int threads) {
       std::lock_guard<std::mutex> lock(mutex);
       ready.swap(answers);
     }
-    // Sent without blocking: an answer holding signals is past MPI's eager limit, and a blocking
-    // send would spin here until rank 0's communication thread polls for it.
+    // Not blocking: a blocking send would spin here until rank 0's communication thread polls.
     for (auto& answer : ready) {
-      auto& [request, message] = sending.emplace_back(MPI_REQUEST_NULL, std::move(answer));
-      if (MPI_Isend(message.data(), static_cast<int>(message.size()), MPI_BYTE, 0, kResult,
-                    MPI_COMM_WORLD, &request) != MPI_SUCCESS) {
+      if (!send_without_blocking(sending, std::move(answer), 0, kResult)) {
         throw std::runtime_error("sending to MPI rank 0 failed");
       }
       busy = true;
     }
-    for (auto it = sending.begin(); it != sending.end();) {
-      int done = 0;
-      MPI_Test(&it->first, &done, MPI_STATUS_IGNORE);
-      it = done ? sending.erase(it) : it + 1;
-    }
+    drop_completed(sending);
     if (Clock::now() - beat >= kHeartbeat) {
       send(nullptr, 0, 0, kAlive);
       beat = Clock::now();
@@ -448,14 +456,8 @@ int MpiStudy::serve(const LoadedStudy& study, int threads) {
   for (auto& t : pool) t.join();
   // Rank 0 takes (and drops) every message until this rank's kBye, so these complete; their
   // buffers must live until then.
-  while (!sending.empty()) {
-    int done = 0;
-    MPI_Test(&sending.front().first, &done, MPI_STATUS_IGNORE);
-    if (done) {
-      sending.pop_front();
-    } else {
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
+  for (drop_completed(sending); !sending.empty(); drop_completed(sending)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   return 0;
 }
