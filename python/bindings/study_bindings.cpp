@@ -116,6 +116,32 @@ void bind_loaded_study(py::module_& m) {
           py::arg("id"), "Trial `id`'s start pose (m, rad).");
 }
 
+// run_study's checks of its arguments, also made by stewartlab.run_study's processes before
+// any child starts (a child's refusal would race the others' start). The command line's bounds
+// (study_command.cpp), with the argument's name.
+void check_run_study_arguments(int threads, bool resume, bool overwrite,
+                               const std::optional<std::int64_t>& trial,
+                               const std::optional<std::string>& shard, double stop_wait,
+                               const py::object& progress) {
+  if (threads < 0) {
+    throw InputError("run_study: threads must be 0 (one per core) or more, got " +
+                     std::to_string(threads));
+  }
+  check_stop_wait("run_study", stop_wait);
+  if (resume && overwrite) {
+    throw InputError("run_study: resume and overwrite exclude each other (resume adds the "
+                     "missing trials to the file, overwrite replaces it)");
+  }
+  if (trial && shard) {
+    throw InputError("run_study: trial and shard exclude each other (trial runs one "
+                     "trial, shard a share of them)");
+  }
+  if (!progress.is_none() && !PyCallable_Check(progress.ptr())) {
+    throw InputError("run_study: progress must be None or callable as "
+                     "progress(trials_in_file, trials_planned)");
+  }
+}
+
 void bind_runner(py::module_& m) {
   py::class_<StudyReport>(m, "StudyReport",
                           "What run_study did; the results are in the file (stewartlab.results).")
@@ -167,24 +193,7 @@ void bind_runner(py::module_& m) {
       [](const LoadedStudy& study, const std::string& out, int threads, bool resume,
          bool overwrite, std::optional<std::int64_t> trial, std::optional<std::string> shard,
          double stop_wait, const py::object& progress) {
-        // The command line's bounds (study_command.cpp), with the argument's name.
-        if (threads < 0) {
-          throw InputError("run_study: threads must be 0 (one per core) or more, got " +
-                           std::to_string(threads));
-        }
-        check_stop_wait("run_study", stop_wait);
-        if (resume && overwrite) {
-          throw InputError("run_study: resume and overwrite exclude each other (resume adds the "
-                           "missing trials to the file, overwrite replaces it)");
-        }
-        if (trial && shard) {
-          throw InputError("run_study: trial and shard exclude each other (trial runs one "
-                           "trial, shard a share of them)");
-        }
-        if (!progress.is_none() && !PyCallable_Check(progress.ptr())) {
-          throw InputError("run_study: progress must be None or callable as "
-                           "progress(trials_in_file, trials_planned)");
-        }
+        check_run_study_arguments(threads, resume, overwrite, trial, shard, stop_wait, progress);
         StudyOptions options;
         options.out = out;
         options.threads = threads;
@@ -213,6 +222,11 @@ void bind_runner(py::module_& m) {
       "raised, saying what the file holds; a run that never returns (a law that sleeps) is left "
       "on its thread. threads >= 0; resume and overwrite exclude each other (ValueError). "
       "Returns a StudyReport.");
+  m.def("_check_run_study_arguments", &check_run_study_arguments, py::arg("threads"),
+        py::arg("resume"), py::arg("overwrite"), py::arg("trial"), py::arg("shard"),
+        py::arg("stop_wait"), py::arg("progress"),
+        "Raises InputError as run_study does for these arguments; for run_study's processes, "
+        "before any child starts.");
   m.def(
       "_check_study_output",
       [](const LoadedStudy& study, const std::string& out, std::optional<bool> overwrite) {

@@ -54,13 +54,12 @@ def run_study(study, out, *, processes=1, threads=0, resume=False, overwrite=Fal
     if isinstance(processes, bool) or not isinstance(processes, int) or processes < 1:
         raise _core.InputError(f"run_study: processes must be a whole number of at least 1, got "
                                f"{processes!r}")
-    if resume and overwrite:
-        raise _core.InputError("run_study: resume and overwrite exclude each other (resume adds "
-                               "the missing trials to the file, overwrite replaces it)")
     tell = progress_printer(out) if progress is True else progress or None
     if tell is not None and not callable(tell):
         raise _core.InputError("run_study: progress must be None, True or callable as "
                                "progress(trials_done, trials_planned)")
+    # Here, for the children's sake: a child's refusal would stop the others while they start.
+    _core._check_run_study_arguments(threads, resume, overwrite, trial, shard, stop_wait, tell)
     if processes == 1:
         return _core.run_study(study, out, threads=threads, resume=resume, overwrite=overwrite,
                                trial=trial, shard=shard, stop_wait=stop_wait, progress=tell)
