@@ -26,6 +26,9 @@ import tomllib
 from . import _core
 
 POLL_SECONDS = 0.1
+# A child's exit codes after stop(): 130 from its own handler, -SIGINT when the signal came
+# before it set one (while it imports).
+STOPPED = (130, -signal.SIGINT)
 PROGRESS_LINE_SECONDS = 2.0  # progress=True prints at most one line this often (and the last)
 
 
@@ -196,7 +199,7 @@ class Child:
                 self.done, self.planned = message["done"], message["planned"]
 
     def failed(self):
-        return self.process.poll() not in (None, 0, 130)
+        return self.process.poll() not in (None, 0) + STOPPED
 
     def stop(self):
         if self.process.poll() is None:
@@ -222,11 +225,12 @@ def run_children(job, trials, shard_files, resume, tell, out, parts):
             c.stop()
             c.finish()
         raise
-    signals, raised, told, stopping = 0, None, None, False
+    signals, raised, told, stopping, first_failed = 0, None, None, False, None
     while any(c.process.poll() is None for c in children):
         try:
             time.sleep(POLL_SECONDS)
             if not stopping and any(c.failed() for c in children):
+                first_failed = next(c for c in children if c.failed())
                 stopping = True
                 for c in children:
                     c.stop()
@@ -245,17 +249,19 @@ def run_children(job, trials, shard_files, resume, tell, out, parts):
             for c in children:
                 c.stop()
     codes = [c.finish() for c in children]
-    for child, code in zip(children, codes):
-        if code not in (0, 130):
-            message = child.error or f"exit code {code} (its error is above, on stderr)"
-            error = _core.InputError if child.error is not None else RuntimeError
-            kept = any(os.path.exists(f) for f in shard_files)
-            raise error(f"run_study: shard {child.shard} ({child.out}): {message}" +
-                        (f"; the finished trials of every shard stay in {parts} (resume=True "
-                         "completes them)" if kept else ""))
+    failed = [c for c, code in zip(children, codes) if code not in (0,) + STOPPED]
+    if failed:
+        child = first_failed or failed[0]  # the cause, not a child stopped for it
+        message = child.error or (f"exit code {child.process.returncode} (its error is above, "
+                                  "on stderr)")
+        error = _core.InputError if child.error is not None else RuntimeError
+        kept = any(os.path.exists(f) for f in shard_files)
+        raise error(f"run_study: shard {child.shard} ({child.out}): {message}" +
+                    (f"; the finished trials of every shard stay in {parts} (resume=True "
+                     "completes them)" if kept else ""))
     if raised is not None:
         raise raised
-    if signals or 130 in codes:
+    if signals or any(code in STOPPED for code in codes):
         done = sum(c.done for c in children)
         raise KeyboardInterrupt(f"run_study stopped by a signal: {done} finished trials are in "
                                 f"the {count} shard files in {parts}; run_study(..., "

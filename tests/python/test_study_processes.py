@@ -1,13 +1,13 @@
-"""run_study(..., processes=N): a study with Python laws (one registered by an imported module,
-one named in the study's python_laws) and a [sweep] on two processes gives the file one process
-gives (scripts/compare-results.py), and so do laws of a package's module and of a module loaded
-from a file on no import path; a law registered in __main__ is refused naming it; bad
-values of processes are InputErrors, and an existing file is refused naming overwrite=True (on
-one process, on two, and by merge_results), as is a journal left without its file, which
-resume=True rebuilds; SIGINT to the Python process raises
-KeyboardInterrupt and leaves shard files that resume=True completes into that same file. Each study with a Python law
-runs in a child interpreter (its registry stays its own). Run by ctest as python.study_processes
-(python3 -m pytest)."""
+"""run_study(..., processes=N): a study with Python laws (one registered by an imported module, one
+named in the study's python_laws) and a [sweep] on two processes gives the file one process gives
+(scripts/compare-results.py), and so do laws of a package's module and of a module loaded from a
+file on no import path; a law registered in __main__ is refused naming it; bad values of
+processes are InputErrors, and an existing file is refused naming overwrite=True (on one process,
+on two, and by merge_results), as is a journal left without its file, which resume=True rebuilds;
+SIGINT to the Python process raises KeyboardInterrupt and leaves shard files that resume=True
+completes into that same file. Each study with a Python law runs in a child interpreter (its
+registry stays its own). A child's failure is reported, not the child it stopped. Run by ctest as
+python.study_processes (python3 -m pytest)."""
 import os
 import re
 import signal
@@ -134,6 +134,51 @@ def test_bad_values_are_input_errors(tmp_path, arguments, needle):
         sl.run_study(study, str(out), **arguments)
     assert needle in str(err.value)
     assert not out.exists() and not (tmp_path / "never.h5.parts").exists()
+
+
+# A module whose import, in run_study's children (RACE set), makes the first child wait at its
+# import with SIGINT's default action (as a child signalled before it sets its handler) and the
+# second one fail.
+RACING_LAW = """\
+import os
+import signal
+import time
+
+import leg_pid
+import stewartlab as sl
+
+RACE = os.environ.get("RACE")
+if RACE:
+    try:
+        os.close(os.open(RACE, os.O_CREAT | os.O_EXCL))
+    except FileExistsError:
+        raise SystemExit("the second child fails at its import")
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+    time.sleep(120)
+sl.register_law("racing_pid", leg_pid.LegPid,
+                params={"kp": 4e6, "ki": 1e6, "kd": 1e4, "preload": leg_pid.demo_preload})
+"""
+
+
+def test_the_child_that_failed_is_reported_not_the_one_it_stopped(tmp_path):
+    (tmp_path / "racing_pid.py").write_text(RACING_LAW)
+    study = law_study(tmp_path, 2, '[controllers.racing]\nlaw = "racing_pid"\n')
+    done = python(f"""
+        import os
+        import racing_pid
+        import stewartlab as sl
+        study = sl.load_study({str(study)!r})
+        os.environ["RACE"] = os.path.abspath("race")
+        try:
+            sl.run_study(study, "never.h5", processes=2)
+        except RuntimeError as err:
+            print(err)
+        else:
+            raise SystemExit("not refused")
+        """, tmp_path, timeout=60)
+    assert done.returncode == 0, done.stderr + done.stdout
+    assert "the second child fails at its import" in done.stderr
+    assert "exit code 1 (its error is above, on stderr)" in done.stdout, done.stdout
 
 
 @pytest.mark.parametrize("processes", [1, 2])
