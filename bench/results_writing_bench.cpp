@@ -17,6 +17,7 @@
 #include <string>
 
 #include "stewartlab/parsers/study_file.hpp"
+#include "stewartlab/runner/freed_memory_reuse.hpp"
 #include "stewartlab/runner/study_runner.hpp"
 
 namespace stewartlab {
@@ -49,6 +50,7 @@ LoadedStudy load(const BenchStudy& bench, std::int64_t timeseries) {
 
 // The trials without a file; state.range(0): 1 logs every trial's signals, 0 none.
 void without_file(benchmark::State& state, const BenchStudy& bench) {
+  keep_freed_memory_for_reuse();  // as run_study's scheduler does
   const LoadedStudy study = load(bench, state.range(0) ? -1 : 0);
   for (auto _ : state) {
     if (!bench.time_preparation) state.PauseTiming();

@@ -91,8 +91,9 @@ stewartlab_layer(parsers ON study SOURCES model_file.cpp requirements_file.cpp s
 stewartlab_layer(results ON study SOURCES attribute_checksum.cpp gathered_write.cpp hdf5_support.cpp
   output_path.cpp results_file.cpp file_kind.cpp results_merge.cpp results_reader.cpp
   trial_journal.cpp writer_lock.cpp)
-stewartlab_layer(runner ON parsers results SOURCES run_scheduler.cpp shard.cpp study_context.cpp
-  study_runner.cpp thread_start.cpp trial_runs.cpp worker_threads.cpp)
+stewartlab_layer(runner ON parsers results SOURCES freed_memory_reuse.cpp run_scheduler.cpp
+  shard.cpp study_context.cpp study_runner.cpp thread_start.cpp trial_runs.cpp
+  worker_threads.cpp)
 stewartlab_layer(search ON runner SOURCES search_options.cpp search_replay.cpp
   worst_case_search.cpp)
 

@@ -62,7 +62,8 @@ stewartlab_test(study_test
   study/visited_inertia_test.cpp
   study/control_rate_test.cpp
   study/study_keys_doc_test.cpp)
-stewartlab_test(runner_test runner/study_runner_test.cpp runner/run_scheduler_test.cpp)
+stewartlab_test(runner_test runner/study_runner_test.cpp runner/run_scheduler_test.cpp
+  runner/freed_memory_reuse_test.cpp)
 
 # Python tests of the results files, with an interpreter that has h5py and NumPy (Debian's
 # python3-h5py lives in /usr/bin/python3, which a pyenv python3 earlier in PATH lacks).

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "stewartlab/runner/freed_memory_reuse.hpp"
 #include "stewartlab/runner/thread_start.hpp"
 
 namespace stewartlab {
@@ -58,6 +59,7 @@ void RunScheduler::skip_done() {
 }
 
 void RunScheduler::start() {
+  keep_freed_memory_for_reuse();  // a kept trial's megabytes, for the next trial
   StartedThreads pool = start_threads(executor_.slots, [this] { work(); });
   threads_ = std::move(pool.threads);
   if (threads_.empty()) {
