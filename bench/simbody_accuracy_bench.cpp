@@ -64,13 +64,15 @@ int main(int argc, char** argv) {
       std::clamp<std::int64_t>(argc > 2 ? std::atoi(argv[2]) : 1, 1, study.spec.trials));
   const StudyContext context = study_context(study);
   const std::vector<Setting> settings = {
-      {"rk2, accuracy 1e-3 (the default before)",
+      {"rk2, accuracy 1e-3 (the first default)",
        error_controlled(IntegratorKind::runge_kutta_2, 1e-3)},
       {"default", IntegratorSpec{}},
       {"rk2, accuracy 1e-5", error_controlled(IntegratorKind::runge_kutta_2, 1e-5)},
       {"rk2, accuracy 3e-6", error_controlled(IntegratorKind::runge_kutta_2, 3e-6)},
       {"rk3, accuracy 3e-5", error_controlled(IntegratorKind::runge_kutta_3, 3e-5)},
-      {"rk3, accuracy 1e-5", error_controlled(IntegratorKind::runge_kutta_3, 1e-5)},
+      {"rk3, accuracy 1e-5 (the default before)",
+       error_controlled(IntegratorKind::runge_kutta_3, 1e-5)},
+      {"rk3, accuracy 3e-6", error_controlled(IntegratorKind::runge_kutta_3, 3e-6)},
       {"rk3, accuracy 1e-5, constraints 1e-6",
        error_controlled(IntegratorKind::runge_kutta_3, 1e-5, 1e-6)},
       {"rk_merson, accuracy 1e-4", error_controlled(IntegratorKind::runge_kutta_merson, 1e-4)},

@@ -13,6 +13,7 @@
 #include "stewartlab/results/results_file.hpp"
 #include "stewartlab/runner/study_runner.hpp"
 #include "stewartlab/study/crosscheck.hpp"
+#include "support/sanitized.hpp"
 #include "support/test_model.hpp"
 
 namespace stewartlab {
@@ -144,6 +145,54 @@ TEST(Crosscheck, AFastPlantErrorOf1e5MIsReportedAndTheRealPlantPasses) {
       << off.crosscheck.pose.transpose();
   EXPECT_FALSE(crosscheck_exceeds(real.crosscheck.pose, CrosscheckSpec{}.tolerance))
       << real.crosscheck.pose.transpose();
+}
+
+// Nor does it report a correct fast plant on the hardest runs of the robustness study found
+// (docs/validation/simbody-accuracy.md): trial 10 of the computed-torque law and trial 500 of the
+// robust nonlinear law, where Simbody at accuracy 1e-5 (the default before) leaves the tight run
+// by 5.2e-5 m and 6.5e-6 rad after 3.3 s and 2.8 s, and the check at the 5e-6 tolerance
+// reported the fast plant, itself within 3e-8 of the tight run.
+TEST(Crosscheck, TheRobustnessStudysHardestRunsFoundPassTheCheck) {
+  STEWARTLAB_SKIP_NUMBERS_UNDER_SANITIZERS();
+  struct HardRun {
+    const char* law;
+    std::int64_t trial;
+    double duration;  // s: just past where the default before departed
+  };
+  for (const HardRun& hard :
+       {HardRun{"computed_torque", 10, 3.5}, HardRun{"robust_nonlinear", 500, 3.0}}) {
+    StudyOverrides o;
+    o.controllers = {hard.law};
+    o.trials = hard.trial + 1;
+    o.timeseries = -1;  // the logs, for the comparisons below
+    o.duration = hard.duration;
+    o.plant = "task_space";
+    LoadedStudy study = load_study(STEWARTLAB_SOURCE_DIR "/studies/robustness.toml", o);
+    study.spec.crosscheck.every = 1;
+    const StudyContext context = study_context(study);
+    const TrialOutcome trial = prepare_trial(study.spec, hard.trial);
+    const ControllerRun checked = run_controller(study, context, trial, 0);
+    LoadedStudy tight = study;
+    tight.spec.plant = PlantKind::simbody;
+    tight.spec.integrator = testing::tight_integrator();
+    const RunResult reference = run_controller(tight, context, trial, 0).result;
+    LoadedStudy before = tight;
+    before.spec.integrator = IntegratorSpec{};
+    before.spec.integrator.accuracy = 1e-5;
+    const RunResult old = run_controller(before, context, trial, 0).result;
+    ASSERT_EQ(reference.status, RunStatus::ok) << hard.law << ": " << reference.message;
+    ASSERT_EQ(old.status, RunStatus::ok) << hard.law << ": " << old.message;
+    const double fast_error = compare_runs(checked.result.log, reference.log).pose.maxCoeff();
+    const double old_error = compare_runs(old.log, reference.log).pose.maxCoeff();
+    std::cout << hard.law << ", trial " << hard.trial << ": the check "
+              << checked.crosscheck.pose.maxCoeff() << "; against the tight run: the fast plant "
+              << fast_error << ", Simbody at accuracy 1e-5 " << old_error << " (m, rad)\n";
+    EXPECT_LT(fast_error, 1e-7) << hard.law;
+    EXPECT_FALSE(crosscheck_exceeds(checked.crosscheck.pose, CrosscheckSpec{}.tolerance))
+        << hard.law << ": " << checked.crosscheck.pose.transpose();
+    EXPECT_GT(old_error, CrosscheckSpec{}.tolerance)
+        << hard.law << ": the run no longer shows the error of the default before";
+  }
 }
 
 }  // namespace
