@@ -1,6 +1,6 @@
 #include "stewartlab/runner/freed_memory_reuse.hpp"
 
-#include <cstdlib>  // defines __GLIBC__ on glibc, which the test below needs
+#include <cstdlib>  // defines __GLIBC__ on glibc, for the #if below
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif

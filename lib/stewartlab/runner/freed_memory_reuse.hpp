@@ -5,7 +5,7 @@
 // results file and the journal, HDF5's chunk buffers. glibc's malloc gives such blocks back to
 // the system (munmap above its mmap threshold, and a trim of the arena whenever the free space
 // at its top exceeds twice the largest block freed so far), so that every kept trial faulted its
-// pages in again and the kernel zeroed them: about a third of a kept trial's extra cost
+// pages in again and the kernel zeroed them: more than half of a kept trial's extra cost
 // (docs/validation/kept-signals.md).
 //
 // This sets glibc's thresholds to the values its own adjustment reaches at most (an mmap
