@@ -5,8 +5,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <thread>
 
 #include "stewartlab/error.hpp"
 #include "stewartlab/results/attribute_checksum.hpp"
@@ -19,6 +21,23 @@ namespace {
 
 using hdf5::check;
 using hdf5::Handle;
+
+// H5Dread, tried again while it fails. Rows are not compressed, so under SWMR the writer
+// rewrites a trial's chunk where it lies (results_file.cpp), and a chunk read during that write
+// fails its Fletcher-32 check although the file is sound: python.crash_safety's reader of a
+// running study saw it once in CI. The write ends within microseconds, so the read is tried
+// again, as HDF5 tries metadata reads again (open_results_for_reading), sleeping twice as long
+// each time: 7 attempts wait about 63 ms in all before the failure stands (a damaged file).
+herr_t read_retrying(hid_t ds, hid_t memtype, hid_t mem, hid_t file_space, void* buffer) {
+  constexpr int kAttempts = 7;
+  herr_t status = H5Dread(ds, memtype, mem, file_space, H5P_DEFAULT, buffer);
+  for (int attempt = 1; status < 0 && attempt < kAttempts; ++attempt) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1 << (attempt - 1)));
+    H5Eclear2(H5E_DEFAULT);  // the failure reported, if any, is the last attempt's
+    status = H5Dread(ds, memtype, mem, file_space, H5P_DEFAULT, buffer);
+  }
+  return status;
+}
 
 // Reads every element of a dataset, a block of rows at a time, so that its checksums are
 // verified; throws naming the dataset.
@@ -46,7 +65,7 @@ void verify_dataset(hid_t file, const std::string& name) {
       check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, offset, nullptr, count, nullptr),
             "selection");
       const Handle mem(H5Screate_simple(rank, count, nullptr), H5Sclose, "memory space");
-      check(H5Dread(ds.get(), type.get(), mem.get(), file_space.get(), H5P_DEFAULT, buffer.data()),
+      check(read_retrying(ds.get(), type.get(), mem.get(), file_space.get(), buffer.data()),
             "reading");
     }
   } catch (const std::exception& err) {
@@ -83,7 +102,7 @@ std::vector<T> read_rows(hid_t file, const std::string& name, hid_t memtype, hsi
     if (H5Tget_size(own.get()) != sizeof(T)) throw std::runtime_error("/" + name + ": bad type");
     memtype = own.get();
   }
-  check(H5Dread(ds.get(), memtype, mem.get(), space.get(), H5P_DEFAULT, values.data()),
+  check(read_retrying(ds.get(), memtype, mem.get(), space.get(), values.data()),
         "reading /" + name);
   return values;
 }
@@ -102,7 +121,7 @@ std::string read_text_row(hid_t file, const std::string& name, hsize_t row) {
   check(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, offset, nullptr, count, nullptr),
         "selection");
   const Handle mem(H5Screate_simple(1, count, nullptr), H5Sclose, "memory space");
-  check(H5Dread(ds.get(), type.get(), mem.get(), space.get(), H5P_DEFAULT, text.data()),
+  check(read_retrying(ds.get(), type.get(), mem.get(), space.get(), text.data()),
         "reading /" + name);
   return std::string(text.data());
 }
