@@ -61,8 +61,6 @@ def run_study(study, out, *, processes=1, threads=0, resume=False, overwrite=Fal
     if tell is not None and not callable(tell):
         raise _core.InputError("run_study: progress must be None, True or callable as "
                                "progress(trials_done, trials_planned)")
-    # Here, for the children's sake: a child's refusal would stop the others while they start.
-    _core._check_run_study_arguments(threads, resume, overwrite, trial, shard, stop_wait, tell)
     if processes == 1:
         return _core.run_study(study, out, threads=threads, resume=resume, overwrite=overwrite,
                                trial=trial, shard=shard, stop_wait=stop_wait, progress=tell)
@@ -70,6 +68,9 @@ def run_study(study, out, *, processes=1, threads=0, resume=False, overwrite=Fal
         if value is not None:
             raise _core.InputError(f"run_study: {name} runs in one process: pass processes=1 "
                                    f"with {name}={value!r}")
+    # _core.run_study's checks, here before any child starts: a child's refusal would stop the
+    # others while they start.
+    _core._check_run_study_arguments(threads, resume, overwrite, trial, shard, stop_wait, tell)
     _core._check_study_output(study, out)
     count = min(processes, study.trials)
     if threads == 0:  # the cores this process may use, shared out (the file is the same); one
@@ -229,8 +230,9 @@ def run_children(job, trials, shard_files, resume, tell, out, parts):
     while any(c.process.poll() is None for c in children):
         try:
             time.sleep(POLL_SECONDS)
-            if not stopping and any(c.failed() for c in children):
-                first_failed = next(c for c in children if c.failed())
+            failing = None if stopping else next((c for c in children if c.failed()), None)
+            if failing is not None:
+                first_failed = failing
                 stopping = True
                 for c in children:
                     c.stop()
